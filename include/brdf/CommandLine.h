@@ -1,0 +1,37 @@
+// The small option parser the tools share: -o FILE, -O2, --flag,
+// --key=value or --key value, repeated options, and one input.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+struct OptionSpec {
+  std::string name;      // "--target", "-o", "-passes", "-O"
+  bool takesValue;       // "--target=glsl" or "--target glsl"
+  bool repeatable = false;
+  // A prefix option such as -O takes its value glued on: -O2.
+  bool glued = false;
+};
+
+class CommandLine {
+public:
+  explicit CommandLine(std::vector<OptionSpec> specs) : specs_(std::move(specs)) {}
+
+  // Returns "" or an error message (unknown option, missing value, ...).
+  std::string parse(int argc, char **argv);
+
+  bool has(const std::string &name) const { return values_.count(name) != 0; }
+  std::optional<std::string> value(const std::string &name) const;
+  std::vector<std::string> values(const std::string &name) const;
+  const std::vector<std::string> &positional() const { return positional_; }
+
+private:
+  std::vector<OptionSpec> specs_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> positional_;
+};
+
+} // namespace brdf

@@ -1,0 +1,56 @@
+// Diagnostics as values: every stage reports into a DiagnosticEngine and the
+// tool decides how to print them (file:line:col, the line, a caret).
+#pragma once
+#include "brdf/SourceBuffer.h"
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+enum class Severity { Note, Warning, Error };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  SourceRange range;
+  std::string message;
+  std::vector<Diagnostic> notes; // printed after the diagnostic, in order
+};
+
+class DiagnosticEngine {
+public:
+  explicit DiagnosticEngine(const SourceBuffer *buffer = nullptr) : buffer_(buffer) {}
+
+  void setBuffer(const SourceBuffer *buffer) { buffer_ = buffer; }
+  const SourceBuffer *buffer() const { return buffer_; }
+
+  // Each returns the diagnostic so the caller can attach notes.
+  Diagnostic &error(SourceRange range, std::string message);
+  Diagnostic &warning(SourceRange range, std::string message);
+  static void addNote(Diagnostic &d, SourceRange range, std::string message);
+
+  bool hasErrors() const { return errorCount_ != 0; }
+  unsigned errorCount() const { return errorCount_; }
+  unsigned warningCount() const { return warningCount_; }
+  // Past this many errors a stage should stop: later ones are usually noise.
+  bool tooManyErrors() const { return errorCount_ >= errorLimit_; }
+  void setErrorLimit(unsigned limit) { errorLimit_ = limit; }
+
+  const std::vector<Diagnostic> &diagnostics() const { return diagnostics_; }
+
+  // Renders every diagnostic clang-style: "file:line:col: error: msg", the
+  // source line and a caret (or a ~~~ underline over the whole range).
+  void print(std::ostream &os) const;
+  std::string str() const;
+
+private:
+  Diagnostic &add(Severity s, SourceRange range, std::string message);
+
+  const SourceBuffer *buffer_;
+  std::vector<Diagnostic> diagnostics_;
+  unsigned errorCount_ = 0;
+  unsigned warningCount_ = 0;
+  unsigned errorLimit_ = 20;
+};
+
+} // namespace brdf

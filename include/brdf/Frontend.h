@@ -1,0 +1,23 @@
+// The frontend: BRDF language source (language.md) to verified IR.
+#pragma once
+#include "brdf/Diagnostic.h"
+#include "brdf/Function.h"
+#include <memory>
+#include <string>
+
+namespace brdf {
+
+struct FrontendOptions {
+  // The BRDF's name when the source has no @name: usually the file stem.
+  std::string defaultName = "brdf";
+};
+
+// Returns null when the source has errors; warnings and errors go to diags.
+std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEngine &diags,
+                                        const FrontendOptions &options = {});
+
+// The names the language reserves for its functions (for suggestions and
+// for the targets' reflection of what a user may not call a parameter).
+const std::vector<std::string> &builtinFunctionNames();
+
+} // namespace brdf

@@ -1,0 +1,71 @@
+// The IR: one BRDF function, its parameters, and a straight-line list of
+// typed SSA instructions ending in one result. There is no control flow
+// (conditionals are `select`), so every pass is a walk over a DAG.
+#pragma once
+#include "brdf/Opcode.h"
+#include "brdf/SourceBuffer.h"
+#include "brdf/Type.h"
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+// A parameter as the user declared it; a `bool` is a float 1 or 0 in the IR.
+enum class ParamKind : unsigned char { Float, Color, Bool };
+
+struct Parameter {
+  std::string name;
+  ParamKind kind = ParamKind::Float;
+  std::array<double, 3> defaultValue{1, 1, 1}; // only [0] for float and bool
+  std::optional<std::pair<double, double>> range;
+  bool implicit = false; // paper compatibility: used but never declared
+  SourceLocation loc;
+
+  Type type() const { return kind == ParamKind::Color ? Type::Vec3 : Type::Float; }
+};
+
+class Instruction {
+public:
+  Opcode op;
+  Type type;
+  std::array<Instruction *, 3> operands{};
+  unsigned numOperands = 0;
+  // Const: the value ([0] for a float). Param: index into the function's
+  // parameters. Input: the Builtin. Extract: the component 0..2.
+  std::array<double, 3> constant{};
+  unsigned index = 0;
+  std::string name; // a hint for the printer: the source variable's name
+  SourceLocation loc;
+
+  Instruction(Opcode op, Type type) : op(op), type(type) {}
+  Instruction *operand(unsigned i) const { return operands[i]; }
+  Builtin builtin() const { return Builtin(index); }
+};
+
+class Function {
+public:
+  std::string name;        // from @name or the file stem
+  bool cosineIncluded = false; // @cosine: the formula already holds max(0, N.I)
+  std::vector<Parameter> params;
+  // In definition order: every operand appears before its users.
+  std::vector<std::unique_ptr<Instruction>> body;
+  Instruction *result = nullptr;
+  SourceLocation resultLoc;
+
+  Instruction *append(std::unique_ptr<Instruction> inst) {
+    body.push_back(std::move(inst));
+    return body.back().get();
+  }
+  // Builtins read by some instruction, in Builtin order.
+  std::vector<Builtin> usedBuiltins() const;
+  int findParam(std::string_view paramName) const;
+  // Replaces every use of `from` (operands and the result) by `to`.
+  void replaceAllUses(Instruction *from, Instruction *to);
+  // Drops instructions that nothing reaches from the result; keeps order.
+  void removeDeadInstructions();
+};
+
+} // namespace brdf

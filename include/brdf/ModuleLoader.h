@@ -1,0 +1,24 @@
+// Loads a tool's input: a .brdf source or a .bir IR file (told apart by
+// content, so standard input works for both), verified, with diagnostics.
+#pragma once
+#include "brdf/Diagnostic.h"
+#include "brdf/Function.h"
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+namespace brdf {
+
+struct LoadedModule {
+  std::unique_ptr<SourceBuffer> source;
+  std::unique_ptr<Function> function; // null when loading failed
+};
+
+// Reads `path` ("-" is standard input), compiles or parses it, verifies it,
+// and prints every diagnostic to `errors`.
+LoadedModule loadModule(const std::string &path, std::ostream &errors);
+
+// "materials/blinn-phong.brdf" -> "blinn-phong"; "-" -> "stdin".
+std::string fileStem(const std::string &path);
+
+} // namespace brdf

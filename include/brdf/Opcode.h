@@ -1,0 +1,31 @@
+// The IR's operations and the builtin input vectors, from Opcodes.def.
+#pragma once
+#include <optional>
+#include <string_view>
+
+namespace brdf {
+
+enum class Opcode : unsigned char {
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind) Enum,
+#include "brdf/Opcodes.def"
+};
+
+enum class OpcodeKind : unsigned char { Leaf, Elementwise, Logic, Special };
+
+std::string_view opcodeName(Opcode op);
+unsigned opcodeOperandCount(Opcode op);
+OpcodeKind opcodeKind(Opcode op);
+std::optional<Opcode> parseOpcodeName(std::string_view name);
+// add, mul, min, max, dot, eq, ne, and, or: operands may be swapped.
+bool isCommutative(Opcode op);
+
+// The builtin vectors a BRDF reads: I toward the light, O toward the
+// observer, N the normal, H = normalize(I + O), R = reflect(-I, N), T and B
+// the tangent frame. In the local frame N = +z, T = +x, B = +y.
+enum class Builtin : unsigned char { I, O, N, H, R, T, B };
+constexpr unsigned kBuiltinCount = 7;
+
+char builtinName(Builtin b);
+std::optional<Builtin> parseBuiltinName(std::string_view name);
+
+} // namespace brdf

@@ -1,0 +1,38 @@
+// The one interface every backend implements, and the registry of targets.
+#pragma once
+#include "brdf/Function.h"
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace brdf {
+
+enum class EmitKind { Shader, Function, Reflection };
+enum class ShaderStage { Fragment, Vertex };
+
+struct TargetOptions {
+  EmitKind emit = EmitKind::Shader;
+  ShaderStage stage = ShaderStage::Fragment;
+  std::string profile; // target-specific ("330", "450", ...); "" for the default
+};
+
+class Target {
+public:
+  virtual ~Target() = default;
+  virtual std::string_view name() const = 0;
+  // The generated text; on failure returns "" and sets `error`.
+  virtual std::string emit(const Function &f, const TargetOptions &options, std::string &error) const = 0;
+};
+
+struct TargetInfo {
+  std::string_view name;
+  std::string_view description;
+  std::unique_ptr<Target> (*create)();
+};
+
+const std::vector<TargetInfo> &registeredTargets();
+std::unique_ptr<Target> createTarget(std::string_view name);
+std::string knownTargetList();
+
+} // namespace brdf

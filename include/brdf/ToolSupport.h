@@ -1,0 +1,28 @@
+// What every tool's main shares: the version line, the pass pipeline
+// options (-O, -passes, --print-after-all, --verify-each), --param parsing.
+#pragma once
+#include "brdf/CommandLine.h"
+#include "brdf/Function.h"
+#include "brdf/Interpreter.h"
+#include "brdf/Version.h"
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+// The option specs of the pipeline options, to add to a tool's own.
+std::vector<OptionSpec> pipelineOptionSpecs();
+// Text for --help describing them.
+const char *pipelineOptionHelp();
+
+// Runs the pipeline the command line asks for on `f`. Returns "" or an error.
+std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f);
+
+// Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; returns "" or an error.
+std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
+                                std::vector<Vec3d> &values);
+
+// Prints "TOOL: error: MESSAGE" to stderr and returns 1, for `return fail(...)`.
+int fail(const char *tool, const std::string &message);
+
+} // namespace brdf

@@ -1,0 +1,6 @@
+add_subdirectory(Support)
+add_subdirectory(IR)
+add_subdirectory(Frontend)
+add_subdirectory(Transforms)
+add_subdirectory(Eval)
+add_subdirectory(Driver)

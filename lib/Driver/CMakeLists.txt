@@ -1,0 +1,6 @@
+# What the tools share: loading an input, options, pipelines.
+add_library(BRDFDriver STATIC
+  CommandLine.cpp
+  ModuleLoader.cpp
+  ToolSupport.cpp)
+target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval)

@@ -1,0 +1,191 @@
+#include "brdf/Interpreter.h"
+#include <cmath>
+#include <unordered_map>
+
+namespace brdf {
+
+std::vector<Vec3d> defaultParamValues(const Function &f) {
+  std::vector<Vec3d> out;
+  for (const Parameter &p : f.params)
+    out.push_back(p.defaultValue);
+  return out;
+}
+
+namespace {
+template <class Real> Real dot3(const Vec3<Real> &a, const Vec3<Real> &b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class Real> Vec3<Real> normalize3(const Vec3<Real> &v) {
+  Real length = std::sqrt(dot3(v, v));
+  return {v[0] / length, v[1] / length, v[2] / length};
+}
+template <class Real> Vec3<Real> splat(Real x) { return {x, x, x}; }
+template <class Real> Real truth(bool b) { return b ? Real(1) : Real(0); }
+
+// The scalar meaning of each elementwise opcode, as GLSL defines it
+// (min/max/clamp by comparison, mix = a(1-t) + bt, smoothstep's Hermite).
+template <class Real> Real scalar(Opcode op, Real a, Real b, Real c) {
+  switch (op) {
+  case Opcode::Neg: return -a;
+  case Opcode::Add: return a + b;
+  case Opcode::Sub: return a - b;
+  case Opcode::Mul: return a * b;
+  case Opcode::Div: return a / b;
+  case Opcode::Pow: return std::pow(a, b);
+  case Opcode::Min: return b < a ? b : a;
+  case Opcode::Max: return a < b ? b : a;
+  case Opcode::Sin: return std::sin(a);
+  case Opcode::Cos: return std::cos(a);
+  case Opcode::Tan: return std::tan(a);
+  case Opcode::Asin: return std::asin(a);
+  case Opcode::Acos: return std::acos(a);
+  case Opcode::Atan: return std::atan(a);
+  case Opcode::Atan2: return std::atan2(a, b);
+  case Opcode::Exp: return std::exp(a);
+  case Opcode::Log: return std::log(a);
+  case Opcode::Exp2: return std::exp2(a);
+  case Opcode::Log2: return std::log2(a);
+  case Opcode::Sqrt: return std::sqrt(a);
+  case Opcode::InverseSqrt: return Real(1) / std::sqrt(a);
+  case Opcode::Abs: return std::fabs(a);
+  case Opcode::Floor: return std::floor(a);
+  case Opcode::Ceil: return std::ceil(a);
+  case Opcode::Fract: return a - std::floor(a);
+  case Opcode::Sign: return a > 0 ? Real(1) : a < 0 ? Real(-1) : Real(0);
+  case Opcode::Saturate: return a < 0 ? Real(0) : a > 1 ? Real(1) : a;
+  case Opcode::Clamp: {
+    Real lo = a < b ? b : a;
+    return c < lo ? c : lo;
+  }
+  case Opcode::Mix: return a * (Real(1) - c) + b * c;
+  case Opcode::Step: return b < a ? Real(0) : Real(1);
+  case Opcode::Smoothstep: {
+    Real t = (c - a) / (b - a);
+    t = t < 0 ? Real(0) : t > 1 ? Real(1) : t;
+    return t * t * (Real(3) - Real(2) * t);
+  }
+  case Opcode::Lt: return truth<Real>(a < b);
+  case Opcode::Le: return truth<Real>(a <= b);
+  case Opcode::Gt: return truth<Real>(a > b);
+  case Opcode::Ge: return truth<Real>(a >= b);
+  case Opcode::Eq: return truth<Real>(a == b);
+  case Opcode::Ne: return truth<Real>(a != b);
+  case Opcode::And: return truth<Real>(a != 0 && b != 0);
+  case Opcode::Or: return truth<Real>(a != 0 || b != 0);
+  case Opcode::Not: return truth<Real>(a == 0);
+  default: return Real(NAN);
+  }
+}
+} // namespace
+
+template <class Real> Vec3<Real> builtinValue(Builtin b, const Vec3<Real> &wi, const Vec3<Real> &wo) {
+  switch (b) {
+  case Builtin::I: return wi;
+  case Builtin::O: return wo;
+  case Builtin::N: return {0, 0, 1};
+  case Builtin::T: return {1, 0, 0};
+  case Builtin::B: return {0, 1, 0};
+  case Builtin::H: return normalize3<Real>({wi[0] + wo[0], wi[1] + wo[1], wi[2] + wo[2]});
+  case Builtin::R: {
+    Real twoCos = Real(2) * wi[2];
+    return {-wi[0], -wi[1], twoCos - wi[2]};
+  }
+  }
+  return {};
+}
+
+template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, const Vec3<Real> *v) {
+  switch (inst.op) {
+  case Opcode::Select: return v[0][0] != 0 ? v[1] : v[2];
+  case Opcode::Splat: return splat(v[0][0]);
+  case Opcode::Extract: return splat(v[0][inst.index]);
+  case Opcode::MakeVec3: return {v[0][0], v[1][0], v[2][0]};
+  case Opcode::Dot: return splat(dot3(v[0], v[1]));
+  case Opcode::Length: return splat(std::sqrt(dot3(v[0], v[0])));
+  case Opcode::Normalize: return normalize3(v[0]);
+  case Opcode::Cross:
+    return {v[0][1] * v[1][2] - v[0][2] * v[1][1], v[0][2] * v[1][0] - v[0][0] * v[1][2],
+            v[0][0] * v[1][1] - v[0][1] * v[1][0]};
+  case Opcode::Reflect: {
+    Real d = Real(2) * dot3(v[1], v[0]);
+    return {v[0][0] - d * v[1][0], v[0][1] - d * v[1][1], v[0][2] - d * v[1][2]};
+  }
+  case Opcode::Fresnel: {
+    // Schlick's approximation, the language's meaning of fresnel(f0, c).
+    Real m = std::pow(Real(1) - v[1][0], Real(5));
+    Vec3<Real> out;
+    for (int k = 0; k < 3; ++k)
+      out[k] = v[0][k] + (Real(1) - v[0][k]) * m;
+    return out;
+  }
+  case Opcode::Const:
+  case Opcode::Param:
+  case Opcode::Input:
+    return splat(Real(NAN));
+  default:
+    break;
+  }
+  Vec3<Real> out;
+  unsigned lanes = inst.type == Type::Vec3 ? 3 : 1;
+  Vec3<Real> zero{};
+  const Vec3<Real> &a = inst.numOperands > 0 ? v[0] : zero;
+  const Vec3<Real> &b = inst.numOperands > 1 ? v[1] : zero;
+  const Vec3<Real> &c = inst.numOperands > 2 ? v[2] : zero;
+  for (unsigned k = 0; k < lanes; ++k)
+    out[k] = scalar<Real>(inst.op, a[k], b[k], c[k]);
+  if (lanes == 1)
+    out[1] = out[2] = out[0];
+  return out;
+}
+
+template <class Real> Interpreter<Real>::Interpreter(const Function &f) : f_(f) {
+  std::unordered_map<const Instruction *, unsigned> slot;
+  for (size_t i = 0; i < f.body.size(); ++i)
+    slot[f.body[i].get()] = unsigned(i);
+  operandSlots_.resize(3 * f.body.size());
+  for (size_t i = 0; i < f.body.size(); ++i)
+    for (unsigned k = 0; k < f.body[i]->numOperands; ++k)
+      operandSlots_[3 * i + k] = slot.at(f.body[i]->operands[k]);
+  resultSlot_ = f.result ? slot.at(f.result) : 0;
+  values_.resize(f.body.size());
+}
+
+template <class Real>
+Vec3<Real> Interpreter<Real>::evaluate(const Vec3<Real> &wi, const Vec3<Real> &wo, const std::vector<Vec3d> &params) {
+  for (size_t i = 0; i < f_.body.size(); ++i) {
+    const Instruction &inst = *f_.body[i];
+    switch (inst.op) {
+    case Opcode::Const:
+      values_[i] = {Real(inst.constant[0]), Real(inst.constant[1]), Real(inst.constant[2])};
+      break;
+    case Opcode::Param: {
+      const Vec3d &p = params[inst.index];
+      values_[i] = inst.type == Type::Vec3 ? Vec3<Real>{Real(p[0]), Real(p[1]), Real(p[2])}
+                                           : Vec3<Real>{Real(p[0]), Real(p[0]), Real(p[0])};
+      break;
+    }
+    case Opcode::Input:
+      values_[i] = builtinValue<Real>(inst.builtin(), wi, wo);
+      break;
+    default: {
+      Vec3<Real> operands[3];
+      for (unsigned k = 0; k < inst.numOperands; ++k)
+        operands[k] = values_[operandSlots_[3 * i + k]];
+      values_[i] = evaluateInstruction<Real>(inst, operands);
+    }
+    }
+  }
+  if (f_.body.empty())
+    return {Real(NAN), Real(NAN), Real(NAN)};
+  return values_[resultSlot_];
+}
+
+#define BRDF_INSTANTIATE(Real)                                                                     \
+  template Vec3<Real> builtinValue<Real>(Builtin, const Vec3<Real> &, const Vec3<Real> &);         \
+  template Vec3<Real> evaluateInstruction<Real>(const Instruction &, const Vec3<Real> *);          \
+  template class Interpreter<Real>;
+BRDF_INSTANTIATE(float)
+BRDF_INSTANTIATE(double)
+BRDF_INSTANTIATE(long double)
+
+} // namespace brdf

@@ -1,0 +1,43 @@
+// State shared by the Flex scanner and the Bison parser for one source.
+#pragma once
+#include "AST.h"
+#include "brdf/Diagnostic.h"
+#include <vector>
+
+namespace brdf {
+
+struct ParseContext {
+  ParseContext(const SourceBuffer &source, DiagnosticEngine &diags) : source(source), diags(diags) {}
+
+  const SourceBuffer &source;
+  DiagnosticEngine &diags;
+  ast::Program program;
+  std::vector<std::vector<int>> lists; // argument lists under construction
+  std::vector<std::string> strings;    // identifier and string token texts
+
+  // Scanner state: open brackets (newlines inside them do not end a
+  // statement) and the position of the next byte.
+  std::vector<SourceLocation> openBrackets;
+  uint32_t line = 1, column = 1;
+  bool sentFinalNewline = false;
+  bool lexerReportedError = false; // the next syntax error repeats it: skip
+
+  // A `param` line's optional parts, reduced before the line itself.
+  int pendingType = -1; // index into strings
+  SourceRange pendingTypeRange;
+  int pendingRangeMin = -1, pendingRangeMax = -1;
+
+  int addNode(ast::Node node) {
+    program.nodes.push_back(std::move(node));
+    return int(program.nodes.size()) - 1;
+  }
+  int addString(std::string s) {
+    strings.push_back(std::move(s));
+    return int(strings.size()) - 1;
+  }
+};
+
+// Parses the whole source into ctx.program; syntax errors go to ctx.diags.
+void parseSource(ParseContext &ctx);
+
+} // namespace brdf

@@ -1,0 +1,678 @@
+// Semantic analysis: names, types and the result rule of language.md,
+// lowering the syntax tree to IR as it goes. Expressions are walked with an
+// explicit stack, so a 120 000-term sum cannot overflow the native stack.
+#include "Sema.h"
+#include "brdf/IRBuilder.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/Spelling.h"
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+namespace brdf {
+
+using ast::Node;
+using ast::NodeKind;
+using ast::Op;
+using ast::Stmt;
+using ast::StmtKind;
+
+namespace {
+
+// How a built-in function checks and lowers its arguments.
+enum class Signature {
+  Elementwise, // any mix of float and vec3, broadcast
+  VecToFloat,  // dot, length
+  VecToVec,    // normalize, cross, reflect
+  Fresnel,     // (float or vec3, float)
+  Rgb,         // three floats
+  Luminance,   // vec3 -> float
+  Square,      // sqr(x) = x * x
+};
+
+struct BuiltinFunction {
+  const char *name;
+  unsigned arity;
+  Opcode op;
+  Signature signature;
+  const char *usage;
+};
+
+constexpr BuiltinFunction kFunctions[] = {
+    {"min", 2, Opcode::Min, Signature::Elementwise, "min(a, b)"},
+    {"max", 2, Opcode::Max, Signature::Elementwise, "max(a, b)"},
+    {"pow", 2, Opcode::Pow, Signature::Elementwise, "pow(base, exponent)"},
+    {"fresnel", 2, Opcode::Fresnel, Signature::Fresnel, "fresnel(f0, cos_theta)"},
+    {"dot", 2, Opcode::Dot, Signature::VecToFloat, "dot(u, v) with two vec3"},
+    {"sin", 1, Opcode::Sin, Signature::Elementwise, "sin(x)"},
+    {"cos", 1, Opcode::Cos, Signature::Elementwise, "cos(x)"},
+    {"tan", 1, Opcode::Tan, Signature::Elementwise, "tan(x)"},
+    {"exp", 1, Opcode::Exp, Signature::Elementwise, "exp(x)"},
+    {"asin", 1, Opcode::Asin, Signature::Elementwise, "asin(x)"},
+    {"acos", 1, Opcode::Acos, Signature::Elementwise, "acos(x)"},
+    {"atan", 1, Opcode::Atan, Signature::Elementwise, "atan(x)"},
+    {"sqrt", 1, Opcode::Sqrt, Signature::Elementwise, "sqrt(x)"},
+    {"abs", 1, Opcode::Abs, Signature::Elementwise, "abs(x)"},
+    {"log", 1, Opcode::Log, Signature::Elementwise, "log(x)"},
+    {"exp2", 1, Opcode::Exp2, Signature::Elementwise, "exp2(x)"},
+    {"log2", 1, Opcode::Log2, Signature::Elementwise, "log2(x)"},
+    {"floor", 1, Opcode::Floor, Signature::Elementwise, "floor(x)"},
+    {"ceil", 1, Opcode::Ceil, Signature::Elementwise, "ceil(x)"},
+    {"fract", 1, Opcode::Fract, Signature::Elementwise, "fract(x)"},
+    {"sign", 1, Opcode::Sign, Signature::Elementwise, "sign(x)"},
+    {"atan2", 2, Opcode::Atan2, Signature::Elementwise, "atan2(y, x)"},
+    {"clamp", 3, Opcode::Clamp, Signature::Elementwise, "clamp(x, lo, hi)"},
+    {"saturate", 1, Opcode::Saturate, Signature::Elementwise, "saturate(x)"},
+    {"mix", 3, Opcode::Mix, Signature::Elementwise, "mix(a, b, t)"},
+    {"step", 2, Opcode::Step, Signature::Elementwise, "step(edge, x)"},
+    {"smoothstep", 3, Opcode::Smoothstep, Signature::Elementwise, "smoothstep(edge0, edge1, x)"},
+    {"sqr", 1, Opcode::Mul, Signature::Square, "sqr(x)"},
+    {"inversesqrt", 1, Opcode::InverseSqrt, Signature::Elementwise, "inversesqrt(x)"},
+    {"cross", 2, Opcode::Cross, Signature::VecToVec, "cross(u, v) with two vec3"},
+    {"normalize", 1, Opcode::Normalize, Signature::VecToVec, "normalize(v) with a vec3"},
+    {"length", 1, Opcode::Length, Signature::VecToFloat, "length(v) with a vec3"},
+    {"reflect", 2, Opcode::Reflect, Signature::VecToVec, "reflect(v, n) with two vec3"},
+    {"rgb", 3, Opcode::MakeVec3, Signature::Rgb, "rgb(r, g, b) with three floats"},
+    {"luminance", 1, Opcode::Dot, Signature::Luminance, "luminance(color) with a vec3"},
+};
+
+const BuiltinFunction *findFunction(std::string_view name) {
+  for (const BuiltinFunction &f : kFunctions)
+    if (name == f.name)
+      return &f;
+  return nullptr;
+}
+
+// I O N H R in either case (the paper's grammar), T and B uppercase only.
+std::optional<Builtin> builtinVector(std::string_view name) {
+  if (name.size() != 1)
+    return std::nullopt;
+  char c = name[0];
+  if (c == 'T' || c == 'B')
+    return parseBuiltinName(name);
+  if (c >= 'a' && c <= 'z')
+    c = char(c - 'a' + 'A');
+  if (c == 'T' || c == 'B')
+    return std::nullopt;
+  return parseBuiltinName(std::string_view(&c, 1));
+}
+
+std::string plural(unsigned n, const char *word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+} // namespace
+
+const std::vector<std::string> &builtinFunctionNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const BuiltinFunction &f : kFunctions)
+      v.push_back(f.name);
+    return v;
+  }();
+  return names;
+}
+
+Sema::Sema(const ast::Program &program, const SourceBuffer &source, DiagnosticEngine &diags,
+           Function &function)
+    : program_(program), source_(source), diags_(diags), f_(function), builder_(function),
+      nodeValues_(program.nodes.size(), nullptr) {}
+
+std::string Sema::describe(int node) const {
+  const Node &n = program_.nodes[node];
+  if (n.range.begin.line == n.range.end.line && n.range.end.column > n.range.begin.column &&
+      n.range.end.column - n.range.begin.column <= 32) {
+    std::string_view line = source_.lineText(n.range.begin.line);
+    size_t begin = n.range.begin.column - 1, length = n.range.end.column - n.range.begin.column;
+    if (begin + length <= line.size())
+      return "'" + std::string(line.substr(begin, length)) + "'";
+  }
+  return "this operand";
+}
+
+bool Sema::checkNewName(const std::string &name, SourceRange where, const char *what) {
+  if (name == "n" || name == "N") {
+    auto &d = diags_.error(where, "'" + name + "' is the normal vector N, not a " + what +
+                                      " (the builtin vectors I, O, N, H, R are case-insensitive)");
+    DiagnosticEngine::addNote(d, where, "choose another name, such as 'n_exp'");
+    return false;
+  }
+  if (builtinVector(name)) {
+    auto &d = diags_.error(where, "cannot use the builtin vector '" + name + "' as a " + what);
+    DiagnosticEngine::addNote(d, where, "I, O, N, H, R (any case), T and B are the shading vectors; "
+                                        "choose another name");
+    return false;
+  }
+  if (findFunction(name)) {
+    diags_.error(where, "'" + name + "' is a built-in function and cannot be used as a " + what);
+    return false;
+  }
+  return true;
+}
+
+void Sema::run(const FrontendOptions &options) {
+  f_.name = options.defaultName;
+  const Stmt *firstStatement = nullptr;
+  const Stmt *last = nullptr;
+  Instruction *lastValue = nullptr;
+  bool seenName = false, seenCosine = false;
+  for (const Stmt &s : program_.stmts) {
+    if (diags_.tooManyErrors())
+      break;
+    if (s.kind == StmtKind::Directive) {
+      if (firstStatement) {
+        auto &d = diags_.error(s.nameRange, "the directive '@" + s.name +
+                                                "' must come before the first statement");
+        DiagnosticEngine::addNote(d, firstStatement->range, "the first statement is here");
+        continue;
+      }
+      if (s.name == "name") {
+        if (!s.hasText)
+          diags_.error(s.nameRange, "'@name' needs the BRDF's name as a string, as in '@name \"Blinn-Phong\"'");
+        else if (seenName)
+          diags_.error(s.nameRange, "the BRDF is named twice");
+        else
+          f_.name = s.text;
+        seenName = true;
+      } else if (s.name == "cosine") {
+        if (s.hasText)
+          diags_.error(s.range, "'@cosine' takes no argument");
+        seenCosine = true;
+        f_.cosineIncluded = true;
+      } else {
+        auto &d = diags_.error(s.nameRange, "unknown directive '@" + s.name + "'");
+        std::string near = closestMatch(s.name, {"name", "cosine"});
+        DiagnosticEngine::addNote(d, s.nameRange, near.empty() ? "the directives are @name and @cosine"
+                                                               : "did you mean '@" + near + "'?");
+      }
+      continue;
+    }
+    if (!firstStatement)
+      firstStatement = &s;
+    last = &s;
+    lastValue = nullptr;
+    switch (s.kind) {
+    case StmtKind::Param: declareParam(s); break;
+    case StmtKind::FunctionDef: defineFunction(s); break;
+    case StmtKind::Assign: lastValue = assign(s); break;
+    case StmtKind::Expression:
+      builder_.setLocation(program_.nodes[s.expr].range.begin);
+      lastValue = lower(s.expr, nullptr);
+      break;
+    case StmtKind::Directive: break;
+    }
+  }
+  (void)seenCosine;
+  if (diags_.tooManyErrors()) {
+    diags_.error(SourceRange(), "too many errors; stopping");
+    return;
+  }
+  if (!last) {
+    if (!diags_.hasErrors())
+      diags_.error(SourceLocation{1, 1}, "the program has no formula: write the BRDF as an "
+                                         "expression, such as 'max(0, dot(N, I))'");
+    return;
+  }
+  if (last->kind == StmtKind::Param || last->kind == StmtKind::FunctionDef) {
+    diags_.error(last->range, "the program must end with an expression or an assignment: its "
+                              "value is the BRDF");
+    return;
+  }
+  if (lastValue) {
+    f_.result = lastValue;
+    f_.resultLoc = last->range.begin;
+  }
+}
+
+std::optional<Sema::Constant> Sema::evaluateConstant(int node, unsigned depth) {
+  const Node &n = program_.nodes[node];
+  if (depth > 64) {
+    diags_.error(n.range, "this constant expression is nested too deeply");
+    return std::nullopt;
+  }
+  auto fail = [&]() -> std::optional<Constant> {
+    diags_.error(n.range, "a parameter's default and range must be constants (numbers, pi, "
+                          "true, false, rgb(r, g, b) and arithmetic on them)");
+    return std::nullopt;
+  };
+  switch (n.kind) {
+  case NodeKind::Number:
+  case NodeKind::Bool:
+    return Constant{Type::Float, {n.number, n.number, n.number}};
+  case NodeKind::Pi:
+    return Constant{Type::Float, {std::numbers::pi, std::numbers::pi, std::numbers::pi}};
+  case NodeKind::Unary: {
+    if (n.op != Op::Neg)
+      return fail();
+    auto v = evaluateConstant(n.children[0], depth + 1);
+    if (!v)
+      return v;
+    for (double &x : v->value)
+      x = -x;
+    return v;
+  }
+  case NodeKind::Binary: {
+    if (n.op != Op::Add && n.op != Op::Sub && n.op != Op::Mul && n.op != Op::Div)
+      return fail();
+    auto a = evaluateConstant(n.children[0], depth + 1);
+    auto b = a ? evaluateConstant(n.children[1], depth + 1) : std::nullopt;
+    if (!b)
+      return b;
+    Constant r{a->type == Type::Vec3 || b->type == Type::Vec3 ? Type::Vec3 : Type::Float, {}};
+    for (int k = 0; k < 3; ++k) {
+      double x = a->value[k], y = b->value[k];
+      r.value[k] = n.op == Op::Add ? x + y : n.op == Op::Sub ? x - y : n.op == Op::Mul ? x * y : x / y;
+    }
+    return r;
+  }
+  case NodeKind::Call: {
+    if (n.name != "rgb")
+      return fail();
+    if (n.children.size() != 3) {
+      diags_.error(n.range, "'rgb' takes 3 arguments (red, green, blue), but " +
+                                plural(unsigned(n.children.size()), "was") + " given");
+      return std::nullopt;
+    }
+    Constant r{Type::Vec3, {}};
+    for (int k = 0; k < 3; ++k) {
+      auto c = evaluateConstant(n.children[k], depth + 1);
+      if (!c)
+        return c;
+      if (c->type != Type::Float) {
+        diags_.error(program_.nodes[n.children[k]].range, "each argument of 'rgb' is a float");
+        return std::nullopt;
+      }
+      r.value[k] = c->value[0];
+    }
+    return r;
+  }
+  default:
+    return fail();
+  }
+}
+
+void Sema::declareParam(const Stmt &s) {
+  if (!checkNewName(s.name, s.nameRange, "parameter name"))
+    return;
+  int existing = f_.findParam(s.name);
+  if (existing >= 0) {
+    const Parameter &p = f_.params[size_t(existing)];
+    auto &d = diags_.error(s.nameRange, p.implicit ? "parameter '" + s.name + "' is declared after its first use"
+                                                   : "parameter '" + s.name + "' is declared twice");
+    DiagnosticEngine::addNote(d, p.loc, p.implicit ? "it was first used here, which made it an implicit parameter"
+                                                   : "first declared here");
+    return;
+  }
+  if (auto it = scope_.find(s.name); it != scope_.end()) {
+    auto &d = diags_.error(s.nameRange, "'" + s.name + "' is already a variable; a parameter needs a new name");
+    DiagnosticEngine::addNote(d, it->second.where, "'" + s.name + "' is bound here");
+    return;
+  }
+  Parameter p;
+  p.name = s.name;
+  p.loc = s.nameRange.begin;
+  if (s.typeName == "color")
+    p.kind = ParamKind::Color;
+  else if (s.typeName == "bool")
+    p.kind = ParamKind::Bool;
+  else if (!s.typeName.empty() && s.typeName != "float") {
+    diags_.error(s.typeRange, "unknown parameter type '" + s.typeName +
+                                  "'; the types are float (the default), color and bool");
+    return;
+  }
+  auto def = evaluateConstant(s.expr, 0);
+  if (!def)
+    return;
+  SourceRange defRange = program_.nodes[s.expr].range;
+  if (p.kind == ParamKind::Color) {
+    p.defaultValue = def->value; // a float default is a grey
+  } else if (def->type == Type::Vec3) {
+    diags_.error(defRange, "the default of a float parameter must be a number; for a colour write "
+                           "'param " + s.name + ": color = rgb(r, g, b)'");
+    return;
+  } else {
+    p.defaultValue = {def->value[0], def->value[0], def->value[0]};
+  }
+  if (p.kind == ParamKind::Bool && p.defaultValue[0] != 0 && p.defaultValue[0] != 1) {
+    diags_.error(defRange, "the default of a bool parameter is true or false");
+    return;
+  }
+  for (double v : p.defaultValue)
+    if (!std::isfinite(v)) {
+      diags_.error(defRange, "the default is not a finite number");
+      return;
+    }
+  if (s.rangeMin >= 0) {
+    if (p.kind == ParamKind::Bool) {
+      diags_.error(program_.nodes[s.rangeMin].range, "a bool parameter takes no range");
+      return;
+    }
+    auto lo = evaluateConstant(s.rangeMin, 0);
+    auto hi = lo ? evaluateConstant(s.rangeMax, 0) : std::nullopt;
+    if (!hi)
+      return;
+    SourceRange rangeRange{program_.nodes[s.rangeMin].range.begin, program_.nodes[s.rangeMax].range.end};
+    if (lo->type != Type::Float || hi->type != Type::Float) {
+      diags_.error(rangeRange, "a range's ends are numbers");
+      return;
+    }
+    double a = lo->value[0], b = hi->value[0];
+    if (!(a <= b)) {
+      diags_.error(rangeRange, "the range [" + formatShortest(a) + ", " + formatShortest(b) +
+                                   "] is empty: its minimum is greater than its maximum");
+      return;
+    }
+    unsigned components = p.kind == ParamKind::Color ? 3 : 1;
+    for (unsigned k = 0; k < components; ++k)
+      if (p.defaultValue[k] < a || p.defaultValue[k] > b) {
+        diags_.error(defRange, "the default " + formatShortest(p.defaultValue[k]) + " is outside the range [" +
+                                   formatShortest(a) + ", " + formatShortest(b) + "]");
+        return;
+      }
+    p.range = std::make_pair(a, b);
+  }
+  f_.params.push_back(std::move(p));
+}
+
+void Sema::defineFunction(const Stmt &s) {
+  if (!checkNewName(s.name, s.nameRange, "function name"))
+    return;
+  if (auto it = functionsByName_.find(s.name); it != functionsByName_.end()) {
+    auto &d = diags_.error(s.nameRange, "function '" + s.name + "' is defined twice");
+    DiagnosticEngine::addNote(d, functions_[it->second].stmt->nameRange, "first defined here");
+    return;
+  }
+  if (scope_.count(s.name) || f_.findParam(s.name) >= 0) {
+    diags_.error(s.nameRange, "'" + s.name + "' is already a variable or parameter; a function needs a new name");
+    return;
+  }
+  for (size_t i = 0; i < s.functionParams.size(); ++i) {
+    if (!checkNewName(s.functionParams[i], s.functionParamRanges[i], "function parameter"))
+      return;
+    for (size_t j = 0; j < i; ++j)
+      if (s.functionParams[j] == s.functionParams[i]) {
+        diags_.error(s.functionParamRanges[i], "parameter '" + s.functionParams[i] + "' appears twice");
+        return;
+      }
+  }
+  functionsByName_[s.name] = functions_.size();
+  functions_.push_back(UserFunction{&s, scope_});
+}
+
+Instruction *Sema::assign(const Stmt &s) {
+  if (!checkNewName(s.name, s.nameRange, "variable"))
+    return nullptr;
+  if (int p = f_.findParam(s.name); p >= 0) {
+    const Parameter &param = f_.params[size_t(p)];
+    auto &d = diags_.error(s.nameRange, "cannot assign to parameter '" + s.name +
+                                            "'; the engine sets parameters (bind a new name instead)");
+    DiagnosticEngine::addNote(d, param.loc, param.implicit ? "it became an implicit parameter when first used here"
+                                                           : "it is declared here");
+    return nullptr;
+  }
+  if (functionsByName_.count(s.name)) {
+    diags_.error(s.nameRange, "'" + s.name + "' is a function; a variable needs another name");
+    return nullptr;
+  }
+  builder_.setLocation(s.nameRange.begin);
+  Instruction *value = lower(s.expr, nullptr);
+  if (!value)
+    return nullptr;
+  if (value->name.empty())
+    value->name = s.name;
+  scope_[s.name] = Binding{value, s.nameRange};
+  return value;
+}
+
+Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
+  if (auto b = builtinVector(n.name))
+    return builder_.input(*b);
+  if (locals)
+    if (auto it = locals->values.find(n.name); it != locals->values.end())
+      return it->second;
+  const Scope &scope = locals ? *locals->captured : scope_;
+  if (auto it = scope.find(n.name); it != scope.end())
+    return it->second.value;
+  if (int p = f_.findParam(n.name); p >= 0)
+    return builder_.param(unsigned(p));
+  if (findFunction(n.name) || functionsByName_.count(n.name)) {
+    diags_.error(n.range, "'" + n.name + "' is a function; call it with arguments, as in '" + n.name + "(...)'");
+    return nullptr;
+  }
+  // Paper compatibility: an unknown name is an implicit float parameter.
+  std::vector<std::string> candidates;
+  for (const auto &[name, binding] : scope)
+    candidates.push_back(name);
+  for (const Parameter &p : f_.params)
+    candidates.push_back(p.name);
+  if (locals)
+    for (const auto &[name, value] : locals->values)
+      candidates.push_back(name);
+  std::string near = closestMatch(n.name, candidates);
+  auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
+  if (!near.empty())
+    DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
+  else
+    DiagnosticEngine::addNote(d, n.range, "declare it to set its default and range: 'param " + n.name + " = 1'");
+  Parameter p;
+  p.name = n.name;
+  p.implicit = true;
+  p.loc = n.range.begin;
+  f_.params.push_back(p);
+  return builder_.param(unsigned(f_.params.size() - 1));
+}
+
+bool Sema::expectType(int node, Type want, const std::string &context) {
+  Instruction *v = nodeValues_[size_t(node)];
+  if (v->type == want)
+    return true;
+  diags_.error(program_.nodes[node].range, context + " needs a " + typeName(want) + ", but " + describe(node) +
+                                               " is a " + typeName(v->type));
+  return false;
+}
+
+Instruction *Sema::lowerCall(const Node &n, int nodeIndex, const Locals *locals) {
+  const std::vector<int> &args = n.children;
+  if (auto it = functionsByName_.find(n.name); it != functionsByName_.end())
+    return expandUserFunction(n, it->second, locals);
+  (void)nodeIndex;
+  const BuiltinFunction *fn = findFunction(n.name);
+  SourceRange nameRange{n.opLoc, {n.opLoc.line, uint32_t(n.opLoc.column + n.name.size())}};
+  if (!fn) {
+    std::vector<std::string> candidates = builtinFunctionNames();
+    for (const auto &[name, index] : functionsByName_)
+      candidates.push_back(name);
+    auto &d = diags_.error(nameRange, "unknown function '" + n.name + "'");
+    std::string near = closestMatch(n.name, candidates);
+    if (!near.empty())
+      DiagnosticEngine::addNote(d, nameRange, "did you mean '" + near + "'?");
+    return nullptr;
+  }
+  if (args.size() != fn->arity) {
+    auto &d = diags_.error(n.range, "'" + n.name + "' takes " + plural(fn->arity, "argument") + ", but " +
+                                        std::to_string(args.size()) + (args.size() == 1 ? " was" : " were") +
+                                        " given");
+    DiagnosticEngine::addNote(d, nameRange, std::string("usage: ") + fn->usage);
+    return nullptr;
+  }
+  std::vector<Instruction *> v;
+  for (int a : args)
+    v.push_back(nodeValues_[size_t(a)]);
+  std::string context = "'" + n.name + "'";
+  builder_.setLocation(n.opLoc);
+  switch (fn->signature) {
+  case Signature::Elementwise:
+    if (fn->arity == 1)
+      return builder_.elementwise(fn->op, {v[0]});
+    if (fn->arity == 2)
+      return builder_.elementwise(fn->op, {v[0], v[1]});
+    return builder_.elementwise(fn->op, {v[0], v[1], v[2]});
+  case Signature::Square:
+    return builder_.elementwise(Opcode::Mul, {v[0], v[0]});
+  case Signature::VecToFloat:
+  case Signature::VecToVec: {
+    bool ok = true;
+    for (int a : args)
+      ok &= expectType(a, Type::Vec3, context);
+    if (!ok)
+      return nullptr;
+    Type result = fn->signature == Signature::VecToFloat ? Type::Float : Type::Vec3;
+    if (fn->arity == 1)
+      return builder_.create(fn->op, result, {v[0]});
+    return builder_.create(fn->op, result, {v[0], v[1]});
+  }
+  case Signature::Fresnel:
+    if (!expectType(args[1], Type::Float, "the cosine argument of 'fresnel'"))
+      return nullptr;
+    return builder_.create(Opcode::Fresnel, v[0]->type, {v[0], v[1]});
+  case Signature::Rgb: {
+    bool ok = true;
+    for (int a : args)
+      ok &= expectType(a, Type::Float, context);
+    if (!ok)
+      return nullptr;
+    return builder_.create(Opcode::MakeVec3, Type::Vec3, {v[0], v[1], v[2]});
+  }
+  case Signature::Luminance: {
+    if (!expectType(args[0], Type::Vec3, context))
+      return nullptr;
+    // Rec. 709 luma weights, as language.md fixes.
+    Instruction *weights = builder_.constVec3(0.2126, 0.7152, 0.0722);
+    return builder_.create(Opcode::Dot, Type::Float, {v[0], weights});
+  }
+  }
+  return nullptr;
+}
+
+Instruction *Sema::expandUserFunction(const Node &call, size_t index, const Locals *) {
+  const UserFunction &fn = functions_[index];
+  for (size_t active : expansionStack_)
+    if (active == index) {
+      auto &d = diags_.error(call.range, "function '" + call.name + "' calls itself; recursion is not allowed");
+      DiagnosticEngine::addNote(d, fn.stmt->nameRange, "'" + call.name + "' is defined here");
+      return nullptr;
+    }
+  if (call.children.size() != fn.stmt->functionParams.size()) {
+    auto &d = diags_.error(call.range, "'" + call.name + "' takes " +
+                                           plural(unsigned(fn.stmt->functionParams.size()), "argument") +
+                                           ", but " + std::to_string(call.children.size()) +
+                                           (call.children.size() == 1 ? " was" : " were") + " given");
+    DiagnosticEngine::addNote(d, fn.stmt->nameRange, "'" + call.name + "' is defined here");
+    return nullptr;
+  }
+  if (expansionStack_.size() >= 256) {
+    diags_.error(call.range, "user function calls are nested more than 256 deep");
+    return nullptr;
+  }
+  Locals locals;
+  locals.captured = &fn.captured;
+  for (size_t i = 0; i < call.children.size(); ++i)
+    locals.values[fn.stmt->functionParams[i]] = nodeValues_[size_t(call.children[i])];
+  expansionStack_.push_back(index);
+  unsigned errorsBefore = diags_.errorCount();
+  SourceLocation saved = builder_.location();
+  Instruction *result = lower(fn.stmt->expr, &locals);
+  builder_.setLocation(saved);
+  expansionStack_.pop_back();
+  if (diags_.errorCount() > errorsBefore && !diags_.diagnostics().empty()) {
+    Diagnostic &last = const_cast<Diagnostic &>(diags_.diagnostics().back());
+    DiagnosticEngine::addNote(last, call.range, "in this call to '" + call.name + "'");
+  }
+  return result;
+}
+
+Instruction *Sema::lower(int root, const Locals *locals) {
+  struct Frame {
+    int node;
+    bool childrenDone;
+  };
+  std::vector<Frame> stack{{root, false}};
+  while (!stack.empty()) {
+    Frame &top = stack.back();
+    const Node &n = program_.nodes[size_t(top.node)];
+    if (!top.childrenDone) {
+      top.childrenDone = true;
+      int index = top.node;
+      // Push children in reverse so they are lowered left to right; an
+      // index's component is a constant, never lowered.
+      size_t count = n.kind == NodeKind::Index ? 1 : n.children.size();
+      for (size_t i = count; i-- > 0;)
+        stack.push_back({program_.nodes[size_t(index)].children[i], false});
+      continue;
+    }
+    int index = top.node;
+    stack.pop_back();
+    nodeValues_[size_t(index)] = finishNode(index, locals);
+  }
+  return nodeValues_[size_t(root)];
+}
+
+Instruction *Sema::finishNode(int index, const Locals *locals) {
+  const Node &n = program_.nodes[size_t(index)];
+  size_t lowered = n.kind == NodeKind::Index ? 1 : n.children.size();
+  for (size_t i = 0; i < lowered; ++i)
+    if (!nodeValues_[size_t(n.children[i])])
+      return nullptr; // already diagnosed
+  auto child = [&](size_t i) { return nodeValues_[size_t(n.children[i])]; };
+  builder_.setLocation(n.opLoc);
+  switch (n.kind) {
+  case NodeKind::Number:
+  case NodeKind::Bool:
+    return builder_.constFloat(n.number);
+  case NodeKind::Pi:
+    return builder_.constFloat(std::numbers::pi);
+  case NodeKind::Name:
+    return resolveName(n, locals);
+  case NodeKind::Call:
+    return lowerCall(n, index, locals);
+  case NodeKind::Unary:
+    if (n.op == Op::Neg)
+      return builder_.elementwise(Opcode::Neg, {child(0)});
+    if (!expectType(n.children[0], Type::Float, "'!'"))
+      return nullptr;
+    return builder_.create(Opcode::Not, Type::Float, {child(0)});
+  case NodeKind::Select:
+    if (!expectType(n.children[0], Type::Float, "the condition of '?:'"))
+      return nullptr;
+    return builder_.select(child(0), child(1), child(2));
+  case NodeKind::Index: {
+    const Node &k = program_.nodes[size_t(n.children[1])];
+    if (k.kind != NodeKind::Number || (k.number != 0 && k.number != 1 && k.number != 2)) {
+      diags_.error(k.range, "a component index is the constant 0, 1 or 2");
+      return nullptr;
+    }
+    if (!expectType(n.children[0], Type::Vec3, "component access '[...]'"))
+      return nullptr;
+    return builder_.extract(child(0), unsigned(k.number));
+  }
+  case NodeKind::Binary:
+    break;
+  }
+  Instruction *a = child(0), *b = child(1);
+  switch (n.op) {
+  case Op::Add: return builder_.elementwise(Opcode::Add, {a, b});
+  case Op::Sub: return builder_.elementwise(Opcode::Sub, {a, b});
+  case Op::Mul: return builder_.elementwise(Opcode::Mul, {a, b});
+  case Op::Div: return builder_.elementwise(Opcode::Div, {a, b});
+  case Op::Pow: return builder_.elementwise(Opcode::Pow, {a, b});
+  case Op::DotProduct: {
+    bool ok = expectType(n.children[0], Type::Vec3, "the dot product '.'");
+    ok &= expectType(n.children[1], Type::Vec3, "the dot product '.'");
+    return ok ? builder_.create(Opcode::Dot, Type::Float, {a, b}) : nullptr;
+  }
+  default:
+    break;
+  }
+  static const std::unordered_map<int, std::pair<Opcode, const char *>> logic = {
+      {int(Op::Lt), {Opcode::Lt, "'<'"}},   {int(Op::Le), {Opcode::Le, "'<='"}},
+      {int(Op::Gt), {Opcode::Gt, "'>'"}},   {int(Op::Ge), {Opcode::Ge, "'>='"}},
+      {int(Op::Eq), {Opcode::Eq, "'=='"}},  {int(Op::Ne), {Opcode::Ne, "'!='"}},
+      {int(Op::And), {Opcode::And, "'&&'"}}, {int(Op::Or), {Opcode::Or, "'||'"}},
+  };
+  auto [op, spelling] = logic.at(int(n.op));
+  bool ok = expectType(n.children[0], Type::Float, spelling);
+  ok &= expectType(n.children[1], Type::Float, spelling);
+  return ok ? builder_.create(op, Type::Float, {a, b}) : nullptr;
+}
+
+} // namespace brdf

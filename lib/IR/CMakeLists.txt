@@ -1,0 +1,8 @@
+add_library(BRDFIR STATIC
+  Function.cpp
+  IRBuilder.cpp
+  IRParser.cpp
+  IRPrinter.cpp
+  IRVerifier.cpp
+  Opcode.cpp)
+target_link_libraries(BRDFIR PUBLIC BRDFSupport)

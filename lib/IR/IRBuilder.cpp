@@ -1,0 +1,77 @@
+#include "brdf/IRBuilder.h"
+
+namespace brdf {
+
+Instruction *IRBuilder::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
+  auto inst = std::make_unique<Instruction>(op, type);
+  for (Instruction *operand : operands)
+    inst->operands[inst->numOperands++] = operand;
+  inst->loc = loc_;
+  return f_.append(std::move(inst));
+}
+
+Instruction *IRBuilder::constFloat(double value) {
+  Instruction *c = create(Opcode::Const, Type::Float, {});
+  c->constant = {value, value, value};
+  return c;
+}
+
+Instruction *IRBuilder::constVec3(double x, double y, double z) {
+  Instruction *c = create(Opcode::Const, Type::Vec3, {});
+  c->constant = {x, y, z};
+  return c;
+}
+
+Instruction *IRBuilder::param(unsigned index) {
+  auto [it, inserted] = params_.try_emplace(index, nullptr);
+  if (inserted) {
+    it->second = create(Opcode::Param, f_.params[index].type(), {});
+    it->second->index = index;
+    it->second->name = f_.params[index].name;
+  }
+  return it->second;
+}
+
+Instruction *IRBuilder::input(Builtin b) {
+  auto [it, inserted] = inputs_.try_emplace(b, nullptr);
+  if (inserted) {
+    it->second = create(Opcode::Input, Type::Vec3, {});
+    it->second->index = unsigned(b);
+    it->second->name = std::string(1, builtinName(b));
+  }
+  return it->second;
+}
+
+Instruction *IRBuilder::splat(Instruction *scalar) {
+  return create(Opcode::Splat, Type::Vec3, {scalar});
+}
+
+Instruction *IRBuilder::extract(Instruction *vector, unsigned component) {
+  Instruction *e = create(Opcode::Extract, Type::Float, {vector});
+  e->index = component;
+  return e;
+}
+
+Instruction *IRBuilder::elementwise(Opcode op, std::initializer_list<Instruction *> operands) {
+  bool anyVector = false;
+  for (Instruction *o : operands)
+    anyVector |= o->type == Type::Vec3;
+  Type type = anyVector ? Type::Vec3 : Type::Float;
+  auto inst = std::make_unique<Instruction>(op, type);
+  for (Instruction *o : operands)
+    inst->operands[inst->numOperands++] = (anyVector && o->type == Type::Float) ? splat(o) : o;
+  inst->loc = loc_;
+  return f_.append(std::move(inst));
+}
+
+Instruction *IRBuilder::select(Instruction *cond, Instruction *a, Instruction *b) {
+  if (a->type != b->type) {
+    if (a->type == Type::Float)
+      a = splat(a);
+    else
+      b = splat(b);
+  }
+  return create(Opcode::Select, a->type, {cond, a, b});
+}
+
+} // namespace brdf

@@ -1,0 +1,402 @@
+#include "brdf/IRParser.h"
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <unordered_map>
+
+namespace brdf {
+
+bool looksLikeIR(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    if (std::isspace((unsigned char)text[i])) {
+      ++i;
+    } else if (text[i] == ';') {
+      while (i < text.size() && text[i] != '\n')
+        ++i;
+    } else {
+      break;
+    }
+  }
+  return text.substr(i, 5) == "brdf " || text.substr(i, 5) == "brdf\"";
+}
+
+namespace {
+
+enum class Tok { End, Ident, Number, String, Local, Global, Punct, Bad };
+
+struct Token {
+  Tok kind = Tok::End;
+  std::string text;
+  SourceLocation loc;
+  uint32_t length = 1;
+};
+
+class Lexer {
+public:
+  explicit Lexer(const std::string &text) : s_(text) {}
+
+  Token next() {
+    skipSpace();
+    Token t;
+    t.loc = {line_, col_};
+    if (i_ >= s_.size())
+      return t;
+    char c = s_[i_];
+    size_t start = i_;
+    if (c == '%' || c == '@') {
+      advance();
+      while (i_ < s_.size() && (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '_' || s_[i_] == '.'))
+        advance();
+      t.kind = c == '%' ? Tok::Local : Tok::Global;
+      t.text = s_.substr(start + 1, i_ - start - 1);
+    } else if (c == '"') {
+      advance();
+      while (i_ < s_.size() && s_[i_] != '"' && s_[i_] != '\n') {
+        if (s_[i_] == '\\' && i_ + 1 < s_.size())
+          advance();
+        t.text += s_[i_];
+        advance();
+      }
+      if (i_ < s_.size() && s_[i_] == '"') {
+        advance();
+        t.kind = Tok::String;
+      } else {
+        t.kind = Tok::Bad;
+        t.text = "unterminated string";
+      }
+    } else if (std::isdigit((unsigned char)c) || c == '-' || c == '+' || c == '.') {
+      while (i_ < s_.size() && (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '.' ||
+                                ((s_[i_] == '-' || s_[i_] == '+') &&
+                                 (i_ == start || s_[i_ - 1] == 'e' || s_[i_ - 1] == 'E'))))
+        advance();
+      t.kind = Tok::Number;
+      t.text = s_.substr(start, i_ - start);
+    } else if (std::isalpha((unsigned char)c) || c == '_') {
+      while (i_ < s_.size() && (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '_'))
+        advance();
+      t.kind = Tok::Ident;
+      t.text = s_.substr(start, i_ - start);
+    } else if (std::string_view("{}()[],=:!").find(c) != std::string_view::npos) {
+      advance();
+      t.kind = Tok::Punct;
+      t.text = std::string(1, c);
+    } else {
+      advance();
+      t.kind = Tok::Bad;
+      t.text = "unexpected character";
+    }
+    t.length = uint32_t(std::max<size_t>(1, i_ - start));
+    return t;
+  }
+
+private:
+  void advance() {
+    if (s_[i_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    ++i_;
+  }
+  void skipSpace() {
+    while (i_ < s_.size()) {
+      if (std::isspace((unsigned char)s_[i_])) {
+        advance();
+      } else if (s_[i_] == ';') {
+        while (i_ < s_.size() && s_[i_] != '\n')
+          advance();
+      } else {
+        break;
+      }
+    }
+  }
+
+  const std::string &s_;
+  size_t i_ = 0;
+  uint32_t line_ = 1, col_ = 1;
+};
+
+class Parser {
+public:
+  Parser(const SourceBuffer &source, DiagnosticEngine &diags)
+      : lexer_(source.text()), diags_(diags) {
+    tok_ = lexer_.next();
+  }
+
+  std::unique_ptr<Function> parse() {
+    auto f = std::make_unique<Function>();
+    f_ = f.get();
+    if (!parseHeader())
+      return nullptr;
+    while (!failed_ && !isPunct("}")) {
+      if (tok_.kind == Tok::End) {
+        error("expected '}' at the end of the function");
+        break;
+      }
+      if (isIdent("param"))
+        parseParam();
+      else if (isIdent("ret"))
+        parseRet();
+      else if (tok_.kind == Tok::Local)
+        parseInstruction();
+      else
+        error("expected 'param', an instruction '%name = ...' or 'ret'");
+    }
+    if (failed_)
+      return nullptr;
+    advance(); // '}'
+    if (tok_.kind != Tok::End)
+      return error("unexpected text after the function's closing '}'"), nullptr;
+    if (!f_->result)
+      return error("the function has no 'ret'"), nullptr;
+    return f;
+  }
+
+private:
+  void advance() { tok_ = lexer_.next(); }
+  bool isPunct(const char *p) const { return tok_.kind == Tok::Punct && tok_.text == p; }
+  bool isIdent(const char *p) const { return tok_.kind == Tok::Ident && tok_.text == p; }
+
+  void error(const std::string &message) {
+    if (failed_)
+      return;
+    failed_ = true;
+    std::string found = tok_.kind == Tok::End ? "end of file" : "'" + tok_.text + "'";
+    if (tok_.kind == Tok::Bad)
+      found = tok_.text;
+    diags_.error(SourceRange(tok_.loc, {tok_.loc.line, tok_.loc.column + tok_.length}),
+                 message + " (found " + found + ")");
+  }
+
+  bool expectPunct(const char *p) {
+    if (!isPunct(p)) {
+      error(std::string("expected '") + p + "'");
+      return false;
+    }
+    advance();
+    return true;
+  }
+
+  bool parseNumber(double &value) {
+    bool special = tok_.kind == Tok::Ident && (tok_.text == "inf" || tok_.text == "nan");
+    if (tok_.kind != Tok::Number && !special) {
+      error("expected a number");
+      return false;
+    }
+    char *end = nullptr;
+    value = std::strtod(tok_.text.c_str(), &end);
+    if (end != tok_.text.c_str() + tok_.text.size()) {
+      error("malformed number");
+      return false;
+    }
+    advance();
+    return true;
+  }
+
+  bool parseTriple(std::array<double, 3> &v) {
+    if (!expectPunct("("))
+      return false;
+    for (int k = 0; k < 3; ++k) {
+      if (k && !expectPunct(","))
+        return false;
+      if (!parseNumber(v[k]))
+        return false;
+    }
+    return expectPunct(")");
+  }
+
+  SourceLocation parseLocation() {
+    SourceLocation loc;
+    if (!isPunct("!"))
+      return loc;
+    advance();
+    double line = 0, col = 0;
+    if (tok_.kind != Tok::Number || !parseNumber(line) || !expectPunct(":") ||
+        tok_.kind != Tok::Number || !parseNumber(col)) {
+      error("expected a source location '!LINE:COLUMN'");
+      return loc;
+    }
+    if (line < 1 || col < 1 || line > 1e9 || col > 1e9 || line != std::floor(line) || col != std::floor(col)) {
+      error("a source location is two positive integers");
+      return loc;
+    }
+    return {uint32_t(line), uint32_t(col)};
+  }
+
+  bool parseHeader() {
+    if (!isIdent("brdf"))
+      return error("expected 'brdf' at the start of textual IR"), false;
+    advance();
+    if (tok_.kind != Tok::String)
+      return error("expected the BRDF's name as a string"), false;
+    f_->name = tok_.text;
+    advance();
+    if (isIdent("cosine")) {
+      f_->cosineIncluded = true;
+      advance();
+    }
+    return expectPunct("{");
+  }
+
+  void parseParam() {
+    advance();
+    if (tok_.kind != Tok::Global)
+      return error("expected a parameter name '@name'");
+    Parameter p;
+    p.name = tok_.text;
+    if (p.name.empty() || f_->findParam(p.name) >= 0)
+      return error(p.name.empty() ? "empty parameter name" : "parameter @" + p.name + " is declared twice");
+    advance();
+    if (!expectPunct(":"))
+      return;
+    if (isIdent("float"))
+      p.kind = ParamKind::Float;
+    else if (isIdent("color"))
+      p.kind = ParamKind::Color;
+    else if (isIdent("bool"))
+      p.kind = ParamKind::Bool;
+    else
+      return error("expected a parameter kind: float, color or bool");
+    advance();
+    if (!expectPunct("="))
+      return;
+    if (p.kind == ParamKind::Color) {
+      if (!parseTriple(p.defaultValue))
+        return;
+    } else {
+      if (!parseNumber(p.defaultValue[0]))
+        return;
+      p.defaultValue[1] = p.defaultValue[2] = p.defaultValue[0];
+    }
+    if (isIdent("in")) {
+      advance();
+      double lo = 0, hi = 0;
+      if (!expectPunct("[") || !parseNumber(lo) || !expectPunct(",") || !parseNumber(hi) || !expectPunct("]"))
+        return;
+      p.range = std::make_pair(lo, hi);
+    }
+    if (isIdent("implicit")) {
+      p.implicit = true;
+      advance();
+    }
+    p.loc = parseLocation();
+    f_->params.push_back(std::move(p));
+  }
+
+  Instruction *parseOperand() {
+    if (tok_.kind != Tok::Local) {
+      error("expected an operand '%name'");
+      return nullptr;
+    }
+    auto it = values_.find(tok_.text);
+    if (it == values_.end()) {
+      error("use of undefined value '%" + tok_.text + "'");
+      return nullptr;
+    }
+    advance();
+    return it->second;
+  }
+
+  void parseInstruction() {
+    std::string name = tok_.text;
+    if (name.empty())
+      return error("empty value name");
+    if (values_.count(name))
+      return error("value '%" + name + "' is defined twice");
+    advance();
+    if (!expectPunct("="))
+      return;
+    if (tok_.kind != Tok::Ident)
+      return error("expected an opcode");
+    auto op = parseOpcodeName(tok_.text);
+    if (!op)
+      return error("unknown opcode '" + tok_.text + "'");
+    advance();
+    if (tok_.kind != Tok::Ident)
+      return error("expected a type, float or vec3");
+    auto type = parseTypeName(tok_.text);
+    if (!type)
+      return error("unknown type '" + tok_.text + "' (the types are float and vec3)");
+    advance();
+    auto inst = std::make_unique<Instruction>(*op, *type);
+    bool numeric = std::isdigit((unsigned char)name[0]);
+    if (!numeric)
+      inst->name = name;
+    switch (*op) {
+    case Opcode::Const:
+      if (*type == Type::Float) {
+        if (!parseNumber(inst->constant[0]))
+          return;
+        inst->constant[1] = inst->constant[2] = inst->constant[0];
+      } else if (!parseTriple(inst->constant)) {
+        return;
+      }
+      break;
+    case Opcode::Param: {
+      if (tok_.kind != Tok::Global)
+        return error("expected a parameter '@name'");
+      int index = f_->findParam(tok_.text);
+      if (index < 0)
+        return error("unknown parameter '@" + tok_.text + "'");
+      inst->index = unsigned(index);
+      advance();
+      break;
+    }
+    case Opcode::Input: {
+      auto b = tok_.kind == Tok::Ident ? parseBuiltinName(tok_.text) : std::nullopt;
+      if (!b)
+        return error("expected a builtin vector: I, O, N, H, R, T or B");
+      inst->index = unsigned(*b);
+      advance();
+      break;
+    }
+    default:
+      for (unsigned k = 0; k < opcodeOperandCount(*op); ++k) {
+        if (k && !expectPunct(","))
+          return;
+        Instruction *operand = parseOperand();
+        if (!operand)
+          return;
+        inst->operands[inst->numOperands++] = operand;
+      }
+      if (*op == Opcode::Extract) {
+        double component = 0;
+        if (!expectPunct(",") || !parseNumber(component))
+          return;
+        if (component != 0 && component != 1 && component != 2)
+          return error("the component of 'extract' is 0, 1 or 2");
+        inst->index = unsigned(component);
+      }
+    }
+    inst->loc = parseLocation();
+    values_[name] = f_->append(std::move(inst));
+  }
+
+  void parseRet() {
+    if (f_->result)
+      return error("a function has exactly one 'ret'");
+    advance();
+    Instruction *value = parseOperand();
+    if (!value)
+      return;
+    f_->result = value;
+    f_->resultLoc = parseLocation();
+  }
+
+  Lexer lexer_;
+  DiagnosticEngine &diags_;
+  Token tok_;
+  Function *f_ = nullptr;
+  std::unordered_map<std::string, Instruction *> values_;
+  bool failed_ = false;
+};
+
+} // namespace
+
+std::unique_ptr<Function> parseIR(const SourceBuffer &source, DiagnosticEngine &diags) {
+  return Parser(source, diags).parse();
+}
+
+} // namespace brdf

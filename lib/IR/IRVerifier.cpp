@@ -1,0 +1,145 @@
+#include "brdf/IRVerifier.h"
+#include <unordered_set>
+
+namespace brdf {
+
+namespace {
+class Verifier {
+public:
+  explicit Verifier(const Function &f) : f_(f) {}
+
+  std::vector<std::string> run() {
+    for (size_t i = 0; i < f_.params.size(); ++i)
+      checkParam(f_.params[i]);
+    for (size_t i = 0; i < f_.body.size(); ++i) {
+      const Instruction &inst = *f_.body[i];
+      where_ = "instruction " + std::to_string(i) + " (" + std::string(opcodeName(inst.op)) + ")";
+      checkOperands(inst);
+      checkTypes(inst);
+      defined_.insert(&inst);
+    }
+    if (!f_.result)
+      errors_.push_back("the function has no result (ret)");
+    else if (!defined_.count(f_.result))
+      errors_.push_back("the result is not an instruction of the function");
+    return std::move(errors_);
+  }
+
+private:
+  void fail(const std::string &what) { errors_.push_back(where_ + ": " + what); }
+
+  void checkParam(const Parameter &p) {
+    where_ = "parameter @" + p.name;
+    if (p.range && p.range->first > p.range->second)
+      fail("its range is empty");
+  }
+
+  void checkOperands(const Instruction &inst) {
+    if (inst.numOperands != opcodeOperandCount(inst.op))
+      fail("has " + std::to_string(inst.numOperands) + " operands, expected " +
+           std::to_string(opcodeOperandCount(inst.op)));
+    for (unsigned k = 0; k < inst.numOperands; ++k)
+      if (!inst.operands[k] || !defined_.count(inst.operands[k]))
+        fail("operand " + std::to_string(k) + " is used before it is defined");
+  }
+
+  Type operandType(const Instruction &inst, unsigned k) const {
+    return inst.operands[k] ? inst.operands[k]->type : Type::Float;
+  }
+
+  void expect(const Instruction &inst, unsigned k, Type t) {
+    if (k < inst.numOperands && operandType(inst, k) != t)
+      fail("operand " + std::to_string(k) + " must be a " + typeName(t));
+  }
+
+  void checkTypes(const Instruction &inst) {
+    switch (opcodeKind(inst.op)) {
+    case OpcodeKind::Leaf:
+      if (inst.op == Opcode::Param) {
+        if (inst.index >= f_.params.size())
+          fail("names no parameter");
+        else if (f_.params[inst.index].type() != inst.type)
+          fail("its type differs from the parameter's");
+      } else if (inst.op == Opcode::Input) {
+        if (inst.index >= kBuiltinCount)
+          fail("names no builtin");
+        else if (inst.type != Type::Vec3)
+          fail("a builtin vector is a vec3");
+      }
+      return;
+    case OpcodeKind::Elementwise:
+      for (unsigned k = 0; k < inst.numOperands; ++k)
+        expect(inst, k, inst.type);
+      return;
+    case OpcodeKind::Logic:
+      if (inst.type != Type::Float)
+        fail("a comparison or logic result is a float");
+      for (unsigned k = 0; k < inst.numOperands; ++k)
+        expect(inst, k, Type::Float);
+      return;
+    case OpcodeKind::Special:
+      break;
+    }
+    auto result = [&](Type t) {
+      if (inst.type != t)
+        fail(std::string("its result must be a ") + typeName(t));
+    };
+    switch (inst.op) {
+    case Opcode::Select:
+      expect(inst, 0, Type::Float);
+      expect(inst, 1, inst.type);
+      expect(inst, 2, inst.type);
+      break;
+    case Opcode::Splat:
+      expect(inst, 0, Type::Float);
+      result(Type::Vec3);
+      break;
+    case Opcode::Extract:
+      expect(inst, 0, Type::Vec3);
+      result(Type::Float);
+      if (inst.index > 2)
+        fail("the component must be 0, 1 or 2");
+      break;
+    case Opcode::MakeVec3:
+      for (unsigned k = 0; k < 3; ++k)
+        expect(inst, k, Type::Float);
+      result(Type::Vec3);
+      break;
+    case Opcode::Dot:
+      expect(inst, 0, Type::Vec3);
+      expect(inst, 1, Type::Vec3);
+      result(Type::Float);
+      break;
+    case Opcode::Length:
+      expect(inst, 0, Type::Vec3);
+      result(Type::Float);
+      break;
+    case Opcode::Normalize:
+      expect(inst, 0, Type::Vec3);
+      result(Type::Vec3);
+      break;
+    case Opcode::Cross:
+    case Opcode::Reflect:
+      expect(inst, 0, Type::Vec3);
+      expect(inst, 1, Type::Vec3);
+      result(Type::Vec3);
+      break;
+    case Opcode::Fresnel:
+      expect(inst, 0, inst.type);
+      expect(inst, 1, Type::Float);
+      break;
+    default:
+      fail("has no type rule");
+    }
+  }
+
+  const Function &f_;
+  std::unordered_set<const Instruction *> defined_;
+  std::vector<std::string> errors_;
+  std::string where_;
+};
+} // namespace
+
+std::vector<std::string> verifyFunction(const Function &f) { return Verifier(f).run(); }
+
+} // namespace brdf

@@ -1,0 +1,7 @@
+add_library(BRDFSupport STATIC
+  Diagnostic.cpp
+  NumberFormat.cpp
+  OutputFile.cpp
+  SourceBuffer.cpp
+  Spelling.cpp)
+target_include_directories(BRDFSupport PUBLIC ${CMAKE_SOURCE_DIR}/include)

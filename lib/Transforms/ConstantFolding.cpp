@@ -1,0 +1,47 @@
+// constfold: evaluates every instruction whose operands are all constants,
+// through the interpreter's own evaluateInstruction so that folding and
+// interpretation cannot disagree, and resolves selects whose condition is
+// a constant.
+#include "brdf/Interpreter.h"
+#include "brdf/Pass.h"
+
+namespace brdf {
+namespace {
+class ConstantFolding final : public Pass {
+public:
+  std::string_view name() const override { return "constfold"; }
+  bool run(Function &f) override {
+    bool changed = false;
+    for (auto &inst : f.body) {
+      if (opcodeKind(inst->op) == OpcodeKind::Leaf)
+        continue;
+      if (inst->op == Opcode::Select && inst->operands[0]->op == Opcode::Const) {
+        Instruction *chosen = inst->operands[0]->constant[0] != 0 ? inst->operands[1] : inst->operands[2];
+        f.replaceAllUses(inst.get(), chosen);
+        changed = true;
+        continue;
+      }
+      bool allConstant = true;
+      Vec3d values[3];
+      for (unsigned k = 0; k < inst->numOperands; ++k) {
+        allConstant &= inst->operands[k]->op == Opcode::Const;
+        values[k] = inst->operands[k]->constant;
+      }
+      if (!allConstant)
+        continue;
+      inst->constant = evaluateInstruction<double>(*inst, values);
+      inst->op = Opcode::Const;
+      inst->numOperands = 0;
+      inst->operands = {};
+      changed = true;
+    }
+    if (changed)
+      f.removeDeadInstructions();
+    return changed;
+  }
+};
+} // namespace
+
+std::unique_ptr<Pass> createConstantFolding() { return std::make_unique<ConstantFolding>(); }
+
+} // namespace brdf

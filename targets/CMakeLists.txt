@@ -1,0 +1,7 @@
+add_subdirectory(Common)
+add_subdirectory(GLSL)
+
+# The registry links every target; tools link only this.
+add_library(BRDFTargets STATIC TargetRegistry.cpp)
+target_include_directories(BRDFTargets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(BRDFTargets PUBLIC BRDFTargetGLSL)

@@ -1,0 +1,270 @@
+#include "CLikeEmitter.h"
+#include "brdf/NumberFormat.h"
+#include <cctype>
+#include <cmath>
+
+namespace brdf {
+
+namespace {
+// Deeper single-use chains are split into locals: the printer recurses
+// only this far, and lines stay readable.
+constexpr unsigned kMaxInlineDepth = 8;
+
+bool isCheap(const Instruction &inst) {
+  return opcodeKind(inst.op) == OpcodeKind::Leaf || inst.op == Opcode::Splat || inst.op == Opcode::Extract;
+}
+
+bool isBoolean(Opcode op) { return opcodeKind(op) == OpcodeKind::Logic; }
+
+int binaryPrecedence(Opcode op, const char *&spelling) {
+  switch (op) {
+  case Opcode::Add: spelling = "+"; return 12;
+  case Opcode::Sub: spelling = "-"; return 12;
+  case Opcode::Mul: spelling = "*"; return 13;
+  case Opcode::Div: spelling = "/"; return 13;
+  case Opcode::Lt: spelling = "<"; return 10;
+  case Opcode::Le: spelling = "<="; return 10;
+  case Opcode::Gt: spelling = ">"; return 10;
+  case Opcode::Ge: spelling = ">="; return 10;
+  case Opcode::Eq: spelling = "=="; return 9;
+  case Opcode::Ne: spelling = "!="; return 9;
+  case Opcode::And: spelling = "&&"; return 5;
+  case Opcode::Or: spelling = "||"; return 4;
+  default: return 0;
+  }
+}
+} // namespace
+
+std::string snakeCaseIdentifier(const std::string &name) {
+  std::string out;
+  bool pendingSeparator = false;
+  for (size_t i = 0; i < name.size(); ++i) {
+    unsigned char c = (unsigned char)name[i];
+    if (std::isalnum(c)) {
+      bool lowerToUpper = std::isupper(c) && i > 0 && std::islower((unsigned char)name[i - 1]);
+      if ((pendingSeparator || lowerToUpper) && !out.empty())
+        out += '_';
+      pendingSeparator = false;
+      out += char(std::tolower(c));
+    } else {
+      pendingSeparator = true;
+    }
+  }
+  if (out.empty() || std::isdigit((unsigned char)out[0]))
+    out = "brdf_" + out;
+  return out;
+}
+
+std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
+  std::string s;
+  for (char c : hint)
+    s += (std::isalnum((unsigned char)c) || c == '_') ? c : '_';
+  if (s.empty() || std::isdigit((unsigned char)s[0]))
+    s = "v" + s;
+  while (s.find("__") != std::string::npos)
+    s.replace(s.find("__"), 2, "_");
+  if (isReserved(s) || s.rfind("gl_", 0) == 0 || s.rfind("brdf_", 0) == 0)
+    s += "_";
+  return s;
+}
+
+std::string CLikeEmitter::floatLiteral(double value) const { return formatFloatLiteral(value); }
+
+std::string CLikeEmitter::vectorLiteral(double x, double y, double z) const {
+  if (x == y && y == z)
+    return splat(floatLiteral(x));
+  return makeVector(floatLiteral(x), floatLiteral(y), floatLiteral(z));
+}
+
+std::string CLikeEmitter::makeVector(const std::string &x, const std::string &y, const std::string &z) const {
+  return typeName(Type::Vec3) + "(" + x + ", " + y + ", " + z + ")";
+}
+
+std::string CLikeEmitter::splat(const std::string &scalar) const { return typeName(Type::Vec3) + "(" + scalar + ")"; }
+
+std::string CLikeEmitter::component(const std::string &vector, unsigned k) const {
+  return vector + "." + "xyz"[k];
+}
+
+std::string CLikeEmitter::boolToFloat(const std::string &condition) const {
+  return typeName(Type::Float) + "(" + condition + ")";
+}
+
+std::string CLikeEmitter::builtinReference(Builtin b) const { return std::string(1, builtinName(b)); }
+
+std::string CLikeEmitter::functionName(Opcode op) const { return std::string(opcodeName(op)); }
+
+std::optional<std::string> CLikeEmitter::specialForm(Opcode, const std::vector<std::string> &) const {
+  return std::nullopt;
+}
+
+std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
+  return typeName(t) + " " + name + " = " + value + ";";
+}
+
+std::string CLikeEmitter::fresnelHelper(Type t) const {
+  std::string T = typeName(t), F = typeName(Type::Float), one = floatLiteral(1);
+  // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
+  return T + " " + fresnelHelperName() + "(" + T + " f0, " + F + " c) {\n" +
+         "  " + F + " m = " + one + " - c;\n" +
+         "  " + F + " m2 = m * m;\n" +
+         "  return f0 + (" + one + " - f0) * (m2 * m2 * m);\n}\n";
+}
+
+std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
+  Expr e = print(inst);
+  return e.precedence >= minimumPrecedence ? e.text : "(" + e.text + ")";
+}
+
+CLikeEmitter::Expr CLikeEmitter::condition(const Instruction *inst) const {
+  // A comparison feeding a condition prints as the comparison itself.
+  if (!locals_.count(inst) && isBoolean(inst->op))
+    return printInline(inst);
+  return {operand(inst, Relational) + " != " + floatLiteral(0), Equality};
+}
+
+std::string CLikeEmitter::conditionOperand(const Instruction *inst, int minimumPrecedence) const {
+  Expr e = condition(inst);
+  return e.precedence >= minimumPrecedence ? e.text : "(" + e.text + ")";
+}
+
+CLikeEmitter::Expr CLikeEmitter::print(const Instruction *inst) const {
+  if (auto it = locals_.find(inst); it != locals_.end())
+    return {it->second, Primary};
+  Expr e = printInline(inst);
+  if (isBoolean(inst->op))
+    return {boolToFloat(e.text), Primary};
+  return e;
+}
+
+// The instruction as an expression; a logic instruction prints as a
+// boolean (print() converts it where a float is needed).
+CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
+  auto arg = [&](unsigned k) { return print(inst->operands[k]).text; };
+  switch (inst->op) {
+  case Opcode::Const: {
+    if (inst->type == Type::Vec3)
+      return {vectorLiteral(inst->constant[0], inst->constant[1], inst->constant[2]), Primary};
+    std::string text = floatLiteral(inst->constant[0]);
+    return {text, text[0] == '-' ? int(Unary) : int(Primary)};
+  }
+  case Opcode::Param:
+    return {paramNames_.at(inst->index), Primary};
+  case Opcode::Input:
+    return {builtinReference(inst->builtin()), Primary};
+  case Opcode::Neg:
+    return {"-" + operand(inst->operands[0], Primary), Unary};
+  case Opcode::Not:
+    return {"!" + conditionOperand(inst->operands[0], Primary), Unary};
+  case Opcode::Splat:
+    return {splat(arg(0)), Primary};
+  case Opcode::Extract:
+    return {component(operand(inst->operands[0], Primary), inst->index), Primary};
+  case Opcode::MakeVec3:
+    return {makeVector(arg(0), arg(1), arg(2)), Primary};
+  case Opcode::Select:
+    return {conditionOperand(inst->operands[0], LogicalOr) + " ? " + operand(inst->operands[1], Conditional + 1) + " : " +
+                operand(inst->operands[2], Conditional),
+            Conditional};
+  case Opcode::Fresnel:
+    return {fresnelHelperName() + "(" + arg(0) + ", " + arg(1) + ")", Primary};
+  default:
+    break;
+  }
+  const char *spelling = nullptr;
+  int precedence = binaryPrecedence(inst->op, spelling);
+  if (precedence) {
+    const Instruction *a = inst->operands[0], *b = inst->operands[1];
+    if (inst->op == Opcode::And || inst->op == Opcode::Or)
+      return {conditionOperand(a, precedence) + " " + spelling + " " + conditionOperand(b, precedence + 1),
+              precedence};
+    // float op vec3 broadcasts in C-like shading languages: drop the splat.
+    if (scalarsBroadcastInArithmetic() && precedence >= Additive) {
+      if (a->op == Opcode::Splat && !locals_.count(a))
+        a = a->operands[0];
+      if (b->op == Opcode::Splat && !locals_.count(b))
+        b = b->operands[0];
+    }
+    // A uniform vector constant there is just its scalar.
+    auto scalarText = [&](const Instruction *x, int minimum) {
+      bool uniformConstant = x->op == Opcode::Const && x->type == Type::Vec3 && !locals_.count(x) &&
+                             x->constant[0] == x->constant[1] && x->constant[1] == x->constant[2];
+      if (scalarsBroadcastInArithmetic() && precedence >= Additive && uniformConstant) {
+        std::string text = floatLiteral(x->constant[0]);
+        return text[0] == '-' && minimum > Unary ? "(" + text + ")" : text;
+      }
+      return operand(x, minimum);
+    };
+    // Left-associative: a right operand of equal precedence keeps its
+    // parentheses, so evaluation order (and rounding) is the IR's.
+    return {scalarText(a, precedence) + " " + spelling + " " + scalarText(b, precedence + 1), precedence};
+  }
+  std::vector<std::string> args;
+  for (unsigned k = 0; k < inst->numOperands; ++k)
+    args.push_back(arg(k));
+  if (auto special = specialForm(inst->op, args))
+    return {*special, Primary};
+  std::string call = functionName(inst->op) + "(";
+  for (size_t k = 0; k < args.size(); ++k)
+    call += (k ? ", " : "") + args[k];
+  return {call + ")", Primary};
+}
+
+std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
+  std::unordered_map<const Instruction *, unsigned> uses, depth;
+  for (const auto &inst : f.body)
+    for (unsigned k = 0; k < inst->numOperands; ++k)
+      ++uses[inst->operands[k]];
+  if (f.result)
+    ++uses[f.result];
+  // Generated names (v0, v1, ...) keep clear of every name the source used.
+  std::set<std::string> sourceNames, localNames;
+  for (const auto &inst : f.body)
+    if (!inst->name.empty())
+      sourceNames.insert(legalIdentifier(inst->name));
+
+  std::string out;
+  unsigned counter = 0;
+  locals_.clear();
+  for (const auto &instPtr : f.body) {
+    const Instruction *inst = instPtr.get();
+    unsigned n = uses[inst];
+    if (n == 0 || isCheap(*inst)) {
+      depth[inst] = 0;
+      continue;
+    }
+    unsigned d = 1;
+    for (unsigned k = 0; k < inst->numOperands; ++k)
+      if (!locals_.count(inst->operands[k]))
+        d = std::max(d, depth[inst->operands[k]] + 1);
+    depth[inst] = d;
+    bool named = !inst->name.empty();
+    if (n == 1 && !named && d <= kMaxInlineDepth)
+      continue;
+    // Print before naming it, so the value's own text does not refer to it.
+    std::string value = print(inst).text;
+    std::string name;
+    if (named) {
+      std::string base = legalIdentifier(inst->name);
+      name = base;
+      for (unsigned k = 1; taken_.count(name) || localNames.count(name); ++k)
+        name = base + "_" + std::to_string(k);
+    } else {
+      do
+        name = "v" + std::to_string(counter++);
+      while (taken_.count(name) || localNames.count(name) || sourceNames.count(name));
+    }
+    localNames.insert(name);
+    locals_[inst] = name;
+    out += indent + declareLocal(inst->type, name, value) + "\n";
+  }
+  if (f.result) {
+    std::string value = print(f.result).text;
+    if (f.result->type == Type::Float)
+      value = splat(value);
+    out += indent + "return " + value + ";\n";
+  }
+  return out;
+}
+
+} // namespace brdf

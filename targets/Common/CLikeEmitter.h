@@ -1,0 +1,79 @@
+// The expression printer every C-like target shares (GLSL, HLSL, C++).
+// It folds single-use values back into nested expressions, so generated
+// code reads like hand-written code, and names a local only for a value
+// that is reused, that the source named, or that would nest too deeply.
+// A target overrides only the hooks where its syntax differs.
+#pragma once
+#include "brdf/Function.h"
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace brdf {
+
+class CLikeEmitter {
+public:
+  virtual ~CLikeEmitter() = default;
+
+  // Names for parameters and builtins are fixed before the body is printed.
+  void setParamNames(std::vector<std::string> names) { paramNames_ = std::move(names); }
+  // Locals must not take these names (uniforms, interface, keywords).
+  void reserveName(const std::string &name) { taken_.insert(name); }
+
+  // The function's statements, each on its own line after `indent`, ending
+  // with "return ...;" of a vec3.
+  std::string emitBody(const Function &f, const std::string &indent);
+
+  // A helper implementing Schlick's fresnel(f0, c) for f0 of type `t`.
+  std::string fresnelHelper(Type t) const;
+  static std::string fresnelHelperName() { return "brdf_fresnel"; }
+
+  // The identifier rules of this target: a legal, non-reserved name.
+  std::string legalIdentifier(const std::string &hint) const;
+
+protected:
+  enum Precedence {
+    Conditional = 3, LogicalOr = 4, LogicalAnd = 5, Equality = 9, Relational = 10,
+    Additive = 12, Multiplicative = 13, Unary = 15, Primary = 16
+  };
+  struct Expr {
+    std::string text;
+    int precedence;
+  };
+
+  virtual std::string typeName(Type t) const = 0;
+  virtual bool isReserved(const std::string &name) const = 0;
+  virtual std::string floatLiteral(double value) const;
+  virtual std::string vectorLiteral(double x, double y, double z) const;
+  virtual std::string makeVector(const std::string &x, const std::string &y, const std::string &z) const;
+  virtual std::string splat(const std::string &scalar) const;
+  virtual std::string component(const std::string &vector, unsigned k) const;
+  virtual std::string boolToFloat(const std::string &condition) const;
+  virtual std::string builtinReference(Builtin b) const;
+  // The call a target uses for an opcode, when it is a plain call
+  // ("pow", "atan" for atan2 in GLSL...).
+  virtual std::string functionName(Opcode op) const;
+  // An opcode that is not a plain call in this target (saturate in GLSL).
+  virtual std::optional<std::string> specialForm(Opcode op, const std::vector<std::string> &args) const;
+  // Whether `float op vec3` works as is for + - * / (so splats vanish).
+  virtual bool scalarsBroadcastInArithmetic() const { return true; }
+  virtual std::string declareLocal(Type t, const std::string &name, const std::string &value) const;
+
+private:
+  Expr print(const Instruction *inst) const;
+  Expr printInline(const Instruction *inst) const;
+  Expr condition(const Instruction *inst) const;
+  std::string conditionOperand(const Instruction *inst, int minimumPrecedence) const;
+  std::string operand(const Instruction *inst, int minimumPrecedence) const;
+
+  std::vector<std::string> paramNames_;
+  std::set<std::string> taken_;
+  std::unordered_map<const Instruction *, std::string> locals_;
+};
+
+// A name fit for code: "Paper Blinn-Phong" -> "paper_blinn_phong".
+std::string snakeCaseIdentifier(const std::string &name);
+
+} // namespace brdf

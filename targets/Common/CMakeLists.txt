@@ -1,0 +1,9 @@
+# What the C-like targets share: the expression printer, reflection, and
+# the vertex-to-fragment interface analysis.
+find_package(nlohmann_json REQUIRED)
+add_library(BRDFTargetCommon STATIC
+  CLikeEmitter.cpp
+  Reflection.cpp
+  ShaderInterface.cpp)
+target_include_directories(BRDFTargetCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR nlohmann_json::nlohmann_json)

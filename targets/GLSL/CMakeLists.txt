@@ -1,0 +1,2 @@
+add_library(BRDFTargetGLSL STATIC GlslTarget.cpp)
+target_link_libraries(BRDFTargetGLSL PUBLIC BRDFTargetCommon)

@@ -1,0 +1,84 @@
+// brdf-emit: reads a BRDF (.brdf or .bir) and writes code for one target.
+// The `llc` of this compiler; see docs/tools/brdf-emit.md.
+#include "brdf/ModuleLoader.h"
+#include "brdf/OutputFile.h"
+#include "brdf/Target.h"
+#include "brdf/ToolSupport.h"
+#include <iostream>
+
+using namespace brdf;
+
+static const char *kUsage =
+    "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection]\n"
+    "                 [--profile=P] [-O...] [-passes=LIST] [-o FILE] INPUT\n"
+    "\n"
+    "Reads a BRDF source (.brdf) or textual IR (.bir); INPUT '-' is standard input.\n"
+    "\n"
+    "options:\n"
+    "  --target=NAME         the backend (default glsl); --list-targets names them all\n"
+    "  --stage=STAGE         fragment (default) or vertex: which shader of the pair\n"
+    "  --emit=KIND           shader (default): a complete shader; function: the BRDF\n"
+    "                        function and its parameter declarations; reflection: JSON\n"
+    "                        of the name, parameters and builtins\n"
+    "  --profile=P           a target's dialect (GLSL: 330, the default, or 450)\n"
+    "  -o FILE               write to FILE (default: standard output); written only\n"
+    "                        when the whole run succeeds\n";
+
+int main(int argc, char **argv) {
+  std::vector<OptionSpec> specs = pipelineOptionSpecs();
+  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile"})
+    specs.push_back({name, true});
+  for (const char *name : {"--help", "-h", "--version", "--list-targets"})
+    specs.push_back({name, false});
+  CommandLine cl(specs);
+  if (std::string error = cl.parse(argc, argv); !error.empty())
+    return fail("brdf-emit", error);
+  if (cl.has("--help") || cl.has("-h")) {
+    std::cout << kUsage << pipelineOptionHelp()
+              << "  --list-targets        list the targets\n"
+                 "  --help, --version\n";
+    return 0;
+  }
+  if (cl.has("--version")) {
+    std::cout << "brdf-emit " << kVersion << "\n";
+    return 0;
+  }
+  if (cl.has("--list-targets")) {
+    for (const TargetInfo &t : registeredTargets())
+      std::cout << t.name << "\t" << t.description << "\n";
+    return 0;
+  }
+  std::string targetName = cl.value("--target").value_or("glsl");
+  auto target = createTarget(targetName);
+  if (!target)
+    return fail("brdf-emit", "unknown target '" + targetName + "'; the targets are: " + knownTargetList());
+  TargetOptions options;
+  std::string stage = cl.value("--stage").value_or("fragment");
+  if (stage == "vertex")
+    options.stage = ShaderStage::Vertex;
+  else if (stage != "fragment")
+    return fail("brdf-emit", "unknown stage '" + stage + "'; use fragment or vertex");
+  std::string emit = cl.value("--emit").value_or("shader");
+  if (emit == "function")
+    options.emit = EmitKind::Function;
+  else if (emit == "reflection")
+    options.emit = EmitKind::Reflection;
+  else if (emit != "shader")
+    return fail("brdf-emit", "unknown --emit kind '" + emit + "'; use shader, function or reflection");
+  options.profile = cl.value("--profile").value_or("");
+  if (cl.positional().size() != 1)
+    return fail("brdf-emit", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
+
+  LoadedModule m = loadModule(cl.positional()[0], std::cerr);
+  if (!m.function)
+    return 1;
+  if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
+    return fail("brdf-emit", error);
+  std::string error;
+  std::string text = target->emit(*m.function, options, error);
+  if (!error.empty())
+    return fail("brdf-emit", error);
+  if (std::string e = writeFileAtomically(cl.value("-o").value_or("-"), text); !e.empty())
+    return fail("brdf-emit", e);
+  return 0;
+}

@@ -1,0 +1,57 @@
+// brdf-opt: reads a BRDF (.brdf or .bir), runs passes, writes textual IR.
+// The `opt` of this compiler; see docs/tools/brdf-opt.md.
+#include "brdf/IRPrinter.h"
+#include "brdf/ModuleLoader.h"
+#include "brdf/Pass.h"
+#include "brdf/OutputFile.h"
+#include "brdf/ToolSupport.h"
+#include <iostream>
+
+using namespace brdf;
+
+static const char *kUsage =
+    "usage: brdf-opt [-O0|-O1|-O2|-O3] [-passes=LIST] [--print-after-all] [--verify-each] [-o FILE] INPUT\n"
+    "\n"
+    "Reads a BRDF source (.brdf) or textual IR (.bir); INPUT '-' is standard input, and\n"
+    "the format is recognised from the content. Runs the passes and writes textual IR.\n"
+    "\n"
+    "options:\n"
+    "  -o FILE               write the IR to FILE (default: standard output); written\n"
+    "                        only when the whole run succeeds\n";
+
+int main(int argc, char **argv) {
+  std::vector<OptionSpec> specs = pipelineOptionSpecs();
+  specs.push_back({"-o", true});
+  specs.push_back({"--help", false});
+  specs.push_back({"-h", false});
+  specs.push_back({"--version", false});
+  specs.push_back({"--list-passes", false});
+  CommandLine cl(specs);
+  if (std::string error = cl.parse(argc, argv); !error.empty())
+    return fail("brdf-opt", error);
+  if (cl.has("--help") || cl.has("-h")) {
+    std::cout << kUsage << pipelineOptionHelp()
+              << "  --list-passes         list the passes and what each does\n"
+                 "  --help, --version\n";
+    return 0;
+  }
+  if (cl.has("--version")) {
+    std::cout << "brdf-opt " << kVersion << "\n";
+    return 0;
+  }
+  if (cl.has("--list-passes")) {
+    for (const PassInfo &p : registeredPasses())
+      std::cout << p.name << "\t" << p.description << "\n";
+    return 0;
+  }
+  if (cl.positional().size() != 1)
+    return fail("brdf-opt", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
+  LoadedModule m = loadModule(cl.positional()[0], std::cerr);
+  if (!m.function)
+    return 1;
+  if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
+    return fail("brdf-opt", error);
+  if (std::string error = writeFileAtomically(cl.value("-o").value_or("-"), printFunction(*m.function)); !error.empty())
+    return fail("brdf-opt", error);
+  return 0;
+}
