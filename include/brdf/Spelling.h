@@ -10,7 +10,8 @@ namespace brdf {
 unsigned editDistance(std::string_view a, std::string_view b);
 
 // The candidate closest to `word` within a distance that scales with its
-// length (1 for short names, up to a third of the length); "" when none is.
+// length (1 for short names, up to a third of the length); "" when none is
+// or when `word` is shorter than three letters.
 std::string closestMatch(std::string_view word, const std::vector<std::string> &candidates);
 
 } // namespace brdf

@@ -186,6 +186,9 @@ statement
         }
         if (!ok)
           YYERROR;
+      } else if (lhs.kind == NodeKind::Pi) {
+        ctx.diags.error(lhs.range, "cannot assign to 'pi', the constant 3.14159...; choose another name");
+        YYERROR;
       } else {
         ctx.diags.error(lhs.range, "the left side of '=' must be a variable name, or "
                                    "a function name with parameters as in 'G1(x) = ...'");
@@ -299,7 +302,14 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *, brdf::ParseC
     if (std::string(yysymbol_name(expected[i])) == "')'" || std::string(yysymbol_name(expected[i])) == "']'")
       wantsClose = true;
   }
+  const BRDFYYLTYPE *where = yypcontext_location(yyctx);
   std::string message = std::string("unexpected ") + yysymbol_name(found);
+  if ((found == YYSYMBOL_IDENT || found == YYSYMBOL_NUMBER) && where->first_line == where->last_line) {
+    std::string_view line = ctx.source.lineText(uint32_t(where->first_line));
+    size_t begin = size_t(where->first_column - 1), length = size_t(where->last_column - where->first_column);
+    if (begin + length <= line.size() && length <= 40)
+      message += " '" + std::string(line.substr(begin, length)) + "'";
+  }
   if (found == YYSYMBOL_YYEOF)
     message = "unexpected end of file";
   if (wantsExpression) {
@@ -309,8 +319,7 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *, brdf::ParseC
     for (int i = 0; i < count; ++i)
       message += std::string(i ? (i + 1 == count ? " or " : ", ") : "") + yysymbol_name(expected[i]);
   }
-  const BRDFYYLTYPE *loc = yypcontext_location(yyctx);
-  brdf::Diagnostic &d = ctx.diags.error(rangeOf(*loc), message);
+  brdf::Diagnostic &d = ctx.diags.error(rangeOf(*where), message);
   if (wantsClose && !ctx.openBrackets.empty())
     brdf::DiagnosticEngine::addNote(d, ctx.openBrackets.back(), "to match this bracket, which is never closed");
   return 0;

@@ -131,8 +131,8 @@ std::string Sema::describe(int node) const {
 }
 
 bool Sema::checkNewName(const std::string &name, SourceRange where, const char *what) {
-  if (name == "n" || name == "N") {
-    auto &d = diags_.error(where, "'" + name + "' is the normal vector N, not a " + what +
+  if (name == "n") {
+    auto &d = diags_.error(where, "'n' is the normal vector N, not a " + std::string(what) +
                                       " (the builtin vectors I, O, N, H, R are case-insensitive)");
     DiagnosticEngine::addNote(d, where, "choose another name, such as 'n_exp'");
     return false;
@@ -270,7 +270,8 @@ std::optional<Sema::Constant> Sema::evaluateConstant(int node, unsigned depth) {
       return fail();
     if (n.children.size() != 3) {
       diags_.error(n.range, "'rgb' takes 3 arguments (red, green, blue), but " +
-                                plural(unsigned(n.children.size()), "was") + " given");
+                                std::to_string(n.children.size()) + (n.children.size() == 1 ? " was" : " were") +
+                                " given");
       return std::nullopt;
     }
     Constant r{Type::Vec3, {}};
@@ -292,6 +293,17 @@ std::optional<Sema::Constant> Sema::evaluateConstant(int node, unsigned depth) {
 }
 
 void Sema::declareParam(const Stmt &s) {
+  // A declaration that fails still claims its name, so later uses do not
+  // cascade into "not defined" warnings.
+  struct ClaimOnFailure {
+    Sema &sema;
+    const Stmt &s;
+    size_t paramsBefore;
+    ~ClaimOnFailure() {
+      if (sema.f_.params.size() == paramsBefore)
+        sema.failedNames_.insert(s.name);
+    }
+  } claim{*this, s, f_.params.size()};
   if (!checkNewName(s.name, s.nameRange, "parameter name"))
     return;
   int existing = f_.findParam(s.name);
@@ -400,6 +412,7 @@ void Sema::defineFunction(const Stmt &s) {
 }
 
 Instruction *Sema::assign(const Stmt &s) {
+  failedNames_.insert(s.name); // until the value is bound below
   if (!checkNewName(s.name, s.nameRange, "variable"))
     return nullptr;
   if (int p = f_.findParam(s.name); p >= 0) {
@@ -421,6 +434,7 @@ Instruction *Sema::assign(const Stmt &s) {
   if (value->name.empty())
     value->name = s.name;
   scope_[s.name] = Binding{value, s.nameRange};
+  failedNames_.erase(s.name);
   return value;
 }
 
@@ -435,6 +449,8 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
     return it->second.value;
   if (int p = f_.findParam(n.name); p >= 0)
     return builder_.param(unsigned(p));
+  if (failedNames_.count(n.name))
+    return nullptr; // its definition already failed with an error
   if (findFunction(n.name) || functionsByName_.count(n.name)) {
     diags_.error(n.range, "'" + n.name + "' is a function; call it with arguments, as in '" + n.name + "(...)'");
     return nullptr;

@@ -5,6 +5,7 @@
 #include "brdf/Frontend.h"
 #include "brdf/IRBuilder.h"
 #include <unordered_map>
+#include <unordered_set>
 
 namespace brdf {
 
@@ -57,6 +58,7 @@ private:
   std::unordered_map<std::string, size_t> functionsByName_;
   std::vector<size_t> expansionStack_;
   std::vector<Instruction *> nodeValues_;
+  std::unordered_set<std::string> failedNames_; // bindings whose statement had an error
 };
 
 } // namespace brdf

@@ -45,17 +45,20 @@ static std::string printable(std::string_view line) {
   return out;
 }
 
-static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d) {
+static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d, bool echo = true) {
   if (buffer)
     os << buffer->name() << ':';
   if (d.range.begin.valid())
     os << d.range.begin.line << ':' << d.range.begin.column << ':';
   os << ' ' << severityName(d.severity) << ": " << d.message << '\n';
-  if (!buffer || !d.range.begin.valid())
+  if (!buffer || !d.range.begin.valid() || !echo)
     return;
   std::string_view line = buffer->lineText(d.range.begin.line);
-  if (line.size() > 400)
-    return; // a 5 MB single-line file is not worth echoing
+  size_t unprintable = 0;
+  for (unsigned char c : line)
+    unprintable += !(c == '\t' || (c >= 0x20 && c < 0x7f));
+  if (line.size() > 400 || unprintable * 4 > line.size())
+    return; // a 5 MB line or binary bytes are not worth echoing
   os << printable(line) << '\n';
   uint32_t col = d.range.begin.column;
   uint32_t endCol = d.range.end.line == d.range.begin.line ? d.range.end.column
@@ -72,8 +75,9 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
 void DiagnosticEngine::print(std::ostream &os) const {
   for (const Diagnostic &d : diagnostics_) {
     printOne(os, buffer_, d);
+    // A note about the same place as its diagnostic needs no second caret.
     for (const Diagnostic &n : d.notes)
-      printOne(os, buffer_, n);
+      printOne(os, buffer_, n, !(n.range.begin == d.range.begin));
   }
 }
 

@@ -20,11 +20,14 @@ unsigned editDistance(std::string_view a, std::string_view b) {
 }
 
 std::string closestMatch(std::string_view word, const std::vector<std::string> &candidates) {
+  // One- and two-letter names are too close to everything to guess at.
+  if (word.size() < 3)
+    return "";
   unsigned limit = std::max<unsigned>(1, unsigned(word.size()) / 3);
   std::string best;
   unsigned bestDistance = limit + 1;
   for (const std::string &c : candidates) {
-    if (c == word)
+    if (c == word || c.size() < 2)
       continue;
     unsigned d = editDistance(word, c);
     if (d < bestDistance) {

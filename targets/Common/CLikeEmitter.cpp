@@ -63,7 +63,11 @@ std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
     s = "v" + s;
   while (s.find("__") != std::string::npos)
     s.replace(s.find("__"), 2, "_");
-  if (isReserved(s) || s.rfind("gl_", 0) == 0 || s.rfind("brdf_", 0) == 0)
+  // gl_ is the shading languages' own prefix and brdf_ the renderer
+  // interface's: a user name there moves aside.
+  if (s.rfind("gl_", 0) == 0 || s.rfind("brdf_", 0) == 0)
+    s = "u_" + s;
+  if (isReserved(s))
     s += "_";
   return s;
 }

@@ -1,0 +1,25 @@
+# lit configuration for the BRDF compiler's tests. ctest runs each folder
+# with --param build_dir=BUILD; by hand:
+#   python3 /usr/lib/llvm-14/build/utils/lit/lit.py -sv --param build_dir=build test
+import os
+import lit.formats
+
+config.name = 'brdf'
+config.test_format = lit.formats.ShTest(execute_external=False)
+config.suffixes = ['.brdf', '.bir', '.test']
+config.excludes = ['Inputs', 'support', 'unit', 'CMakeLists.txt', 'lit.cfg.py']
+config.test_source_root = os.path.dirname(os.path.abspath(__file__))
+
+build_dir = lit_config.params.get('build_dir')
+if not build_dir:
+    lit_config.fatal('run lit with --param build_dir=PATH_TO_BUILD')
+build_dir = os.path.abspath(build_dir)
+llvm_tools_dir = lit_config.params.get('llvm_tools_dir', '/usr/lib/llvm-14/bin')
+config.test_exec_root = os.path.join(build_dir, 'test')
+
+source_root = os.path.dirname(config.test_source_root)
+config.environment['PATH'] = os.pathsep.join(
+    [os.path.join(build_dir, 'bin'), os.path.join(build_dir, 'test'), llvm_tools_dir,
+     config.environment.get('PATH', os.environ.get('PATH', ''))])
+config.substitutions.append(('%examples', os.path.join(source_root, 'examples')))
+config.substitutions.append(('%python', 'python3'))
