@@ -26,10 +26,15 @@ LoadedModule loadModule(const std::string &path, std::ostream &errors) {
   m.source = std::make_unique<SourceBuffer>(path == "-" ? "<stdin>" : path, std::move(text));
   DiagnosticEngine diags(m.source.get());
   if (looksLikeIR(m.source->text())) {
-    m.function = parseIR(*m.source, diags);
+    std::vector<SourceLocation> positions;
+    m.function = parseIR(*m.source, diags, &positions);
     if (m.function)
-      for (const std::string &problem : verifyFunction(*m.function))
-        diags.error(SourceRange(), "invalid IR: " + problem);
+      for (const VerifierError &problem : verifyFunction(*m.function)) {
+        SourceRange where;
+        if (problem.instruction >= 0 && size_t(problem.instruction) < positions.size())
+          where = positions[size_t(problem.instruction)];
+        diags.error(where, "invalid IR: " + problem.message);
+      }
   } else {
     FrontendOptions options;
     options.defaultName = fileStem(path);

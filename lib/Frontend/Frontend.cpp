@@ -61,11 +61,14 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
   }
   // Sema runs even after syntax errors: the statements that parsed still
   // get their own diagnostics in the same run.
-  Sema(ctx.program, source, diags, *f).run(options);
+  Sema sema(ctx.program, source, diags, *f);
+  sema.setQuietImplicitParams(diags.hasErrors());
+  sema.setLinesToSkip(&ctx.linesWithSyntaxErrors);
+  sema.run(options);
   if (diags.hasErrors())
     return nullptr;
-  for (const std::string &problem : verifyFunction(*f))
-    diags.error(SourceRange(), "internal error: the frontend built invalid IR: " + problem);
+  for (const VerifierError &problem : verifyFunction(*f))
+    diags.error(SourceRange(), "internal error: the frontend built invalid IR: " + problem.message);
   if (diags.hasErrors())
     return nullptr;
   return f;

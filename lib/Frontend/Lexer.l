@@ -90,6 +90,7 @@ EXPONENT [eE][+-]?[0-9]+
 \"[^"\n]*                 {
                             yyextra->diags.error(rangeOf(yylloc), "this string has no closing '\"' on its line");
                             yyextra->lexerReportedError = true;
+                            yyextra->linesWithSyntaxErrors.insert(yyextra->line);
                             return BAD_TOKEN;
                           }
 
@@ -123,6 +124,7 @@ EXPONENT [eE][+-]?[0-9]+
                             }
                             yyextra->diags.error(rangeOf(yylloc), what);
                             yyextra->lexerReportedError = true;
+                            yyextra->linesWithSyntaxErrors.insert(yyextra->line);
                             if (yyextra->diags.tooManyErrors())
                               return 0;
                             return BAD_TOKEN;

@@ -2,6 +2,7 @@
 #pragma once
 #include "AST.h"
 #include "brdf/Diagnostic.h"
+#include <unordered_set>
 #include <vector>
 
 namespace brdf {
@@ -21,6 +22,9 @@ struct ParseContext {
   uint32_t line = 1, column = 1;
   bool sentFinalNewline = false;
   bool lexerReportedError = false; // the next syntax error repeats it: skip
+  // Lines with a syntax error: Sema skips statements that start there, so a
+  // half-parsed statement does not cascade into more errors.
+  std::unordered_set<uint32_t> linesWithSyntaxErrors;
 
   // A `param` line's optional parts, reduced before the line itself.
   int pendingType = -1; // index into strings

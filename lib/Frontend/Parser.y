@@ -286,6 +286,7 @@ args
 %%
 
 static int yyreport_syntax_error(const yypcontext_t *yyctx, void *, brdf::ParseContext &ctx) {
+  ctx.linesWithSyntaxErrors.insert(uint32_t(yypcontext_location(yyctx)->first_line));
   if (ctx.lexerReportedError) {
     // The scanner already said what is wrong with this token.
     ctx.lexerReportedError = false;
@@ -312,7 +313,10 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *, brdf::ParseC
   }
   if (found == YYSYMBOL_YYEOF)
     message = "unexpected end of file";
-  if (wantsExpression) {
+  bool atEnd = found == YYSYMBOL_YYEOF || found == YYSYMBOL_END_OF_INPUT_LINE;
+  if (atEnd && !ctx.openBrackets.empty()) {
+    message = "the file ends inside a bracket that is never closed";
+  } else if (wantsExpression) {
     message += ", expected an expression";
   } else if (count > 0 && count <= 4) {
     message += ", expected ";

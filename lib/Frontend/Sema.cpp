@@ -159,6 +159,8 @@ void Sema::run(const FrontendOptions &options) {
   for (const Stmt &s : program_.stmts) {
     if (diags_.tooManyErrors())
       break;
+    if (linesToSkip_ && linesToSkip_->count(s.range.begin.line))
+      continue;
     if (s.kind == StmtKind::Directive) {
       if (firstStatement) {
         auto &d = diags_.error(s.nameRange, "the directive '@" + s.name +
@@ -207,6 +209,8 @@ void Sema::run(const FrontendOptions &options) {
     diags_.error(SourceRange(), "too many errors; stopping");
     return;
   }
+  if (linesToSkip_ && !linesToSkip_->empty())
+    return; // the program's last statement may be among the skipped ones
   if (!last) {
     if (!diags_.hasErrors())
       diags_.error(SourceLocation{1, 1}, "the program has no formula: write the BRDF as an "
@@ -465,11 +469,13 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
     for (const auto &[name, value] : locals->values)
       candidates.push_back(name);
   std::string near = closestMatch(n.name, candidates);
-  auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
-  if (!near.empty())
-    DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
-  else
-    DiagnosticEngine::addNote(d, n.range, "declare it to set its default and range: 'param " + n.name + " = 1'");
+  if (!quietImplicitParams_) {
+    auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
+    if (!near.empty())
+      DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
+    else
+      DiagnosticEngine::addNote(d, n.range, "declare it to set its default and range: 'param " + n.name + " = 1'");
+  }
   Parameter p;
   p.name = n.name;
   p.implicit = true;

@@ -13,6 +13,11 @@ class Sema {
 public:
   Sema(const ast::Program &program, const SourceBuffer &source, DiagnosticEngine &diags, Function &function);
   void run(const FrontendOptions &options);
+  // After syntax errors a name's binding may have been lost with its line:
+  // then undefined names become parameters without a warning.
+  void setQuietImplicitParams(bool quiet) { quietImplicitParams_ = quiet; }
+  // Statements starting on these lines are skipped (see ParseContext).
+  void setLinesToSkip(const std::unordered_set<uint32_t> *lines) { linesToSkip_ = lines; }
 
 private:
   struct Binding {
@@ -58,6 +63,8 @@ private:
   std::unordered_map<std::string, size_t> functionsByName_;
   std::vector<size_t> expansionStack_;
   std::vector<Instruction *> nodeValues_;
+  bool quietImplicitParams_ = false;
+  const std::unordered_set<uint32_t> *linesToSkip_ = nullptr;
   std::unordered_set<std::string> failedNames_; // bindings whose statement had an error
 };
 

@@ -120,8 +120,8 @@ private:
 
 class Parser {
 public:
-  Parser(const SourceBuffer &source, DiagnosticEngine &diags)
-      : lexer_(source.text()), diags_(diags) {
+  Parser(const SourceBuffer &source, DiagnosticEngine &diags, std::vector<SourceLocation> *positions)
+      : lexer_(source.text()), diags_(diags), positions_(positions) {
     tok_ = lexer_.next();
   }
 
@@ -166,8 +166,9 @@ private:
     std::string found = tok_.kind == Tok::End ? "end of file" : "'" + tok_.text + "'";
     if (tok_.kind == Tok::Bad)
       found = tok_.text;
+    bool named = !tok_.text.empty() && message.find(tok_.text) != std::string::npos;
     diags_.error(SourceRange(tok_.loc, {tok_.loc.line, tok_.loc.column + tok_.length}),
-                 message + " (found " + found + ")");
+                 named ? message : message + " (found " + found + ")");
   }
 
   bool expectPunct(const char *p) {
@@ -300,6 +301,7 @@ private:
   }
 
   void parseInstruction() {
+    SourceLocation position = tok_.loc;
     std::string name = tok_.text;
     if (name.empty())
       return error("empty value name");
@@ -372,6 +374,8 @@ private:
     }
     inst->loc = parseLocation();
     values_[name] = f_->append(std::move(inst));
+    if (positions_)
+      positions_->push_back(position);
   }
 
   void parseRet() {
@@ -387,6 +391,7 @@ private:
 
   Lexer lexer_;
   DiagnosticEngine &diags_;
+  std::vector<SourceLocation> *positions_;
   Token tok_;
   Function *f_ = nullptr;
   std::unordered_map<std::string, Instruction *> values_;
@@ -395,8 +400,9 @@ private:
 
 } // namespace
 
-std::unique_ptr<Function> parseIR(const SourceBuffer &source, DiagnosticEngine &diags) {
-  return Parser(source, diags).parse();
+std::unique_ptr<Function> parseIR(const SourceBuffer &source, DiagnosticEngine &diags,
+                                  std::vector<SourceLocation> *positions) {
+  return Parser(source, diags, positions).parse();
 }
 
 } // namespace brdf

@@ -8,28 +8,31 @@ class Verifier {
 public:
   explicit Verifier(const Function &f) : f_(f) {}
 
-  std::vector<std::string> run() {
+  std::vector<VerifierError> run() {
     for (size_t i = 0; i < f_.params.size(); ++i)
       checkParam(f_.params[i]);
     for (size_t i = 0; i < f_.body.size(); ++i) {
       const Instruction &inst = *f_.body[i];
       where_ = "instruction " + std::to_string(i) + " (" + std::string(opcodeName(inst.op)) + ")";
+      current_ = long(i);
       checkOperands(inst);
       checkTypes(inst);
       defined_.insert(&inst);
     }
+    current_ = -1;
     if (!f_.result)
-      errors_.push_back("the function has no result (ret)");
+      errors_.push_back({-1, "the function has no result (ret)"});
     else if (!defined_.count(f_.result))
-      errors_.push_back("the result is not an instruction of the function");
+      errors_.push_back({-1, "the result is not an instruction of the function"});
     return std::move(errors_);
   }
 
 private:
-  void fail(const std::string &what) { errors_.push_back(where_ + ": " + what); }
+  void fail(const std::string &what) { errors_.push_back({current_, where_ + ": " + what}); }
 
   void checkParam(const Parameter &p) {
     where_ = "parameter @" + p.name;
+    current_ = -1;
     if (p.range && p.range->first > p.range->second)
       fail("its range is empty");
   }
@@ -135,11 +138,12 @@ private:
 
   const Function &f_;
   std::unordered_set<const Instruction *> defined_;
-  std::vector<std::string> errors_;
+  std::vector<VerifierError> errors_;
   std::string where_;
+  long current_ = -1;
 };
 } // namespace
 
-std::vector<std::string> verifyFunction(const Function &f) { return Verifier(f).run(); }
+std::vector<VerifierError> verifyFunction(const Function &f) { return Verifier(f).run(); }
 
 } // namespace brdf

@@ -1,4 +1,7 @@
 #include "brdf/Diagnostic.h"
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <ostream>
 #include <sstream>
 
@@ -73,7 +76,18 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
 }
 
 void DiagnosticEngine::print(std::ostream &os) const {
-  for (const Diagnostic &d : diagnostics_) {
+  // In source order, whichever stage found them; those without a place last.
+  std::vector<const Diagnostic *> ordered;
+  for (const Diagnostic &d : diagnostics_)
+    ordered.push_back(&d);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const Diagnostic *a, const Diagnostic *b) {
+    auto key = [](const Diagnostic *d) {
+      return std::make_pair(d->range.begin.valid() ? d->range.begin.line : UINT32_MAX, d->range.begin.column);
+    };
+    return key(a) < key(b);
+  });
+  for (const Diagnostic *p : ordered) {
+    const Diagnostic &d = *p;
     printOne(os, buffer_, d);
     // A note about the same place as its diagnostic needs no second caret.
     for (const Diagnostic &n : d.notes)

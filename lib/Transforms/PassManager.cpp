@@ -58,8 +58,8 @@ std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &opt
         if (options.printAfterAll && options.log)
           *options.log << "; *** IR after " << name << " ***\n" << printFunction(f);
         if (options.verifyEach)
-          for (const std::string &problem : verifyFunction(f))
-            failures.push_back("after pass '" + name + "': " + problem);
+          for (const VerifierError &problem : verifyFunction(f))
+            failures.push_back("after pass '" + name + "': " + problem.message);
         if (!failures.empty())
           return failures;
       }

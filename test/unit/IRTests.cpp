@@ -49,9 +49,9 @@ TEST_CASE("verifier: finds broken invariants", "[ir][verifier]") {
   f.result = nullptr;
   auto problems = verifyFunction(f);
   REQUIRE(problems.size() >= 3);
-  CHECK(problems[0].find("operand 0 must be a float") != std::string::npos);
-  CHECK(problems[1].find("result must be a float") != std::string::npos);
-  CHECK(problems.back().find("no result") != std::string::npos);
+  CHECK(problems[0].message.find("operand 0 must be a float") != std::string::npos);
+  CHECK(problems[1].message.find("result must be a float") != std::string::npos);
+  CHECK(problems.back().message.find("no result") != std::string::npos);
 
   Function g;
   IRBuilder gb(g);
@@ -61,7 +61,7 @@ TEST_CASE("verifier: finds broken invariants", "[ir][verifier]") {
   g.result = use;
   auto order = verifyFunction(g);
   REQUIRE(!order.empty());
-  CHECK(order[0].find("used before it is defined") != std::string::npos);
+  CHECK(order[0].message.find("used before it is defined") != std::string::npos);
 }
 
 TEST_CASE("printer and parser: print(parse(print(ir))) == print(ir) for every example", "[ir][roundtrip]") {
