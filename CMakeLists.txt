@@ -15,7 +15,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(FLEX REQUIRED)
 find_package(BISON 3.6 REQUIRED)
-find_package(fmt REQUIRED)
 
 include_directories(${CMAKE_SOURCE_DIR}/include)
 

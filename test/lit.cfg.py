@@ -5,7 +5,7 @@ import os
 import lit.formats
 
 config.name = 'brdf'
-config.test_format = lit.formats.ShTest(execute_external=False)
+config.test_format = lit.formats.ShTest(execute_external=True)
 config.suffixes = ['.brdf', '.bir', '.test']
 config.excludes = ['Inputs', 'support', 'unit', 'CMakeLists.txt', 'lit.cfg.py']
 config.test_source_root = os.path.dirname(os.path.abspath(__file__))

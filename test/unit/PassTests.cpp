@@ -72,7 +72,7 @@ TEST_CASE("dce: removes values that do not reach the result", "[passes][dce]") {
   CHECK(c.function->usedBuiltins() == std::vector<Builtin>{Builtin::I, Builtin::N});
 }
 
-TEST_CASE("-O levels: each pass and pipeline preserves the value on every example", "[passes][differential]") {
+TEST_CASE("pipelines: every pass and -O level preserves the value on every example", "[passes][differential]") {
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> unit(0, 1);
   auto direction = [&] {
