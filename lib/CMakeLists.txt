@@ -1,5 +1,6 @@
 add_subdirectory(Support)
 add_subdirectory(IR)
+add_subdirectory(Analysis)
 add_subdirectory(Frontend)
 add_subdirectory(Transforms)
 add_subdirectory(Eval)

@@ -23,3 +23,4 @@ config.environment['PATH'] = os.pathsep.join(
      config.environment.get('PATH', os.environ.get('PATH', ''))])
 config.substitutions.append(('%examples', os.path.join(source_root, 'examples')))
 config.substitutions.append(('%python', 'python3'))
+config.substitutions.append(('%build_dir', build_dir))

@@ -7,6 +7,16 @@
 
 namespace brdf {
 
+// How fresnel-inline expands fresnel(f0, c) (docs/passes.md).
+enum class FresnelExpansion { Schlick, Exact, SphericalGaussian };
+
+// Options that change what some passes do; every pass gets them.
+struct PassOptions {
+  FresnelExpansion fresnel = FresnelExpansion::Schlick;
+  // Allows rewrites that are not exact in IEEE arithmetic (sqrt(x*x) -> abs(x)).
+  bool fastMath = false;
+};
+
 class Pass {
 public:
   virtual ~Pass() = default;
@@ -19,15 +29,15 @@ public:
 struct PassInfo {
   std::string_view name;
   std::string_view description;
-  std::unique_ptr<Pass> (*create)();
+  std::unique_ptr<Pass> (*create)(const PassOptions &);
 };
 
 // Every pass, in the order of Passes.def.
 const std::vector<PassInfo> &registeredPasses();
-std::unique_ptr<Pass> createPass(std::string_view name);
+std::unique_ptr<Pass> createPass(std::string_view name, const PassOptions &options = {});
 
 // One factory per pass, defined in the pass's own file.
-#define BRDF_PASS(Name, Class, Description) std::unique_ptr<Pass> create##Class();
+#define BRDF_PASS(Name, Class, Description) std::unique_ptr<Pass> create##Class(const PassOptions &);
 #include "brdf/Passes.def"
 
 } // namespace brdf

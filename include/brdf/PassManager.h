@@ -9,7 +9,9 @@ namespace brdf {
 struct PassRunOptions {
   bool printAfterAll = false; // print the IR after every pass
   bool verifyEach = false;    // run the verifier after every pass
-  std::ostream *log = nullptr; // where --print-after-all writes (stderr in tools)
+  bool stats = false;         // print each pass's instruction counts before and after
+  bool timePasses = false;    // print the time spent in each pass
+  std::ostream *log = nullptr; // where the above write (stderr in tools)
 };
 
 class PassManager {
@@ -17,9 +19,11 @@ public:
   // Parses "a,b,c" (spaces allowed). Returns "" or an error that names the
   // unknown pass and lists the known ones.
   std::string addPipeline(std::string_view text);
-  // -O0: nothing. -O1: constfold, cse, dce. -O2, -O3: that, repeated to a
-  // fixed point (later passes join these levels; see docs/passes.md).
+  // -O0: nothing. -O1: constfold, instsimplify, cse, dce. -O2: those with
+  // fresnel-inline and pow-reduce, repeated to a fixed point. -O3: as -O2.
   void addOptimizationLevel(unsigned level);
+  // Options every pass is created with (--fresnel, --fast-math).
+  void setPassOptions(const PassOptions &options) { passOptions_ = options; }
   bool empty() const { return stages_.empty(); }
 
   // Returns verifier failures (with the pass that caused them); empty on success.
@@ -31,6 +35,7 @@ private:
     bool untilFixedPoint = false;
   };
   std::vector<Stage> stages_;
+  PassOptions passOptions_;
 };
 
 std::string knownPassList();

@@ -11,18 +11,37 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"-passes", true},
           {"--passes", true},
           {"--print-after-all", false},
-          {"--verify-each", false}};
+          {"--verify-each", false},
+          {"--stats", false},
+          {"--time-passes", false},
+          {"--fast-math", false},
+          {"--fresnel", true}};
 }
 
 const char *pipelineOptionHelp() {
   return "  -O0 -O1 -O2 -O3       optimisation level (default -O0: the IR as written)\n"
          "  -passes=a,b,c         run these passes in order (after -O's pipeline)\n"
          "  --print-after-all     print the IR to stderr after every pass\n"
-         "  --verify-each         verify the IR after every pass\n";
+         "  --verify-each         verify the IR after every pass\n"
+         "  --stats               print each pass's instruction counts before and after\n"
+         "  --time-passes         print the time spent in each pass\n"
+         "  --fresnel=KIND        how fresnel-inline expands fresnel(): schlick (default),\n"
+         "                        exact (dielectric) or sg (spherical-Gaussian fit)\n"
+         "  --fast-math           allow rewrites that are not exact in IEEE arithmetic\n";
 }
 
 std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   PassManager pm;
+  PassOptions passOptions;
+  passOptions.fastMath = cl.has("--fast-math");
+  std::string fresnel = cl.value("--fresnel").value_or("schlick");
+  if (fresnel == "exact")
+    passOptions.fresnel = FresnelExpansion::Exact;
+  else if (fresnel == "sg")
+    passOptions.fresnel = FresnelExpansion::SphericalGaussian;
+  else if (fresnel != "schlick")
+    return "unknown --fresnel kind '" + fresnel + "'; use schlick, exact or sg";
+  pm.setPassOptions(passOptions);
   if (auto level = cl.value("-O")) {
     if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
       return "unknown optimisation level '-O" + *level + "'; use -O0, -O1, -O2 or -O3";
@@ -35,6 +54,8 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   PassRunOptions options;
   options.printAfterAll = cl.has("--print-after-all");
   options.verifyEach = cl.has("--verify-each");
+  options.stats = cl.has("--stats");
+  options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
   std::vector<std::string> failures = pm.run(f, options);
   if (!failures.empty())

@@ -4,5 +4,6 @@ add_library(BRDFIR STATIC
   IRParser.cpp
   IRPrinter.cpp
   IRVerifier.cpp
+  Rewriter.cpp
   Opcode.cpp)
 target_link_libraries(BRDFIR PUBLIC BRDFSupport)

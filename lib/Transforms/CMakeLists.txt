@@ -2,6 +2,9 @@ add_library(BRDFTransforms STATIC
   CommonSubexpressionElimination.cpp
   ConstantFolding.cpp
   DeadCodeElimination.cpp
+  FresnelInline.cpp
+  InstSimplify.cpp
   PassManager.cpp
+  PowerReduction.cpp
   PassRegistry.cpp)
-target_link_libraries(BRDFTransforms PUBLIC BRDFIR BRDFEval)
+target_link_libraries(BRDFTransforms PUBLIC BRDFIR BRDFEval BRDFAnalysis)

@@ -58,7 +58,7 @@ public:
 };
 } // namespace
 
-std::unique_ptr<Pass> createCommonSubexpressionElimination() {
+std::unique_ptr<Pass> createCommonSubexpressionElimination(const PassOptions &) {
   return std::make_unique<CommonSubexpressionElimination>();
 }
 

@@ -42,6 +42,6 @@ public:
 };
 } // namespace
 
-std::unique_ptr<Pass> createConstantFolding() { return std::make_unique<ConstantFolding>(); }
+std::unique_ptr<Pass> createConstantFolding(const PassOptions &) { return std::make_unique<ConstantFolding>(); }
 
 } // namespace brdf

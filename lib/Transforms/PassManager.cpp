@@ -1,6 +1,8 @@
 #include "brdf/PassManager.h"
 #include "brdf/IRPrinter.h"
 #include "brdf/IRVerifier.h"
+#include <algorithm>
+#include <chrono>
 #include <ostream>
 
 namespace brdf {
@@ -40,21 +42,35 @@ void PassManager::addOptimizationLevel(unsigned level) {
   if (level == 0)
     return;
   Stage stage;
-  stage.passes = {"constfold", "cse", "dce"};
-  stage.untilFixedPoint = level >= 2;
+  stage.passes = {"constfold", "instsimplify", "cse", "dce"};
+  if (level >= 2) {
+    stage.passes = {"constfold", "instsimplify", "fresnel-inline", "pow-reduce", "cse", "dce"};
+    stage.untilFixedPoint = true;
+  }
   stages_.push_back(std::move(stage));
 }
 
 std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &options) const {
   std::vector<std::string> failures;
+  std::vector<std::pair<std::string, double>> seconds; // per pass name, in first-run order
   for (const Stage &stage : stages_) {
     // A fixed point is reached in a handful of rounds; the bound only
     // guards against two passes that undo each other.
     for (unsigned round = 0; round < (stage.untilFixedPoint ? 16u : 1u); ++round) {
       bool changed = false;
       for (const std::string &name : stage.passes) {
-        auto pass = createPass(name);
+        auto pass = createPass(name, passOptions_);
+        size_t before = f.body.size();
+        auto start = std::chrono::steady_clock::now();
         changed |= pass->run(f);
+        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        auto slot = std::find_if(seconds.begin(), seconds.end(), [&](auto &p) { return p.first == name; });
+        if (slot == seconds.end())
+          seconds.push_back({name, elapsed});
+        else
+          slot->second += elapsed;
+        if (options.stats && options.log)
+          *options.log << "; stats: " << name << ": " << before << " -> " << f.body.size() << " instructions\n";
         if (options.printAfterAll && options.log)
           *options.log << "; *** IR after " << name << " ***\n" << printFunction(f);
         if (options.verifyEach)
@@ -66,6 +82,14 @@ std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &opt
       if (!changed)
         break;
     }
+  }
+  if (options.timePasses && options.log) {
+    double total = 0;
+    for (auto &[name, t] : seconds)
+      total += t;
+    *options.log << "; time-passes: total " << total * 1e3 << " ms\n";
+    for (auto &[name, t] : seconds)
+      *options.log << ";   " << name << ": " << t * 1e3 << " ms\n";
   }
   return failures;
 }

@@ -10,10 +10,10 @@ const std::vector<PassInfo> &registeredPasses() {
   return passes;
 }
 
-std::unique_ptr<Pass> createPass(std::string_view name) {
+std::unique_ptr<Pass> createPass(std::string_view name, const PassOptions &options) {
   for (const PassInfo &info : registeredPasses())
     if (info.name == name)
-      return info.create();
+      return info.create(options);
   return nullptr;
 }
 

@@ -5,7 +5,9 @@
 #include "brdf/IRPrinter.h"
 #include "brdf/PassManager.h"
 #include <catch2/catch.hpp>
+#include <map>
 #include <random>
+#include <set>
 
 using namespace brdf;
 using namespace brdf::test;
@@ -29,7 +31,7 @@ TEST_CASE("pass manager: unknown passes are named with the known ones", "[passes
   PassManager pm;
   std::string error = pm.addPipeline("cse,frobnicate");
   CHECK(error.find("unknown pass 'frobnicate'") != std::string::npos);
-  CHECK(error.find("constfold, cse, dce") != std::string::npos);
+  CHECK(error.find("constfold, instsimplify, cse, dce, fresnel-inline, pow-reduce") != std::string::npos);
   CHECK(!PassManager().addPipeline(",").empty());
 }
 
@@ -72,50 +74,272 @@ TEST_CASE("dce: removes values that do not reach the result", "[passes][dce]") {
   CHECK(c.function->usedBuiltins() == std::vector<Builtin>{Builtin::I, Builtin::N});
 }
 
-TEST_CASE("pipelines: every pass and -O level preserves the value on every example", "[passes][differential]") {
-  std::mt19937_64 rng(20261214);
+// Random parameters inside their declared ranges (around the default where
+// there is none), as the differential test samples them.
+static std::vector<Vec3d> randomParams(const Function &f, std::mt19937_64 &rng) {
   std::uniform_real_distribution<double> unit(0, 1);
-  auto direction = [&] {
-    double z = unit(rng), phi = 2 * M_PI * unit(rng), r = std::sqrt(1 - z * z);
-    return Vec3d{r * std::cos(phi), r * std::sin(phi), z};
-  };
-  std::vector<std::string> pipelines = {"constfold", "cse", "dce", "constfold,cse,dce"};
+  std::vector<Vec3d> values;
+  for (const Parameter &p : f.params) {
+    Vec3d v = p.defaultValue;
+    for (int k = 0; k < (p.kind == ParamKind::Color ? 3 : 1); ++k) {
+      if (p.kind == ParamKind::Bool)
+        v[k] = unit(rng) < 0.5 ? 0 : 1;
+      else if (p.range)
+        v[k] = p.range->first + (p.range->second - p.range->first) * unit(rng);
+      else if (p.kind == ParamKind::Color)
+        v[k] = unit(rng);
+      else
+        v[k] = p.defaultValue[0] == 0 ? unit(rng) : p.defaultValue[0] * (0.5 + unit(rng));
+    }
+    if (p.kind != ParamKind::Color)
+      v[1] = v[2] = v[0];
+    values.push_back(v);
+  }
+  return values;
+}
+
+static Vec3d randomDirection(std::mt19937_64 &rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  double z = unit(rng), phi = 2 * M_PI * unit(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
+  return Vec3d{r * std::cos(phi), r * std::sin(phi), z};
+}
+
+// Compares `optimised` with `reference` at `samples` random directions and
+// parameter sets: finite values to `tolerance` relative, non-finite values
+// in the same places. Parameters are matched by name (dce may drop some).
+static void expectSameValues(const Function &reference, const Function &optimised, const std::string &label,
+                             double tolerance, unsigned samples, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Interpreter<double> a(reference), b(optimised);
+  unsigned mismatches = 0;
+  for (unsigned s = 0; s < samples; ++s) {
+    Vec3d wi = randomDirection(rng), wo = randomDirection(rng);
+    std::vector<Vec3d> params = randomParams(reference, rng), reduced;
+    for (const Parameter &p : optimised.params)
+      reduced.push_back(params.at(size_t(reference.findParam(p.name))));
+    Vec3d x = a.evaluate(wi, wo, params), y = b.evaluate(wi, wo, reduced);
+    for (int k = 0; k < 3; ++k) {
+      bool same = std::isfinite(x[k]) ? std::isfinite(y[k]) && relativelyClose(y[k], x[k], tolerance)
+                                      : !std::isfinite(y[k]);
+      if (!same && mismatches++ < 3) {
+        INFO(label << ": wi " << wi[0] << " " << wi[1] << " " << wi[2] << " wo " << wo[0] << " " << wo[1] << " "
+                   << wo[2] << " channel " << k << ": " << x[k] << " became " << y[k]);
+        CHECK(same);
+      }
+    }
+  }
+  INFO(label);
+  CHECK(mismatches == 0);
+}
+
+static std::unique_ptr<Function> optimised(const std::string &path, const std::string &pipeline, unsigned level,
+                                           const PassOptions &options = {}) {
+  Compiled c = compile(readFile(path), path);
+  REQUIRE(c.function);
+  PassManager pm;
+  pm.setPassOptions(options);
+  pm.addOptimizationLevel(level);
+  if (!pipeline.empty())
+    REQUIRE(pm.addPipeline(pipeline).empty());
+  PassRunOptions run;
+  run.verifyEach = true;
+  REQUIRE(pm.run(*c.function, run).empty());
+  return std::move(c.function);
+}
+
+TEST_CASE("pipelines: every pass and -O level preserves the value on every example", "[passes][differential]") {
+  std::vector<std::string> pipelines;
   for (const PassInfo &p : registeredPasses())
-    if (std::find(pipelines.begin(), pipelines.end(), std::string(p.name)) == pipelines.end())
-      pipelines.push_back(std::string(p.name));
+    pipelines.push_back(std::string(p.name));
+  pipelines.push_back("constfold,instsimplify,cse,dce");
+  uint64_t seed = 20261214;
   for (const std::string &path : exampleFiles()) {
     Compiled reference = compile(readFile(path), path);
     REQUIRE(reference.function);
-    std::vector<std::pair<Vec3d, Vec3d>> inputs;
-    for (int i = 0; i < 200; ++i)
-      inputs.push_back({direction(), direction()});
-    auto check = [&](const Function &optimised, const std::string &label) {
-      INFO(path << " " << label);
-      Interpreter<double> a(*reference.function), b(optimised);
-      auto params = defaultParamValues(*reference.function);
-      for (auto &[wi, wo] : inputs) {
-        Vec3d x = a.evaluate(wi, wo, params), y = b.evaluate(wi, wo, params);
-        for (int k = 0; k < 3; ++k) {
-          if (std::isnan(x[k])) {
-            CHECK(std::isnan(y[k]));
-            continue;
-          }
-          CHECK(relativelyClose(y[k], x[k], 1e-12));
-        }
-      }
-    };
-    for (const std::string &pipeline : pipelines) {
-      Compiled c = compile(readFile(path), path);
-      runPipeline(*c.function, pipeline);
-      check(*c.function, pipeline);
-    }
+    for (const std::string &pipeline : pipelines)
+      expectSameValues(*reference.function, *optimised(path, pipeline, 0), path + " -passes=" + pipeline, 1e-12,
+                       2000, ++seed);
     for (unsigned level = 1; level <= 3; ++level) {
-      Compiled c = compile(readFile(path), path);
-      PassManager pm;
-      pm.addOptimizationLevel(level);
-      REQUIRE(pm.run(*c.function).empty());
-      check(*c.function, "-O" + std::to_string(level));
-      CHECK(c.function->body.size() <= reference.function->body.size());
+      auto f = optimised(path, "", level);
+      expectSameValues(*reference.function, *f, path + " -O" + std::to_string(level), 1e-12, 2000, ++seed);
+      CHECK(f->body.size() <= reference.function->body.size());
     }
   }
+}
+
+TEST_CASE("pipelines: running a pipeline twice changes nothing the second time", "[passes][idempotence]") {
+  for (const std::string &path : exampleFiles()) {
+    for (unsigned level = 1; level <= 3; ++level) {
+      INFO(path << " -O" << level);
+      auto f = optimised(path, "", level);
+      std::string once = printFunction(*f);
+      PassManager again;
+      again.addOptimizationLevel(level);
+      REQUIRE(again.run(*f).empty());
+      CHECK(printFunction(*f) == once);
+    }
+  }
+}
+
+TEST_CASE("pipelines: the paper's Blinn-Phong at -O2 has no repeated dot and no dead value", "[passes]") {
+  auto f = optimised(BRDF_SOURCE_DIR "/examples/paper/blinn-phong-params.brdf", "", 2);
+  std::set<std::pair<const Instruction *, const Instruction *>> dots;
+  std::map<const Instruction *, unsigned> uses;
+  for (const auto &inst : f->body) {
+    if (inst->op == Opcode::Dot)
+      CHECK(dots.insert(std::minmax(inst->operands[0], inst->operands[1])).second);
+    for (unsigned k = 0; k < inst->numOperands; ++k)
+      ++uses[inst->operands[k]];
+  }
+  ++uses[f->result];
+  for (const auto &inst : f->body)
+    CHECK(uses[inst.get()] > 0);
+}
+
+static std::unique_ptr<Function> run(const std::string &source, const std::string &pipeline,
+                                     const PassOptions &options = {}) {
+  Compiled c = compile(source);
+  REQUIRE(c.function);
+  PassManager pm;
+  pm.setPassOptions(options);
+  REQUIRE(pm.addPipeline(pipeline).empty());
+  PassRunOptions o;
+  o.verifyEach = true;
+  REQUIRE(pm.run(*c.function, o).empty());
+  return std::move(c.function);
+}
+
+TEST_CASE("instsimplify: identities exact in IEEE arithmetic", "[passes][instsimplify]") {
+  const std::string cleanup = "instsimplify,cse,dce";
+  CHECK(countOp(*run("dot(N, I) * 1 + 0\n", cleanup), Opcode::Mul) == 0);
+  CHECK(countOp(*run("dot(N, I) * 1 + 0\n", cleanup), Opcode::Add) == 0);
+  CHECK(countOp(*run("-(-dot(N, I))\n", cleanup), Opcode::Neg) == 0);
+  CHECK(countOp(*run("max(dot(N, I), dot(N, I))\n", "cse," + cleanup), Opcode::Max) == 0);
+  CHECK(countOp(*run("x = dot(N, I)\nx / 4\n", cleanup), Opcode::Div) == 0); // 1/4 is exact
+  CHECK(countOp(*run("x = dot(N, I)\nx / 3\n", cleanup), Opcode::Div) == 1); // 1/3 is not
+  CHECK(countOp(*run("x = dot(N, I)\nx / 0\n", cleanup), Opcode::Div) == 1);
+}
+
+TEST_CASE("instsimplify: x * 0 only where x is provably finite", "[passes][instsimplify]") {
+  // N.I is in [-1, 1]; N.H is NaN when I = -O, so its product with 0 stays.
+  CHECK(countOp(*run("dot(N, I) * 0 + 1\n", "instsimplify,dce"), Opcode::Dot) == 0);
+  CHECK(countOp(*run("dot(N, H) * 0 + 1\n", "instsimplify,dce"), Opcode::Dot) == 1);
+  CHECK(countOp(*run("param k = 2 in [0, 10]\nk * 0 + 1\n", "instsimplify,dce"), Opcode::Param) == 0);
+  CHECK(countOp(*run("param k = 2\nk * 0 + 1\n", "instsimplify,dce"), Opcode::Param) == 1); // no range: could be inf
+  CHECK(countOp(*run("(1 / dot(N, I)) * 0\n", "instsimplify,dce"), Opcode::Div) == 1);
+}
+
+TEST_CASE("instsimplify: builtin and frame identities", "[passes][instsimplify]") {
+  auto f = run("dot(N, N) + dot(I, I) + length(O) + dot(N, T) + dot(B, N) + dot(T, B)\n", "instsimplify,constfold,dce");
+  REQUIRE(f->result->op == Opcode::Const);
+  CHECK(f->result->constant[0] == 3);
+  CHECK(countOp(*run("dot(H, H)\n", "instsimplify"), Opcode::Dot) == 1); // NaN at I = -O stays NaN
+  auto r = run("dot(N, R)\n", "instsimplify,cse,dce");
+  CHECK(r->usedBuiltins() == std::vector<Builtin>{Builtin::I, Builtin::N});
+  Vec3d wi = unitVector(40, 10);
+  CHECK(relativelyClose(evaluateAt(*r, wi, {0, 0, 1})[0], wi[2], 1e-15));
+}
+
+TEST_CASE("instsimplify: sqrt(x * x) becomes abs(x) only under fast math", "[passes][instsimplify]") {
+  const std::string source = "x = dot(N, I) - 2\nsqrt(x * x)\n";
+  CHECK(countOp(*run(source, "instsimplify,dce"), Opcode::Sqrt) == 1);
+  PassOptions fast;
+  fast.fastMath = true;
+  auto f = run(source, "instsimplify,dce", fast);
+  CHECK(countOp(*f, Opcode::Sqrt) == 0);
+  CHECK(countOp(*f, Opcode::Abs) == 1);
+}
+
+TEST_CASE("dce: removes parameters nothing reads", "[passes][dce]") {
+  auto f = run("param unused = 3\nparam k = 2\nparam gone = 1\nx = gone * 2\nk * dot(N, I)\n", "dce");
+  REQUIRE(f->params.size() == 1);
+  CHECK(f->params[0].name == "k");
+  CHECK(evaluateAt(*f, {0, 0, 1}, {0, 0, 1})[0] == 2);
+}
+
+TEST_CASE("fresnel-inline: Schlick as three products", "[passes][fresnel]") {
+  auto f = run("param f0: color = rgb(0.9, 0.6, 0.3)\nfresnel(f0, dot(O, H))\n", "fresnel-inline");
+  CHECK(countOp(*f, Opcode::Fresnel) == 0);
+  CHECK(countOp(*f, Opcode::Pow) == 0);
+  CHECK(countOp(*f, Opcode::Mul) == 4); // m*m, m2*m2, m4*m, (1 - f0) * m5
+  Compiled reference = compile("param f0: color = rgb(0.9, 0.6, 0.3)\nfresnel(f0, dot(O, H))\n");
+  expectSameValues(*reference.function, *f, "schlick", 1e-12, 2000, 7);
+}
+
+// Cook & Torrance (1982) Eq. 8, written out independently of the pass.
+static double dielectricFresnel(double f0, double c) {
+  double eta = (1 + std::sqrt(f0)) / (1 - std::sqrt(f0));
+  double g = std::sqrt(eta * eta + c * c - 1);
+  double a = (g - c) / (g + c), b = (c * (g + c) - 1) / (c * (g - c) + 1);
+  return 0.5 * a * a * (1 + b * b);
+}
+
+TEST_CASE("fresnel-inline: --fresnel=exact is the dielectric Fresnel reflectance", "[passes][fresnel]") {
+  PassOptions exact;
+  exact.fresnel = FresnelExpansion::Exact;
+  for (double f0 : {0.02, 0.04, 0.5, 0.9}) {
+    auto f = run("fresnel(" + std::to_string(f0) + ", dot(O, H))\n", "fresnel-inline", exact);
+    CHECK(countOp(*f, Opcode::Fresnel) == 0);
+    double parsed = std::stod(std::to_string(f0));
+    for (double theta : {0.0, 30.0, 60.0, 85.0, 89.9}) {
+      Vec3d wi = unitVector(theta, 0), wo = unitVector(theta, 180); // H = N, O.H = cos theta
+      double c = std::cos(theta * M_PI / 180);
+      CHECK(relativelyClose(evaluateAt(*f, wi, wo)[0], dielectricFresnel(parsed, c), 1e-12));
+    }
+    // At normal incidence it is f0 itself.
+    CHECK(relativelyClose(evaluateAt(*f, {0, 0, 1}, {0, 0, 1})[0], parsed, 1e-12));
+  }
+}
+
+TEST_CASE("fresnel-inline: --fresnel=sg stays within its documented bound of Schlick", "[passes][fresnel]") {
+  PassOptions sg;
+  sg.fresnel = FresnelExpansion::SphericalGaussian;
+  auto f = run("fresnel(0, dot(O, H))\n", "fresnel-inline", sg); // f0 = 0: the weight alone
+  double worst = 0;
+  for (int i = 0; i <= 10000; ++i) {
+    double theta = 90.0 * i / 10000;
+    Vec3d wi = unitVector(theta, 0), wo = unitVector(theta, 180);
+    double c = std::cos(theta * M_PI / 180);
+    worst = std::max(worst, std::fabs(evaluateAt(*f, wi, wo)[0] - std::pow(1 - c, 5)));
+  }
+  // docs/passes.md: |sg - (1 - c)^5| <= 0.0038 for c in [0, 1] (measured
+  // 0.00377), so |F_sg - F_schlick| <= 0.0038 (1 - f0).
+  CHECK(worst <= 0.0038);
+  CHECK(worst > 0.001); // it is an approximation: the bound is not vacuous
+}
+
+TEST_CASE("pow-reduce: the addition chains are valid and shortest", "[passes][pow]") {
+  // OEIS A003313: the length of the shortest addition chain for n.
+  const unsigned shortest[33] = {0, 0, 1, 2, 2, 3, 3, 4, 3, 4, 4, 5, 4, 5, 5, 5, 4,
+                                 5, 5, 6, 5, 6, 6, 6, 5, 6, 6, 6, 6, 7, 6, 7, 5};
+  for (unsigned n = 1; n <= 32; ++n) {
+    INFO("n = " << n);
+    auto f = run("pow(dot(N, I) + 2, " + std::to_string(n) + ")\n", "pow-reduce,dce");
+    CHECK(countOp(*f, Opcode::Pow) == 0);
+    CHECK(countOp(*f, Opcode::Mul) == shortest[n]);
+    double x = unitVector(33, 0)[2] + 2;
+    CHECK(relativelyClose(evaluateAt(*f, unitVector(33, 0), {0, 0, 1})[0], std::pow(x, n), 1e-14));
+  }
+}
+
+TEST_CASE("pow-reduce: negative, half and trivial exponents; vec3; exp(log(x))", "[passes][pow]") {
+  // -3 is neg(3) until constfold folds it.
+  auto inverse = run("pow(dot(N, I), -3)\n", "constfold,pow-reduce,dce");
+  CHECK(countOp(*inverse, Opcode::Pow) == 0);
+  CHECK(countOp(*inverse, Opcode::Div) == 1);
+  CHECK(countOp(*run("pow(dot(N, I), 0.5)\n", "pow-reduce,dce"), Opcode::Sqrt) == 1);
+  CHECK(countOp(*run("pow(dot(N, I), -0.5)\n", "constfold,pow-reduce,dce"), Opcode::InverseSqrt) == 1);
+  CHECK(run("pow(dot(N, H), 0)\n", "pow-reduce,dce")->result->op == Opcode::Const);
+  CHECK(countOp(*run("pow(dot(N, I), 1)\n", "pow-reduce,dce"), Opcode::Pow) == 0);
+  CHECK(countOp(*run("pow(dot(N, I), 2.5)\n", "pow-reduce,dce"), Opcode::Pow) == 1);
+  CHECK(countOp(*run("pow(dot(N, I), 33)\n", "pow-reduce,dce"), Opcode::Pow) == 1);
+  CHECK(countOp(*run("param c = 3\npow(dot(N, I), c)\n", "pow-reduce,dce"), Opcode::Pow) == 1);
+  auto v = run("param kd: color = rgb(0.5, 0.25, 2)\npow(kd, 3)\n", "pow-reduce,dce");
+  CHECK(countOp(*v, Opcode::Pow) == 0);
+  CHECK(evaluateAt(*v, {0, 0, 1}, {0, 0, 1}) == Vec3d{0.125, 0.015625, 8});
+  auto el = run("exp(log(dot(N, I))) + exp2(log2(dot(N, O)))\n", "pow-reduce,dce");
+  CHECK(countOp(*el, Opcode::Exp) + countOp(*el, Opcode::Log) + countOp(*el, Opcode::Exp2) == 0);
+  // A negative base to an integer power: the real value, as the interpreter gives.
+  auto neg = run("pow(dot(N, I) - 2, 3)\n", "pow-reduce,dce");
+  CHECK(relativelyClose(evaluateAt(*neg, {0, 0, 1}, {0, 0, 1})[0], -1, 1e-15));
 }

@@ -1,0 +1,64 @@
+#include "brdf/Rewriter.h"
+
+namespace brdf {
+
+bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
+  std::unordered_map<Instruction *, Instruction *> replacement;
+  std::vector<std::unique_ptr<Instruction>> old = std::move(f_.body);
+  body_.clear();
+  body_.reserve(old.size());
+  changed_ = false;
+  auto resolve = [&](Instruction *x) {
+    auto it = replacement.find(x);
+    return it == replacement.end() ? x : it->second;
+  };
+  for (auto &inst : old) {
+    for (unsigned k = 0; k < inst->numOperands; ++k)
+      inst->operands[k] = resolve(inst->operands[k]);
+    loc_ = inst->loc;
+    Instruction *current = inst.get();
+    // Created instructions go in before the visited one, which keeps the
+    // list in definition order.
+    Instruction *with = visit(*current);
+    body_.push_back(std::move(inst));
+    if (with && with != current) {
+      replacement[current] = with;
+      if (with->name.empty())
+        with->name = current->name;
+      changed_ = true;
+    }
+  }
+  f_.body = std::move(body_);
+  f_.result = resolve(f_.result);
+  if (changed_)
+    f_.removeDeadInstructions();
+  return changed_;
+}
+
+Instruction *Rewriter::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
+  auto inst = std::make_unique<Instruction>(op, type);
+  for (Instruction *o : operands)
+    inst->operands[inst->numOperands++] = o;
+  inst->loc = loc_;
+  body_.push_back(std::move(inst));
+  changed_ = true;
+  return body_.back().get();
+}
+
+Instruction *Rewriter::constFloat(double value) {
+  Instruction *c = create(Opcode::Const, Type::Float, {});
+  c->constant = {value, value, value};
+  return c;
+}
+
+Instruction *Rewriter::constVec3(double x, double y, double z) {
+  Instruction *c = create(Opcode::Const, Type::Vec3, {});
+  c->constant = {x, y, z};
+  return c;
+}
+
+Instruction *Rewriter::broadcast(Instruction *x, Type like) {
+  return like == Type::Vec3 && x->type == Type::Float ? create(Opcode::Splat, Type::Vec3, {x}) : x;
+}
+
+} // namespace brdf
