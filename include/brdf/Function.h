@@ -48,6 +48,7 @@ public:
 class Function {
 public:
   std::string name;        // from @name or the file stem
+  std::string sourceFile;  // the source's file name (no directory), for generated headers
   bool cosineIncluded = false; // @cosine: the formula already holds max(0, N.I)
   std::vector<Parameter> params;
   // In definition order: every operand appears before its users.

@@ -40,6 +40,10 @@ LoadedModule loadModule(const std::string &path, std::ostream &errors) {
     options.defaultName = fileStem(path);
     m.function = compileSource(*m.source, diags, options);
   }
+  if (m.function && m.function->sourceFile.empty()) {
+    size_t slash = path.find_last_of('/');
+    m.function->sourceFile = path == "-" ? "<stdin>" : path.substr(slash == std::string::npos ? 0 : slash + 1);
+  }
   diags.print(errors);
   if (diags.hasErrors()) {
     m.function.reset();

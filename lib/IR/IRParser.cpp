@@ -234,6 +234,13 @@ private:
       return error("expected the BRDF's name as a string"), false;
     f_->name = tok_.text;
     advance();
+    if (isIdent("source")) {
+      advance();
+      if (tok_.kind != Tok::String)
+        return error("expected the source file's name as a string after 'source'"), false;
+      f_->sourceFile = tok_.text;
+      advance();
+    }
     if (isIdent("cosine")) {
       f_->cosineIncluded = true;
       advance();

@@ -60,7 +60,8 @@ std::string printFunction(const Function &f) {
     return it == indexOf.end() ? std::string("%<undefined>") : "%" + names[it->second];
   };
 
-  std::string out = "brdf " + quoted(f.name) + (f.cosineIncluded ? " cosine" : "") + " {\n";
+  std::string out = "brdf " + quoted(f.name) + (f.sourceFile.empty() ? "" : " source " + quoted(f.sourceFile)) +
+                    (f.cosineIncluded ? " cosine" : "") + " {\n";
   for (const Parameter &p : f.params) {
     out += "  param @" + p.name + ": " + paramKindName(p.kind) + " = ";
     if (p.kind == ParamKind::Color)

@@ -96,10 +96,48 @@ std::string CLikeEmitter::boolToFloat(const std::string &condition) const {
 
 std::string CLikeEmitter::builtinReference(Builtin b) const { return std::string(1, builtinName(b)); }
 
-std::string CLikeEmitter::functionName(Opcode op) const { return std::string(opcodeName(op)); }
+std::string CLikeEmitter::lineComment(SourceLocation loc) const {
+  return loc.valid() ? "  // line " + std::to_string(loc.line) : "";
+}
 
-std::optional<std::string> CLikeEmitter::specialForm(Opcode, const std::vector<std::string> &) const {
-  return std::nullopt;
+std::vector<std::string> CLikeEmitter::assignParamNames(const Function &f) {
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (const Parameter &p : f.params) {
+    std::string name = legalIdentifier(p.name);
+    while (used.count(name) || taken_.count(name))
+      name += "_";
+    used.insert(name);
+    names.push_back(name);
+  }
+  for (const std::string &n : names)
+    reserveName(n);
+  paramNames_ = names;
+  return names;
+}
+
+std::string CLikeEmitter::builtinArguments(const Function &f) {
+  std::string out;
+  for (Builtin b : f.usedBuiltins())
+    out += (out.empty() ? "" : ", ") + std::string(1, builtinName(b));
+  return out;
+}
+
+std::string CLikeEmitter::emitFunction(const Function &f, const std::string &entry) {
+  reserveName(entry);
+  std::string body = emitBody(f, "  ");
+  std::string out;
+  bool fresnel[2] = {false, false};
+  for (const auto &inst : f.body)
+    if (inst->op == Opcode::Fresnel)
+      fresnel[inst->type == Type::Vec3] = true;
+  for (int t = 0; t < 2; ++t)
+    if (fresnel[t])
+      out += fresnelHelper(t ? Type::Vec3 : Type::Float) + "\n";
+  std::string params;
+  for (Builtin b : f.usedBuiltins())
+    params += (params.empty() ? "" : ", ") + typeName(Type::Vec3) + " " + builtinName(b);
+  return out + typeName(Type::Vec3) + " " + entry + "(" + params + ") {\n" + body + "}\n";
 }
 
 std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
@@ -109,7 +147,7 @@ std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const st
 std::string CLikeEmitter::fresnelHelper(Type t) const {
   std::string T = typeName(t), F = typeName(Type::Float), one = floatLiteral(1);
   // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
-  return T + " " + fresnelHelperName() + "(" + T + " f0, " + F + " c) {\n" +
+  return T + " brdf_fresnel(" + T + " f0, " + F + " c) {\n" +
          "  " + F + " m = " + one + " - c;\n" +
          "  " + F + " m2 = m * m;\n" +
          "  return f0 + (" + one + " - f0) * (m2 * m2 * m);\n}\n";
@@ -170,8 +208,6 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
     return {conditionOperand(inst->operands[0], LogicalOr) + " ? " + operand(inst->operands[1], Conditional + 1) + " : " +
                 operand(inst->operands[2], Conditional),
             Conditional};
-  case Opcode::Fresnel:
-    return {fresnelHelperName() + "(" + arg(0) + ", " + arg(1) + ")", Primary};
   default:
     break;
   }
@@ -206,12 +242,7 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)
     args.push_back(arg(k));
-  if (auto special = specialForm(inst->op, args))
-    return {*special, Primary};
-  std::string call = functionName(inst->op) + "(";
-  for (size_t k = 0; k < args.size(); ++k)
-    call += (k ? ", " : "") + args[k];
-  return {call + ")", Primary};
+  return {spellOperation(inst->op, syntax_, args), Primary};
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
@@ -260,7 +291,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
     }
     localNames.insert(name);
     locals_[inst] = name;
-    out += indent + declareLocal(inst->type, name, value) + "\n";
+    out += indent + declareLocal(inst->type, name, value) + lineComment(inst->loc) + "\n";
   }
   if (f.result) {
     std::string value = print(f.result).text;

@@ -4,6 +4,7 @@
 // that is reused, that the source named, or that would nest too deeply.
 // A target overrides only the hooks where its syntax differs.
 #pragma once
+#include "OperationTable.h"
 #include "brdf/Function.h"
 #include <optional>
 #include <set>
@@ -15,10 +16,14 @@ namespace brdf {
 
 class CLikeEmitter {
 public:
+  explicit CLikeEmitter(TargetSyntax syntax) : syntax_(syntax) {}
   virtual ~CLikeEmitter() = default;
 
-  // Names for parameters and builtins are fixed before the body is printed.
-  void setParamNames(std::vector<std::string> names) { paramNames_ = std::move(names); }
+  // Gives each parameter a legal, unique identifier in this target (its own
+  // name unless that is reserved), reserves it, and returns them in order.
+  std::vector<std::string> assignParamNames(const Function &f);
+  // How the body refers to parameter i (defaults to the names above).
+  void setParamReferences(std::vector<std::string> references) { paramNames_ = std::move(references); }
   // Locals must not take these names (uniforms, interface, keywords).
   void reserveName(const std::string &name) { taken_.insert(name); }
 
@@ -26,9 +31,14 @@ public:
   // with "return ...;" of a vec3.
   std::string emitBody(const Function &f, const std::string &indent);
 
+  // The shading-language form of the BRDF: a brdf_fresnel helper per type
+  // that the function uses, then `VEC3 entry(VEC3 I, ...)` taking the
+  // builtins it reads in the order I, O, N, H, R, T, B.
+  std::string emitFunction(const Function &f, const std::string &entry);
+  // "I, N, H": the arguments a caller passes to emitFunction's function.
+  static std::string builtinArguments(const Function &f);
   // A helper implementing Schlick's fresnel(f0, c) for f0 of type `t`.
   std::string fresnelHelper(Type t) const;
-  static std::string fresnelHelperName() { return "brdf_fresnel"; }
 
   // The identifier rules of this target: a legal, non-reserved name.
   std::string legalIdentifier(const std::string &hint) const;
@@ -52,14 +62,11 @@ protected:
   virtual std::string component(const std::string &vector, unsigned k) const;
   virtual std::string boolToFloat(const std::string &condition) const;
   virtual std::string builtinReference(Builtin b) const;
-  // The call a target uses for an opcode, when it is a plain call
-  // ("pow", "atan" for atan2 in GLSL...).
-  virtual std::string functionName(Opcode op) const;
-  // An opcode that is not a plain call in this target (saturate in GLSL).
-  virtual std::optional<std::string> specialForm(Opcode op, const std::vector<std::string> &args) const;
   // Whether `float op vec3` works as is for + - * / (so splats vanish).
   virtual bool scalarsBroadcastInArithmetic() const { return true; }
   virtual std::string declareLocal(Type t, const std::string &name, const std::string &value) const;
+  // Appended to a local's declaration: where in the source it comes from.
+  virtual std::string lineComment(SourceLocation loc) const;
 
 private:
   Expr print(const Instruction *inst) const;
@@ -68,6 +75,7 @@ private:
   std::string conditionOperand(const Instruction *inst, int minimumPrecedence) const;
   std::string operand(const Instruction *inst, int minimumPrecedence) const;
 
+  TargetSyntax syntax_;
   std::vector<std::string> paramNames_;
   std::set<std::string> taken_;
   std::unordered_map<const Instruction *, std::string> locals_;

@@ -3,7 +3,9 @@
 find_package(nlohmann_json REQUIRED)
 add_library(BRDFTargetCommon STATIC
   CLikeEmitter.cpp
+  OperationTable.cpp
   Reflection.cpp
-  ShaderInterface.cpp)
+  ShaderInterface.cpp
+  TargetSupport.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR nlohmann_json::nlohmann_json)

@@ -1,69 +1,22 @@
-// GLSL backend: the seed paper's vertex + fragment shader pair (GLSL 3.30
-// core by default), the bare BRDF function, and reflection JSON. The
-// renderer-facing interface (attributes, uniforms, varyings) is fixed and
-// documented in docs/targets/glsl.md, so one renderer drives any BRDF.
-#include "CLikeEmitter.h"
+// GLSL backend: the seed paper's vertex + fragment shader pair, the bare
+// BRDF function, and reflection JSON. Profiles: 330 (default) and 450 core,
+// and es300 (GLSL ES 3.00: precision qualifiers, no uniform initialisers).
+// The renderer-facing interface is fixed and documented in
+// docs/targets/glsl.md, so one renderer drives any BRDF.
+#include "GlslEmitter.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
-#include "brdf/Target.h"
+#include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
-#include "brdf/Version.h"
+#include "brdf/Target.h"
 #include <algorithm>
-#include <cmath>
-#include <set>
 
 namespace brdf {
 namespace {
 
-const std::set<std::string> &glslReservedWords() {
-  static const std::set<std::string> words = {
-      "attribute", "const", "uniform", "varying", "layout", "centroid", "flat", "smooth", "noperspective",
-      "patch", "sample", "break", "continue", "do", "for", "while", "switch", "case", "default", "if", "else",
-      "subroutine", "in", "out", "inout", "float", "double", "int", "void", "bool", "true", "false",
-      "invariant", "precise", "discard", "return", "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4",
-      "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3",
-      "dvec4", "uint", "uvec2", "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "struct",
-      "common", "partition", "active", "asm", "class", "union", "enum", "typedef", "template", "this",
-      "resource", "goto", "inline", "noinline", "public", "static", "extern", "external", "interface",
-      "long", "short", "half", "fixed", "unsigned", "superp", "input", "output", "hvec2", "hvec3",
-      "hvec4", "fvec2", "fvec3", "fvec4", "filter", "sizeof", "cast", "namespace", "using", "main",
-      "texture", "buffer", "shared", "coherent", "volatile", "restrict", "readonly", "writeonly",
-      "atomic_uint", "sampler2D", "sampler3D", "samplerCube", "distance", "refract", "faceforward",
-      "radians", "degrees", "sinh", "cosh", "tanh", "mod", "modf", "trunc", "round", "isnan", "isinf",
-      "I", "O", "N", "H", "R", "T", "B"};
-  return words;
-}
-
-class GlslEmitter final : public CLikeEmitter {
-protected:
-  std::string typeName(Type t) const override { return t == Type::Float ? "float" : "vec3"; }
-  bool isReserved(const std::string &name) const override { return glslReservedWords().count(name) != 0; }
-  std::string floatLiteral(double value) const override {
-    // GLSL has no literal for infinity or NaN; their bit patterns do.
-    if (std::isinf(value))
-      return std::string(value < 0 ? "-" : "") + "uintBitsToFloat(0x7F800000u)";
-    if (std::isnan(value))
-      return "uintBitsToFloat(0x7FC00000u)";
-    return CLikeEmitter::floatLiteral(value);
-  }
-  std::string functionName(Opcode op) const override {
-    if (op == Opcode::Atan2)
-      return "atan"; // GLSL's two-argument atan(y, x)
-    return CLikeEmitter::functionName(op);
-  }
-  std::optional<std::string> specialForm(Opcode op, const std::vector<std::string> &args) const override {
-    if (op == Opcode::Saturate)
-      return "clamp(" + args[0] + ", " + floatLiteral(0) + ", " + floatLiteral(1) + ")";
-    return std::nullopt;
-  }
-};
-
-struct Generated {
-  std::vector<std::string> uniformNames;
-  std::string entryPoint;
-  std::string uniforms;  // parameter declarations
-  std::string function;  // helpers and the BRDF function
-  std::string signatureArguments; // "I, N, H"
+struct Profile {
+  std::string version;
+  bool es = false;
 };
 
 class GlslTarget final : public Target {
@@ -71,88 +24,62 @@ public:
   std::string_view name() const override { return "glsl"; }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
-    std::string version;
+    Profile profile;
     if (options.profile.empty() || options.profile == "330")
-      version = "#version 330 core";
+      profile.version = "#version 330 core";
     else if (options.profile == "450")
-      version = "#version 450 core";
+      profile.version = "#version 450 core";
+    else if (options.profile == "es300")
+      profile = {"#version 300 es", true};
     else {
-      error = "unknown GLSL profile '" + options.profile + "'; the profiles are 330 (the default) and 450";
+      error = "unknown GLSL profile '" + options.profile + "'; the profiles are 330 (the default), 450 and es300";
       return "";
     }
-    Generated g = generate(f);
+    GlslEmitter emitter;
+    std::vector<std::string> names = emitter.assignParamNames(f);
+    std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
+    std::string uniforms = parameterUniforms(f, names, profile.es);
+    std::string function = emitter.emitFunction(f, entry);
     switch (options.emit) {
     case EmitKind::Reflection: {
-      auto j = reflect(f, "glsl", g.entryPoint, g.uniformNames);
+      auto j = reflect(f, "glsl", entry, names);
       j["interface"] = interfaceJson(f);
       return j.dump(2) + "\n";
     }
     case EmitKind::Function:
-      return header(f, "the BRDF function and its parameter uniforms, to embed in a shader") + g.uniforms + "\n" +
-             g.function;
+      return generatedHeader(f, "the BRDF function and its parameter uniforms, to embed in a shader") +
+             "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
     case EmitKind::Shader:
       break;
     }
-    return options.stage == ShaderStage::Vertex ? vertexShader(f, version) : fragmentShader(f, version, g);
+    if (options.stage == ShaderStage::Vertex)
+      return vertexShader(f, profile);
+    return fragmentShader(f, profile, uniforms, function, entry);
   }
 
 private:
-  static std::string header(const Function &f, const std::string &what) {
-    return "// Generated by brdf-emit " + std::string(kVersion) + " from the BRDF \"" + sanitized(f.name) + "\": " +
-           what + ".\n// Interface: docs/targets/glsl.md\n";
-  }
-  static std::string sanitized(const std::string &s) {
-    std::string out;
-    for (char c : s)
-      out += (c >= 0x20 && c < 0x7f && c != '\\') ? c : '?';
-    return out;
+  static std::string precision(const Profile &profile) {
+    return profile.es ? "precision highp float;\n" : "";
   }
 
-  Generated generate(const Function &f) const {
-    GlslEmitter emitter;
-    Generated g;
-    g.entryPoint = "brdf_" + snakeCaseIdentifier(f.name);
-    emitter.reserveName(g.entryPoint);
-    std::set<std::string> used;
-    for (const Parameter &p : f.params) {
-      std::string name = emitter.legalIdentifier(p.name);
-      while (used.count(name))
-        name += "_";
-      used.insert(name);
-      g.uniformNames.push_back(name);
-      emitter.reserveName(name);
+  // ES has no uniform initialisers: the default is in the comment and the
+  // reflection, and the engine sets it.
+  static std::string parameterUniforms(const Function &f, const std::vector<std::string> &names, bool es) {
+    std::string out;
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
       std::string value = p.kind == ParamKind::Color
                               ? "vec3(" + formatFloatLiteral(p.defaultValue[0]) + ", " +
                                     formatFloatLiteral(p.defaultValue[1]) + ", " +
                                     formatFloatLiteral(p.defaultValue[2]) + ")"
                               : formatFloatLiteral(p.defaultValue[0]);
-      std::string comment = p.kind == ParamKind::Color ? "colour" : p.kind == ParamKind::Bool ? "bool, 1 or 0" : "";
-      if (p.range)
-        comment += (comment.empty() ? "" : ", ") + std::string("range [") + formatShortest(p.range->first) + ", " +
-                   formatShortest(p.range->second) + "]";
-      if (p.implicit)
-        comment += (comment.empty() ? "" : ", ") + std::string("implicit");
-      if (name != p.name)
-        comment += (comment.empty() ? "" : ", ") + std::string("parameter '") + p.name + "'";
-      g.uniforms += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + name + " = " + value +
-                    ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
+      std::string comment = describeParameter(p, names[i]);
+      if (es)
+        comment = "default " + value + (comment.empty() ? "" : ", ") + comment;
+      out += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] +
+             (es ? "" : " = " + value) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
     }
-    emitter.setParamNames(g.uniformNames);
-    std::string body = emitter.emitBody(f, "  ");
-    bool fresnel[2] = {false, false};
-    for (const auto &inst : f.body)
-      if (inst->op == Opcode::Fresnel)
-        fresnel[inst->type == Type::Vec3] = true;
-    for (int t = 0; t < 2; ++t)
-      if (fresnel[t])
-        g.function += emitter.fresnelHelper(t ? Type::Vec3 : Type::Float) + "\n";
-    std::string params;
-    for (Builtin b : f.usedBuiltins()) {
-      params += (params.empty() ? "" : ", ") + std::string("vec3 ") + builtinName(b);
-      g.signatureArguments += (g.signatureArguments.empty() ? "" : ", ") + std::string(1, builtinName(b));
-    }
-    g.function += "vec3 " + g.entryPoint + "(" + params + ") {\n" + body + "}\n";
-    return g;
+    return out;
   }
 
   static nlohmann::ordered_json interfaceJson(const Function &f) {
@@ -178,10 +105,11 @@ private:
     return j;
   }
 
-  static std::string vertexShader(const Function &f, const std::string &version) {
+  static std::string vertexShader(const Function &f, const Profile &profile) {
     ShaderInterface s = ShaderInterface::forFunction(f);
     bool normal = s.normal || s.tangentFrame;
-    std::string out = version + "\n" + header(f, "vertex shader") + "\n";
+    std::string out = profile.version + "\n" + generatedHeader(f, "vertex shader") +
+                      "// Interface: docs/targets/glsl.md\n" + precision(profile) + "\n";
     out += "layout(location = 0) in vec3 brdf_Position;\n";
     if (normal)
       out += "layout(location = 1) in vec3 brdf_Normal;\n";
@@ -212,23 +140,26 @@ private:
     return out;
   }
 
-  static std::string fragmentShader(const Function &f, const std::string &version, const Generated &g) {
+  static std::string fragmentShader(const Function &f, const Profile &profile, const std::string &uniforms,
+                                    const std::string &function, const std::string &entry) {
     ShaderInterface s = ShaderInterface::forFunction(f);
-    std::string out = version + "\n" + header(f, "fragment shader") + "\n";
-    if (!g.uniforms.empty())
-      out += "// Parameters\n" + g.uniforms + "\n";
+    std::string out = profile.version + "\n" + generatedHeader(f, "fragment shader") +
+                      "// Interface: docs/targets/glsl.md\n" + precision(profile) + "\n";
+    if (!uniforms.empty())
+      out += "// Parameters\n" + uniforms + "\n";
     if (s.usesLightDirection)
       out += "uniform vec3 brdf_LightPosition;   // world space\n";
     if (s.usesViewDirection)
       out += "uniform vec3 brdf_CameraPosition;  // world space\n";
-    out += "uniform vec3 brdf_LightIntensity = vec3(1.0);\n\n";
+    out += profile.es ? "uniform vec3 brdf_LightIntensity;  // set it: ES has no initialisers\n\n"
+                      : "uniform vec3 brdf_LightIntensity = vec3(1.0);\n\n";
     if (s.position)
       out += "in vec3 brdf_vWorldPosition;\n";
     if (s.normal)
       out += "in vec3 brdf_vNormal;\n";
     if (s.tangentFrame)
       out += "in vec3 brdf_vTangent;\nin vec3 brdf_vBitangent;\n";
-    out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + g.function + "\nvoid main() {\n";
+    out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + function + "\nvoid main() {\n";
     std::vector<Builtin> used = f.usedBuiltins();
     auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
     if (s.normal)
@@ -245,7 +176,7 @@ private:
       out += "  vec3 T = normalize(brdf_vTangent);\n";
     if (uses(Builtin::B))
       out += "  vec3 B = normalize(brdf_vBitangent);\n";
-    out += "  vec3 value = " + g.entryPoint + "(" + g.signatureArguments + ");\n";
+    out += "  vec3 value = " + entry + "(" + CLikeEmitter::builtinArguments(f) + ");\n";
     if (f.cosineIncluded)
       out += "  // @cosine: the formula already holds the cosine factor.\n"
              "  brdf_FragColor = vec4(value * brdf_LightIntensity, 1.0);\n";

@@ -76,7 +76,7 @@ TEST_CASE("glsl: float literals are always written as floats", "[glsl]") {
   Compiled c = compile("param k = 2\nx = 2 * dot(N, I) + 3\nmax(0, x) / 4 * k\n");
   REQUIRE(c.function);
   std::string function = emit(*c.function, EmitKind::Function, ShaderStage::Fragment);
-  std::string body = function.substr(function.find("vec3 brdf_"));
+  std::string body = std::regex_replace(function.substr(function.find("vec3 brdf_")), std::regex("//[^\n]*"), "");
   // An integer literal is a digit run not touching '.', 'e', a letter or '_'.
   std::regex integer(R"((^|[^.\w])[0-9]+([^.\w]|$))");
   CHECK(!std::regex_search(body, integer));

@@ -1,0 +1,49 @@
+#include "OperationTable.h"
+
+namespace brdf {
+
+namespace {
+struct Row {
+  Opcode op;
+  std::string_view forms[3];
+};
+constexpr Row kRows[] = {
+#define BRDF_OPERATION(Op, Glsl, Hlsl, Cpp) {Opcode::Op, {Glsl, Hlsl, Cpp}},
+#include "Operations.def"
+};
+} // namespace
+
+std::string_view operationForm(Opcode op, TargetSyntax syntax) {
+  for (const Row &row : kRows)
+    if (row.op == op)
+      return row.forms[int(syntax)];
+  return "";
+}
+
+std::string spellOperation(Opcode op, TargetSyntax syntax, const std::vector<std::string> &operands) {
+  std::string_view form = operationForm(op, syntax);
+  std::string out;
+  for (size_t i = 0; i < form.size(); ++i) {
+    if (form[i] == '$' && i + 1 < form.size() && form[i + 1] >= '0' && form[i + 1] <= '2') {
+      out += operands.at(size_t(form[i + 1] - '0'));
+      ++i;
+    } else {
+      out += form[i];
+    }
+  }
+  return out;
+}
+
+bool isStructuralOpcode(Opcode op) {
+  switch (op) {
+  case Opcode::Const: case Opcode::Param: case Opcode::Input: case Opcode::Neg: case Opcode::Add:
+  case Opcode::Sub: case Opcode::Mul: case Opcode::Div: case Opcode::Lt: case Opcode::Le: case Opcode::Gt:
+  case Opcode::Ge: case Opcode::Eq: case Opcode::Ne: case Opcode::And: case Opcode::Or: case Opcode::Not:
+  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3:
+    return true;
+  default:
+    return false;
+  }
+}
+
+} // namespace brdf

@@ -1,0 +1,35 @@
+#include "GlslEmitter.h"
+#include <cmath>
+#include <set>
+
+namespace brdf {
+
+bool GlslEmitter::isReserved(const std::string &name) const {
+  static const std::set<std::string> words = {
+      "attribute", "const", "uniform", "varying", "layout", "centroid", "flat", "smooth", "noperspective",
+      "patch", "sample", "break", "continue", "do", "for", "while", "switch", "case", "default", "if", "else",
+      "subroutine", "in", "out", "inout", "float", "double", "int", "void", "bool", "true", "false",
+      "invariant", "precise", "discard", "return", "mat2", "mat3", "mat4", "dmat2", "dmat3", "dmat4",
+      "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3",
+      "dvec4", "uint", "uvec2", "uvec3", "uvec4", "lowp", "mediump", "highp", "precision", "struct",
+      "common", "partition", "active", "asm", "class", "union", "enum", "typedef", "template", "this",
+      "resource", "goto", "inline", "noinline", "public", "static", "extern", "external", "interface",
+      "long", "short", "half", "fixed", "unsigned", "superp", "input", "output", "hvec2", "hvec3",
+      "hvec4", "fvec2", "fvec3", "fvec4", "filter", "sizeof", "cast", "namespace", "using", "main",
+      "texture", "buffer", "shared", "coherent", "volatile", "restrict", "readonly", "writeonly",
+      "atomic_uint", "sampler2D", "sampler3D", "samplerCube", "distance", "refract", "faceforward",
+      "radians", "degrees", "sinh", "cosh", "tanh", "mod", "modf", "trunc", "round", "isnan", "isinf",
+      "I", "O", "N", "H", "R", "T", "B"};
+  return words.count(name) != 0;
+}
+
+std::string GlslEmitter::floatLiteral(double value) const {
+  // GLSL has no literal for infinity or NaN; their bit patterns do.
+  if (std::isinf(value))
+    return std::string(value < 0 ? "-" : "") + "uintBitsToFloat(0x7F800000u)";
+  if (std::isnan(value))
+    return "uintBitsToFloat(0x7FC00000u)";
+  return CLikeEmitter::floatLiteral(value);
+}
+
+} // namespace brdf
