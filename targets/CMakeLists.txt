@@ -1,7 +1,10 @@
 add_subdirectory(Common)
 add_subdirectory(GLSL)
+add_subdirectory(HLSL)
+add_subdirectory(CPP)
+add_subdirectory(BRDFExplorer)
 
 # The registry links every target; tools link only this.
 add_library(BRDFTargets STATIC TargetRegistry.cpp)
 target_include_directories(BRDFTargets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(BRDFTargets PUBLIC BRDFTargetGLSL)
+target_link_libraries(BRDFTargets PUBLIC BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer)

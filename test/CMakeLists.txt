@@ -15,8 +15,9 @@ endif()
 # glslang through its C++ API, for every test that validates a shader.
 add_library(BRDFTestSupport STATIC support/ShaderValidation.cpp)
 target_include_directories(BRDFTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+find_library(SPIRV_TOOLS_LIBRARY SPIRV-Tools REQUIRED)
 target_link_libraries(BRDFTestSupport PUBLIC glslang::glslang glslang::glslang-default-resource-limits
-                      glslang::SPIRV Threads::Threads BRDFIR)
+                      glslang::SPIRV glslang::HLSL ${SPIRV_TOOLS_LIBRARY} Threads::Threads BRDFIR)
 
 # A command-line face of the same validator, for lit tests and pipes.
 add_executable(brdf-validate-shader support/brdf-validate-shader.cpp)
@@ -36,3 +37,31 @@ foreach(suite Frontend IR Transforms Eval Targets tools bad examples)
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${CMAKE_BINARY_DIR}
             --param llvm_tools_dir=${LLVM_TOOLS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${suite})
 endforeach()
+
+# The C++ target's agreement test: every example's header, generated at
+# build time at -O0 and -O2, compiled warning-free (-Werror) into one binary.
+file(GLOB_RECURSE CPP_AGREEMENT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.brdf)
+list(APPEND CPP_AGREEMENT_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/Targets/GLSL/Inputs/every-operation.brdf)
+set(CPP_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/cpp-generated)
+file(MAKE_DIRECTORY ${CPP_GENERATED})
+set(CPP_AGREEMENT_WRAPPERS)
+foreach(example ${CPP_AGREEMENT_EXAMPLES})
+  file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${example})
+  string(REGEX REPLACE "[/.]" "_" stem ${relative})
+  foreach(level 0 2)
+    set(header ${CPP_GENERATED}/${stem}.O${level}.h)
+    set(wrapper ${CPP_GENERATED}/${stem}.O${level}.cpp)
+    add_custom_command(OUTPUT ${header} ${wrapper}
+      COMMAND brdf-emit --target=cpp -O${level} ${example} -o ${header}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/cpp-agreement-wrapper.py
+              ${header} ${example} ${level} ${wrapper}
+      DEPENDS brdf-emit ${example} ${CMAKE_CURRENT_SOURCE_DIR}/support/cpp-agreement-wrapper.py
+      COMMENT "Generating the C++ header of ${relative} at -O${level}")
+    list(APPEND CPP_AGREEMENT_WRAPPERS ${wrapper})
+  endforeach()
+endforeach()
+set_source_files_properties(${CPP_AGREEMENT_WRAPPERS} PROPERTIES COMPILE_OPTIONS "-Werror")
+add_executable(brdf-cpp-agreement-tests cpp/CppAgreementTests.cpp unit/main.cpp ${CPP_AGREEMENT_WRAPPERS})
+target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval Catch2::Catch2)
+catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")

@@ -1,6 +1,8 @@
 #include "ShaderValidation.h"
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+#include <spirv-tools/libspirv.hpp>
 #include <memory>
 #include <mutex>
 
@@ -57,6 +59,55 @@ ValidationResult validateProgram(const std::string &vertex, const std::string &f
   result.ok = program.link(EShMsgDefault);
   if (!result.ok)
     result.log = std::string(program.getInfoLog()) + program.getInfoDebugLog();
+  return result;
+}
+
+ValidationResult validateSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
+                               const std::string &entryPoint) {
+  initializeOnce();
+  ValidationResult result;
+  EShLanguage stage = kind == ShaderKind::Vertex ? EShLangVertex : EShLangFragment;
+  glslang::TShader shader(stage);
+  const char *text = source.c_str();
+  shader.setStrings(&text, 1);
+  bool hlsl = language == ShaderLanguage::HLSL;
+  EShMessages messages;
+  spv_target_env environment;
+  if (hlsl) {
+    shader.setEnvInput(glslang::EShSourceHlsl, stage, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    shader.setEntryPoint(entryPoint.c_str());
+    messages = EShMessages(EShMsgReadHlsl | EShMsgSpvRules | EShMsgVulkanRules);
+    environment = SPV_ENV_VULKAN_1_0;
+  } else {
+    shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientOpenGL, 100);
+    shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+    messages = EShMessages(EShMsgSpvRules);
+    environment = SPV_ENV_OPENGL_4_5;
+  }
+  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  shader.setAutoMapLocations(true);
+  shader.setAutoMapBindings(true);
+  if (!shader.parse(GetDefaultResources(), 100, false, messages)) {
+    result.log = std::string("compile: ") + shader.getInfoLog();
+    return result;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages) || !program.mapIO()) {
+    result.log = std::string("link: ") + program.getInfoLog();
+    return result;
+  }
+  std::vector<unsigned> spirv;
+  glslang::GlslangToSpv(*program.getIntermediate(stage), spirv);
+  spvtools::SpirvTools tools(environment);
+  std::string messagesText;
+  tools.SetMessageConsumer([&](spv_message_level_t, const char *, const spv_position_t &, const char *m) {
+    messagesText += std::string(m) + "\n";
+  });
+  result.ok = tools.Validate(spirv);
+  if (!result.ok)
+    result.log = "spirv-val: " + messagesText;
   return result;
 }
 

@@ -20,4 +20,10 @@ ValidationResult validateShader(const std::string &source, ShaderLanguage langua
 // checks that the stages' interfaces match.
 ValidationResult validateProgram(const std::string &vertex, const std::string &fragment);
 
+// Compiles on to SPIR-V (desktop GLSL under OpenGL rules with locations and
+// bindings assigned automatically; HLSL under Vulkan rules) and runs the
+// SPIR-V validator of spirv-tools on the module.
+ValidationResult validateSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
+                               const std::string &entryPoint = "main");
+
 } // namespace brdf::test

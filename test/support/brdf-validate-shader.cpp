@@ -1,4 +1,4 @@
-// brdf-validate-shader [--hlsl] [--entry NAME] vert|frag FILE|-
+// brdf-validate-shader [--hlsl] [--spirv] [--entry NAME] vert|frag FILE|-
 // Validates one shader with glslang's C++ API: exit 0 when glslang accepts
 // it, 1 with glslang's log otherwise. A test helper, used by lit tests.
 #include "ShaderValidation.h"
@@ -10,11 +10,14 @@
 int main(int argc, char **argv) {
   using namespace brdf::test;
   ShaderLanguage language = ShaderLanguage::GLSL;
+  bool spirv = false;
   std::string entry = "main", stage, path;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--hlsl")
       language = ShaderLanguage::HLSL;
+    else if (a == "--spirv")
+      spirv = true;
     else if (a == "--entry" && i + 1 < argc)
       entry = argv[++i];
     else if (stage.empty())
@@ -23,7 +26,7 @@ int main(int argc, char **argv) {
       path = a;
   }
   if ((stage != "vert" && stage != "frag") || path.empty()) {
-    std::cerr << "usage: brdf-validate-shader [--hlsl] [--entry NAME] vert|frag FILE|-\n";
+    std::cerr << "usage: brdf-validate-shader [--hlsl] [--spirv] [--entry NAME] vert|frag FILE|-\n";
     return 2;
   }
   std::stringstream text;
@@ -37,7 +40,10 @@ int main(int argc, char **argv) {
     }
     text << in.rdbuf();
   }
-  ValidationResult r = validateShader(text.str(), language, stage == "vert" ? ShaderKind::Vertex : ShaderKind::Fragment, entry);
+  ShaderKind kind = stage == "vert" ? ShaderKind::Vertex : ShaderKind::Fragment;
+  ValidationResult r = validateShader(text.str(), language, kind, entry);
+  if (r.ok && spirv)
+    r = validateSpirv(text.str(), language, kind, entry);
   if (!r.ok) {
     std::cerr << r.log;
     return 1;

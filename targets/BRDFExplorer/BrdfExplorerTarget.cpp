@@ -1,0 +1,95 @@
+// BRDF Explorer backend (Disney's BRDF Explorer): an "analytic" .brdf file
+// with a parameters section and a shader section defining
+//   vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)
+// with L = I, V = O, X = T, Y = B. Its GLSL is the GLSL target's printer.
+// The loader skips every line whose first non-blank character is '#', so the
+// shader holds no preprocessor lines and no '#' comments (it uses //), and
+// the '#' lines outside the sections are free comments.
+#include "GlslEmitter.h"
+#include "Reflection.h"
+#include "TargetSupport.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/Target.h"
+#include <algorithm>
+
+namespace brdf {
+namespace {
+
+// Uniforms BRDF Explorer declares itself; a parameter of the same name is
+// renamed.
+const char *const kExplorerUniforms[] = {"incidentVector", "incidentTheta", "incidentPhi", "brightness",
+                                         "gamma", "exposure", "useNDotL", "useThetaHSquared", "showChroma",
+                                         "logPlot", "BRDF", "L", "V", "X", "Y"};
+
+class BrdfExplorerTarget final : public Target {
+public:
+  std::string_view name() const override { return "brdf-explorer"; }
+
+  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+    if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function) {
+      error = "the brdf-explorer target writes one whole .brdf file: no profile, stage or --emit=function";
+      return "";
+    }
+    GlslEmitter emitter;
+    for (const char *name : kExplorerUniforms)
+      emitter.reserveName(name);
+    std::vector<std::string> names = emitter.assignParamNames(f);
+    std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
+    if (options.emit == EmitKind::Reflection)
+      return reflect(f, "brdf-explorer", "BRDF", names).dump(2) + "\n";
+
+    std::string out = "analytic\n\n" + generatedHeader(f, "a BRDF Explorer analytic BRDF", "# ");
+    for (size_t i = 0; i < f.params.size(); ++i)
+      if (names[i] != f.params[i].name)
+        out += "# parameter '" + f.params[i].name + "' is named '" + names[i] +
+               "' here: BRDF Explorer or GLSL reserves '" + f.params[i].name + "'\n";
+    out += "\n::begin parameters\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      if (p.kind == ParamKind::Color) {
+        out += "color " + names[i] + " " + formatShortest(p.defaultValue[0]) + " " + formatShortest(p.defaultValue[1]) +
+               " " + formatShortest(p.defaultValue[2]) + "\n";
+        continue;
+      }
+      // A bool is a float 0..1 here: the formula uses it as a number, and
+      // BRDF Explorer's bool would be a GLSL bool. A parameter without a
+      // range gets a slider from min(0, default) to max(1, 2 default).
+      double d = p.defaultValue[0];
+      double lo = p.kind == ParamKind::Bool ? 0 : p.range ? p.range->first : std::min(0.0, d);
+      double hi = p.kind == ParamKind::Bool ? 1 : p.range ? p.range->second : std::max(1.0, 2 * d);
+      out += "float " + names[i] + " " + formatShortest(lo) + " " + formatShortest(hi) + " " + formatShortest(d) + "\n";
+    }
+    out += "::end parameters\n\n::begin shader\n\n";
+    out += emitter.emitFunction(f, entry) + "\n";
+    out += "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{\n";
+    std::vector<Builtin> used = f.usedBuiltins();
+    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
+    if (uses(Builtin::I))
+      out += "  vec3 I = L;\n";
+    if (uses(Builtin::O))
+      out += "  vec3 O = V;\n";
+    if (uses(Builtin::H))
+      out += "  vec3 H = normalize(L + V);\n";
+    if (uses(Builtin::R))
+      out += "  vec3 R = reflect(-L, N);\n";
+    if (uses(Builtin::T))
+      out += "  vec3 T = X;\n";
+    if (uses(Builtin::B))
+      out += "  vec3 B = Y;\n";
+    std::string call = entry + "(" + CLikeEmitter::builtinArguments(f) + ")";
+    if (f.cosineIncluded)
+      // BRDF Explorer wants f_r and applies N.L itself (useNDotL).
+      out += "  // @cosine: the formula holds max(0, N.L); BRDF Explorer wants f_r.\n"
+             "  return " + call + " / max(dot(N, L), 1e-6);\n";
+    else
+      out += "  return " + call + ";\n";
+    out += "}\n\n::end shader\n";
+    return out;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Target> createBrdfExplorerTarget() { return std::make_unique<BrdfExplorerTarget>(); }
+
+} // namespace brdf

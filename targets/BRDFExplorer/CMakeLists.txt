@@ -1,0 +1,2 @@
+add_library(BRDFTargetBRDFExplorer STATIC BrdfExplorerTarget.cpp)
+target_link_libraries(BRDFTargetBRDFExplorer PUBLIC BRDFTargetGLSL)

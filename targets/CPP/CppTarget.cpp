@@ -1,0 +1,168 @@
+// C++ backend for CPU evaluation: one self-contained header (standard
+// library only) declaring, in namespace brdf::<name>, struct Params, the
+// template eval<Real>(wi, wo, params, rgb), eval_batch for arrays of float
+// triples, and set_param by source name; the contract is
+// shared/spec/architecture.md, the details docs/targets/cpp.md.
+#include "CLikeEmitter.h"
+#include "CppPrelude.h"
+#include "Reflection.h"
+#include "TargetSupport.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/Target.h"
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace brdf {
+namespace {
+
+class CppEmitter final : public CLikeEmitter {
+public:
+  CppEmitter() : CLikeEmitter(TargetSyntax::CPP) {}
+
+protected:
+  std::string typeName(Type t) const override { return t == Type::Float ? "Real" : "V3"; }
+  bool isReserved(const std::string &name) const override {
+    static const std::set<std::string> words = {
+        "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+        "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+        "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+        "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+        "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+        "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+        "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+        "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+        "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+        "std", "detail", "Real", "V3", "p", "wi", "wo", "rgb", "value", "n", "k", "eval", "eval_batch",
+        "set_param", "Params", "I", "O", "N", "H", "R", "T", "B"};
+    return words.count(name) != 0;
+  }
+  std::string floatLiteral(double value) const override {
+    if (std::isinf(value))
+      return std::string(value < 0 ? "-" : "") + "std::numeric_limits<Real>::infinity()";
+    if (std::isnan(value))
+      return "std::numeric_limits<Real>::quiet_NaN()";
+    // A double literal, converted: exact for Real = double.
+    return "Real(" + formatShortest(value) + ")";
+  }
+  std::string splat(const std::string &scalar) const override { return "V3(" + scalar + ")"; }
+  std::string makeVector(const std::string &x, const std::string &y, const std::string &z) const override {
+    return "V3(" + x + ", " + y + ", " + z + ")";
+  }
+  std::string boolToFloat(const std::string &condition) const override { return "Real(" + condition + ")"; }
+};
+
+// Defaults are finite (Sema checks): "0.8f", "32.0f", "1e-07f".
+std::string floatInitializer(double v) { return formatFloatLiteral(v) + "f"; }
+
+class CppTarget final : public Target {
+public:
+  std::string_view name() const override { return "cpp"; }
+
+  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+    if (!options.profile.empty() || options.stage == ShaderStage::Vertex) {
+      error = options.profile.empty() ? "the C++ target has no vertex stage" : "the C++ target has no profiles";
+      return "";
+    }
+    CppEmitter emitter;
+    std::vector<std::string> members = emitter.assignParamNames(f);
+    std::vector<std::string> references;
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      if (p.kind == ParamKind::Color)
+        references.push_back("detail::load<Real>(p." + members[i] + ")");
+      else if (p.kind == ParamKind::Bool)
+        references.push_back("Real(p." + members[i] + " ? 1 : 0)");
+      else
+        references.push_back("Real(p." + members[i] + ")");
+    }
+    emitter.setParamReferences(references);
+    std::string ns = snakeCaseIdentifier(f.name);
+    if (options.emit == EmitKind::Reflection)
+      return reflect(f, "cpp", "brdf::" + ns + "::eval", members).dump(2) + "\n";
+
+    std::string body = emitter.emitBody(f, "    ");
+    std::vector<Builtin> used = f.usedBuiltins();
+    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
+    bool usesWi = uses(Builtin::I) || uses(Builtin::H) || uses(Builtin::R);
+    bool usesWo = uses(Builtin::O) || uses(Builtin::H);
+
+    std::string out = generatedHeader(f, options.emit == EmitKind::Function ? "Params and eval, to embed"
+                                                                             : "a self-contained C++ header");
+    out += "// Contract and conventions: docs/targets/cpp.md. wi (= I) and wo (= O) are unit\n"
+           "// vectors in the local shading frame, N = +z, T = +x, B = +y; rgb receives\n";
+    out += f.cosineIncluded ? "// the shading value (the formula holds the cosine: @cosine).\n"
+                            : "// f_r (the renderer multiplies by max(0, N.I)).\n";
+    if (options.emit == EmitKind::Shader)
+      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstring>\n#include <limits>\n\n";
+    out += "namespace brdf::" + ns + " {\n\n";
+    out += "struct Params {\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      std::string comment = describeParameter(p, members[i]);
+      comment = comment.empty() ? "" : "  // " + comment;
+      if (p.kind == ParamKind::Color)
+        out += "  float " + members[i] + "[3] = {" + floatInitializer(p.defaultValue[0]) + ", " +
+               floatInitializer(p.defaultValue[1]) + ", " + floatInitializer(p.defaultValue[2]) + "};" + comment + "\n";
+      else if (p.kind == ParamKind::Bool)
+        out += "  bool " + members[i] + " = " + (p.defaultValue[0] != 0 ? "true" : "false") + ";" + comment + "\n";
+      else
+        out += "  float " + members[i] + " = " + floatInitializer(p.defaultValue[0]) + ";" + comment + "\n";
+    }
+    out += "};\n\n" + std::string(kCppPrelude) + "\n";
+    out += "template <class Real>\nvoid eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n";
+    out += "  using V3 = detail::Vec3<Real>;\n";
+    if (!usesWi)
+      out += "  (void)wi;\n";
+    if (!usesWo)
+      out += "  (void)wo;\n";
+    if (f.params.empty())
+      out += "  (void)p;\n";
+    if (uses(Builtin::I) || uses(Builtin::H))
+      out += "  const V3 I(wi[0], wi[1], wi[2]);\n";
+    if (uses(Builtin::O) || uses(Builtin::H))
+      out += "  const V3 O(wo[0], wo[1], wo[2]);\n";
+    if (uses(Builtin::N))
+      out += "  const V3 N(Real(0), Real(0), Real(1));\n";
+    if (uses(Builtin::H))
+      out += "  const V3 H = detail::normalize(I + O);\n";
+    if (uses(Builtin::R))
+      out += "  const V3 R(-wi[0], -wi[1], Real(2) * wi[2] - wi[2]); // 2 (N.I) N - I\n";
+    if (uses(Builtin::T))
+      out += "  const V3 T(Real(1), Real(0), Real(0));\n";
+    if (uses(Builtin::B))
+      out += "  const V3 B(Real(0), Real(1), Real(0));\n";
+    out += "  const V3 value = [&]() -> V3 {\n" + body + "  }();\n";
+    out += "  rgb[0] = value.x;\n  rgb[1] = value.y;\n  rgb[2] = value.z;\n}\n\n";
+    // A plain counted loop over the inlined eval<float>: the form that
+    // compilers vectorise (docs/targets/cpp.md says what was measured).
+    out += "inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Params &p, float *rgb) {\n"
+           "  for (std::size_t k = 0; k < n; ++k)\n"
+           "    eval<float>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);\n}\n\n";
+    out += "// Sets a parameter by its source name; a colour reads three floats.\n"
+           "// Returns false for an unknown name.\n";
+    out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &q = f.params[i];
+      out += "  if (std::strcmp(name, \"" + sanitizedForComment(q.name) + "\") == 0) {\n";
+      if (q.kind == ParamKind::Color)
+        out += "    p." + members[i] + "[0] = value[0];\n    p." + members[i] + "[1] = value[1];\n    p." +
+               members[i] + "[2] = value[2];\n";
+      else if (q.kind == ParamKind::Bool)
+        out += "    p." + members[i] + " = value[0] != 0.0f;\n";
+      else
+        out += "    p." + members[i] + " = value[0];\n";
+      out += "    return true;\n  }\n";
+    }
+    if (f.params.empty())
+      out += "  (void)p;\n  (void)name;\n  (void)value;\n";
+    out += "  return false;\n}\n\n} // namespace brdf::" + ns + "\n";
+    return out;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Target> createCppTarget() { return std::make_unique<CppTarget>(); }
+
+} // namespace brdf

@@ -1,0 +1,2 @@
+add_library(BRDFTargetHLSL STATIC HlslTarget.cpp)
+target_link_libraries(BRDFTargetHLSL PUBLIC BRDFTargetCommon)

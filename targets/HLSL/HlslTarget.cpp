@@ -1,0 +1,180 @@
+// HLSL backend: a pixel shader with entry point `main` (and --stage=vertex
+// its vertex shader), the parameters in a constant buffer, the bare
+// function, and reflection. What differs from GLSL is in Operations.def
+// (lerp, frac, rsqrt, atan2, saturate) and here (float3, mul, semantics,
+// constant buffers, asfloat for inf and NaN). Interface: docs/targets/hlsl.md.
+#include "CLikeEmitter.h"
+#include "Reflection.h"
+#include "ShaderInterface.h"
+#include "TargetSupport.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/Target.h"
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+namespace brdf {
+namespace {
+
+class HlslEmitter final : public CLikeEmitter {
+public:
+  HlslEmitter() : CLikeEmitter(TargetSyntax::HLSL) {}
+
+protected:
+  std::string typeName(Type t) const override { return t == Type::Float ? "float" : "float3"; }
+  bool isReserved(const std::string &name) const override {
+    static const std::set<std::string> words = {
+        "asm", "bool", "break", "Buffer", "case", "cbuffer", "centroid", "class", "column_major", "compile",
+        "const", "continue", "default", "discard", "do", "double", "dword", "else", "export", "extern", "false",
+        "float", "float2", "float3", "float4", "float3x3", "float4x4", "for", "groupshared", "half", "if", "in",
+        "inline", "inout", "int", "interface", "line", "lineadj", "linear", "matrix", "min16float", "namespace",
+        "nointerpolation", "noperspective", "NULL", "out", "packoffset", "pass", "point", "precise", "register",
+        "return", "row_major", "sample", "sampler", "SamplerState", "shared", "snorm", "static", "string",
+        "struct", "switch", "tbuffer", "technique", "texture", "Texture2D", "triangle", "triangleadj", "true",
+        "typedef", "uint", "uniform", "unorm", "unsigned", "vector", "void", "volatile", "while", "main",
+        "lerp", "frac", "rsqrt", "saturate", "mul", "asfloat", "fmod", "clip", "ddx", "ddy", "input", "output",
+        "I", "O", "N", "H", "R", "T", "B"};
+    return words.count(name) != 0;
+  }
+  std::string floatLiteral(double value) const override {
+    if (std::isinf(value))
+      return std::string(value < 0 ? "-" : "") + "asfloat(0x7F800000)";
+    if (std::isnan(value))
+      return "asfloat(0x7FC00000)";
+    return CLikeEmitter::floatLiteral(value);
+  }
+  // HLSL has no one-argument float3(x): repeat a simple operand, cast the rest.
+  std::string splat(const std::string &scalar) const override {
+    bool simple = !scalar.empty() && std::all_of(scalar.begin(), scalar.end(), [](char c) {
+      return std::isalnum((unsigned char)c) || c == '_' || c == '.';
+    });
+    return simple ? "float3(" + scalar + ", " + scalar + ", " + scalar + ")" : "((float3)(" + scalar + "))";
+  }
+};
+
+class HlslTarget final : public Target {
+public:
+  std::string_view name() const override { return "hlsl"; }
+
+  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+    if (!options.profile.empty()) {
+      error = "the HLSL target has no profiles (its output is Shader Model 4+ HLSL)";
+      return "";
+    }
+    HlslEmitter emitter;
+    std::vector<std::string> names = emitter.assignParamNames(f);
+    std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
+    std::string function = emitter.emitFunction(f, entry);
+    switch (options.emit) {
+    case EmitKind::Reflection:
+      return reflect(f, "hlsl", entry, names).dump(2) + "\n";
+    case EmitKind::Function:
+      return generatedHeader(f, "the BRDF function and its parameter constant buffer, to embed in a shader") +
+             "// Interface: docs/targets/hlsl.md\n" + parameterBuffer(f, names) + function;
+    case EmitKind::Shader:
+      break;
+    }
+    if (options.stage == ShaderStage::Vertex)
+      return vertexShader(f);
+    return pixelShader(f, parameterBuffer(f, names), function, entry);
+  }
+
+private:
+  // Constant buffers hold no initialisers: the defaults are comments here
+  // and values in the reflection JSON.
+  static std::string parameterBuffer(const Function &f, const std::vector<std::string> &names) {
+    if (f.params.empty())
+      return "\n";
+    std::string out = "\ncbuffer BrdfParameters : register(b0)\n{\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      std::string value = p.kind == ParamKind::Color ? "(" + formatShortest(p.defaultValue[0]) + ", " +
+                                                           formatShortest(p.defaultValue[1]) + ", " +
+                                                           formatShortest(p.defaultValue[2]) + ")"
+                                                     : formatShortest(p.defaultValue[0]);
+      std::string detail = describeParameter(p, names[i]);
+      out += "  " + std::string(p.type() == Type::Vec3 ? "float3 " : "float ") + names[i] + ";  // default " + value +
+             (detail.empty() ? "" : ", " + detail) + "\n";
+    }
+    return out + "};\n\n";
+  }
+
+  static std::string varyings(const ShaderInterface &s) {
+    std::string out = "struct BrdfVaryings\n{\n  float4 position : SV_Position;\n";
+    if (s.position)
+      out += "  float3 worldPosition : TEXCOORD0;\n";
+    if (s.normal)
+      out += "  float3 normal : TEXCOORD1;\n";
+    if (s.tangentFrame)
+      out += "  float3 tangent : TEXCOORD2;\n  float3 bitangent : TEXCOORD3;\n";
+    return out + "};\n";
+  }
+
+  static std::string vertexShader(const Function &f) {
+    ShaderInterface s = ShaderInterface::forFunction(f);
+    bool normal = s.normal || s.tangentFrame;
+    std::string out = generatedHeader(f, "vertex shader") + "// Interface: docs/targets/hlsl.md\n\n";
+    out += "cbuffer BrdfTransforms : register(b2)\n{\n  float4x4 brdf_ModelMatrix;\n"
+           "  float4x4 brdf_ViewProjectionMatrix;\n";
+    if (normal)
+      out += "  float3x3 brdf_NormalMatrix;\n";
+    out += "};\n\nstruct BrdfVertex\n{\n  float3 position : POSITION;\n";
+    if (normal)
+      out += "  float3 normal : NORMAL;\n";
+    if (s.tangentFrame)
+      out += "  float4 tangent : TANGENT; // xyz: tangent, w: bitangent sign\n";
+    out += "};\n\n" + varyings(s) + "\nBrdfVaryings main(BrdfVertex v)\n{\n  BrdfVaryings o;\n";
+    out += "  float4 world = mul(brdf_ModelMatrix, float4(v.position, 1.0));\n";
+    out += "  o.position = mul(brdf_ViewProjectionMatrix, world);\n";
+    if (s.position)
+      out += "  o.worldPosition = world.xyz;\n";
+    if (normal)
+      out += std::string("  ") + (s.normal ? "o.normal" : "float3 normal") +
+             " = normalize(mul(brdf_NormalMatrix, v.normal));\n";
+    if (s.tangentFrame) {
+      out += "  o.tangent = normalize(mul((float3x3)brdf_ModelMatrix, v.tangent.xyz));\n";
+      out += std::string("  o.bitangent = cross(") + (s.normal ? "o.normal" : "normal") + ", o.tangent) * v.tangent.w;\n";
+    }
+    return out + "  return o;\n}\n";
+  }
+
+  static std::string pixelShader(const Function &f, const std::string &parameters, const std::string &function,
+                                 const std::string &entry) {
+    ShaderInterface s = ShaderInterface::forFunction(f);
+    std::string out = generatedHeader(f, "pixel shader") + "// Interface: docs/targets/hlsl.md\n" + parameters;
+    out += "cbuffer BrdfLight : register(b1)\n{\n";
+    out += "  float3 brdf_LightPosition;   // world space\n  float3 brdf_CameraPosition;  // world space\n";
+    out += "  float3 brdf_LightIntensity;\n};\n\n" + varyings(s) + "\n" + function + "\n";
+    out += "float4 main(BrdfVaryings input) : SV_Target\n{\n";
+    std::vector<Builtin> used = f.usedBuiltins();
+    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
+    if (s.normal)
+      out += "  float3 N = normalize(input.normal);\n";
+    if (s.usesLightDirection)
+      out += "  float3 I = normalize(brdf_LightPosition - input.worldPosition);\n";
+    if (s.usesViewDirection)
+      out += "  float3 O = normalize(brdf_CameraPosition - input.worldPosition);\n";
+    if (uses(Builtin::H))
+      out += "  float3 H = normalize(I + O);\n";
+    if (uses(Builtin::R))
+      out += "  float3 R = reflect(-I, N);\n";
+    if (uses(Builtin::T))
+      out += "  float3 T = normalize(input.tangent);\n";
+    if (uses(Builtin::B))
+      out += "  float3 B = normalize(input.bitangent);\n";
+    out += "  float3 value = " + entry + "(" + CLikeEmitter::builtinArguments(f) + ");\n";
+    if (f.cosineIncluded)
+      out += "  // @cosine: the formula already holds the cosine factor.\n"
+             "  return float4(value * brdf_LightIntensity, 1.0);\n";
+    else
+      out += "  return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);\n";
+    return out + "}\n";
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Target> createHlslTarget() { return std::make_unique<HlslTarget>(); }
+
+} // namespace brdf

@@ -1,0 +1,184 @@
+// Cross-target agreement for the C++ target: every example's generated
+// header, compiled into this binary at -O0 and -O2, against the reference
+// interpreter over random directions and random parameters in range.
+//   eval<double>          the double interpreter, 1e-12 relative
+//   eval<float>, batch    the interpreter run in float on the same IR,
+//                         1e-5 relative where the value exceeds 1e-4
+// The float results against the double reference are measured and printed
+// (docs/targets/cpp.md): over whole parameter ranges they are bounded by
+// the formula's conditioning (pow(x, 1000) multiplies float's 6e-8 by
+// 1000), not by the target; at the default parameters they are asserted
+// to 1e-5.
+#include "CppModel.h"
+#include "brdf/Frontend.h"
+#include "brdf/Interpreter.h"
+#include "brdf/PassManager.h"
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace brdf;
+
+namespace {
+
+std::unique_ptr<Function> reference(const std::string &path, std::unique_ptr<SourceBuffer> &buffer,
+                                    unsigned level = 0) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  buffer = std::make_unique<SourceBuffer>(path, text.str());
+  DiagnosticEngine diags(buffer.get());
+  auto f = compileSource(*buffer, diags, {"x"});
+  INFO(diags.str());
+  REQUIRE(f);
+  PassManager pm;
+  pm.addOptimizationLevel(level);
+  REQUIRE(pm.run(*f).empty());
+  return f;
+}
+
+// Parameter values drawn as floats (so the header and the interpreter see
+// the same numbers), inside the declared ranges.
+test::ParamValues randomParams(const Function &f, std::mt19937_64 &rng, std::vector<Vec3d> &asDouble) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  test::ParamValues values;
+  asDouble.clear();
+  for (const Parameter &p : f.params) {
+    std::array<float, 3> v{};
+    for (int k = 0; k < 3; ++k) {
+      double x;
+      if (p.kind == ParamKind::Bool)
+        x = unit(rng) < 0.5 ? 0 : 1;
+      else if (p.range)
+        x = p.range->first + (p.range->second - p.range->first) * unit(rng);
+      else if (p.kind == ParamKind::Color)
+        x = unit(rng);
+      else
+        x = p.defaultValue[0] == 0 ? unit(rng) : p.defaultValue[0] * (0.5 + unit(rng));
+      v[size_t(k)] = float(x);
+    }
+    if (p.kind != ParamKind::Color)
+      v[1] = v[2] = v[0];
+    values.push_back({p.name, v});
+    asDouble.push_back({double(v[0]), double(v[1]), double(v[2])});
+  }
+  return values;
+}
+
+Vec3<float> randomDirection(std::mt19937_64 &rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  double z = unit(rng), phi = 2 * M_PI * unit(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
+  return {float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)};
+}
+
+bool close(double a, double b, double tolerance) {
+  if (!std::isfinite(b))
+    return !std::isfinite(a);
+  return std::fabs(a - b) <= tolerance * std::max(std::fabs(b), 1e-300);
+}
+
+} // namespace
+
+TEST_CASE("cpp: every generated header agrees with the interpreter", "[cpp][agreement]") {
+  REQUIRE(!test::cppModels().empty());
+  for (const test::CppModel &model : test::cppModels()) {
+    std::unique_ptr<SourceBuffer> buffer, sameBuffer;
+    auto f = reference(model.source, buffer);
+    auto same = reference(model.source, sameBuffer, model.level); // the IR the header was printed from
+    Interpreter<double> interpreter(*f);
+    Interpreter<float> floatInterpreter(*same);
+    std::mt19937_64 rng(1234 + model.level);
+    const unsigned samples = 4000;
+    double worstDouble = 0, worstFloat = 0, worstFloatVsDouble = 0;
+    unsigned badDouble = 0, badFloat = 0, badBatch = 0;
+    std::vector<Vec3d> params, sameParams;
+    for (unsigned s = 0; s < samples; ++s) {
+      test::ParamValues values = randomParams(*f, rng, params);
+      sameParams.clear();
+      for (const Parameter &p : same->params)
+        sameParams.push_back(params.at(size_t(f->findParam(p.name))));
+      Vec3<float> wi = randomDirection(rng), wo = randomDirection(rng);
+      double wid[3] = {wi[0], wi[1], wi[2]}, wod[3] = {wo[0], wo[1], wo[2]};
+      Vec3d expected = interpreter.evaluate({wid[0], wid[1], wid[2]}, {wod[0], wod[1], wod[2]}, params);
+      Vec3<float> expectedFloat = floatInterpreter.evaluate(wi, wo, sameParams);
+      double d[3];
+      float fl[3], batch[3];
+      model.evalDouble(values, wid, wod, d);
+      model.evalFloat(values, wi.data(), wo.data(), fl);
+      model.evalBatch(values, 1, wi.data(), wo.data(), batch);
+      for (int k = 0; k < 3; ++k) {
+        double e = expected[size_t(k)], ef = expectedFloat[size_t(k)];
+        badDouble += !close(d[k], e, 1e-12);
+        if (std::isfinite(e) && std::fabs(e) > 0)
+          worstDouble = std::max(worstDouble, std::fabs(d[k] - e) / std::fabs(e));
+        if (std::isfinite(ef) && std::fabs(ef) > 1e-4) {
+          double rf = std::fabs(fl[k] - ef) / std::fabs(ef), rb = std::fabs(batch[k] - ef) / std::fabs(ef);
+          worstFloat = std::max({worstFloat, rf, rb});
+          badFloat += !(rf <= 1e-5);
+          badBatch += !(rb <= 1e-5);
+        }
+        if (std::isfinite(e) && std::fabs(e) > 1e-4)
+          worstFloatVsDouble = std::max(worstFloatVsDouble, std::fabs(fl[k] - e) / std::fabs(e));
+      }
+    }
+    INFO(model.source << " -O" << model.level);
+    CHECK(badDouble == 0);
+    CHECK(badFloat == 0);
+    CHECK(badBatch == 0);
+    WARN(model.source << " -O" << model.level << ": eval<double> vs interpreter " << worstDouble
+                      << "; eval<float> vs float interpreter " << worstFloat << "; eval<float> vs double reference "
+                      << worstFloatVsDouble << " (random parameters)");
+  }
+}
+
+TEST_CASE("cpp: at the default parameters eval<float> is within 1e-5 of the double reference",
+          "[cpp][agreement]") {
+  for (const test::CppModel &model : test::cppModels()) {
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = reference(model.source, buffer);
+    Interpreter<double> interpreter(*f);
+    std::vector<Vec3d> params;
+    test::ParamValues values;
+    for (const Parameter &p : f->params) {
+      std::array<float, 3> v = {float(p.defaultValue[0]), float(p.defaultValue[1]), float(p.defaultValue[2])};
+      values.push_back({p.name, v});
+      params.push_back({double(v[0]), double(v[1]), double(v[2])});
+    }
+    std::mt19937_64 rng(5678 + model.level);
+    double worst = 0;
+    for (unsigned s = 0; s < 4000; ++s) {
+      Vec3<float> wi = randomDirection(rng), wo = randomDirection(rng);
+      Vec3d e = interpreter.evaluate({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, params);
+      float fl[3];
+      model.evalFloat(values, wi.data(), wo.data(), fl);
+      for (int k = 0; k < 3; ++k)
+        if (std::isfinite(e[size_t(k)]) && std::fabs(e[size_t(k)]) > 1e-4)
+          worst = std::max(worst, std::fabs(fl[k] - e[size_t(k)]) / std::fabs(e[size_t(k)]));
+    }
+    INFO(model.source << " -O" << model.level << ": worst " << worst);
+    CHECK(worst <= 1e-5);
+    WARN(model.source << " -O" << model.level << ": eval<float> vs double reference at the defaults " << worst);
+  }
+}
+
+TEST_CASE("cpp: eval_batch evaluates many directions at once", "[cpp]") {
+  for (const test::CppModel &model : test::cppModels()) {
+    std::mt19937_64 rng(99);
+    std::vector<float> wi, wo;
+    for (int i = 0; i < 64; ++i) {
+      auto a = randomDirection(rng), b = randomDirection(rng);
+      wi.insert(wi.end(), a.begin(), a.end());
+      wo.insert(wo.end(), b.begin(), b.end());
+    }
+    std::vector<float> batch(wi.size()), single(3);
+    model.evalBatch({}, 64, wi.data(), wo.data(), batch.data());
+    for (int i = 0; i < 64; ++i) {
+      model.evalFloat({}, &wi[size_t(3 * i)], &wo[size_t(3 * i)], single.data());
+      for (int k = 0; k < 3; ++k)
+        CHECK((batch[size_t(3 * i + k)] == single[size_t(k)] ||
+               (std::isnan(batch[size_t(3 * i + k)]) && std::isnan(single[size_t(k)]))));
+    }
+  }
+}

@@ -1,0 +1,34 @@
+// The registry that the generated C++ headers join, one wrapper each, so one
+// test binary can compare every example's header with the interpreter.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace brdf::test {
+
+// Parameter values by source name; a float uses [0].
+using ParamValues = std::vector<std::pair<std::string, std::array<float, 3>>>;
+
+struct CppModel {
+  std::string source; // the .brdf the header came from
+  unsigned level;     // the -O level it was compiled at
+  std::function<void(const ParamValues &, const double *, const double *, double *)> evalDouble;
+  std::function<void(const ParamValues &, const float *, const float *, float *)> evalFloat;
+  std::function<void(const ParamValues &, std::size_t, const float *, const float *, float *)> evalBatch;
+};
+
+inline std::vector<CppModel> &cppModels() {
+  static std::vector<CppModel> models;
+  return models;
+}
+
+inline bool registerCppModel(CppModel model) {
+  cppModels().push_back(std::move(model));
+  return true;
+}
+
+} // namespace brdf::test
