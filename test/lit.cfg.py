@@ -7,7 +7,7 @@ import lit.formats
 config.name = 'brdf'
 config.test_format = lit.formats.ShTest(execute_external=True)
 config.suffixes = ['.brdf', '.bir', '.test']
-config.excludes = ['Inputs', 'support', 'unit', 'CMakeLists.txt', 'lit.cfg.py']
+config.excludes = ['Inputs', 'golden', 'support', 'unit', 'cpp', 'CMakeLists.txt', 'lit.cfg.py']
 config.test_source_root = os.path.dirname(os.path.abspath(__file__))
 
 build_dir = lit_config.params.get('build_dir')
