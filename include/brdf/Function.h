@@ -6,6 +6,7 @@
 #include "brdf/SourceBuffer.h"
 #include "brdf/Type.h"
 #include <array>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,14 @@ public:
   Instruction *operand(unsigned i) const { return operands[i]; }
   Builtin builtin() const { return Builtin(index); }
 };
+
+// The number a constant (or a splat of one) holds in every lane; nullopt
+// for anything else or a vec3 constant with unequal lanes.
+std::optional<double> uniformConstantValue(const Instruction *x);
+
+// A new instruction with these operands, not yet in any function.
+std::unique_ptr<Instruction> makeInstruction(Opcode op, Type type, std::initializer_list<Instruction *> operands,
+                                             SourceLocation loc);
 
 class Function {
 public:

@@ -22,6 +22,12 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f);
 std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
                                 std::vector<Vec3d> &values);
 
+// --help, -h and --version, which every tool accepts.
+void addInfoOptionSpecs(std::vector<OptionSpec> &specs);
+// Prints the help or the version line when the command line asks for one:
+// returns true when the tool should then exit 0.
+bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::string &help);
+
 // Prints "TOOL: error: MESSAGE" to stderr and returns 1, for `return fail(...)`.
 int fail(const char *tool, const std::string &message);
 

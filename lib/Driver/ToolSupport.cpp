@@ -110,6 +110,23 @@ std::string applyParamOverrides(const Function &f, const std::vector<std::string
   return "";
 }
 
+void addInfoOptionSpecs(std::vector<OptionSpec> &specs) {
+  for (const char *name : {"--help", "-h", "--version"})
+    specs.push_back({name, false});
+}
+
+bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::string &help) {
+  if (cl.has("--help") || cl.has("-h")) {
+    std::cout << help << "  --help, --version\n";
+    return true;
+  }
+  if (cl.has("--version")) {
+    std::cout << tool << " " << kVersion << "\n";
+    return true;
+  }
+  return false;
+}
+
 int fail(const char *tool, const std::string &message) {
   std::cerr << tool << ": error: " << message << "\n";
   return 1;

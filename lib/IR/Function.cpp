@@ -3,6 +3,25 @@
 
 namespace brdf {
 
+std::optional<double> uniformConstantValue(const Instruction *x) {
+  if (x->op == Opcode::Splat)
+    x = x->operands[0];
+  if (x->op != Opcode::Const)
+    return std::nullopt;
+  if (x->type == Type::Vec3 && !(x->constant[0] == x->constant[1] && x->constant[1] == x->constant[2]))
+    return std::nullopt;
+  return x->constant[0];
+}
+
+std::unique_ptr<Instruction> makeInstruction(Opcode op, Type type, std::initializer_list<Instruction *> operands,
+                                             SourceLocation loc) {
+  auto inst = std::make_unique<Instruction>(op, type);
+  for (Instruction *o : operands)
+    inst->operands[inst->numOperands++] = o;
+  inst->loc = loc;
+  return inst;
+}
+
 std::vector<Builtin> Function::usedBuiltins() const {
   bool used[kBuiltinCount] = {};
   for (const auto &inst : body)

@@ -3,11 +3,7 @@
 namespace brdf {
 
 Instruction *IRBuilder::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  auto inst = std::make_unique<Instruction>(op, type);
-  for (Instruction *operand : operands)
-    inst->operands[inst->numOperands++] = operand;
-  inst->loc = loc_;
-  return f_.append(std::move(inst));
+  return f_.append(makeInstruction(op, type, operands, loc_));
 }
 
 Instruction *IRBuilder::constFloat(double value) {

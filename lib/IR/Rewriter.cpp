@@ -36,11 +36,7 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
 }
 
 Instruction *Rewriter::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  auto inst = std::make_unique<Instruction>(op, type);
-  for (Instruction *o : operands)
-    inst->operands[inst->numOperands++] = o;
-  inst->loc = loc_;
-  body_.push_back(std::move(inst));
+  body_.push_back(makeInstruction(op, type, operands, loc_));
   changed_ = true;
   return body_.back().get();
 }

@@ -12,15 +12,7 @@ namespace brdf {
 namespace {
 
 // The number a constant (or a splat of one) holds in every lane.
-std::optional<double> uniformConstant(const Instruction *x) {
-  if (x->op == Opcode::Splat)
-    x = x->operands[0];
-  if (x->op != Opcode::Const)
-    return std::nullopt;
-  if (x->type == Type::Vec3 && !(x->constant[0] == x->constant[1] && x->constant[1] == x->constant[2]))
-    return std::nullopt;
-  return x->constant[0];
-}
+std::optional<double> uniformConstant(const Instruction *x) { return uniformConstantValue(x); }
 
 bool isConstant(const Instruction *x, double value) {
   auto c = uniformConstant(x);

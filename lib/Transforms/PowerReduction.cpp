@@ -32,15 +32,7 @@ const std::array<std::vector<unsigned>, 33> kChains = {{
     {1, 2, 3, 5, 10, 20, 30, 31}, {1, 2, 4, 8, 16, 32},
 }};
 
-std::optional<double> uniformConstant(const Instruction *x) {
-  if (x->op == Opcode::Splat)
-    x = x->operands[0];
-  if (x->op != Opcode::Const)
-    return std::nullopt;
-  if (x->type == Type::Vec3 && !(x->constant[0] == x->constant[1] && x->constant[1] == x->constant[2]))
-    return std::nullopt;
-  return x->constant[0];
-}
+std::optional<double> uniformConstant(const Instruction *x) { return uniformConstantValue(x); }
 
 class PowerReduction final : public Pass {
 public:

@@ -3,6 +3,7 @@
 // only what the fragment stage uses.
 #pragma once
 #include "brdf/Function.h"
+#include <string>
 
 namespace brdf {
 
@@ -15,5 +16,23 @@ struct ShaderInterface {
 
   static ShaderInterface forFunction(const Function &f);
 };
+
+// Where a fragment (pixel) shader finds its inputs, in the target's spelling.
+struct ShaderInputNames {
+  std::string vec3Type;   // "vec3", "float3"
+  std::string position;   // the interpolated world position
+  std::string normal, tangent, bitangent;
+};
+
+// The fragment shader's lines that compute the builtins the BRDF reads
+// (N, I, O from the light and camera uniforms, H, R, T, B), then
+// `VEC3 value = entry(...)`, and the radiance expression to output:
+// value * max(dot(N, I), 0) * brdf_LightIntensity, or without the cosine
+// for an @cosine file.
+struct ShaderBody {
+  std::string statements;
+  std::string radiance;
+};
+ShaderBody shaderBody(const Function &f, const ShaderInputNames &names, const std::string &entry);
 
 } // namespace brdf

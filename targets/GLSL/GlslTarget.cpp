@@ -160,30 +160,9 @@ private:
     if (s.tangentFrame)
       out += "in vec3 brdf_vTangent;\nin vec3 brdf_vBitangent;\n";
     out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + function + "\nvoid main() {\n";
-    std::vector<Builtin> used = f.usedBuiltins();
-    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
-    if (s.normal)
-      out += "  vec3 N = normalize(brdf_vNormal);\n";
-    if (s.usesLightDirection)
-      out += "  vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);\n";
-    if (s.usesViewDirection)
-      out += "  vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);\n";
-    if (uses(Builtin::H))
-      out += "  vec3 H = normalize(I + O);\n";
-    if (uses(Builtin::R))
-      out += "  vec3 R = reflect(-I, N);\n";
-    if (uses(Builtin::T))
-      out += "  vec3 T = normalize(brdf_vTangent);\n";
-    if (uses(Builtin::B))
-      out += "  vec3 B = normalize(brdf_vBitangent);\n";
-    out += "  vec3 value = " + entry + "(" + CLikeEmitter::builtinArguments(f) + ");\n";
-    if (f.cosineIncluded)
-      out += "  // @cosine: the formula already holds the cosine factor.\n"
-             "  brdf_FragColor = vec4(value * brdf_LightIntensity, 1.0);\n";
-    else
-      out += "  brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);\n";
-    out += "}\n";
-    return out;
+    ShaderBody body = shaderBody(f, {"vec3", "brdf_vWorldPosition", "brdf_vNormal", "brdf_vTangent", "brdf_vBitangent"},
+                                 entry);
+    return out + body.statements + "  brdf_FragColor = vec4(" + body.radiance + ", 1.0);\n}\n";
   }
 };
 

@@ -147,29 +147,9 @@ private:
     out += "  float3 brdf_LightPosition;   // world space\n  float3 brdf_CameraPosition;  // world space\n";
     out += "  float3 brdf_LightIntensity;\n};\n\n" + varyings(s) + "\n" + function + "\n";
     out += "float4 main(BrdfVaryings input) : SV_Target\n{\n";
-    std::vector<Builtin> used = f.usedBuiltins();
-    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
-    if (s.normal)
-      out += "  float3 N = normalize(input.normal);\n";
-    if (s.usesLightDirection)
-      out += "  float3 I = normalize(brdf_LightPosition - input.worldPosition);\n";
-    if (s.usesViewDirection)
-      out += "  float3 O = normalize(brdf_CameraPosition - input.worldPosition);\n";
-    if (uses(Builtin::H))
-      out += "  float3 H = normalize(I + O);\n";
-    if (uses(Builtin::R))
-      out += "  float3 R = reflect(-I, N);\n";
-    if (uses(Builtin::T))
-      out += "  float3 T = normalize(input.tangent);\n";
-    if (uses(Builtin::B))
-      out += "  float3 B = normalize(input.bitangent);\n";
-    out += "  float3 value = " + entry + "(" + CLikeEmitter::builtinArguments(f) + ");\n";
-    if (f.cosineIncluded)
-      out += "  // @cosine: the formula already holds the cosine factor.\n"
-             "  return float4(value * brdf_LightIntensity, 1.0);\n";
-    else
-      out += "  return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);\n";
-    return out + "}\n";
+    ShaderBody body = shaderBody(f, {"float3", "input.worldPosition", "input.normal", "input.tangent", "input.bitangent"},
+                                 entry);
+    return out + body.statements + "  return float4(" + body.radiance + ", 1.0);\n}\n";
   }
 };
 

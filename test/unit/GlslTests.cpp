@@ -12,17 +12,7 @@ using namespace brdf;
 using namespace brdf::test;
 
 static std::string emit(const Function &f, EmitKind kind, ShaderStage stage, const std::string &profile = "") {
-  auto target = createTarget("glsl");
-  REQUIRE(target);
-  TargetOptions options;
-  options.emit = kind;
-  options.stage = stage;
-  options.profile = profile;
-  std::string error;
-  std::string text = target->emit(f, options, error);
-  INFO(error);
-  REQUIRE(error.empty());
-  return text;
+  return emitWith(f, "glsl", kind, stage, profile);
 }
 
 static std::vector<std::string> glslCorpus() {

@@ -16,21 +16,6 @@ using namespace brdf::test;
 
 namespace {
 
-std::string emitWith(const Function &f, const std::string &target, EmitKind kind, ShaderStage stage,
-                     const std::string &profile = "") {
-  auto t = createTarget(target);
-  REQUIRE(t);
-  TargetOptions options;
-  options.emit = kind;
-  options.stage = stage;
-  options.profile = profile;
-  std::string error;
-  std::string text = t->emit(f, options, error);
-  INFO(target << ": " << error);
-  REQUIRE(error.empty());
-  return text;
-}
-
 std::vector<std::string> corpus() {
   std::vector<std::string> files = exampleFiles();
   files.push_back(BRDF_SOURCE_DIR "/test/Targets/GLSL/Inputs/every-operation.brdf");

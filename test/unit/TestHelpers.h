@@ -4,6 +4,8 @@
 #include "brdf/Diagnostic.h"
 #include "brdf/Frontend.h"
 #include "brdf/Interpreter.h"
+#include "brdf/Target.h"
+#include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -56,6 +58,22 @@ inline std::vector<std::string> exampleFiles() {
       files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   return files;
+}
+
+// One target's output, failing the test on an emitter error.
+inline std::string emitWith(const Function &f, const std::string &target, EmitKind kind, ShaderStage stage,
+                            const std::string &profile = "") {
+  auto t = createTarget(target);
+  REQUIRE(t);
+  TargetOptions options;
+  options.emit = kind;
+  options.stage = stage;
+  options.profile = profile;
+  std::string error;
+  std::string text = t->emit(f, options, error);
+  INFO(target << ": " << error);
+  REQUIRE(error.empty());
+  return text;
 }
 
 inline bool relativelyClose(double a, double b, double tolerance) {

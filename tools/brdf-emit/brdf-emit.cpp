@@ -28,21 +28,14 @@ int main(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile"})
     specs.push_back({name, true});
-  for (const char *name : {"--help", "-h", "--version", "--list-targets"})
-    specs.push_back({name, false});
+  specs.push_back({"--list-targets", false});
+  addInfoOptionSpecs(specs);
   CommandLine cl(specs);
   if (std::string error = cl.parse(argc, argv); !error.empty())
     return fail("brdf-emit", error);
-  if (cl.has("--help") || cl.has("-h")) {
-    std::cout << kUsage << pipelineOptionHelp()
-              << "  --list-targets        list the targets\n"
-                 "  --help, --version\n";
+  if (handleInfoOptions(cl, "brdf-emit",
+                        std::string(kUsage) + pipelineOptionHelp() + "  --list-targets        list the targets\n"))
     return 0;
-  }
-  if (cl.has("--version")) {
-    std::cout << "brdf-emit " << kVersion << "\n";
-    return 0;
-  }
   if (cl.has("--list-targets")) {
     for (const TargetInfo &t : registeredTargets())
       std::cout << t.name << "\t" << t.description << "\n";

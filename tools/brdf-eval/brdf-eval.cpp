@@ -62,19 +62,12 @@ int main(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"--dirs", true});
   specs.push_back({"--param", true, true});
-  for (const char *name : {"--help", "-h", "--version"})
-    specs.push_back({name, false});
+  addInfoOptionSpecs(specs);
   CommandLine cl(specs);
   if (std::string error = cl.parse(argc, argv); !error.empty())
     return fail("brdf-eval", error);
-  if (cl.has("--help") || cl.has("-h")) {
-    std::cout << kUsage << pipelineOptionHelp() << "  --help, --version\n";
+  if (handleInfoOptions(cl, "brdf-eval", std::string(kUsage) + pipelineOptionHelp()))
     return 0;
-  }
-  if (cl.has("--version")) {
-    std::cout << "brdf-eval " << kVersion << "\n";
-    return 0;
-  }
   if (cl.positional().size() != 1)
     return fail("brdf-eval", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
   std::string input = cl.positional()[0];

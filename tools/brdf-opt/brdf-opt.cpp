@@ -22,23 +22,15 @@ static const char *kUsage =
 int main(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"-o", true});
-  specs.push_back({"--help", false});
-  specs.push_back({"-h", false});
-  specs.push_back({"--version", false});
   specs.push_back({"--list-passes", false});
+  addInfoOptionSpecs(specs);
   CommandLine cl(specs);
   if (std::string error = cl.parse(argc, argv); !error.empty())
     return fail("brdf-opt", error);
-  if (cl.has("--help") || cl.has("-h")) {
-    std::cout << kUsage << pipelineOptionHelp()
-              << "  --list-passes         list the passes and what each does\n"
-                 "  --help, --version\n";
+  if (handleInfoOptions(cl, "brdf-opt",
+                        std::string(kUsage) + pipelineOptionHelp() +
+                            "  --list-passes         list the passes and what each does\n"))
     return 0;
-  }
-  if (cl.has("--version")) {
-    std::cout << "brdf-opt " << kVersion << "\n";
-    return 0;
-  }
   if (cl.has("--list-passes")) {
     for (const PassInfo &p : registeredPasses())
       std::cout << p.name << "\t" << p.description << "\n";
