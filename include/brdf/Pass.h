@@ -15,6 +15,9 @@ struct PassOptions {
   FresnelExpansion fresnel = FresnelExpansion::Schlick;
   // Allows rewrites that are not exact in IEEE arithmetic (sqrt(x*x) -> abs(x)).
   bool fastMath = false;
+  // Treats every value as finite, so x * 0 -> 0 and x - x -> 0 for any x:
+  // what specialisation wants when a bound 0 switches a lobe off.
+  bool assumeFinite = false;
 };
 
 class Pass {

@@ -6,7 +6,7 @@
 
 namespace brdf {
 
-// Levenshtein distance, case-sensitive.
+// Edit distance (Levenshtein with adjacent transpositions), case-sensitive.
 unsigned editDistance(std::string_view a, std::string_view b);
 
 // The candidate closest to `word` within a distance that scales with its

@@ -15,7 +15,11 @@ std::vector<OptionSpec> pipelineOptionSpecs();
 // Text for --help describing them.
 const char *pipelineOptionHelp();
 
-// Runs the pipeline the command line asks for on `f`. Returns "" or an error.
+// Applies --bind NAME=VALUE (range-checked). Returns "" or an error.
+std::string applyBindings(const CommandLine &cl, Function &f);
+
+// Applies --bind, then runs the pipeline the command line asks for on `f`.
+// Returns "" or an error.
 std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f);
 
 // Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; returns "" or an error.

@@ -2,5 +2,6 @@
 add_library(BRDFDriver STATIC
   CommandLine.cpp
   ModuleLoader.cpp
+  Specialization.cpp
   ToolSupport.cpp)
 target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval)

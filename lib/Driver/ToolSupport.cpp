@@ -1,5 +1,6 @@
 #include "brdf/ToolSupport.h"
 #include "brdf/PassManager.h"
+#include "brdf/Specialization.h"
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -15,7 +16,9 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--stats", false},
           {"--time-passes", false},
           {"--fast-math", false},
-          {"--fresnel", true}};
+          {"--fresnel", true},
+          {"--assume-finite", false},
+          {"--bind", true, true}};
 }
 
 const char *pipelineOptionHelp() {
@@ -27,13 +30,22 @@ const char *pipelineOptionHelp() {
          "  --time-passes         print the time spent in each pass\n"
          "  --fresnel=KIND        how fresnel-inline expands fresnel(): schlick (default),\n"
          "                        exact (dielectric) or sg (spherical-Gaussian fit)\n"
-         "  --fast-math           allow rewrites that are not exact in IEEE arithmetic\n";
+         "  --fast-math           allow rewrites that are not exact in IEEE arithmetic\n"
+         "  --assume-finite       treat every value as finite: x*0 -> 0 removes a switched-off lobe\n"
+         "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
+         "                        --assume-finite); repeatable\n";
 }
 
 std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   PassManager pm;
   PassOptions passOptions;
   passOptions.fastMath = cl.has("--fast-math");
+  // A bound parameter is usually a lobe switched off (ks = 0): its product
+  // with the lobe must fold even where the lobe could be inf at a
+  // degenerate direction (docs/scenes.md).
+  passOptions.assumeFinite = cl.has("--assume-finite") || cl.has("--bind");
+  if (std::string error = applyBindings(cl, f); !error.empty())
+    return error;
   std::string fresnel = cl.value("--fresnel").value_or("schlick");
   if (fresnel == "exact")
     passOptions.fresnel = FresnelExpansion::Exact;
@@ -63,50 +75,29 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   return "";
 }
 
-static bool parseDouble(std::string_view text, double &out) {
-  auto result = std::from_chars(text.data(), text.data() + text.size(), out);
-  return result.ec == std::errc() && result.ptr == text.data() + text.size();
-}
-
 std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
                                 std::vector<Vec3d> &values) {
   for (const std::string &a : assignments) {
-    size_t eq = a.find('=');
-    if (eq == std::string::npos || eq == 0)
-      return "--param expects NAME=VALUE (or NAME=r,g,b for a colour), got '" + a + "'";
-    std::string name = a.substr(0, eq);
-    int index = f.findParam(name);
-    if (index < 0) {
-      std::string known;
-      for (const Parameter &p : f.params)
-        known += (known.empty() ? "" : ", ") + p.name;
-      return "unknown parameter '" + name + "'" +
-             (known.empty() ? " (this BRDF has no parameters)" : "; the parameters are: " + known);
-    }
-    const Parameter &p = f.params[size_t(index)];
-    std::string_view rest = std::string_view(a).substr(eq + 1);
-    std::vector<double> numbers;
-    while (true) {
-      size_t comma = rest.find(',');
-      double v;
-      std::string_view piece = rest.substr(0, comma);
-      if (piece == "true")
-        v = 1;
-      else if (piece == "false")
-        v = 0;
-      else if (!parseDouble(piece, v))
-        return "the value of parameter '" + name + "' is not a number: '" + std::string(piece) + "'";
-      numbers.push_back(v);
-      if (comma == std::string_view::npos)
-        break;
-      rest = rest.substr(comma + 1);
-    }
-    if (p.kind == ParamKind::Color && numbers.size() == 1)
-      numbers = {numbers[0], numbers[0], numbers[0]};
-    if (p.kind == ParamKind::Color ? numbers.size() != 3 : numbers.size() != 1)
-      return "parameter '" + name + "' is a " + (p.kind == ParamKind::Color ? "colour: give r,g,b" : "float: give one number");
-    values[size_t(index)] = {numbers[0], numbers[numbers.size() > 1 ? 1 : 0], numbers[numbers.size() > 2 ? 2 : 0]};
+    ParameterBinding binding;
+    if (std::string error = parseParameterAssignment(f, a, binding); !error.empty())
+      return "--param: " + error;
+    values[binding.index] = binding.value;
   }
+  return "";
+}
+
+std::string applyBindings(const CommandLine &cl, Function &f) {
+  std::vector<ParameterBinding> bindings;
+  for (const std::string &a : cl.values("--bind")) {
+    ParameterBinding binding;
+    std::string error = parseParameterAssignment(f, a, binding);
+    if (error.empty())
+      error = checkParameterRange(f, binding);
+    if (!error.empty())
+      return "--bind: " + error;
+    bindings.push_back(binding);
+  }
+  bindParameters(f, bindings);
   return "";
 }
 

@@ -42,6 +42,8 @@ public:
     for (size_t i = 0; i < f.body.size(); ++i)
       boundOf[f.body[i].get()] = bounds[i];
     auto finite = [&](const Instruction *x) {
+      if (options_.assumeFinite)
+        return true;
       auto it = boundOf.find(x);
       return it != boundOf.end() && std::isfinite(it->second);
     };

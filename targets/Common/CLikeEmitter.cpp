@@ -218,26 +218,33 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
     if (inst->op == Opcode::And || inst->op == Opcode::Or)
       return {conditionOperand(a, precedence) + " " + spelling + " " + conditionOperand(b, precedence + 1),
               precedence};
-    // float op vec3 broadcasts in C-like shading languages: drop the splat.
-    if (scalarsBroadcastInArithmetic() && precedence >= Additive) {
-      if (a->op == Opcode::Splat && !locals_.count(a))
-        a = a->operands[0];
-      if (b->op == Opcode::Splat && !locals_.count(b))
-        b = b->operands[0];
-    }
-    // A uniform vector constant there is just its scalar.
-    auto scalarText = [&](const Instruction *x, int minimum) {
-      bool uniformConstant = x->op == Opcode::Const && x->type == Type::Vec3 && !locals_.count(x) &&
-                             x->constant[0] == x->constant[1] && x->constant[1] == x->constant[2];
-      if (scalarsBroadcastInArithmetic() && precedence >= Additive && uniformConstant) {
-        std::string text = floatLiteral(x->constant[0]);
+    // float op vec3 broadcasts in C-like shading languages: a splat, or a
+    // vector constant with equal lanes, may print as its scalar, as long as
+    // the other operand stays a vec3 so the result is still one.
+    auto scalarForm = [&](const Instruction *x) -> const Instruction * {
+      if (!scalarsBroadcastInArithmetic() || precedence < Additive || locals_.count(x))
+        return nullptr;
+      if (x->op == Opcode::Splat)
+        return x->operands[0];
+      bool uniform = x->op == Opcode::Const && x->type == Type::Vec3 && x->constant[0] == x->constant[1] &&
+                     x->constant[1] == x->constant[2];
+      return uniform ? x : nullptr;
+    };
+    const Instruction *scalarA = scalarForm(a), *scalarB = scalarForm(b);
+    if (inst->type == Type::Vec3 && scalarA && scalarB)
+      scalarA = nullptr; // keep the left operand a vec3
+    auto side = [&](const Instruction *x, const Instruction *scalar, int minimum) {
+      if (!scalar)
+        return operand(x, minimum);
+      if (scalar->op == Opcode::Const && scalar->type == Type::Vec3) {
+        std::string text = floatLiteral(scalar->constant[0]);
         return text[0] == '-' && minimum > Unary ? "(" + text + ")" : text;
       }
-      return operand(x, minimum);
+      return operand(scalar, minimum);
     };
     // Left-associative: a right operand of equal precedence keeps its
     // parentheses, so evaluation order (and rounding) is the IR's.
-    return {scalarText(a, precedence) + " " + spelling + " " + scalarText(b, precedence + 1), precedence};
+    return {side(a, scalarA, precedence) + " " + spelling + " " + side(b, scalarB, precedence + 1), precedence};
   }
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)

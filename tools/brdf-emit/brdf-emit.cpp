@@ -2,6 +2,8 @@
 // The `llc` of this compiler; see docs/tools/brdf-emit.md.
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
+#include "brdf/Scene.h"
+#include <filesystem>
 #include "brdf/Target.h"
 #include "brdf/ToolSupport.h"
 #include <iostream>
@@ -22,13 +24,52 @@ static const char *kUsage =
     "                        of the name, parameters and builtins\n"
     "  --profile=P           a target's dialect (GLSL: 330, the default, or 450)\n"
     "  -o FILE               write to FILE (default: standard output); written only\n"
-    "                        when the whole run succeeds\n";
+    "                        when the whole run succeeds\n"
+    "  --scene=FILE --out-dir=DIR [--report]\n"
+    "                        specialise every material of a scene file for its targets\n"
+    "                        (docs/scenes.md); --report prints instructions, uniforms,\n"
+    "                        varyings and builtins before and after\n";
+
+// --scene: every material the scene uses, specialised, for every target.
+static int emitScene(const CommandLine &cl, const std::string &scene) {
+  auto outDir = cl.value("--out-dir");
+  if (!outDir)
+    return fail("brdf-emit", "--scene needs --out-dir=DIR");
+  if (!cl.positional().empty())
+    return fail("brdf-emit", "--scene takes no input file: the scene names the .brdf files");
+  SceneBuildOptions options;
+  options.report = cl.has("--report");
+  if (auto level = cl.value("-O")) {
+    if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
+      return fail("brdf-emit", "unknown optimisation level '-O" + *level + "'");
+    options.optimizationLevel = unsigned((*level)[0] - '0');
+  }
+  SceneBuildResult result = buildScene(scene, options, std::cerr);
+  if (!result.errors.empty()) {
+    for (const std::string &e : result.errors)
+      std::cerr << (e.find(": error: ") == std::string::npos ? "brdf-emit: error: " : "") << e << "\n";
+    return 1;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(*outDir, ec);
+  if (ec)
+    return fail("brdf-emit", "cannot create '" + *outDir + "': " + ec.message());
+  // Everything was generated before the first file is written.
+  for (const auto &[name, text] : result.files)
+    if (std::string e = writeFileAtomically((std::filesystem::path(*outDir) / name).string(), text); !e.empty())
+      return fail("brdf-emit", e);
+  if (options.report)
+    std::cout << result.report;
+  std::cerr << "brdf-emit: wrote " << result.files.size() << " files to " << *outDir << " (manifest.json lists them)\n";
+  return 0;
+}
 
 int main(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile"})
+  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--scene", "--out-dir"})
     specs.push_back({name, true});
   specs.push_back({"--list-targets", false});
+  specs.push_back({"--report", false});
   addInfoOptionSpecs(specs);
   CommandLine cl(specs);
   if (std::string error = cl.parse(argc, argv); !error.empty())
@@ -41,6 +82,8 @@ int main(int argc, char **argv) {
       std::cout << t.name << "\t" << t.description << "\n";
     return 0;
   }
+  if (auto scene = cl.value("--scene"))
+    return emitScene(cl, *scene);
   std::string targetName = cl.value("--target").value_or("glsl");
   auto target = createTarget(targetName);
   if (!target)
