@@ -17,3 +17,5 @@ glslangValidator -S vert "$out/blinn-phong.vert" > /dev/null
 echo "== $out/blinn-phong.frag (accepted by glslangValidator, as is the .vert)"
 cat "$out/blinn-phong.frag"
 echo "== wrote $out/blinn-phong.frag $out/blinn-phong.vert $out/blinn-phong.json"
+echo "== the showroom scene: every material specialised for GLSL, GLSL ES, HLSL and C++"
+"$bin/brdf-emit" --scene=examples/scenes/showroom.json --out-dir="$out/showroom" --report 2>&1 | grep -v "warning\|note\|^ \|\^"

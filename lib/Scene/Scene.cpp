@@ -80,7 +80,7 @@ public:
     std::set<std::string> names;
     std::ostringstream report;
     if (options_.report)
-      report << "material             brdf                           instructions  uniforms  varyings  builtins\n";
+      report << "material             brdf                                instructions  uniforms  varyings  builtins\n";
     for (size_t i = 0; i < scene["materials"].size(); ++i) {
       const Json &m = scene["materials"][i];
       std::string where = "materials[" + std::to_string(i) + "]";
@@ -371,7 +371,7 @@ private:
     entry["instructions"] = {{"generic", before_[0]}, {"specialised", f.body.size()}};
     if (options_.report) {
       char line[256];
-      std::snprintf(line, sizeof line, "%-20s %-30s %5zu -> %-4zu %4zu -> %-3zu %4zu -> %-3zu %4zu -> %zu\n",
+      std::snprintf(line, sizeof line, "%-20s %-34s %5zu -> %-4zu %4zu -> %-3zu %4zu -> %-3zu %4zu -> %zu\n",
                     name.c_str(), brdf.c_str(), before_[0], f.body.size(), before_[1], f.params.size(), before_[2],
                     size_t(varyingCount(f)), before_[3], f.usedBuiltins().size());
       report << line;
