@@ -21,6 +21,7 @@ include_directories(${CMAKE_SOURCE_DIR}/include)
 add_subdirectory(lib)
 add_subdirectory(targets)
 add_subdirectory(lib/Scene) # after targets: it links them
+add_subdirectory(lib/Render)
 add_subdirectory(tools)
 
 option(BRDF_BUILD_TESTS "Build the test suite" ON)

@@ -65,3 +65,10 @@ add_executable(brdf-cpp-agreement-tests cpp/CppAgreementTests.cpp unit/main.cpp 
 target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval Catch2::Catch2)
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
+
+# The renderer's agreement and golden-image tests (OSMesa, no GPU needed).
+add_executable(brdf-render-tests render/RenderTests.cpp unit/main.cpp)
+target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms Catch2::Catch2)
+target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
+catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")

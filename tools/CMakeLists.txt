@@ -5,3 +5,6 @@ endforeach()
 target_link_libraries(brdf-emit PRIVATE BRDFScene)
 foreach(tool)
 endforeach()
+
+add_executable(brdf-render brdf-render/brdf-render.cpp)
+target_link_libraries(brdf-render PRIVATE BRDFDriver BRDFRender)

@@ -1,0 +1,56 @@
+// Rendering a BRDF the way the seed paper's Figure 2 does: a lit mesh with
+// a point light, on OpenGL (OSMesa, the GLSL target's shaders as
+// brdf-emit writes them) or on the CPU (a rasteriser with the same camera,
+// interpolation and tone mapping, shading with the interpreter).
+#pragma once
+#include "brdf/Function.h"
+#include "brdf/Interpreter.h"
+#include <array>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+struct Mesh {
+  std::vector<std::array<float, 3>> positions, normals;
+  std::vector<std::array<float, 4>> tangents; // xyz tangent, w bitangent sign
+  std::vector<unsigned> indices;              // triangles
+};
+
+// A UV sphere of radius 1 with normals and tangents (T along +phi).
+Mesh makeSphere(unsigned slices = 64, unsigned stacks = 32);
+// An OBJ file (tinyobjloader); normals computed where the file has none,
+// tangents from the normal and the world up axis. Returns "" or an error.
+std::string loadObj(const std::string &path, Mesh &mesh);
+
+struct RenderSettings {
+  unsigned width = 256, height = 256;
+  std::array<float, 3> light{2.5f, 3.0f, 4.0f};  // world-space point light
+  std::array<float, 3> camera{0.0f, 0.0f, 3.2f}; // looking at the origin, +y up
+  float fovDegrees = 45;
+  // The light's intensity (no falloff: the shaders' brdf_LightIntensity).
+  // Unset (< 0): pi for an f_r file, so a white Lambertian shows its
+  // albedo, and 1 for an @cosine file, whose formula is the shading value.
+  float lightIntensity = -1;
+  float exposure = 1;
+  float gamma = 2.2f; // 0 means the sRGB curve
+  std::vector<Vec3d> params; // values per parameter of the BRDF
+};
+
+// Linear radiance per pixel, RGB, row 0 at the top; alpha 0 where no
+// triangle covers the pixel.
+struct LinearImage {
+  unsigned width = 0, height = 0;
+  std::vector<float> rgba;
+};
+
+// Returns "" or an error (no GL context, a shader that fails with its log).
+std::string renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
+std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
+
+// Exposure, then gamma (or sRGB), to 8-bit RGBA.
+std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSettings &s);
+// Writes a PNG (stb_image_write); returns "" or an error. Atomic.
+std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba);
+
+} // namespace brdf

@@ -1,0 +1,35 @@
+#include "brdf/OutputFile.h"
+#include "brdf/Render.h"
+#include <algorithm>
+#include <cmath>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+namespace brdf {
+
+std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSettings &s) {
+  std::vector<unsigned char> out(size_t(image.width) * image.height * 4);
+  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      double v = image.rgba[i * 4 + size_t(c)] * s.exposure;
+      v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; // NaN shows as black
+      double encoded = s.gamma > 0 ? std::pow(v, 1.0 / s.gamma)
+                                   : (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055);
+      out[i * 4 + size_t(c)] = (unsigned char)std::lround(encoded * 255);
+    }
+    out[i * 4 + 3] = 255;
+  }
+  return out;
+}
+
+std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba) {
+  std::string bytes;
+  auto append = [](void *context, void *data, int size) {
+    static_cast<std::string *>(context)->append(static_cast<const char *>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, int(width), int(height), 4, rgba.data(), int(width * 4)))
+    return "cannot encode the PNG";
+  return writeFileAtomically(path, bytes);
+}
+
+} // namespace brdf

@@ -1,0 +1,73 @@
+#include "brdf/Render.h"
+#include <cmath>
+#include <numbers>
+#include <tiny_obj_loader.h>
+
+namespace brdf {
+
+Mesh makeSphere(unsigned slices, unsigned stacks) {
+  Mesh m;
+  for (unsigned j = 0; j <= stacks; ++j) {
+    double theta = std::numbers::pi * j / stacks;
+    for (unsigned i = 0; i <= slices; ++i) {
+      double phi = 2 * std::numbers::pi * i / slices;
+      float x = float(std::sin(theta) * std::cos(phi)), y = float(std::cos(theta)),
+            z = float(std::sin(theta) * std::sin(phi));
+      m.positions.push_back({x, y, z});
+      m.normals.push_back({x, y, z});
+      // d/dphi of the position: the tangent; at the poles any unit vector
+      // orthogonal to the normal.
+      float tx = float(-std::sin(phi)), tz = float(std::cos(phi));
+      m.tangents.push_back({tx, 0.0f, tz, 1.0f});
+    }
+  }
+  for (unsigned j = 0; j < stacks; ++j)
+    for (unsigned i = 0; i < slices; ++i) {
+      unsigned a = j * (slices + 1) + i, b = a + slices + 1;
+      m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  return m;
+}
+
+std::string loadObj(const std::string &path, Mesh &mesh) {
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path))
+    return "cannot read the OBJ file '" + path + "': " + (reader.Error().empty() ? "unreadable" : reader.Error());
+  const auto &attrib = reader.GetAttrib();
+  mesh = Mesh();
+  for (const auto &shape : reader.GetShapes())
+    for (const auto &index : shape.mesh.indices) {
+      if (index.vertex_index < 0)
+        return "'" + path + "' has a face with a missing vertex";
+      const float *p = &attrib.vertices[size_t(3 * index.vertex_index)];
+      mesh.positions.push_back({p[0], p[1], p[2]});
+      if (index.normal_index >= 0) {
+        const float *n = &attrib.normals[size_t(3 * index.normal_index)];
+        mesh.normals.push_back({n[0], n[1], n[2]});
+      }
+      mesh.indices.push_back(unsigned(mesh.indices.size()));
+    }
+  if (mesh.indices.empty())
+    return "'" + path + "' has no triangles";
+  if (mesh.normals.size() != mesh.positions.size()) { // flat normals per face
+    mesh.normals.assign(mesh.positions.size(), {0, 0, 1});
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      auto &a = mesh.positions[t], &b = mesh.positions[t + 1], &c = mesh.positions[t + 2];
+      float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      std::array<float, 3> n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      float l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (l > 0)
+        n = {n[0] / l, n[1] / l, n[2] / l};
+      mesh.normals[t] = mesh.normals[t + 1] = mesh.normals[t + 2] = n;
+    }
+  }
+  for (const auto &n : mesh.normals) { // a tangent orthogonal to the normal
+    std::array<float, 3> up = std::fabs(n[1]) < 0.99f ? std::array<float, 3>{0, 1, 0} : std::array<float, 3>{1, 0, 0};
+    std::array<float, 3> t = {up[1] * n[2] - up[2] * n[1], up[2] * n[0] - up[0] * n[2], up[0] * n[1] - up[1] * n[0]};
+    float l = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    mesh.tangents.push_back({t[0] / l, t[1] / l, t[2] / l, 1.0f});
+  }
+  return "";
+}
+
+} // namespace brdf

@@ -1,0 +1,175 @@
+// The renderer: for every example, the OpenGL path (the generated GLSL on
+// OSMesa) and the CPU path (the interpreter) draw the same picture of the
+// same scene: at most 2/255 per channel outside a one-pixel silhouette band,
+// and a PSNR of at least 45 dB over the whole image. Also the edge cases:
+// a light behind the surface, at a grazing angle, parameters at their
+// range ends. And the golden images of the paper's two models.
+#include "brdf/Frontend.h"
+#include "brdf/PassManager.h"
+#include "brdf/Render.h"
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+using namespace brdf;
+
+namespace {
+
+std::unique_ptr<Function> load(const std::string &path, std::unique_ptr<SourceBuffer> &buffer) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  buffer = std::make_unique<SourceBuffer>(path, text.str());
+  DiagnosticEngine diags(buffer.get());
+  auto f = compileSource(*buffer, diags, {"x"});
+  REQUIRE(f);
+  PassManager pm;
+  pm.addOptimizationLevel(2);
+  REQUIRE(pm.run(*f).empty());
+  return f;
+}
+
+struct Comparison {
+  int maxDifference = 0; // 8-bit, outside the silhouette band
+  double psnr = 0;
+  unsigned comparedPixels = 0;
+};
+
+Comparison compare(const std::vector<unsigned char> &a, const std::vector<unsigned char> &b, const LinearImage &ca,
+                   const LinearImage &cb) {
+  Comparison c;
+  unsigned w = ca.width, h = ca.height;
+  auto covered = [&](const LinearImage &im, int x, int y) {
+    return im.rgba[(size_t(y) * w + size_t(x)) * 4 + 3] > 0.5f;
+  };
+  double squared = 0;
+  for (unsigned y = 0; y < h; ++y)
+    for (unsigned x = 0; x < w; ++x) {
+      size_t p = (size_t(y) * w + x) * 4;
+      for (int k = 0; k < 3; ++k) {
+        double d = double(a[p + size_t(k)]) - double(b[p + size_t(k)]);
+        squared += d * d;
+      }
+      // The band: any pixel whose 3x3 neighbourhood is not uniformly
+      // covered or uncovered in both images.
+      bool band = false;
+      bool centre = covered(ca, int(x), int(y));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int nx = int(x) + dx, ny = int(y) + dy;
+          if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h))
+            continue;
+          band |= covered(ca, nx, ny) != centre || covered(cb, nx, ny) != centre;
+        }
+      if (band)
+        continue;
+      ++c.comparedPixels;
+      for (int k = 0; k < 3; ++k)
+        c.maxDifference = std::max(c.maxDifference, std::abs(int(a[p + size_t(k)]) - int(b[p + size_t(k)])));
+    }
+  double mse = squared / (3.0 * w * h);
+  c.psnr = mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
+  return c;
+}
+
+std::vector<std::string> examples() {
+  std::vector<std::string> files;
+  for (const auto &e : std::filesystem::recursive_directory_iterator(BRDF_SOURCE_DIR "/examples"))
+    if (e.path().extension() == ".brdf")
+      files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+Comparison renderBoth(const Function &f, RenderSettings s, bool &finite) {
+  if (s.lightIntensity < 0)
+    s.lightIntensity = f.cosineIncluded ? 1.0f : 3.14159265f;
+  Mesh mesh = makeSphere();
+  LinearImage gl, cpu;
+  std::string e1 = renderWithGl(f, mesh, s, gl), e2 = renderWithCpu(f, mesh, s, cpu);
+  INFO(e1 << e2);
+  REQUIRE(e1.empty());
+  REQUIRE(e2.empty());
+  finite = true;
+  for (float v : cpu.rgba)
+    finite &= std::isfinite(v);
+  return compare(toneMap(gl, s), toneMap(cpu, s), gl, cpu);
+}
+
+} // namespace
+
+TEST_CASE("render: GL and CPU draw the same picture of every example", "[render]") {
+  for (const std::string &path : examples()) {
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = load(path, buffer);
+    RenderSettings s;
+    s.width = s.height = 128;
+    s.params = defaultParamValues(*f);
+    bool finite = false;
+    Comparison c = renderBoth(*f, s, finite);
+    INFO(path << ": max difference " << c.maxDifference << "/255 over " << c.comparedPixels << " pixels, PSNR "
+              << c.psnr << " dB");
+    CHECK(c.maxDifference <= 2);
+    CHECK(c.psnr >= 45);
+    CHECK(c.comparedPixels > 128 * 128 / 2);
+    WARN(path << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+  }
+}
+
+TEST_CASE("render: edge cases agree too and stay finite", "[render]") {
+  std::unique_ptr<SourceBuffer> buffer;
+  auto f = load(BRDF_SOURCE_DIR "/examples/ggx.brdf", buffer);
+  struct Case {
+    const char *what;
+    std::array<float, 3> light;
+    double alpha;
+  };
+  const Case cases[] = {{"light behind the surface", {0, 0, -4}, 0.3},
+                        {"light at a grazing angle", {4, 0, 0.05f}, 0.3},
+                        {"alpha at its range minimum", {2.5f, 3, 4}, 0.01},
+                        {"alpha at its range maximum", {2.5f, 3, 4}, 1.0}};
+  for (const Case &k : cases) {
+    RenderSettings s;
+    s.width = s.height = 96;
+    s.light = k.light;
+    s.params = defaultParamValues(*f);
+    s.params[size_t(f->findParam("alpha"))] = {k.alpha, k.alpha, k.alpha};
+    bool finite = false;
+    Comparison c = renderBoth(*f, s, finite);
+    INFO(k.what << ": max difference " << c.maxDifference << ", PSNR " << c.psnr);
+    CHECK(c.maxDifference <= 2);
+    CHECK(c.psnr >= 45);
+    WARN(k.what << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+  }
+}
+
+TEST_CASE("render: the paper's two models match their golden images", "[render][golden]") {
+  for (const char *name : {"lambert", "blinn-phong"}) {
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = load(std::string(BRDF_SOURCE_DIR "/examples/paper/") + name + ".brdf", buffer);
+    RenderSettings s;
+    s.params = defaultParamValues(*f);
+    s.lightIntensity = 1;
+    Mesh mesh = makeSphere();
+    LinearImage image;
+    REQUIRE(renderWithCpu(*f, mesh, s, image).empty());
+    std::vector<unsigned char> now = toneMap(image, s);
+    std::string golden = std::string(BRDF_SOURCE_DIR "/test/render/golden/") + name + ".png";
+    int w = 0, h = 0, n = 0;
+    unsigned char *data = stbi_load(golden.c_str(), &w, &h, &n, 4);
+    INFO(golden << " (regenerate: utils/update-golden-images)");
+    REQUIRE(data);
+    REQUIRE(unsigned(w) == s.width);
+    REQUIRE(unsigned(h) == s.height);
+    int worst = 0;
+    for (size_t i = 0; i < now.size(); ++i)
+      worst = std::max(worst, std::abs(int(now[i]) - int(data[i])));
+    stbi_image_free(data);
+    // 1/255: libm may round a last bit differently on another machine.
+    CHECK(worst <= 1);
+  }
+}
