@@ -8,3 +8,6 @@ endforeach()
 
 add_executable(brdf-render brdf-render/brdf-render.cpp)
 target_link_libraries(brdf-render PRIVATE BRDFDriver BRDFRender)
+
+add_executable(brdf-plot brdf-plot/brdf-plot.cpp)
+target_link_libraries(brdf-plot PRIVATE BRDFDriver BRDFPlot)

@@ -1,0 +1,271 @@
+#include "brdf/Plot.h"
+#include "brdf/OutputFile.h"
+#include <algorithm>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace brdf {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+double luminance(const Vec3d &c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+// f_r, with the cosine divided out of an @cosine formula.
+double brdfValue(Interpreter<double> &interp, const PlotInput &in, const Vec3d &wi, const Vec3d &wo) {
+  double v = luminance(interp.evaluate(wi, wo, in.params));
+  return in.function->cosineIncluded ? (wi[2] > 0 ? v / wi[2] : 0) : v;
+}
+
+Vec3d direction(double thetaDegrees, double phiDegrees) {
+  double t = thetaDegrees * kPi / 180, p = phiDegrees * kPi / 180;
+  return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
+}
+} // namespace
+
+std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const PlotSettings &s) {
+  std::vector<PlotCurve> curves;
+  for (const PlotInput &in : inputs) {
+    Interpreter<double> interp(*in.function);
+    PlotCurve c;
+    c.label = in.label;
+    if (s.kind == PlotKind::Polar) {
+      Vec3d wi = direction(s.thetaIncidentDegrees, 180); // light from the left
+      for (int k = -89; k <= 89; ++k) {
+        Vec3d wo = direction(std::fabs(k), k < 0 ? 180 : 0);
+        c.x.push_back(k);
+        c.y.push_back(brdfValue(interp, in, wi, wo));
+      }
+    } else if (s.kind == PlotKind::ThetaH) {
+      for (int k = 0; k <= 89; ++k) { // theta_d = 0: I = O = H
+        Vec3d w = direction(k, 0);
+        c.x.push_back(k);
+        c.y.push_back(brdfValue(interp, in, w, w));
+      }
+    } else {
+      for (int k = 0; k <= 89; k += 1) {
+        Vec3d wi = direction(k, 0);
+        double sum = 0;
+        unsigned n = std::max(2u, s.samples);
+        // Cosine-weighted stratified samples: integral = pi * mean(f_r).
+        for (unsigned a = 0; a < n; ++a)
+          for (unsigned b = 0; b < n; ++b) {
+            double u = (a + 0.5) / n, v = (b + 0.5) / n;
+            double r = std::sqrt(u), phi = 2 * kPi * v;
+            Vec3d wo{r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - u))};
+            double f = brdfValue(interp, in, wi, wo);
+            sum += std::isfinite(f) ? f : 0;
+          }
+        c.x.push_back(k);
+        c.y.push_back(kPi * sum / (double(n) * n));
+      }
+    }
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+std::string plotCsv(const std::vector<PlotCurve> &curves) {
+  std::string out = "curve,x,y\n";
+  char line[256];
+  for (const PlotCurve &c : curves)
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      std::snprintf(line, sizeof line, "%s,%.17g,%.17g\n", c.label.c_str(), c.x[i], c.y[i]);
+      out += line;
+    }
+  return out;
+}
+
+namespace {
+const double kColors[][3] = {{0.0, 0.35, 0.7}, {0.85, 0.33, 0.1}, {0.1, 0.6, 0.2}, {0.55, 0.2, 0.65},
+                             {0.8, 0.6, 0.0}, {0.3, 0.3, 0.3}};
+
+void text(cairo_t *cr, double x, double y, const std::string &s, double alignX, double alignY) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, x - e.width * alignX - e.x_bearing, y + e.height * alignY);
+  cairo_show_text(cr, s.c_str());
+  cairo_new_path(cr); // or the next arc starts with a line from here
+}
+
+// The smallest 1, 1.25, 1.5, 2, 2.5, 3, 4 or 5 times a power of ten at or above v: axis
+// ends that read well.
+double niceCeiling(double v) {
+  double p = std::pow(10.0, std::floor(std::log10(v)));
+  for (double m : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 10.0})
+    if (m * p >= v * (1 - 1e-12))
+      return m * p;
+  return 10 * p;
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings &s) {
+  double W = s.width, H = s.height;
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 13);
+  double ymax = 0;
+  for (const PlotCurve &c : curves)
+    for (double y : c.y)
+      if (std::isfinite(y))
+        ymax = std::max(ymax, y);
+  if (ymax <= 0)
+    ymax = 1;
+  bool logScale = s.kind == PlotKind::ThetaH;
+  ymax = logScale ? std::pow(10.0, std::ceil(std::log10(ymax))) : niceCeiling(ymax);
+  double ymin = logScale ? ymax * 1e-4 : 0;
+  std::string title = s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
+                                                        number(s.thetaIncidentDegrees) + " deg"
+                      : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = 0)"
+                                                   : "Directional albedo against theta_i";
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 15);
+  text(cr, W / 2, 24, title, 0.5, 0.5);
+  cairo_set_font_size(cr, 12);
+  double left = 80, right = W - 30, top = 50, bottom = H - 60;
+  if (s.kind == PlotKind::Polar) {
+    // A half disc: theta_o from -90 (left) to 90 (right), radius = f_r.
+    double cx = W / 2, cy = bottom, R = std::min((right - left) / 2, bottom - top);
+    cairo_set_line_width(cr, 0.8);
+    for (int ring = 1; ring <= 4; ++ring) {
+      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+      cairo_arc(cr, cx, cy, R * ring / 4, kPi, 2 * kPi);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+      text(cr, cx + R * ring / 4, cy + 14, number(ymax * ring / 4), 0.5, 0.5);
+    }
+    for (int a = -90; a <= 90; a += 30) {
+      double t = a * kPi / 180;
+      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+      cairo_move_to(cr, cx, cy);
+      cairo_line_to(cr, cx + R * std::sin(t), cy - R * std::cos(t));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+      text(cr, cx + (R + 14) * std::sin(t), cy - (R + 14) * std::cos(t), number(a) + "\u00b0", 0.5, 0.5);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, cx, H - 20, "f_r (luminance) against theta_o; the light comes from the left", 0.5, 0.5);
+    for (size_t i = 0; i < curves.size(); ++i) {
+      const double *col = kColors[i % 6];
+      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+      cairo_set_line_width(cr, 2);
+      bool started = false;
+      for (size_t k = 0; k < curves[i].x.size(); ++k) {
+        double v = curves[i].y[k];
+        if (!std::isfinite(v))
+          continue;
+        double r = R * std::min(v, ymax) / ymax, t = curves[i].x[k] * kPi / 180;
+        double x = cx + r * std::sin(t), y = cy - r * std::cos(t);
+        started ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
+        started = true;
+      }
+      cairo_stroke(cr);
+    }
+  } else {
+    auto sx = [&](double x) { return left + (right - left) * x / 90; };
+    auto sy = [&](double y) {
+      double t = logScale ? (std::log10(std::max(y, ymin)) - std::log10(ymin)) / (std::log10(ymax) - std::log10(ymin))
+                          : y / ymax;
+      return bottom - (bottom - top) * t;
+    };
+    cairo_set_line_width(cr, 0.8);
+    for (int a = 0; a <= 90; a += 15) {
+      cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+      cairo_move_to(cr, sx(a), top);
+      cairo_line_to(cr, sx(a), bottom);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+      text(cr, sx(a), bottom + 16, number(a), 0.5, 0.5);
+    }
+    for (int k = 0; k <= 4; ++k) {
+      double y = logScale ? ymin * std::pow(10.0, k) : ymax * k / 4;
+      cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+      cairo_move_to(cr, left, sy(y));
+      cairo_line_to(cr, right, sy(y));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+      text(cr, left - 8, sy(y), number(y), 1, 0.5);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_rectangle(cr, left, top, right - left, bottom - top);
+    cairo_stroke(cr);
+    text(cr, (left + right) / 2, H - 20, s.kind == PlotKind::ThetaH ? "theta_h (degrees)" : "theta_i (degrees)", 0.5, 0.5);
+    cairo_save(cr);
+    cairo_translate(cr, 16, (top + bottom) / 2);
+    cairo_rotate(cr, -kPi / 2);
+    text(cr, 0, 0, s.kind == PlotKind::ThetaH ? "f_r (luminance, log scale)" : "albedo", 0.5, 0.5);
+    cairo_restore(cr);
+    for (size_t i = 0; i < curves.size(); ++i) {
+      const double *col = kColors[i % 6];
+      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+      cairo_set_line_width(cr, 2);
+      bool started = false;
+      for (size_t k = 0; k < curves[i].x.size(); ++k) {
+        double v = curves[i].y[k];
+        if (!std::isfinite(v))
+          continue;
+        double y = std::clamp(sy(v), top, bottom);
+        started ? cairo_line_to(cr, sx(curves[i].x[k]), y) : cairo_move_to(cr, sx(curves[i].x[k]), y);
+        started = true;
+      }
+      cairo_stroke(cr);
+    }
+  }
+  // The legend, top right.
+  double lx = right - 210, ly = top + 6;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+  cairo_rectangle(cr, lx, ly, 200, 20.0 * double(curves.size()) + 8);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 0.8);
+  cairo_stroke(cr);
+  for (size_t i = 0; i < curves.size(); ++i) {
+    const double *col = kColors[i % 6];
+    double y = ly + 14 + 20.0 * double(i);
+    cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+    cairo_set_line_width(cr, 2.5);
+    cairo_move_to(cr, lx + 8, y);
+    cairo_line_to(cr, lx + 32, y);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, lx + 40, y, curves[i].label, 0, 0.4);
+  }
+}
+
+cairo_status_t appendBytes(void *closure, const unsigned char *data, unsigned int length) {
+  static_cast<std::string *>(closure)->append(reinterpret_cast<const char *>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+} // namespace
+
+std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {
+  bool svg = path.size() >= 4 && path.substr(path.size() - 4) == ".svg";
+  bool png = path.size() >= 4 && path.substr(path.size() - 4) == ".png";
+  if (!svg && !png)
+    return "the plot's file must end in .svg or .png";
+  std::string bytes;
+  cairo_surface_t *surface = svg ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, s.width, s.height)
+                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(s.width), int(s.height));
+  cairo_t *cr = cairo_create(surface);
+  draw(cr, curves, s);
+  cairo_destroy(cr);
+  if (png)
+    cairo_surface_write_to_png_stream(surface, appendBytes, &bytes);
+  cairo_surface_finish(surface);
+  cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS)
+    return std::string("cairo: ") + cairo_status_to_string(status);
+  return writeFileAtomically(path, bytes);
+}
+
+} // namespace brdf
