@@ -33,7 +33,9 @@ struct RenderSettings {
   // albedo, and 1 for an @cosine file, whose formula is the shading value.
   float lightIntensity = -1;
   float exposure = 1;
-  float gamma = 2.2f; // 0 means the sRGB curve
+  float gamma = 0; // 0: the sRGB curve (the default); otherwise encode with 1/gamma
+  // Called now and then by the CPU backend with the fraction done.
+  void (*progress)(double fraction) = nullptr;
   std::vector<Vec3d> params; // values per parameter of the BRDF
 };
 
@@ -50,6 +52,9 @@ std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSetti
 
 // Exposure, then gamma (or sRGB), to 8-bit RGBA.
 std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSettings &s);
+// Writes the linear radiance as a PFM (float RGB, for tests and
+// compositing); returns "" or an error. Atomic.
+std::string writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s);
 // Writes a PNG (stb_image_write); returns "" or an error. Atomic.
 std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba);
 

@@ -37,7 +37,10 @@ std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSetti
   out.rgba.assign(size_t(s.width) * s.height * 4, 0.0f);
   std::vector<float> depth(size_t(s.width) * s.height, 2.0f);
   Interpreter<double> interpreter(f);
+  size_t triangles = mesh.indices.size() / 3, reported = 0;
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    if (s.progress && (t / 3) * 20 / std::max<size_t>(1, triangles) > reported)
+      s.progress(double(++reported) / 20);
     unsigned idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
     double sx[3], sy[3], sz[3], invW[3];
     bool behind = false;
@@ -115,6 +118,8 @@ std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSetti
         out.rgba[pixel * 4 + 3] = 1.0f;
       }
   }
+  if (s.progress)
+    s.progress(1.0);
   return "";
 }
 

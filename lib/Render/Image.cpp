@@ -22,6 +22,18 @@ std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSetting
   return out;
 }
 
+std::string writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s) {
+  std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+  // PFM stores rows bottom to top, little-endian floats (scale -1).
+  for (unsigned y = image.height; y-- > 0;)
+    for (unsigned x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        float v = image.rgba[(size_t(y) * image.width + x) * 4 + size_t(c)] * s.exposure;
+        bytes.append(reinterpret_cast<const char *>(&v), sizeof v);
+      }
+  return writeFileAtomically(path, bytes);
+}
+
 std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba) {
   std::string bytes;
   auto append = [](void *context, void *data, int size) {

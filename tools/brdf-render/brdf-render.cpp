@@ -27,8 +27,9 @@ static const char *kUsage =
     "  --camera=x,y,z        the eye, looking at the origin (default 0,0,3.2)\n"
     "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n"
     "  --exposure=E          multiply the radiance before encoding (default 1)\n"
-    "  --gamma=G|srgb        encode with 1/G or the sRGB curve (default 2.2)\n"
-    "  -o OUT.png            the image (required); written only when the run succeeds\n";
+    "  --gamma=G|srgb        encode with 1/G or the sRGB curve (default srgb)\n"
+    "  -o OUT.png|OUT.pfm    the image (required): 8-bit sRGB PNG, or linear float PFM;\n"
+    "                        written only when the run succeeds\n";
 
 static bool parseFloats(const std::string &text, std::vector<float> &out) {
   out.clear();
@@ -129,13 +130,18 @@ int main(int argc, char **argv) {
     error = renderWithGl(*m.function, mesh, settings, image);
   else if (backend == "cpu") {
     if (settings.width * settings.height > 512 * 512)
-      std::cerr << "brdf-render: rendering " << settings.width << "x" << settings.height << " on the CPU...\n";
+      settings.progress = [](double done) {
+        std::cerr << "\rbrdf-render: " << int(done * 100) << "%" << (done >= 1 ? "\n" : "") << std::flush;
+      };
     error = renderWithCpu(*m.function, mesh, settings, image);
   } else
     return fail("brdf-render", "unknown backend '" + backend + "'; use gl or cpu");
   if (!error.empty())
     return fail("brdf-render", error);
-  if (std::string e = writePng(*output, image.width, image.height, toneMap(image, settings)); !e.empty())
+  bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
+  std::string e = pfm ? writePfm(*output, image, settings)
+                      : writePng(*output, image.width, image.height, toneMap(image, settings));
+  if (!e.empty())
     return fail("brdf-render", e);
   return 0;
 }
