@@ -107,6 +107,25 @@ std::string number(double v) {
   return buf;
 }
 
+// Each curve in its colour, through `place(x, y) -> (px, py)`, skipping
+// non-finite values.
+template <class Place> void strokeCurves(cairo_t *cr, const std::vector<PlotCurve> &curves, Place place) {
+  for (size_t i = 0; i < curves.size(); ++i) {
+    const double *col = kColors[i % 6];
+    cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+    cairo_set_line_width(cr, 2);
+    bool started = false;
+    for (size_t k = 0; k < curves[i].x.size(); ++k) {
+      if (!std::isfinite(curves[i].y[k]))
+        continue;
+      auto [px, py] = place(curves[i].x[k], curves[i].y[k]);
+      started ? cairo_line_to(cr, px, py) : cairo_move_to(cr, px, py);
+      started = true;
+    }
+    cairo_stroke(cr);
+  }
+}
+
 void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings &s) {
   double W = s.width, H = s.height;
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -154,22 +173,10 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     text(cr, cx, H - 20, "f_r (luminance) against theta_o; the light comes from the left", 0.5, 0.5);
-    for (size_t i = 0; i < curves.size(); ++i) {
-      const double *col = kColors[i % 6];
-      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
-      cairo_set_line_width(cr, 2);
-      bool started = false;
-      for (size_t k = 0; k < curves[i].x.size(); ++k) {
-        double v = curves[i].y[k];
-        if (!std::isfinite(v))
-          continue;
-        double r = R * std::min(v, ymax) / ymax, t = curves[i].x[k] * kPi / 180;
-        double x = cx + r * std::sin(t), y = cy - r * std::cos(t);
-        started ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
-        started = true;
-      }
-      cairo_stroke(cr);
-    }
+    strokeCurves(cr, curves, [&](double angle, double v) {
+      double r = R * std::min(v, ymax) / ymax, t = angle * kPi / 180;
+      return std::pair{cx + r * std::sin(t), cy - r * std::cos(t)};
+    });
   } else {
     auto sx = [&](double x) { return left + (right - left) * x / 90; };
     auto sy = [&](double y) {
@@ -204,21 +211,7 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
     cairo_rotate(cr, -kPi / 2);
     text(cr, 0, 0, s.kind == PlotKind::ThetaH ? "f_r (luminance, log scale)" : "albedo", 0.5, 0.5);
     cairo_restore(cr);
-    for (size_t i = 0; i < curves.size(); ++i) {
-      const double *col = kColors[i % 6];
-      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
-      cairo_set_line_width(cr, 2);
-      bool started = false;
-      for (size_t k = 0; k < curves[i].x.size(); ++k) {
-        double v = curves[i].y[k];
-        if (!std::isfinite(v))
-          continue;
-        double y = std::clamp(sy(v), top, bottom);
-        started ? cairo_line_to(cr, sx(curves[i].x[k]), y) : cairo_move_to(cr, sx(curves[i].x[k]), y);
-        started = true;
-      }
-      cairo_stroke(cr);
-    }
+    strokeCurves(cr, curves, [&](double x, double v) { return std::pair{sx(x), std::clamp(sy(v), top, bottom)}; });
   }
   // The legend, top right.
   double lx = right - 210, ly = top + 6;
