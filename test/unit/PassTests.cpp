@@ -162,7 +162,9 @@ TEST_CASE("pipelines: every pass and -O level preserves the value on every examp
     for (unsigned level = 1; level <= 3; ++level) {
       auto f = optimised(path, "", level);
       expectSameValues(*reference.function, *f, path + " -O" + std::to_string(level), 1e-12, 2000, ++seed);
-      CHECK(f->body.size() <= reference.function->body.size());
+      // -O1 only shrinks; -O2 expands fresnel into IR on purpose.
+      if (level == 1)
+        CHECK(f->body.size() <= reference.function->body.size());
     }
   }
 }

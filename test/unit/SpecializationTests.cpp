@@ -76,7 +76,12 @@ TEST_CASE("specialisation: bound programs equal the generic program with those v
       }
       INFO(path << " trial " << trial);
       CHECK(mismatches == 0);
-      CHECK(special.function->body.size() <= generic.function->body.size());
+      // Never larger than the generic program at the same level.
+      Compiled genericO2 = compile(readFile(path), path);
+      PassManager same;
+      same.addOptimizationLevel(2);
+      REQUIRE(same.run(*genericO2.function).empty());
+      CHECK(special.function->body.size() <= genericO2.function->body.size());
       if (trial % 5 == 0) {
         std::string fs = emitWith(*special.function, "glsl", EmitKind::Shader, ShaderStage::Fragment);
         std::string ps = emitWith(*special.function, "hlsl", EmitKind::Shader, ShaderStage::Fragment);
