@@ -82,3 +82,59 @@ TEST_CASE("corpus: Schlick Fresnel", "[corpus]") {
     return v;
   });
 }
+
+TEST_CASE("corpus: normalised Blinn-Phong", "[corpus]") {
+  checkExample("blinn-phong-normalized.brdf", [](const Frame &f) {
+    double kd[3] = {0.5, 0.3, 0.2};
+    Vec3d v;
+    for (int c = 0; c < 3; ++c)
+      v[size_t(c)] = kd[c] / M_PI + 0.2 * (64 + 8) / (8 * M_PI) * std::pow(std::max(0.0, f.ch), 64);
+    return v;
+  });
+}
+
+TEST_CASE("corpus: GGX with height-correlated Smith", "[corpus]") {
+  checkExample("ggx-height-correlated.brdf", [](const Frame &f) {
+    // Heitz 2014: G2 = 1 / (1 + Lambda(i) + Lambda(o)), Lambda = (-1 + sqrt(1 + a^2 tan^2)) / 2.
+    double a = 0.3, a2 = a * a;
+    auto lambda = [&](double c) { return (-1 + std::sqrt(1 + a2 * (1 - c * c) / (c * c))) / 2; };
+    double G2 = 1 / (1 + lambda(f.ci) + lambda(f.co));
+    double D = a2 / (M_PI * std::pow(f.ch * f.ch * (a2 - 1) + 1, 2));
+    double F = 0.04 + 0.96 * std::pow(1 - f.oh, 5);
+    double v = D * G2 * F / (4 * f.ci * f.co);
+    return Vec3d{v, v, v};
+  });
+}
+
+TEST_CASE("corpus: Ward isotropic", "[corpus]") {
+  checkExample("ward-isotropic.brdf", [](const Frame &f) {
+    double th = std::acos(f.ch), a = 0.2;
+    double spec = 0.08 * std::exp(-std::pow(std::tan(th), 2) / (a * a)) / (4 * M_PI * a * a * std::sqrt(f.ci * f.co));
+    double v = 0.4 / M_PI + spec;
+    return Vec3d{v, v, v};
+  });
+}
+
+TEST_CASE("corpus: Burley diffuse", "[corpus]") {
+  checkExample("burley-diffuse.brdf", [](const Frame &f) {
+    double lh = f.wi[0] * f.h[0] + f.wi[1] * f.h[1] + f.wi[2] * f.h[2];
+    double fd90 = 0.5 + 2 * 0.5 * lh * lh;
+    double s = (1 + (fd90 - 1) * std::pow(1 - f.ci, 5)) * (1 + (fd90 - 1) * std::pow(1 - f.co, 5));
+    double base[3] = {0.8, 0.6, 0.5};
+    Vec3d v;
+    for (int c = 0; c < 3; ++c)
+      v[size_t(c)] = base[c] / M_PI * s;
+    return v;
+  });
+}
+
+TEST_CASE("corpus: Kelemen/Szirmay-Kalos", "[corpus]") {
+  checkExample("kelemen.brdf", [](const Frame &f) {
+    double ih = f.wi[0] * f.h[0] + f.wi[1] * f.h[1] + f.wi[2] * f.h[2], m = 0.3;
+    double th = std::acos(f.ch);
+    double D = std::exp(-std::pow(std::tan(th), 2) / (m * m)) / (M_PI * m * m * std::pow(f.ch, 4));
+    double F = 0.04 + 0.96 * std::pow(1 - ih, 5);
+    double v = 0.3 / M_PI + D * F / (4 * ih * ih);
+    return Vec3d{v, v, v};
+  });
+}
