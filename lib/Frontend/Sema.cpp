@@ -155,7 +155,7 @@ void Sema::run(const FrontendOptions &options) {
   const Stmt *firstStatement = nullptr;
   const Stmt *last = nullptr;
   Instruction *lastValue = nullptr;
-  bool seenName = false, seenCosine = false;
+  bool seenName = false;
   for (const Stmt &s : program_.stmts) {
     if (diags_.tooManyErrors())
       break;
@@ -179,7 +179,6 @@ void Sema::run(const FrontendOptions &options) {
       } else if (s.name == "cosine") {
         if (s.hasText)
           diags_.error(s.range, "'@cosine' takes no argument");
-        seenCosine = true;
         f_.cosineIncluded = true;
       } else {
         auto &d = diags_.error(s.nameRange, "unknown directive '@" + s.name + "'");
@@ -204,7 +203,6 @@ void Sema::run(const FrontendOptions &options) {
     case StmtKind::Directive: break;
     }
   }
-  (void)seenCosine;
   if (diags_.tooManyErrors()) {
     diags_.error(SourceRange(), "too many errors; stopping");
     return;
@@ -493,11 +491,10 @@ bool Sema::expectType(int node, Type want, const std::string &context) {
   return false;
 }
 
-Instruction *Sema::lowerCall(const Node &n, int nodeIndex, const Locals *locals) {
+Instruction *Sema::lowerCall(const Node &n) {
   const std::vector<int> &args = n.children;
   if (auto it = functionsByName_.find(n.name); it != functionsByName_.end())
-    return expandUserFunction(n, it->second, locals);
-  (void)nodeIndex;
+    return expandUserFunction(n, it->second);
   const BuiltinFunction *fn = findFunction(n.name);
   SourceRange nameRange{n.opLoc, {n.opLoc.line, uint32_t(n.opLoc.column + n.name.size())}};
   if (!fn) {
@@ -566,7 +563,7 @@ Instruction *Sema::lowerCall(const Node &n, int nodeIndex, const Locals *locals)
   return nullptr;
 }
 
-Instruction *Sema::expandUserFunction(const Node &call, size_t index, const Locals *) {
+Instruction *Sema::expandUserFunction(const Node &call, size_t index) {
   const UserFunction &fn = functions_[index];
   for (size_t active : expansionStack_)
     if (active == index) {
@@ -646,7 +643,7 @@ Instruction *Sema::finishNode(int index, const Locals *locals) {
   case NodeKind::Name:
     return resolveName(n, locals);
   case NodeKind::Call:
-    return lowerCall(n, index, locals);
+    return lowerCall(n);
   case NodeKind::Unary:
     if (n.op == Op::Neg)
       return builder_.elementwise(Opcode::Neg, {child(0)});

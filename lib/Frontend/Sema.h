@@ -48,8 +48,8 @@ private:
   Instruction *lower(int root, const Locals *locals);
   Instruction *finishNode(int index, const Locals *locals);
   Instruction *resolveName(const ast::Node &n, const Locals *locals);
-  Instruction *lowerCall(const ast::Node &n, int nodeIndex, const Locals *locals);
-  Instruction *expandUserFunction(const ast::Node &call, size_t index, const Locals *locals);
+  Instruction *lowerCall(const ast::Node &n);
+  Instruction *expandUserFunction(const ast::Node &call, size_t index);
   bool expectType(int node, Type want, const std::string &context);
   std::string describe(int node) const;
 
