@@ -11,3 +11,7 @@ target_link_libraries(brdf-render PRIVATE BRDFDriver BRDFRender)
 
 add_executable(brdf-plot brdf-plot/brdf-plot.cpp)
 target_link_libraries(brdf-plot PRIVATE BRDFDriver BRDFPlot)
+
+find_package(nlohmann_json REQUIRED)
+add_executable(brdf-check brdf-check/brdf-check.cpp)
+target_link_libraries(brdf-check PRIVATE BRDFDriver BRDFCheck nlohmann_json::nlohmann_json)

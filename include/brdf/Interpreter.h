@@ -30,6 +30,11 @@ public:
   // The program's value (f_r, or the shading value of an @cosine file),
   // a float result broadcast to the three channels.
   Vec3<Real> evaluate(const Vec3<Real> &wi, const Vec3<Real> &wo, const std::vector<Vec3d> &params);
+  // Every instruction's value from the last evaluate, indexed like f.body:
+  // brdf-check walks them to find where a NaN or Inf began.
+  const std::vector<Vec3<Real>> &values() const { return values_; }
+  // The body index of operand k of instruction i.
+  unsigned operandIndex(size_t i, unsigned k) const { return operandSlots_[3 * i + k]; }
 
 private:
   const Function &f_;

@@ -1,6 +1,7 @@
 // A transformation of one BRDF function, and the registry of named passes.
 #pragma once
 #include "brdf/Function.h"
+#include "brdf/Remark.h"
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,14 @@ struct PassOptions {
   // Treats every value as finite, so x * 0 -> 0 and x - x -> 0 for any x:
   // what specialisation wants when a bound 0 switches a lobe off.
   bool assumeFinite = false;
+  // -O2 and -O3 end with the guard pass (--no-guard turns it off).
+  bool guard = true;
+  // The precision the guards are chosen for: float (every target's
+  // default) or fp16, GLSL ES mediump, where the guard also rewrites
+  // 1 - dot(u, v)^2 as |cross(u, v)|^2 and uses fp16-sized epsilons.
+  enum class Precision { Float, Half } precision = Precision::Float;
+  // Where passes report what they did (--remarks); null: nowhere.
+  std::vector<Remark> *remarks = nullptr;
 };
 
 class Pass {

@@ -20,7 +20,8 @@ public:
   // unknown pass and lists the known ones.
   std::string addPipeline(std::string_view text);
   // -O0: nothing. -O1: constfold, instsimplify, cse, dce. -O2: those with
-  // fresnel-inline and pow-reduce, repeated to a fixed point. -O3: as -O2.
+  // fresnel-inline, pow-reduce and guard (unless the pass options turn
+  // guard off: set them first), repeated to a fixed point. -O3: as -O2.
   void addOptimizationLevel(unsigned level);
   // Options every pass is created with (--fresnel, --fast-math).
   void setPassOptions(const PassOptions &options) { passOptions_ = options; }

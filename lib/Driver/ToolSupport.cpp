@@ -18,6 +18,9 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--fast-math", false},
           {"--fresnel", true},
           {"--assume-finite", false},
+          {"--no-guard", false},
+          {"--remarks", false},
+          {"--precision", true},
           {"--bind", true, true}};
 }
 
@@ -32,6 +35,11 @@ const char *pipelineOptionHelp() {
          "                        exact (dielectric) or sg (spherical-Gaussian fit)\n"
          "  --fast-math           allow rewrites that are not exact in IEEE arithmetic\n"
          "  --assume-finite       treat every value as finite: x*0 -> 0 removes a switched-off lobe\n"
+         "  --no-guard            leave guard out of -O2/-O3: NaN and Inf stay where the\n"
+         "                        formula has them (docs/numerics.md)\n"
+         "  --precision=P         what the guards are sized for: float (default) or fp16\n"
+         "                        (GLSL ES mediump; also rewrites 1 - dot(u,v)^2 as |u x v|^2)\n"
+         "  --remarks             print what passes changed and why (every guard), with its line\n"
          "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
          "                        --assume-finite); repeatable\n";
 }
@@ -44,6 +52,15 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   // with the lobe must fold even where the lobe could be inf at a
   // degenerate direction (docs/scenes.md).
   passOptions.assumeFinite = cl.has("--assume-finite") || cl.has("--bind");
+  passOptions.guard = !cl.has("--no-guard");
+  std::string precision = cl.value("--precision").value_or("float");
+  if (precision == "fp16")
+    passOptions.precision = PassOptions::Precision::Half;
+  else if (precision != "float")
+    return "unknown --precision '" + precision + "'; use float or fp16";
+  std::vector<Remark> remarks;
+  if (cl.has("--remarks"))
+    passOptions.remarks = &remarks;
   if (std::string error = applyBindings(cl, f); !error.empty())
     return error;
   std::string fresnel = cl.value("--fresnel").value_or("schlick");
@@ -70,6 +87,8 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
   std::vector<std::string> failures = pm.run(f, options);
+  for (const Remark &remark : remarks)
+    std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
   if (!failures.empty())
     return "the IR is invalid " + failures.front();
   return "";

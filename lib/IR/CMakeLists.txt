@@ -1,4 +1,5 @@
 add_library(BRDFIR STATIC
+  ExpressionPrinter.cpp
   Function.cpp
   IRBuilder.cpp
   IRParser.cpp

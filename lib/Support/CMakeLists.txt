@@ -1,5 +1,6 @@
 add_library(BRDFSupport STATIC
   Diagnostic.cpp
+  Remark.cpp
   NumberFormat.cpp
   OutputFile.cpp
   SourceBuffer.cpp

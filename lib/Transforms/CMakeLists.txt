@@ -3,6 +3,7 @@ add_library(BRDFTransforms STATIC
   ConstantFolding.cpp
   DeadCodeElimination.cpp
   FresnelInline.cpp
+  Guard.cpp
   InstSimplify.cpp
   PassManager.cpp
   PowerReduction.cpp

@@ -45,6 +45,8 @@ void PassManager::addOptimizationLevel(unsigned level) {
   stage.passes = {"constfold", "instsimplify", "cse", "dce"};
   if (level >= 2) {
     stage.passes = {"constfold", "instsimplify", "fresnel-inline", "pow-reduce", "cse", "dce"};
+    if (passOptions_.guard)
+      stage.passes.insert(stage.passes.begin() + 5, "guard"); // after cse: it sees x * x as a square
     stage.untilFixedPoint = true;
   }
   stages_.push_back(std::move(stage));

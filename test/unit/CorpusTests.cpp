@@ -138,3 +138,20 @@ TEST_CASE("corpus: Kelemen/Szirmay-Kalos", "[corpus]") {
     return Vec3d{v, v, v};
   });
 }
+
+TEST_CASE("corpus: Ashikhmin-Shirley isotropic", "[corpus]") {
+  // Ashikhmin & Shirley 2000, Eq. 4 with n_u = n_v = n (the anisotropic
+  // exponent collapses to n) and Schlick's F(k.h) = rs + (1 - rs)(1 - k.h)^5,
+  // plus Eq. 5's coupled diffuse term.
+  checkExample("ashikhmin-shirley.brdf", [](const Frame &f) {
+    double rd[3] = {0.5, 0.3, 0.2}, rs = 0.1, n = 100;
+    double kh = f.wi[0] * f.h[0] + f.wi[1] * f.h[1] + f.wi[2] * f.h[2];
+    double fresnel = rs + (1 - rs) * std::pow(1 - kh, 5);
+    double spec = (n + 1) / (8 * M_PI) * std::pow(f.ch, n) / (kh * std::max(f.ci, f.co)) * fresnel;
+    Vec3d v;
+    for (int c = 0; c < 3; ++c)
+      v[size_t(c)] = spec + 28 * rd[c] / (23 * M_PI) * (1 - rs) * (1 - std::pow(1 - f.ci / 2, 5)) *
+                                (1 - std::pow(1 - f.co / 2, 5));
+    return v;
+  });
+}

@@ -14,22 +14,23 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N, vec3 H) {
-  float v0 = dot(I, H);  // line 7
-  float fd90 = 0.5 + 2.0 * roughness * (v0 * v0);  // line 7
-  float v1 = fd90 - 1.0;  // line 8
-  float v2 = 1.0 - dot(N, I);  // line 8
-  float v3 = v2 * v2;  // line 8
-  float v4 = 1.0 - dot(N, O);  // line 8
-  float v5 = v4 * v4;  // line 8
-  return base_color / 3.141592653589793 * (1.0 + v1 * (v3 * v3 * v2)) * (1.0 + v1 * (v5 * v5 * v4));
+vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N) {
+  vec3 v0 = I + O;  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 7
+  float v1 = dot(I, H_);  // line 7
+  float fd90 = 0.5 + 2.0 * roughness * (v1 * v1);  // line 7
+  float v2 = fd90 - 1.0;  // line 8
+  float v3 = 1.0 - dot(N, I);  // line 8
+  float v4 = v3 * v3;  // line 8
+  float v5 = 1.0 - dot(N, O);  // line 8
+  float v6 = v5 * v5;  // line 8
+  return base_color / 3.141592653589793 * (1.0 + v2 * (v4 * v4 * v3)) * (1.0 + v2 * (v6 * v6 * v5));
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_burley_diffuse(I, O, N, H);
+  vec3 value = brdf_burley_diffuse(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

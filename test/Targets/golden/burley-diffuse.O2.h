@@ -104,16 +104,17 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
-    Real v0 = detail::dot(I, H);  // line 7
-    Real fd90 = Real(0.5) + Real(2) * Real(p.roughness) * (v0 * v0);  // line 7
-    Real v1 = fd90 - Real(1);  // line 8
-    Real v2 = Real(1) - detail::dot(N, I);  // line 8
-    Real v3 = v2 * v2;  // line 8
-    Real v4 = Real(1) - detail::dot(N, O);  // line 8
-    Real v5 = v4 * v4;  // line 8
-    return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v1 * (v3 * v3 * v2)) * (Real(1) + v1 * (v5 * v5 * v4));
+    V3 v0 = I + O;  // line 7
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 7
+    Real v1 = detail::dot(I, H_);  // line 7
+    Real fd90 = Real(0.5) + Real(2) * Real(p.roughness) * (v1 * v1);  // line 7
+    Real v2 = fd90 - Real(1);  // line 8
+    Real v3 = Real(1) - detail::dot(N, I);  // line 8
+    Real v4 = v3 * v3;  // line 8
+    Real v5 = Real(1) - detail::dot(N, O);  // line 8
+    Real v6 = v5 * v5;  // line 8
+    return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v2 * (v4 * v4 * v3)) * (Real(1) + v2 * (v6 * v6 * v5));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

@@ -21,15 +21,17 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_burley_diffuse(float3 I, float3 O, float3 N, float3 H) {
-  float v0 = dot(I, H);  // line 7
-  float fd90 = 0.5 + 2.0 * roughness * (v0 * v0);  // line 7
-  float v1 = fd90 - 1.0;  // line 8
-  float v2 = 1.0 - dot(N, I);  // line 8
-  float v3 = v2 * v2;  // line 8
-  float v4 = 1.0 - dot(N, O);  // line 8
-  float v5 = v4 * v4;  // line 8
-  return base_color / 3.141592653589793 * (1.0 + v1 * (v3 * v3 * v2)) * (1.0 + v1 * (v5 * v5 * v4));
+float3 brdf_burley_diffuse(float3 I, float3 O, float3 N) {
+  float3 v0 = I + O;  // line 7
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 7
+  float v1 = dot(I, H_);  // line 7
+  float fd90 = 0.5 + 2.0 * roughness * (v1 * v1);  // line 7
+  float v2 = fd90 - 1.0;  // line 8
+  float v3 = 1.0 - dot(N, I);  // line 8
+  float v4 = v3 * v3;  // line 8
+  float v5 = 1.0 - dot(N, O);  // line 8
+  float v6 = v5 * v5;  // line 8
+  return base_color / 3.141592653589793 * (1.0 + v2 * (v4 * v4 * v3)) * (1.0 + v2 * (v6 * v6 * v5));
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -37,7 +39,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_burley_diffuse(I, O, N, H);
+  float3 value = brdf_burley_diffuse(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

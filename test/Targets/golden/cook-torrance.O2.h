@@ -106,21 +106,24 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
-    Real nh = detail::dot(N, H);  // line 9
+    V3 v0 = I + O;  // line 9
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 9
+    Real nh = detail::dot(N, H_);  // line 9
     Real nl = detail::dot(N, I);  // line 10
     Real nv = detail::dot(N, O);  // line 11
-    Real v0 = nh * nh;  // line 12
-    Real t2 = (Real(1) - v0) / v0;  // line 12
-    Real D = detail::exp(-t2 / (Real(p.m) * Real(p.m))) / (Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v0 * v0));  // line 13
-    Real v1 = Real(2) * nh;  // line 14
-    Real v2 = detail::dot(O, H);  // line 14
-    Real G = detail::min(Real(1), detail::min(v1 * nv / v2, v1 * nl / v2));  // line 14
-    Real v3 = Real(1) - v2;  // line 15
-    Real v4 = v3 * v3;  // line 15
-    Real F = Real(p.f0) + (Real(1) - Real(p.f0)) * (v4 * v4 * v3);  // line 15
-    return detail::load<Real>(p.kd) * (Real(1) - Real(p.ks)) / Real(3.141592653589793) + Real(p.ks) * D * G * F / (Real(4) * nl * nv);
+    Real v1 = nh * nh;  // line 12
+    Real t2 = (Real(1) - v1) / detail::max(v1, Real(1e-20));  // line 12
+    Real D = detail::exp(detail::min(-t2 / (Real(p.m) * Real(p.m)), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 13
+    Real v2 = Real(2) * nh;  // line 14
+    Real v3 = detail::dot(O, H_);  // line 14
+    Real v4 = detail::abs(v3) < Real(1e-20) ? Real(1e-20) : v3;  // line 14
+    Real G = detail::min(Real(1), detail::min(v2 * nv / v4, v2 * nl / v4));  // line 14
+    Real v5 = Real(1) - v3;  // line 15
+    Real v6 = v5 * v5;  // line 15
+    Real F = Real(p.f0) + (Real(1) - Real(p.f0)) * (v6 * v6 * v5);  // line 15
+    Real v7 = Real(4) * nl * nv;  // line 16
+    return detail::load<Real>(p.kd) * (Real(1) - Real(p.ks)) / Real(3.141592653589793) + Real(p.ks) * D * G * F / (detail::abs(v7) < Real(1e-20) ? Real(1e-20) : v7);
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

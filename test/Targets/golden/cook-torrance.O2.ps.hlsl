@@ -23,20 +23,24 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_cook_torrance(float3 I, float3 O, float3 N, float3 H) {
-  float nh = dot(N, H);  // line 9
+float3 brdf_cook_torrance(float3 I, float3 O, float3 N) {
+  float3 v0 = I + O;  // line 9
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 9
+  float nh = dot(N, H_);  // line 9
   float nl = dot(N, I);  // line 10
   float nv = dot(N, O);  // line 11
-  float v0 = nh * nh;  // line 12
-  float t2 = (1.0 - v0) / v0;  // line 12
-  float D = exp(-t2 / (m * m)) / (3.141592653589793 * m * m * (v0 * v0));  // line 13
-  float v1 = 2.0 * nh;  // line 14
-  float v2 = dot(O, H);  // line 14
-  float G = min(1.0, min(v1 * nv / v2, v1 * nl / v2));  // line 14
-  float v3 = 1.0 - v2;  // line 15
-  float v4 = v3 * v3;  // line 15
-  float F = f0 + (1.0 - f0) * (v4 * v4 * v3);  // line 15
-  return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (4.0 * nl * nv);
+  float v1 = nh * nh;  // line 12
+  float t2 = (1.0 - v1) / max(v1, 1e-20);  // line 12
+  float D = exp(min(-t2 / (m * m), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 13
+  float v2 = 2.0 * nh;  // line 14
+  float v3 = dot(O, H_);  // line 14
+  float v4 = abs(v3) < 1e-20 ? 1e-20 : v3;  // line 14
+  float G = min(1.0, min(v2 * nv / v4, v2 * nl / v4));  // line 14
+  float v5 = 1.0 - v3;  // line 15
+  float v6 = v5 * v5;  // line 15
+  float F = f0 + (1.0 - f0) * (v6 * v6 * v5);  // line 15
+  float v7 = 4.0 * nl * nv;  // line 16
+  return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (abs(v7) < 1e-20 ? 1e-20 : v7);
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -44,7 +48,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_cook_torrance(I, O, N, H);
+  float3 value = brdf_cook_torrance(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -15,25 +15,27 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ggx_height_correlated_smith(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_ggx_height_correlated_smith(vec3 I, vec3 O, vec3 N) {
   float a2 = alpha * alpha;  // line 8
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
-  float nh = dot(N, H);  // line 11
-  float v0 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
-  float D = a2 / (3.141592653589793 * (v0 * v0));  // line 12
-  float v1 = 1.0 - a2;  // line 13
-  float V = 0.5 / (nl * sqrt(nv * nv * v1 + a2) + nv * sqrt(nl * nl * v1 + a2));  // line 13
-  float v2 = 1.0 - dot(O, H);  // line 14
-  float v3 = v2 * v2;  // line 14
-  return vec3(D * V * (f0 + (1.0 - f0) * (v3 * v3 * v2)));
+  vec3 v0 = I + O;  // line 11
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 11
+  float nh = dot(N, H_);  // line 11
+  float v1 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
+  float D = a2 / (3.141592653589793 * (v1 * v1));  // line 12
+  float v2 = 1.0 - a2;  // line 13
+  float v3 = nl * sqrt(nv * nv * v2 + a2) + nv * sqrt(nl * nl * v2 + a2);  // line 13
+  float V = 0.5 / (abs(v3) < 1e-20 ? 1e-20 : v3);  // line 13
+  float v4 = 1.0 - dot(O, H_);  // line 14
+  float v5 = v4 * v4;  // line 14
+  return vec3(D * V * (f0 + (1.0 - f0) * (v5 * v5 * v4)));
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ggx_height_correlated_smith(I, O, N, H);
+  vec3 value = brdf_ggx_height_correlated_smith(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -104,19 +104,21 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
     Real a2 = Real(p.alpha) * Real(p.alpha);  // line 8
     Real nl = detail::dot(N, I);  // line 9
     Real nv = detail::dot(N, O);  // line 10
-    Real nh = detail::dot(N, H);  // line 11
-    Real v0 = nh * nh * (a2 - Real(1)) + Real(1);  // line 12
-    Real D = a2 / (Real(3.141592653589793) * (v0 * v0));  // line 12
-    Real v1 = Real(1) - a2;  // line 13
-    Real V = Real(0.5) / (nl * detail::sqrt(nv * nv * v1 + a2) + nv * detail::sqrt(nl * nl * v1 + a2));  // line 13
-    Real v2 = Real(1) - detail::dot(O, H);  // line 14
-    Real v3 = v2 * v2;  // line 14
-    return V3(D * V * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v3 * v3 * v2)));
+    V3 v0 = I + O;  // line 11
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 11
+    Real nh = detail::dot(N, H_);  // line 11
+    Real v1 = nh * nh * (a2 - Real(1)) + Real(1);  // line 12
+    Real D = a2 / (Real(3.141592653589793) * (v1 * v1));  // line 12
+    Real v2 = Real(1) - a2;  // line 13
+    Real v3 = nl * detail::sqrt(nv * nv * v2 + a2) + nv * detail::sqrt(nl * nl * v2 + a2);  // line 13
+    Real V = Real(0.5) / (detail::abs(v3) < Real(1e-20) ? Real(1e-20) : v3);  // line 13
+    Real v4 = Real(1) - detail::dot(O, H_);  // line 14
+    Real v5 = v4 * v4;  // line 14
+    return V3(D * V * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v5 * v5 * v4)));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

@@ -21,18 +21,21 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_ggx_height_correlated_smith(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_ggx_height_correlated_smith(float3 I, float3 O, float3 N) {
   float a2 = alpha * alpha;  // line 8
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
-  float nh = dot(N, H);  // line 11
-  float v0 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
-  float D = a2 / (3.141592653589793 * (v0 * v0));  // line 12
-  float v1 = 1.0 - a2;  // line 13
-  float V = 0.5 / (nl * sqrt(nv * nv * v1 + a2) + nv * sqrt(nl * nl * v1 + a2));  // line 13
-  float v2 = 1.0 - dot(O, H);  // line 14
-  float v3 = v2 * v2;  // line 14
-  return ((float3)(D * V * (f0 + (1.0 - f0) * (v3 * v3 * v2))));
+  float3 v0 = I + O;  // line 11
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 11
+  float nh = dot(N, H_);  // line 11
+  float v1 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
+  float D = a2 / (3.141592653589793 * (v1 * v1));  // line 12
+  float v2 = 1.0 - a2;  // line 13
+  float v3 = nl * sqrt(nv * nv * v2 + a2) + nv * sqrt(nl * nl * v2 + a2);  // line 13
+  float V = 0.5 / (abs(v3) < 1e-20 ? 1e-20 : v3);  // line 13
+  float v4 = 1.0 - dot(O, H_);  // line 14
+  float v5 = v4 * v4;  // line 14
+  return ((float3)(D * V * (f0 + (1.0 - f0) * (v5 * v5 * v4))));
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -40,7 +43,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ggx_height_correlated_smith(I, O, N, H);
+  float3 value = brdf_ggx_height_correlated_smith(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -15,26 +15,29 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ggx(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_ggx(vec3 I, vec3 O, vec3 N) {
   float a2 = alpha * alpha;  // line 9
-  float v0 = dot(N, H);  // line 10
-  float v1 = v0 * v0 * (a2 - 1.0) + 1.0;  // line 10
-  float D = a2 / (3.141592653589793 * (v1 * v1));  // line 10
-  float v2 = 1.0 - dot(O, H);  // line 12
-  float v3 = v2 * v2;  // line 12
-  float F = f0 + (1.0 - f0) * (v3 * v3 * v2);  // line 12
-  float v4 = dot(N, I);  // line 13
-  float v5 = 1.0 - a2;  // line 11
-  float v6 = dot(N, O);  // line 13
-  float v7 = D * (2.0 * v4 / (v4 + sqrt(a2 + v5 * v4 * v4))) * (2.0 * v6 / (v6 + sqrt(a2 + v5 * v6 * v6))) * F;  // line 13
-  return kd / 3.141592653589793 + v7 / (4.0 * v4 * v6);
+  vec3 v0 = I + O;  // line 10
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 10
+  float v1 = dot(N, H_);  // line 10
+  float v2 = v1 * v1 * (a2 - 1.0) + 1.0;  // line 10
+  float D = a2 / (3.141592653589793 * (v2 * v2));  // line 10
+  float v3 = 1.0 - dot(O, H_);  // line 12
+  float v4 = v3 * v3;  // line 12
+  float F = f0 + (1.0 - f0) * (v4 * v4 * v3);  // line 12
+  float v5 = dot(N, I);  // line 13
+  float v6 = 1.0 - a2;  // line 11
+  float v7 = v5 + sqrt(max(a2 + v6 * v5 * v5, 0.0));  // line 11
+  float v8 = dot(N, O);  // line 13
+  float v9 = v8 + sqrt(max(a2 + v6 * v8 * v8, 0.0));  // line 11
+  float v10 = 4.0 * v5 * v8;  // line 13
+  return kd / 3.141592653589793 + D * (2.0 * v5 / (abs(v7) < 1e-20 ? 1e-20 : v7)) * (2.0 * v8 / (abs(v9) < 1e-20 ? 1e-20 : v9)) * F / (abs(v10) < 1e-20 ? 1e-20 : v10);
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ggx(I, O, N, H);
+  vec3 value = brdf_ggx(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -22,19 +22,23 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_ggx(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_ggx(float3 I, float3 O, float3 N) {
   float a2 = alpha * alpha;  // line 9
-  float v0 = dot(N, H);  // line 10
-  float v1 = v0 * v0 * (a2 - 1.0) + 1.0;  // line 10
-  float D = a2 / (3.141592653589793 * (v1 * v1));  // line 10
-  float v2 = 1.0 - dot(O, H);  // line 12
-  float v3 = v2 * v2;  // line 12
-  float F = f0 + (1.0 - f0) * (v3 * v3 * v2);  // line 12
-  float v4 = dot(N, I);  // line 13
-  float v5 = 1.0 - a2;  // line 11
-  float v6 = dot(N, O);  // line 13
-  float v7 = D * (2.0 * v4 / (v4 + sqrt(a2 + v5 * v4 * v4))) * (2.0 * v6 / (v6 + sqrt(a2 + v5 * v6 * v6))) * F;  // line 13
-  return kd / 3.141592653589793 + v7 / (4.0 * v4 * v6);
+  float3 v0 = I + O;  // line 10
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 10
+  float v1 = dot(N, H_);  // line 10
+  float v2 = v1 * v1 * (a2 - 1.0) + 1.0;  // line 10
+  float D = a2 / (3.141592653589793 * (v2 * v2));  // line 10
+  float v3 = 1.0 - dot(O, H_);  // line 12
+  float v4 = v3 * v3;  // line 12
+  float F = f0 + (1.0 - f0) * (v4 * v4 * v3);  // line 12
+  float v5 = dot(N, I);  // line 13
+  float v6 = 1.0 - a2;  // line 11
+  float v7 = v5 + sqrt(max(a2 + v6 * v5 * v5, 0.0));  // line 11
+  float v8 = dot(N, O);  // line 13
+  float v9 = v8 + sqrt(max(a2 + v6 * v8 * v8, 0.0));  // line 11
+  float v10 = 4.0 * v5 * v8;  // line 13
+  return kd / 3.141592653589793 + D * (2.0 * v5 / (abs(v7) < 1e-20 ? 1e-20 : v7)) * (2.0 * v8 / (abs(v9) < 1e-20 ? 1e-20 : v9)) * F / (abs(v10) < 1e-20 ? 1e-20 : v10);
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -42,7 +46,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ggx(I, O, N, H);
+  float3 value = brdf_ggx(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -105,15 +105,17 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
-    Real nh = detail::dot(N, H);  // line 9
-    Real v0 = nh * nh;  // line 10
-    Real D = detail::exp((v0 - Real(1)) / (Real(p.m) * Real(p.m) * nh * nh)) / (Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v0 * v0));  // line 10
-    Real v1 = detail::dot(I, H);  // line 11
-    Real v2 = Real(1) - v1;  // line 11
-    Real v3 = v2 * v2;  // line 11
-    return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v3 * v3 * v2)) / (Real(4) * (v1 * v1));
+    V3 v0 = I + O;  // line 9
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 9
+    Real nh = detail::dot(N, H_);  // line 9
+    Real v1 = nh * nh;  // line 10
+    Real v2 = Real(p.m) * Real(p.m) * nh * nh;  // line 10
+    Real D = detail::exp(detail::min((v1 - Real(1)) / (detail::abs(v2) < Real(1e-20) ? Real(1e-20) : v2), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 10
+    Real v3 = detail::dot(I, H_);  // line 11
+    Real v4 = Real(1) - v3;  // line 11
+    Real v5 = v4 * v4;  // line 11
+    return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v5 * v5 * v4)) / detail::max(Real(4) * (v3 * v3), Real(1e-20));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

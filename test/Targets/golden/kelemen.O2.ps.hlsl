@@ -22,14 +22,17 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_kelemen_szirmay_kalos(float3 I, float3 N, float3 H) {
-  float nh = dot(N, H);  // line 9
-  float v0 = nh * nh;  // line 10
-  float D = exp((v0 - 1.0) / (m * m * nh * nh)) / (3.141592653589793 * m * m * (v0 * v0));  // line 10
-  float v1 = dot(I, H);  // line 11
-  float v2 = 1.0 - v1;  // line 11
-  float v3 = v2 * v2;  // line 11
-  return kd / 3.141592653589793 + D * (f0 + (1.0 - f0) * (v3 * v3 * v2)) / (4.0 * (v1 * v1));
+float3 brdf_kelemen_szirmay_kalos(float3 I, float3 O, float3 N) {
+  float3 v0 = I + O;  // line 9
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 9
+  float nh = dot(N, H_);  // line 9
+  float v1 = nh * nh;  // line 10
+  float v2 = m * m * nh * nh;  // line 10
+  float D = exp(min((v1 - 1.0) / (abs(v2) < 1e-20 ? 1e-20 : v2), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 10
+  float v3 = dot(I, H_);  // line 11
+  float v4 = 1.0 - v3;  // line 11
+  float v5 = v4 * v4;  // line 11
+  return kd / 3.141592653589793 + D * (f0 + (1.0 - f0) * (v5 * v5 * v4)) / max(4.0 * (v3 * v3), 1e-20);
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -37,7 +40,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_kelemen_szirmay_kalos(I, N, H);
+  float3 value = brdf_kelemen_szirmay_kalos(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -16,7 +16,7 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_minnaert(vec3 I, vec3 O, vec3 N) {
-  return rho / 3.141592653589793 * pow(dot(N, I) * dot(N, O), k - 1.0);
+  return rho / 3.141592653589793 * pow(max(dot(N, I) * dot(N, O), 1e-30), k - 1.0);
 }
 
 void main() {

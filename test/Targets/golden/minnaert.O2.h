@@ -105,7 +105,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
-    return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::dot(N, I) * detail::dot(N, O), Real(p.k_) - Real(1));
+    return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(1e-30)), Real(p.k_) - Real(1));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

@@ -22,7 +22,7 @@ struct BrdfVaryings
 };
 
 float3 brdf_minnaert(float3 I, float3 O, float3 N) {
-  return rho / 3.141592653589793 * pow(dot(N, I) * dot(N, O), k - 1.0);
+  return rho / 3.141592653589793 * pow(max(dot(N, I) * dot(N, O), 1e-30), k - 1.0);
 }
 
 float4 main(BrdfVaryings input) : SV_Target

@@ -22,11 +22,11 @@ vec3 brdf_oren_nayar(vec3 I, vec3 O, vec3 N) {
   float co = dot(N, O);  // line 12
   vec3 pi_ = I - N * ci;  // line 13
   vec3 po = O - N * co;  // line 14
-  float cosphi = dot(pi_, po) / (length(pi_) * length(po));  // line 15
+  float cosphi = dot(pi_, po) / max(length(pi_) * length(po), 1e-20);  // line 15
   float cmin = min(ci, co);  // line 16
   float cmax = max(ci, co);  // line 17
-  float sinalpha = sqrt(1.0 - cmin * cmin);  // line 18
-  float tanbeta = sqrt(1.0 - cmax * cmax) / cmax;  // line 19
+  float sinalpha = sqrt(max(1.0 - cmin * cmin, 0.0));  // line 18
+  float tanbeta = sqrt(max(1.0 - cmax * cmax, 0.0)) / (abs(cmax) < 1e-20 ? 1e-20 : cmax);  // line 19
   return rho / 3.141592653589793 * (coef_a + coef_b * max(0.0, cosphi) * sinalpha * tanbeta);
 }
 

@@ -112,11 +112,11 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     Real co = detail::dot(N, O);  // line 12
     V3 pi_ = I - N * ci;  // line 13
     V3 po = O - N * co;  // line 14
-    Real cosphi = detail::dot(pi_, po) / (detail::length(pi_) * detail::length(po));  // line 15
+    Real cosphi = detail::dot(pi_, po) / detail::max(detail::length(pi_) * detail::length(po), Real(1e-20));  // line 15
     Real cmin = detail::min(ci, co);  // line 16
     Real cmax = detail::max(ci, co);  // line 17
-    Real sinalpha = detail::sqrt(Real(1) - cmin * cmin);  // line 18
-    Real tanbeta = detail::sqrt(Real(1) - cmax * cmax) / cmax;  // line 19
+    Real sinalpha = detail::sqrt(detail::max(Real(1) - cmin * cmin, Real(0)));  // line 18
+    Real tanbeta = detail::sqrt(detail::max(Real(1) - cmax * cmax, Real(0))) / (detail::abs(cmax) < Real(1e-20) ? Real(1e-20) : cmax);  // line 19
     return detail::load<Real>(p.rho) / Real(3.141592653589793) * (coef_a + coef_b * detail::max(Real(0), cosphi) * sinalpha * tanbeta);
   }();
   rgb[0] = value.x;

@@ -105,10 +105,11 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
     Real d = detail::max(Real(0), detail::dot(N, I));  // line 8
-    Real s = detail::pow(detail::dot(N, H), Real(p.c));  // line 9
+    V3 v0 = I + O;  // line 9
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 9
+    Real s = detail::pow(detail::max(detail::dot(N, H_), Real(0)), Real(p.c));  // line 9
     return detail::load<Real>(p.kd) * d + Real(p.ks) * s;
   }();
   rgb[0] = value.x;

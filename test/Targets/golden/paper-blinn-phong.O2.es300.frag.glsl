@@ -16,9 +16,11 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_blinn_phong_paper(vec3 I, vec3 N, vec3 H) {
+vec3 brdf_blinn_phong_paper(vec3 I, vec3 O, vec3 N) {
   float d = max(0.0, dot(N, I));  // line 7
-  float s = pow(dot(N, H), c);  // line 8
+  vec3 v0 = I + O;  // line 8
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 8
+  float s = pow(max(dot(N, H_), 1e-30), c);  // line 8
   return vec3(kd * d + ks * s);
 }
 
@@ -26,8 +28,7 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_blinn_phong_paper(I, N, H);
+  vec3 value = brdf_blinn_phong_paper(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   brdf_FragColor = vec4(value * brdf_LightIntensity, 1.0);
 }

@@ -17,37 +17,45 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N) {
   float nl = dot(N, I);  // line 16
   float nv = dot(N, O);  // line 17
-  float nh = dot(N, H);  // line 18
-  float lh = dot(I, H);  // line 19
-  vec3 v0 = cross(N, H);  // line 20
-  float s2 = dot(v0, v0);  // line 20
+  vec3 v0 = I + O;  // line 18
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 18
+  float nh = dot(N, H_);  // line 18
+  float lh = dot(I, H_);  // line 19
+  vec3 v1 = cross(N, H_);  // line 20
+  float s2 = dot(v1, v1);  // line 20
   float fd90 = 0.5 + 2.0 * lh * lh * roughness;  // line 22
-  float v1 = fd90 - 1.0;  // line 23
-  float v2 = 1.0 - nl;  // line 21
-  float v3 = v2 * v2;  // line 21
-  float v4 = 1.0 - nv;  // line 21
-  float v5 = v4 * v4;  // line 21
-  vec3 diffuse = base_color / 3.141592653589793 * (1.0 + v1 * (v3 * v3 * v2)) * (1.0 + v1 * (v5 * v5 * v4)) * (1.0 - metallic);  // line 23
+  float v2 = fd90 - 1.0;  // line 23
+  float v3 = 1.0 - nl;  // line 21
+  float v4 = v3 * v3;  // line 21
+  float v5 = 1.0 - nv;  // line 21
+  float v6 = v5 * v5;  // line 21
+  vec3 diffuse = base_color / 3.141592653589793 * (1.0 + v2 * (v4 * v4 * v3)) * (1.0 + v2 * (v6 * v6 * v5)) * (1.0 - metallic);  // line 23
   float a = roughness * roughness;  // line 24
   float a2 = a * a;  // line 25
-  float v6 = a2 * nh * nh + s2;  // line 26
-  float Ds = a2 / (3.141592653589793 * (v6 * v6));  // line 26
+  float v7 = a2 * nh * nh + s2;  // line 26
+  float Ds = a2 / max(3.141592653589793 * (v7 * v7), 1e-20);  // line 26
   vec3 f0 = mix(vec3(0.04), base_color, vec3(metallic));  // line 28
-  float v7 = 1.0 - lh;  // line 29
-  float v8 = v7 * v7;  // line 29
-  float v9 = v8 * v8 * v7;  // line 29
-  float v10 = 2.0 * nl;  // line 27
-  float v11 = 1.0 - a2;  // line 27
-  float v12 = 2.0 * nv;  // line 27
-  float v13 = 4.0 * nl * nv;  // line 29
-  vec3 specular = (f0 + (1.0 - f0) * v9) * Ds * (v10 / (nl + sqrt(a2 + v11 * nl * nl))) * (v12 / (nv + sqrt(a2 + v11 * nv * nv))) / v13;  // line 29
+  float v8 = 1.0 - lh;  // line 29
+  float v9 = v8 * v8;  // line 29
+  float v10 = v9 * v9 * v8;  // line 29
+  float v11 = 2.0 * nl;  // line 27
+  float v12 = 1.0 - a2;  // line 27
+  float v13 = nl + sqrt(max(a2 + v12 * nl * nl, 0.0));  // line 27
+  float v14 = 2.0 * nv;  // line 27
+  float v15 = nv + sqrt(max(a2 + v12 * nv * nv, 0.0));  // line 27
+  float v16 = 4.0 * nl * nv;  // line 29
+  float v17 = abs(v16) < 1e-20 ? 1e-20 : v16;  // line 29
+  vec3 specular = (f0 + (1.0 - f0) * v10) * Ds * (v11 / (abs(v13) < 1e-20 ? 1e-20 : v13)) * (v14 / (abs(v15) < 1e-20 ? 1e-20 : v15)) / v17;  // line 29
   float ac = mix(0.1, 0.001, clearcoat_gloss);  // line 30
   float ac2 = ac * ac;  // line 31
-  float Dc = (ac2 - 1.0) / (3.141592653589793 * log(ac2) * (ac2 * nh * nh + s2));  // line 32
-  float coat = clearcoat * 0.25 * (0.04 + 0.96 * v9) * Dc * (v10 / (nl + sqrt(0.0625 + 0.9375 * nl * nl))) * (v12 / (nv + sqrt(0.0625 + 0.9375 * nv * nv))) / v13;  // line 33
+  float v18 = 3.141592653589793 * log(max(ac2, 1e-30)) * (ac2 * nh * nh + s2);  // line 32
+  float Dc = (ac2 - 1.0) / (abs(v18) < 1e-20 ? 1e-20 : v18);  // line 32
+  float v19 = nl + sqrt(max(0.0625 + 0.9375 * nl * nl, 0.0));  // line 27
+  float v20 = nv + sqrt(max(0.0625 + 0.9375 * nv * nv, 0.0));  // line 27
+  float coat = clearcoat * 0.25 * (0.04 + 0.96 * v10) * Dc * (v11 / (abs(v19) < 1e-20 ? 1e-20 : v19)) * (v14 / (abs(v20) < 1e-20 ? 1e-20 : v20)) / v17;  // line 33
   return diffuse + specular + coat;
 }
 
@@ -55,7 +63,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_principled_lite(I, O, N, H);
+  vec3 value = brdf_principled_lite(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -19,11 +19,13 @@ in vec3 brdf_vTangent;
 in vec3 brdf_vBitangent;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 H, vec3 T, vec3 B) {
-  float hx = dot(H, T) / ax;  // line 8
-  float hy = dot(H, B) / ay;  // line 9
-  float v0 = dot(N, H);  // line 10
-  float spec = rho_s * exp(-(hx * hx + hy * hy) / (v0 * v0)) / (12.566370614359172 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
+vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 T, vec3 B) {
+  vec3 v0 = I + O;  // line 8
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 8
+  float hx = dot(H_, T) / ax;  // line 8
+  float hy = dot(H_, B) / ay;  // line 9
+  float v1 = dot(N, H_);  // line 10
+  float spec = rho_s * exp(-(hx * hx + hy * hy) / max(v1 * v1, 1e-20)) / max(12.566370614359172 * ax * ay * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);  // line 10
   return rho_d / 3.141592653589793 + spec;
 }
 
@@ -31,9 +33,8 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
   vec3 T = normalize(brdf_vTangent);
   vec3 B = normalize(brdf_vBitangent);
-  vec3 value = brdf_ward_anisotropic(I, O, N, H, T, B);
+  vec3 value = brdf_ward_anisotropic(I, O, N, T, B);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -106,14 +106,15 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 T(Real(1), Real(0), Real(0));
   const V3 B(Real(0), Real(1), Real(0));
   const V3 value = [&]() -> V3 {
-    Real hx = detail::dot(H, T) / Real(p.ax);  // line 8
-    Real hy = detail::dot(H, B) / Real(p.ay);  // line 9
-    Real v0 = detail::dot(N, H);  // line 10
-    Real spec = Real(p.rho_s) * detail::exp(-(hx * hx + hy * hy) / (v0 * v0)) / (Real(12.566370614359172) * Real(p.ax) * Real(p.ay) * detail::sqrt(detail::dot(N, I) * detail::dot(N, O)));  // line 10
+    V3 v0 = I + O;  // line 8
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 8
+    Real hx = detail::dot(H_, T) / Real(p.ax);  // line 8
+    Real hy = detail::dot(H_, B) / Real(p.ay);  // line 9
+    Real v1 = detail::dot(N, H_);  // line 10
+    Real spec = Real(p.rho_s) * detail::exp(-(hx * hx + hy * hy) / detail::max(v1 * v1, Real(1e-20))) / detail::max(Real(12.566370614359172) * Real(p.ax) * Real(p.ay) * detail::sqrt(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));  // line 10
     return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + spec;
   }();
   rgb[0] = value.x;

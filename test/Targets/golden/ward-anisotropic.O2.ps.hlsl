@@ -25,11 +25,13 @@ struct BrdfVaryings
   float3 bitangent : TEXCOORD3;
 };
 
-float3 brdf_ward_anisotropic(float3 I, float3 O, float3 N, float3 H, float3 T, float3 B) {
-  float hx = dot(H, T) / ax;  // line 8
-  float hy = dot(H, B) / ay;  // line 9
-  float v0 = dot(N, H);  // line 10
-  float spec = rho_s * exp(-(hx * hx + hy * hy) / (v0 * v0)) / (12.566370614359172 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
+float3 brdf_ward_anisotropic(float3 I, float3 O, float3 N, float3 T, float3 B) {
+  float3 v0 = I + O;  // line 8
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 8
+  float hx = dot(H_, T) / ax;  // line 8
+  float hy = dot(H_, B) / ay;  // line 9
+  float v1 = dot(N, H_);  // line 10
+  float spec = rho_s * exp(-(hx * hx + hy * hy) / max(v1 * v1, 1e-20)) / max(12.566370614359172 * ax * ay * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);  // line 10
   return rho_d / 3.141592653589793 + spec;
 }
 
@@ -38,9 +40,8 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
   float3 T = normalize(input.tangent);
   float3 B = normalize(input.bitangent);
-  float3 value = brdf_ward_anisotropic(I, O, N, H, T, B);
+  float3 value = brdf_ward_anisotropic(I, O, N, T, B);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -15,18 +15,19 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N, vec3 H) {
-  float v0 = dot(N, H);  // line 7
-  float v1 = v0 * v0;  // line 7
-  float t2 = (1.0 - v1) / v1;  // line 7
-  return rho_d / 3.141592653589793 + rho_s * exp(-t2 / (alpha * alpha)) / (12.566370614359172 * alpha * alpha * sqrt(dot(N, I) * dot(N, O)));
+vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N) {
+  vec3 v0 = I + O;  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 7
+  float v1 = dot(N, H_);  // line 7
+  float v2 = v1 * v1;  // line 7
+  float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 7
+  return rho_d / 3.141592653589793 + rho_s * exp(min(-t2 / (alpha * alpha), 88.0)) / max(12.566370614359172 * alpha * alpha * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ward_isotropic(I, O, N, H);
+  vec3 value = brdf_ward_isotropic(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -105,12 +105,13 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 H = detail::normalize(I + O);
   const V3 value = [&]() -> V3 {
-    Real v0 = detail::dot(N, H);  // line 7
-    Real v1 = v0 * v0;  // line 7
-    Real t2 = (Real(1) - v1) / v1;  // line 7
-    return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(-t2 / (Real(p.alpha) * Real(p.alpha))) / (Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::dot(N, I) * detail::dot(N, O)));
+    V3 v0 = I + O;  // line 7
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 7
+    Real v1 = detail::dot(N, H_);  // line 7
+    Real v2 = v1 * v1;  // line 7
+    Real t2 = (Real(1) - v2) / detail::max(v2, Real(1e-20));  // line 7
+    return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(detail::min(-t2 / (Real(p.alpha) * Real(p.alpha)), Real(88))) / detail::max(Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;

@@ -22,11 +22,13 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_ward_isotropic(float3 I, float3 O, float3 N, float3 H) {
-  float v0 = dot(N, H);  // line 7
-  float v1 = v0 * v0;  // line 7
-  float t2 = (1.0 - v1) / v1;  // line 7
-  return rho_d / 3.141592653589793 + rho_s * exp(-t2 / (alpha * alpha)) / (12.566370614359172 * alpha * alpha * sqrt(dot(N, I) * dot(N, O)));
+float3 brdf_ward_isotropic(float3 I, float3 O, float3 N) {
+  float3 v0 = I + O;  // line 7
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 7
+  float v1 = dot(N, H_);  // line 7
+  float v2 = v1 * v1;  // line 7
+  float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 7
+  return rho_d / 3.141592653589793 + rho_s * exp(min(-t2 / (alpha * alpha), 88.0)) / max(12.566370614359172 * alpha * alpha * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -34,7 +36,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ward_isotropic(I, O, N, H);
+  float3 value = brdf_ward_isotropic(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -1,0 +1,77 @@
+// What brdf-check measures (docs/tools/brdf-check.md): NaN and Inf on the
+// stress set with the source line each began at, float/double/long double
+// error, fp16 (mediump) breakage, and the physics of the BRDF:
+// non-negativity, reciprocity and directional albedo.
+#pragma once
+#include "brdf/StressSet.h"
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+struct CheckOptions {
+  unsigned albedoSamples = 4096; // per incident angle (a square number is stratified exactly)
+  std::vector<double> albedoAnglesDegrees = {0, 10, 20, 30, 40, 50, 60, 70, 80, 85, 89};
+  bool halfPrecision = true;
+  // Called now and then with the fraction done and the stage's name.
+  std::function<void(double, const char *)> progress;
+};
+
+// Where a NaN or Inf began, grouped by source line and cause.
+struct ProblemOrigin {
+  unsigned line = 0;
+  std::string cause;   // "division by zero when `4 * N.I * N.O` = 0"
+  size_t count = 0;    // evaluations it spoiled
+  std::string example; // the first input that shows it
+};
+
+struct StressReport {
+  size_t evaluations = 0, pairs = 0, configurations = 0;
+  size_t nan = 0, positiveInf = 0, negativeInf = 0, negative = 0, huge = 0; // per evaluation (any channel)
+  std::vector<ProblemOrigin> origins;
+};
+
+// Relative error against a reference, with values below 1e-6 of the
+// configuration's peak compared against that floor (docs/numerics.md).
+struct ErrorStats {
+  double maxRelative = 0, meanRelative = 0;
+  double maxUlps = 0, meanUlps = 0; // float ulps of the reference
+  size_t compared = 0;
+  size_t nonFinite = 0; // non-finite here where the reference is finite
+  std::string worst;
+};
+
+struct AlbedoEstimate {
+  double thetaDegrees = 0, albedo = 0, sigma = 0;
+  size_t nonFinite = 0;
+};
+
+struct PhysicsReport {
+  size_t pointsAboveHorizon = 0, negative = 0;
+  double reciprocityMax = 0, reciprocityRelative = 0;
+  std::string reciprocityWorst;
+  std::vector<AlbedoEstimate> albedo;
+  double maxAlbedo = 0;
+  bool energyGain = false; // some albedo > 1 + 3 sigma
+};
+
+struct HalfReport {
+  ErrorStats error;                      // fp16 against double, non-degenerate points
+  size_t nonFinite = 0, evaluations = 0; // on the whole stress set
+  std::vector<ProblemOrigin> breaks;     // overflow and cancellation, by line
+  std::vector<std::string> parameterFloors;
+};
+
+struct CheckReport {
+  StressReport stress;
+  ErrorStats floatVsDouble, floatVsLongDouble, doubleVsLongDouble;
+  ErrorStats floatVsDoubleNonDegenerate; // where isNonDegenerate holds
+  PhysicsReport physics;
+  HalfReport half;
+  bool hasNonFinite() const { return stress.nan + stress.positiveInf + stress.negativeInf > 0; }
+};
+
+CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options = {});
+
+} // namespace brdf

@@ -1,0 +1,39 @@
+// Interval (range) analysis over the IR: for every instruction, an interval
+// holding every lane's value, the vec3's length, and a lower bound on the
+// magnitude. It knows what the language guarantees: builtin directions are
+// unit vectors, so their dot products lie in [-1, 1]; parameters stay in
+// their declared ranges; each opcode has its own result domain. Bounds are
+// widened outward by float rounding, so dot(N, I) may reach 1 + 2^-20:
+// that is what makes acos(dot(N, I)) need a clamp in float.
+// The guard pass (lib/Transforms/Guard.cpp) asks it where an operation can
+// leave its domain; the approximation budget could ask it for magnitudes.
+#pragma once
+#include "brdf/Function.h"
+#include <cmath>
+#include <unordered_map>
+
+namespace brdf {
+
+struct Interval {
+  double lo = -INFINITY, hi = INFINITY;
+  bool contains(double x) const { return lo <= x && x <= hi; }
+  bool isPoint() const { return lo == hi; }
+  double maxMagnitude() const;
+};
+
+struct ValueRange {
+  Interval value;                    // every lane's value
+  Interval length{0, INFINITY};      // vec3 only: the Euclidean length
+  // |value| >= minMagnitude in every lane, known even where the interval
+  // spans 0 (a divisor guarded by select(|y| < eps, eps, y)).
+  double minMagnitude = 0;
+  bool mayBeZero() const { return minMagnitude <= 0 && value.contains(0); }
+};
+
+// The range of `inst` from its operands' ranges (indexed like operands).
+ValueRange transferRange(const Instruction &inst, const Function &f, const ValueRange *operands);
+
+// Every instruction's range, in one forward walk.
+std::unordered_map<const Instruction *, ValueRange> computeRanges(const Function &f);
+
+} // namespace brdf

@@ -1,0 +1,185 @@
+// brdf-check: stress and physics tests of one BRDF as compiled at the given
+// level. See docs/tools/brdf-check.md; the measurements live in lib/Check.
+#include "brdf/ModuleLoader.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/NumericCheck.h"
+#include "brdf/OutputFile.h"
+#include "brdf/ToolSupport.h"
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+using namespace brdf;
+
+static const char *kUsage =
+    "usage: brdf-check [-O...|-passes=LIST] [--samples=N] [--json] [--strict-energy] [--param NAME=VALUE]... INPUT\n"
+    "\n"
+    "Evaluates a BRDF (.brdf or .bir), as compiled by the pipeline given (-O0, the\n"
+    "default, is the source unguarded), on a stress set of degenerate directions and\n"
+    "parameter extremes; reports NaN and Inf by the source line they began at, float\n"
+    "against double and long double, fp16 (mediump) breakage, non-negativity,\n"
+    "reciprocity and directional albedo. Exits 1 when it finds NaN or Inf.\n"
+    "\n"
+    "options:\n"
+    "  --samples=N           albedo samples per incident angle (default 4096)\n"
+    "  --json                print the report as JSON\n"
+    "  --strict-energy       also exit 1 when some albedo exceeds 1 by more than 3 sigma\n"
+    "  --no-fp16             skip the fp16 simulation\n"
+    "  --progress            show progress on stderr (default: when stderr is a terminal)\n"
+    "  --param NAME=VALUE    the configuration to check and vary (a colour: NAME=r,g,b)\n";
+
+// Three significant digits: enough to read a figure, few enough to compare.
+static std::string sci(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
+int main(int argc, char **argv) {
+  std::vector<OptionSpec> specs = pipelineOptionSpecs();
+  for (const char *flag : {"--json", "--strict-energy", "--no-fp16", "--progress"})
+    specs.push_back({flag, false});
+  specs.push_back({"--samples", true});
+  specs.push_back({"--param", true, true});
+  addInfoOptionSpecs(specs);
+  CommandLine cl(specs);
+  if (std::string error = cl.parse(argc, argv); !error.empty())
+    return fail("brdf-check", error);
+  if (handleInfoOptions(cl, "brdf-check", std::string(kUsage) + pipelineOptionHelp()))
+    return 0;
+  if (cl.positional().size() != 1)
+    return fail("brdf-check", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
+  CheckOptions options;
+  if (auto samples = cl.value("--samples")) {
+    unsigned n = 0;
+    auto [ptr, ec] = std::from_chars(samples->data(), samples->data() + samples->size(), n);
+    if (ec != std::errc() || ptr != samples->data() + samples->size() || n < 4 || n > 100000000)
+      return fail("brdf-check", "--samples wants a whole number from 4 to 100000000, not '" + *samples + "'");
+    options.albedoSamples = n;
+  }
+  options.halfPrecision = !cl.has("--no-fp16");
+  LoadedModule m = loadModule(cl.positional()[0], std::cerr);
+  if (!m.function)
+    return 1;
+  if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
+    return fail("brdf-check", error);
+  const Function &f = *m.function;
+  std::vector<Vec3d> params = defaultParamValues(f);
+  if (std::string error = applyParamOverrides(f, cl.values("--param"), params); !error.empty())
+    return fail("brdf-check", error);
+  if (cl.has("--progress") || isatty(2))
+    options.progress = [](double done, const char *stage) {
+      int width = 30, filled = int(done * width);
+      std::cerr << "\rbrdf-check: [" << std::string(size_t(filled), '=') << std::string(size_t(width - filled), ' ')
+                << "] " << int(done * 100) << "% " << stage << "   " << (done >= 1 ? "\n" : "") << std::flush;
+    };
+
+  CheckReport r = runNumericCheck(f, params, options);
+  std::string level = "-O" + cl.value("-O").value_or("0");
+  bool energyFails = cl.has("--strict-energy") && r.physics.energyGain;
+  size_t nonFinite = r.stress.nan + r.stress.positiveInf + r.stress.negativeInf;
+  std::string out;
+  if (cl.has("--json")) {
+    using nlohmann::ordered_json;
+    auto origins = [](const std::vector<ProblemOrigin> &list) {
+      ordered_json a = ordered_json::array();
+      for (const ProblemOrigin &o : list)
+        a.push_back({{"line", o.line}, {"cause", o.cause}, {"count", o.count}, {"example", o.example}});
+      return a;
+    };
+    auto error = [](const ErrorStats &e) {
+      return ordered_json{{"max_relative", e.maxRelative}, {"mean_relative", e.meanRelative}, {"max_ulps", e.maxUlps},
+                          {"mean_ulps", e.meanUlps}, {"compared", e.compared}, {"non_finite", e.nonFinite},
+                          {"worst", e.worst}};
+    };
+    ordered_json albedo = ordered_json::array();
+    for (const AlbedoEstimate &a : r.physics.albedo)
+      albedo.push_back({{"theta", a.thetaDegrees}, {"albedo", a.albedo}, {"sigma", a.sigma}, {"non_finite", a.nonFinite}});
+    ordered_json j = {
+        {"file", f.sourceFile},
+        {"level", level},
+        {"instructions", f.body.size()},
+        {"stress", {{"pairs", r.stress.pairs}, {"configurations", r.stress.configurations},
+                    {"evaluations", r.stress.evaluations}, {"nan", r.stress.nan}, {"positive_inf", r.stress.positiveInf},
+                    {"negative_inf", r.stress.negativeInf}, {"negative", r.stress.negative}, {"huge", r.stress.huge},
+                    {"origins", origins(r.stress.origins)}}},
+        {"precision", {{"float_vs_double", error(r.floatVsDouble)},
+                       {"float_vs_double_non_degenerate", error(r.floatVsDoubleNonDegenerate)}, {"float_vs_long_double", error(r.floatVsLongDouble)},
+                       {"double_vs_long_double", error(r.doubleVsLongDouble)}}},
+        {"physics", {{"points_above_horizon", r.physics.pointsAboveHorizon}, {"negative", r.physics.negative},
+                     {"reciprocity_max", r.physics.reciprocityMax}, {"reciprocity_relative", r.physics.reciprocityRelative},
+                     {"reciprocity_worst", r.physics.reciprocityWorst}, {"albedo", albedo},
+                     {"max_albedo", r.physics.maxAlbedo}, {"energy_gain", r.physics.energyGain}}},
+    };
+    if (options.halfPrecision)
+      j["fp16"] = {{"error", error(r.half.error)}, {"non_finite", r.half.nonFinite}, {"evaluations", r.half.evaluations},
+                   {"breaks", origins(r.half.breaks)}, {"parameter_floors", r.half.parameterFloors}};
+    j["verdict"] = nonFinite == 0 && !energyFails ? "pass" : "fail";
+    out = j.dump(2) + "\n";
+  } else {
+    auto line = [&](const std::string &s) { out += s + "\n"; };
+    auto origin = [&](const ProblemOrigin &o) {
+      line("  line " + std::to_string(o.line) + ": " + o.cause + ": " + std::to_string(o.count) + " evaluations, e.g. " +
+           o.example);
+    };
+    auto error = [&](const char *label, const ErrorStats &e) {
+      line(std::string("  ") + label + "max " + sci(e.maxRelative) + " (" + sci(e.maxUlps) + " ulps), mean " +
+           sci(e.meanRelative) + " (" + sci(e.meanUlps) + " ulps) over " + std::to_string(e.compared) + " values" +
+           (e.nonFinite ? ", " + std::to_string(e.nonFinite) + " non-finite" : ""));
+      if (!e.worst.empty() && e.maxRelative > 0)
+        line("      worst at " + e.worst);
+    };
+    line("brdf-check: " + f.sourceFile + " at " + level + " (" + std::to_string(f.body.size()) + " instructions)");
+    line("stress set: " + std::to_string(r.stress.pairs) + " direction pairs x " + std::to_string(r.stress.configurations) +
+         " parameter configurations = " + std::to_string(r.stress.evaluations) + " evaluations");
+    line("  NaN " + std::to_string(r.stress.nan) + ", +Inf " + std::to_string(r.stress.positiveInf) + ", -Inf " +
+         std::to_string(r.stress.negativeInf) + ", negative " + std::to_string(r.stress.negative) + ", above 1e8 " +
+         std::to_string(r.stress.huge));
+    for (const ProblemOrigin &o : r.stress.origins)
+      origin(o);
+    line("precision (relative; values below 1e-6 of the peak count against that floor):");
+    error("float vs double:       ", r.floatVsDouble);
+    error("  ...non-degenerate:   ", r.floatVsDoubleNonDegenerate);
+    error("float vs long double:  ", r.floatVsLongDouble);
+    error("double vs long double: ", r.doubleVsLongDouble);
+    line("physics (at the configuration checked):");
+    line("  non-negativity: " + std::to_string(r.physics.negative) + " of " + std::to_string(r.physics.pointsAboveHorizon) +
+         " evaluations above the horizon are negative");
+    line("  reciprocity (reported, not required): max |f(I,O) - f(O,I)| = " + sci(r.physics.reciprocityMax) +
+         ", relative " + sci(r.physics.reciprocityRelative) +
+         (r.physics.reciprocityMax > 0 ? ", at " + r.physics.reciprocityWorst : ""));
+    line("  directional albedo, " + std::to_string(options.albedoSamples) +
+         " stratified cosine-weighted samples per angle (estimate +- sigma):");
+    for (const AlbedoEstimate &a : r.physics.albedo)
+      line("    theta_o " + formatShortest(a.thetaDegrees) + ": " + sci(a.albedo) + " +- " + sci(a.sigma) +
+           (a.albedo > 1 + 3 * a.sigma ? "  > 1: energy gain" : "") +
+           (a.nonFinite ? "  (" + std::to_string(a.nonFinite) + " non-finite samples left out)" : ""));
+    line("  max albedo " + sci(r.physics.maxAlbedo) +
+         (r.physics.energyGain ? ": gains energy (some albedo > 1 + 3 sigma)" : ": no energy gain"));
+    if (options.halfPrecision) {
+      line("fp16 (mediump) simulation:");
+      error("fp16 vs double (non-degenerate points): ", r.half.error);
+      line("  " + std::to_string(r.half.nonFinite) + " of " + std::to_string(r.half.evaluations) +
+           " evaluations non-finite in fp16 where double is finite");
+      for (const ProblemOrigin &o : r.half.breaks)
+        origin(o);
+      for (const std::string &s : r.half.parameterFloors)
+        line("  " + s);
+      if (!r.half.breaks.empty())
+        line("  (brdf-opt --precision=fp16 -O2 rewrites 1 - dot(u,v)^2 as |u x v|^2 and sizes the guards for fp16)");
+    }
+    if (nonFinite)
+      line("verdict: FAIL: " + std::to_string(nonFinite) + " of " + std::to_string(r.stress.evaluations) +
+           " evaluations are NaN or Inf" + (level == "-O0" ? " (-O2 guards them)" : ""));
+    else if (energyFails)
+      line("verdict: FAIL: energy gain (--strict-energy)");
+    else
+      line("verdict: PASS: no NaN or Inf in " + std::to_string(r.stress.evaluations) + " evaluations" +
+           (r.physics.energyGain ? "; albedo exceeds 1 (reported above)" : ""));
+  }
+  if (std::string e = writeFileAtomically("-", out); !e.empty())
+    return fail("brdf-check", e);
+  return nonFinite || energyFails ? 1 : 0;
+}
