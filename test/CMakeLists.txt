@@ -27,12 +27,12 @@ file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(brdf-unit-tests ${UNIT_SOURCES})
 target_include_directories(brdf-unit-tests PRIVATE ${CMAKE_SOURCE_DIR}/lib/Frontend ${CMAKE_BINARY_DIR}/lib/Frontend
                            ${CMAKE_SOURCE_DIR}/targets/Common)
-target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFTestSupport Catch2::Catch2)
+target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFTestSupport Catch2::Catch2)
 target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BRDF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
-foreach(suite Frontend IR Transforms Eval Targets Scene tools bad examples)
+foreach(suite Frontend IR Transforms Eval Targets Scene Check tools bad examples)
   add_test(NAME lit-${suite}
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${CMAKE_BINARY_DIR}
             --param llvm_tools_dir=${LLVM_TOOLS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${suite})
@@ -63,7 +63,7 @@ endforeach()
 set_source_files_properties(${CPP_AGREEMENT_WRAPPERS} PROPERTIES COMPILE_OPTIONS "-Werror")
 add_executable(brdf-cpp-agreement-tests cpp/CppAgreementTests.cpp unit/main.cpp ${CPP_AGREEMENT_WRAPPERS})
 target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval Catch2::Catch2)
+target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval BRDFCheck Catch2::Catch2)
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
 # The renderer's agreement and golden-image tests (OSMesa, no GPU needed).

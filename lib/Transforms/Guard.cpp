@@ -4,7 +4,7 @@
 // smallest fix a careful graphics programmer writes, after a production
 // renderer's precedent (docs/passes.md, "guard's rules"):
 //
-//   H (= normalize(I + O))    select(|I+O|^2 > tiny, normalize(I+O), 0)   pbrt: a zero half vector contributes 0
+//   H (= normalize(I + O))    select(|I+O|^2 > tiny, normalize(I+O), N): H stays a unit vector
 //   normalize(v), |v| -> 0    the same select
 //   x / y, y can be 0         max(y, eps) | min(y, -eps) | select(|y| < eps, eps, y)  pbrt's "cos = 0: return 0"
 //   sqrt(x), x can be < 0     sqrt(max(x, 0))                              pbrt-v4 SafeSqrt
@@ -120,14 +120,17 @@ private:
   }
   std::string describe(const Instruction *x) { return "`" + describeExpression(*f_, x) + "`"; }
 
-  // v if |v|^2 > tiny, else the zero vector: normalize's degenerate case.
-  Instruction *safeNormalize(Instruction *v) {
+  // normalize(v) if |v|^2 > tiny, else `fallback` (the zero vector when
+  // null): normalize's degenerate case.
+  Instruction *safeNormalize(Instruction *v, Instruction *fallback = nullptr) {
     Instruction *lengthSquared = make(Opcode::Dot, Type::Float, {v, v});
     Instruction *nonDegenerate = make(Opcode::Gt, Type::Float, {lengthSquared, constant(eps_.tiny, Type::Float)});
     Instruction *unit = make(Opcode::Normalize, Type::Vec3, {v});
-    Instruction *zero = r_->constVec3(0, 0, 0);
-    ranges_[zero] = rangeOf(*zero);
-    return make(Opcode::Select, Type::Vec3, {nonDegenerate, unit, zero});
+    if (!fallback) {
+      fallback = r_->constVec3(0, 0, 0);
+      ranges_[fallback] = rangeOf(*fallback);
+    }
+    return make(Opcode::Select, Type::Vec3, {nonDegenerate, unit, fallback});
   }
 
   Instruction *divisorAwayFromZero(Instruction *y) {
@@ -168,9 +171,22 @@ private:
     r_->markChanged();
   }
 
+  // Whether a divisor can be 0 in the target precision: in fp16 anything
+  // smaller than the epsilon flushes to 0 or loses its precision.
+  bool mayVanish(const ValueRange &r) const {
+    if (options_.precision == PassOptions::Precision::Half)
+      return std::max(r.minMagnitude, r.value.lo > 0 ? r.value.lo : r.value.hi < 0 ? -r.value.hi : 0.0) < eps_.divisor;
+    return r.mayBeZero();
+  }
+
+  // A unit vector, or this pass's guarded normalize (unit except at the
+  // degenerate point, where it is 0 and any rewrite is as good).
   bool isUnitVector(Instruction *x) {
     const Interval &len = range(x).length;
-    return x->type == Type::Vec3 && len.lo == 1 && len.hi == 1;
+    if (x->type == Type::Vec3 && len.lo == 1 && len.hi == 1)
+      return true;
+    return x->op == Opcode::Select && x->operands[1]->op == Opcode::Normalize && x->operands[2]->op == Opcode::Const &&
+           uniformConstantValue(x->operands[2]) == 0.0;
   }
 
   Instruction *visit(Instruction &inst) {
@@ -179,9 +195,10 @@ private:
     case Opcode::Input:
       if (inst.builtin() != Builtin::H)
         return nullptr;
-      remark(inst, "H = normalize(I + O) is undefined at I = -O: it becomes the zero vector there "
-                   "(pbrt: a degenerate half vector contributes nothing)");
-      return safeNormalize(make(Opcode::Add, Type::Vec3, {input(Builtin::I), input(Builtin::O)}));
+      // N rather than 0 keeps H a unit vector, so N.H^2 + |N x H|^2 and
+      // every microfacet denominator built from them stay away from 0.
+      remark(inst, "H = normalize(I + O) is undefined at I = -O: it becomes N there, so H stays a unit vector");
+      return safeNormalize(make(Opcode::Add, Type::Vec3, {input(Builtin::I), input(Builtin::O)}), input(Builtin::N));
     case Opcode::Normalize:
       if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.count(&inst))
         return nullptr;
@@ -189,7 +206,7 @@ private:
                    "the zero vector there (pbrt: a degenerate half vector contributes nothing)");
       return safeNormalize(inst.operands[0]);
     case Opcode::Div:
-      if (range(inst.operands[1]).mayBeZero())
+      if (mayVanish(range(inst.operands[1])))
         guardOperand(inst, 1, 0, [&](Instruction *y) { return divisorAwayFromZero(y); },
                      "division by " + describe(inst.operands[1]) + ", which can be 0 (range " +
                          rangeText(range(inst.operands[1]).value) + "): divisor kept " + formatShortest(eps_.divisor) +

@@ -13,6 +13,7 @@
 #include "brdf/Frontend.h"
 #include "brdf/Interpreter.h"
 #include "brdf/PassManager.h"
+#include "brdf/StressSet.h"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -185,5 +186,38 @@ TEST_CASE("cpp: eval_batch evaluates many directions at once", "[cpp]") {
         CHECK((batch[size_t(3 * i + k)] == single[size_t(k)] ||
                (std::isnan(batch[size_t(3 * i + k)]) && std::isnan(single[size_t(k)]))));
     }
+  }
+}
+
+TEST_CASE("cpp: at -O2 every header is finite on the whole stress set, in float and double", "[cpp][stress]") {
+  for (const test::CppModel &model : test::cppModels()) {
+    if (model.level != 2)
+      continue;
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = reference(model.source, buffer, 2);
+    StressSet set = buildStressSet(*f, defaultParamValues(*f));
+    size_t nonFiniteFloat = 0, nonFiniteDouble = 0, evaluations = 0;
+    for (const ParameterConfiguration &config : set.configurations) {
+      test::ParamValues values;
+      for (size_t i = 0; i < f->params.size(); ++i)
+        values.push_back({f->params[i].name,
+                          {float(config.values[i][0]), float(config.values[i][1]), float(config.values[i][2])}});
+      for (const DirectionPair &pair : set.pairs) {
+        float wi[3] = {float(pair.wi[0]), float(pair.wi[1]), float(pair.wi[2])};
+        float wo[3] = {float(pair.wo[0]), float(pair.wo[1]), float(pair.wo[2])};
+        float fl[3];
+        double db[3];
+        model.evalFloat(values, wi, wo, fl);
+        model.evalDouble(values, pair.wi.data(), pair.wo.data(), db);
+        ++evaluations;
+        nonFiniteFloat += !(std::isfinite(fl[0]) && std::isfinite(fl[1]) && std::isfinite(fl[2]));
+        nonFiniteDouble += !(std::isfinite(db[0]) && std::isfinite(db[1]) && std::isfinite(db[2]));
+      }
+    }
+    INFO(model.source << " -O2 on " << evaluations << " stress evaluations: " << nonFiniteFloat
+                      << " non-finite in float, " << nonFiniteDouble << " in double");
+    CHECK(evaluations == set.size());
+    CHECK(nonFiniteFloat == 0);
+    CHECK(nonFiniteDouble == 0);
   }
 }

@@ -4,6 +4,8 @@
 #include "TestHelpers.h"
 #include "brdf/IRPrinter.h"
 #include "brdf/PassManager.h"
+#include "brdf/RangeAnalysis.h"
+#include "brdf/StressSet.h"
 #include <catch2/catch.hpp>
 #include <map>
 #include <random>
@@ -344,4 +346,88 @@ TEST_CASE("pow-reduce: negative, half and trivial exponents; vec3; exp(log(x))",
   // A negative base to an integer power: the real value, as the interpreter gives.
   auto neg = run("pow(dot(N, I) - 2, 3)\n", "pow-reduce,dce");
   CHECK(relativelyClose(evaluateAt(*neg, {0, 0, 1}, {0, 0, 1})[0], -1, 1e-15));
+}
+
+TEST_CASE("guard: at non-degenerate points guarded and unguarded -O2 agree to 1e-12", "[passes][guard]") {
+  // Non-degenerate: both directions within 85 degrees of N, |I + O| > 1e-3
+  // (StressSet.h's isNonDegenerate). The issue asks for 1e-6; the guards'
+  // epsilons are far below any value met there, so they agree to rounding.
+  uint64_t seed = 8585;
+  PassOptions unguarded;
+  unguarded.guard = false;
+  for (const std::string &path : exampleFiles()) {
+    auto guarded = optimised(path, "", 2), plain = optimised(path, "", 2, unguarded);
+    Interpreter<double> a(*plain), b(*guarded);
+    std::mt19937_64 rng(++seed);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double cos85 = std::cos(85 * M_PI / 180), worst = 0;
+    unsigned compared = 0;
+    while (compared < 2000) {
+      auto direction = [&] {
+        double z = cos85 + (1 - cos85) * unit(rng), phi = 2 * M_PI * unit(rng), r = std::sqrt(1 - z * z);
+        return Vec3d{r * std::cos(phi), r * std::sin(phi), z};
+      };
+      Vec3d wi = direction(), wo = direction();
+      if (!isNonDegenerate(wi, wo))
+        continue;
+      std::vector<Vec3d> params = randomParams(*plain, rng);
+      Vec3d x = a.evaluate(wi, wo, params), y = b.evaluate(wi, wo, params);
+      for (int k = 0; k < 3; ++k) {
+        REQUIRE(std::isfinite(x[k]));
+        worst = std::max(worst, std::fabs(x[k] - y[k]) / std::max(std::fabs(x[k]), 1e-300));
+      }
+      ++compared;
+    }
+    INFO(path << ": worst relative difference " << worst);
+    CHECK(worst <= 1e-12);
+  }
+}
+
+TEST_CASE("guard: -O2 is finite on the whole stress set, -O0 is not", "[passes][guard]") {
+  unsigned unguardedWithNaN = 0;
+  for (const std::string &path : exampleFiles()) {
+    for (unsigned level : {0u, 2u}) {
+      auto f = optimised(path, "", level);
+      Interpreter<double> interp(*f);
+      StressSet set = buildStressSet(*f, defaultParamValues(*f));
+      size_t bad = 0;
+      for (const ParameterConfiguration &config : set.configurations)
+        for (const DirectionPair &p : set.pairs) {
+          Vec3d v = interp.evaluate(p.wi, p.wo, config.values);
+          bad += !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]));
+        }
+      INFO(path << " -O" << level << ": " << bad << " of " << set.size() << " non-finite");
+      if (level == 2)
+        CHECK(bad == 0);
+      else
+        unguardedWithNaN += bad > 0;
+    }
+  }
+  // Most of the corpus divides by a cosine somewhere: the stress set must find it.
+  CHECK(unguardedWithNaN >= 10);
+}
+
+TEST_CASE("range analysis: what the language guarantees", "[analysis]") {
+  Compiled c = compile("param a = 0.5 in [0.25, 2]\n"
+                       "d = dot(N, I)\nsq = d * d\nm = 1 - sq\nq = a * a + 1\nhalf = normalize(I + O)\n"
+                       "s = I + O\nacos(d) + m + q + dot(half, N) + dot(s, s)\n");
+  REQUIRE(c.function);
+  auto ranges = computeRanges(*c.function);
+  auto named = [&](const char *name) -> const ValueRange & {
+    for (const auto &inst : c.function->body)
+      if (inst->name == name)
+        return ranges.at(inst.get());
+    FAIL("no value named " << name);
+    throw;
+  };
+  // Rounding widens dot(N, I) a little beyond [-1, 1]: that is why acos needs a clamp.
+  CHECK(named("d").value.lo < -1);
+  CHECK(named("d").value.lo > -1.00001);
+  CHECK(named("sq").value.lo == 0);
+  CHECK(named("m").value.lo < 0);     // 1 - d^2 can round below 0
+  CHECK(named("q").value.lo >= 1.0625 * (1 - 1e-5));
+  CHECK(!named("q").mayBeZero());
+  CHECK(named("s").length.lo == 0);   // I + O vanishes at I = -O
+  CHECK(named("s").length.hi <= 2 * (1 + 1e-5));
+  CHECK(named("half").length.lo == 1);
 }

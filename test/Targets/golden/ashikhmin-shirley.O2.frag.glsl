@@ -19,7 +19,7 @@ vec3 brdf_ashikhmin_shirley(vec3 I, vec3 O, vec3 N) {
   float ci = dot(N, I);  // line 8
   float co = dot(N, O);  // line 9
   vec3 v0 = I + O;  // line 10
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 10
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
   float ih = dot(I, H_);  // line 10
   float v1 = ih * max(ci, co);  // line 11
   float v2 = 1.0 - ih;  // line 11

@@ -109,7 +109,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     Real ci = detail::dot(N, I);  // line 8
     Real co = detail::dot(N, O);  // line 9
     V3 v0 = I + O;  // line 10
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 10
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 10
     Real ih = detail::dot(I, H_);  // line 10
     Real v1 = ih * detail::max(ci, co);  // line 11
     Real v2 = Real(1) - ih;  // line 11

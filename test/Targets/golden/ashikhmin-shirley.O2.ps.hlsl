@@ -26,7 +26,7 @@ float3 brdf_ashikhmin_shirley(float3 I, float3 O, float3 N) {
   float ci = dot(N, I);  // line 8
   float co = dot(N, O);  // line 9
   float3 v0 = I + O;  // line 10
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 10
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
   float ih = dot(I, H_);  // line 10
   float v1 = ih * max(ci, co);  // line 11
   float v2 = 1.0 - ih;  // line 11

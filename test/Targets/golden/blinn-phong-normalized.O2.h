@@ -107,7 +107,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 7
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 7
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 7
     return detail::load<Real>(p.kd) / Real(3.141592653589793) + Real(p.ks) * (Real(p.shininess) + Real(8)) / Real(25.132741228718345) * detail::pow(detail::max(Real(0), detail::dot(N, H_)), Real(p.shininess));
   }();
   rgb[0] = value.x;

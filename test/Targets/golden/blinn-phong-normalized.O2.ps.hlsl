@@ -24,7 +24,7 @@ struct BrdfVaryings
 
 float3 brdf_blinn_phong_normalised(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 7
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 7
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
   return kd / 3.141592653589793 + ks * (shininess + 8.0) / 25.132741228718345 * pow(max(0.0, dot(N, H_)), shininess);
 }
 

@@ -16,7 +16,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 7
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
   float v1 = dot(I, H_);  // line 7
   float fd90 = 0.5 + 2.0 * roughness * (v1 * v1);  // line 7
   float v2 = fd90 - 1.0;  // line 8

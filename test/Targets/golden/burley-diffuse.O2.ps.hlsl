@@ -23,7 +23,7 @@ struct BrdfVaryings
 
 float3 brdf_burley_diffuse(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 7
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 7
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
   float v1 = dot(I, H_);  // line 7
   float fd90 = 0.5 + 2.0 * roughness * (v1 * v1);  // line 7
   float v2 = fd90 - 1.0;  // line 8

@@ -108,7 +108,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 9
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 9
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 9
     Real nh = detail::dot(N, H_);  // line 9
     Real nl = detail::dot(N, I);  // line 10
     Real nv = detail::dot(N, O);  // line 11

@@ -25,7 +25,7 @@ struct BrdfVaryings
 
 float3 brdf_cook_torrance(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 9
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 9
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
   float nh = dot(N, H_);  // line 9
   float nl = dot(N, I);  // line 10
   float nv = dot(N, O);  // line 11

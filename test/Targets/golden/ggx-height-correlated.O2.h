@@ -109,7 +109,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     Real nl = detail::dot(N, I);  // line 9
     Real nv = detail::dot(N, O);  // line 10
     V3 v0 = I + O;  // line 11
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 11
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 11
     Real nh = detail::dot(N, H_);  // line 11
     Real v1 = nh * nh * (a2 - Real(1)) + Real(1);  // line 12
     Real D = a2 / (Real(3.141592653589793) * (v1 * v1));  // line 12

@@ -26,7 +26,7 @@ float3 brdf_ggx_height_correlated_smith(float3 I, float3 O, float3 N) {
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
   float3 v0 = I + O;  // line 11
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 11
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 11
   float nh = dot(N, H_);  // line 11
   float v1 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
   float D = a2 / (3.141592653589793 * (v1 * v1));  // line 12

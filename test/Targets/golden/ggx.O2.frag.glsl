@@ -18,7 +18,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 vec3 brdf_ggx(vec3 I, vec3 O, vec3 N) {
   float a2 = alpha * alpha;  // line 9
   vec3 v0 = I + O;  // line 10
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 10
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
   float v1 = dot(N, H_);  // line 10
   float v2 = v1 * v1 * (a2 - 1.0) + 1.0;  // line 10
   float D = a2 / (3.141592653589793 * (v2 * v2));  // line 10

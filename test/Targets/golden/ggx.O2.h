@@ -108,7 +108,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 value = [&]() -> V3 {
     Real a2 = Real(p.alpha) * Real(p.alpha);  // line 9
     V3 v0 = I + O;  // line 10
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 10
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 10
     Real v1 = detail::dot(N, H_);  // line 10
     Real v2 = v1 * v1 * (a2 - Real(1)) + Real(1);  // line 10
     Real D = a2 / (Real(3.141592653589793) * (v2 * v2));  // line 10

@@ -25,7 +25,7 @@ struct BrdfVaryings
 float3 brdf_ggx(float3 I, float3 O, float3 N) {
   float a2 = alpha * alpha;  // line 9
   float3 v0 = I + O;  // line 10
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 10
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
   float v1 = dot(N, H_);  // line 10
   float v2 = v1 * v1 * (a2 - 1.0) + 1.0;  // line 10
   float D = a2 / (3.141592653589793 * (v2 * v2));  // line 10

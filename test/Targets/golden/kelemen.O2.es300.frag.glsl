@@ -18,7 +18,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_kelemen_szirmay_kalos(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 9
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 9
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
   float nh = dot(N, H_);  // line 9
   float v1 = nh * nh;  // line 10
   float v2 = m * m * nh * nh;  // line 10

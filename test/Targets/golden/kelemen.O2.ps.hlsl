@@ -24,7 +24,7 @@ struct BrdfVaryings
 
 float3 brdf_kelemen_szirmay_kalos(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 9
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 9
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
   float nh = dot(N, H_);  // line 9
   float v1 = nh * nh;  // line 10
   float v2 = m * m * nh * nh;  // line 10

@@ -19,7 +19,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 vec3 brdf_blinn_phong_paper(vec3 I, vec3 O, vec3 N) {
   float d = max(0.0, dot(N, I));  // line 7
   vec3 v0 = I + O;  // line 8
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 8
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 8
   float s = pow(max(dot(N, H_), 1e-30), c);  // line 8
   return vec3(kd * d + ks * s);
 }

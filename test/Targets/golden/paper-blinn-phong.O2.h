@@ -108,7 +108,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 value = [&]() -> V3 {
     Real d = detail::max(Real(0), detail::dot(N, I));  // line 7
     V3 v0 = I + O;  // line 8
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 8
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 8
     Real s = detail::pow(detail::max(detail::dot(N, H_), Real(1e-30)), Real(p.c));  // line 8
     return V3(Real(p.kd) * d + Real(p.ks) * s);
   }();

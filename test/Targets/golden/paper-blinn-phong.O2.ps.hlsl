@@ -25,7 +25,7 @@ struct BrdfVaryings
 float3 brdf_blinn_phong_paper(float3 I, float3 O, float3 N) {
   float d = max(0.0, dot(N, I));  // line 7
   float3 v0 = I + O;  // line 8
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 8
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 8
   float s = pow(max(dot(N, H_), 1e-30), c);  // line 8
   return ((float3)(kd * d + ks * s));
 }

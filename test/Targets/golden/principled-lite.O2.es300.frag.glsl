@@ -22,7 +22,7 @@ vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N) {
   float nl = dot(N, I);  // line 16
   float nv = dot(N, O);  // line 17
   vec3 v0 = I + O;  // line 18
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 18
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 18
   float nh = dot(N, H_);  // line 18
   float lh = dot(I, H_);  // line 19
   vec3 v1 = cross(N, H_);  // line 20

@@ -111,7 +111,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     Real nl = detail::dot(N, I);  // line 16
     Real nv = detail::dot(N, O);  // line 17
     V3 v0 = I + O;  // line 18
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 18
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 18
     Real nh = detail::dot(N, H_);  // line 18
     Real lh = detail::dot(I, H_);  // line 19
     V3 v1 = detail::cross(N, H_);  // line 20

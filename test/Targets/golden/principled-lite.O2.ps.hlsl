@@ -28,7 +28,7 @@ float3 brdf_principled_lite(float3 I, float3 O, float3 N) {
   float nl = dot(N, I);  // line 16
   float nv = dot(N, O);  // line 17
   float3 v0 = I + O;  // line 18
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 18
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 18
   float nh = dot(N, H_);  // line 18
   float lh = dot(I, H_);  // line 19
   float3 v1 = cross(N, H_);  // line 20

@@ -14,9 +14,9 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_schlick_fresnel(vec3 I, vec3 O) {
+vec3 brdf_schlick_fresnel(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 6
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 6
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 6
   float v1 = 1.0 - dot(O, H_);  // line 6
   float v2 = v1 * v1;  // line 6
   return f0 + (1.0 - f0) * (v2 * v2 * v1);
@@ -26,6 +26,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 value = brdf_schlick_fresnel(I, O);
+  vec3 value = brdf_schlick_fresnel(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -102,9 +102,10 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   using V3 = detail::Vec3<Real>;
   const V3 I(wi[0], wi[1], wi[2]);
   const V3 O(wo[0], wo[1], wo[2]);
+  const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 6
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 6
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 6
     Real v1 = Real(1) - detail::dot(O, H_);  // line 6
     Real v2 = v1 * v1;  // line 6
     return detail::load<Real>(p.f0) + (Real(1) - detail::load<Real>(p.f0)) * (v2 * v2 * v1);

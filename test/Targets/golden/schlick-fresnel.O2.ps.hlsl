@@ -20,9 +20,9 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_schlick_fresnel(float3 I, float3 O) {
+float3 brdf_schlick_fresnel(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 6
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 6
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 6
   float v1 = 1.0 - dot(O, H_);  // line 6
   float v2 = v1 * v1;  // line 6
   return f0 + (1.0 - f0) * (v2 * v2 * v1);
@@ -33,6 +33,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 value = brdf_schlick_fresnel(I, O);
+  float3 value = brdf_schlick_fresnel(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -20,7 +20,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 T, vec3 B) {
   vec3 v0 = I + O;  // line 8
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 8
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 8
   float hx = dot(H_, T) / ax;  // line 8
   float hy = dot(H_, B) / ay;  // line 9
   float v1 = dot(N, H_);  // line 10

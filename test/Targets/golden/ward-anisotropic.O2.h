@@ -110,7 +110,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 B(Real(0), Real(1), Real(0));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 8
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 8
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 8
     Real hx = detail::dot(H_, T) / Real(p.ax);  // line 8
     Real hy = detail::dot(H_, B) / Real(p.ay);  // line 9
     Real v1 = detail::dot(N, H_);  // line 10

@@ -27,7 +27,7 @@ struct BrdfVaryings
 
 float3 brdf_ward_anisotropic(float3 I, float3 O, float3 N, float3 T, float3 B) {
   float3 v0 = I + O;  // line 8
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 8
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 8
   float hx = dot(H_, T) / ax;  // line 8
   float hy = dot(H_, B) / ay;  // line 9
   float v1 = dot(N, H_);  // line 10

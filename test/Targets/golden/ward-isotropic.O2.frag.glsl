@@ -17,7 +17,7 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 7
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : vec3(0.0);  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
   float v1 = dot(N, H_);  // line 7
   float v2 = v1 * v1;  // line 7
   float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 7

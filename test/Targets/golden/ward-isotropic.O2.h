@@ -107,7 +107,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 7
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : V3(Real(0));  // line 7
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 7
     Real v1 = detail::dot(N, H_);  // line 7
     Real v2 = v1 * v1;  // line 7
     Real t2 = (Real(1) - v2) / detail::max(v2, Real(1e-20));  // line 7

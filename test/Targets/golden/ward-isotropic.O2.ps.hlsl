@@ -24,7 +24,7 @@ struct BrdfVaryings
 
 float3 brdf_ward_isotropic(float3 I, float3 O, float3 N) {
   float3 v0 = I + O;  // line 7
-  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : float3(0.0, 0.0, 0.0);  // line 7
+  float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
   float v1 = dot(N, H_);  // line 7
   float v2 = v1 * v1;  // line 7
   float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 7
