@@ -39,7 +39,8 @@ foreach(suite Frontend IR Transforms Eval Targets Scene Check tools bad examples
 endforeach()
 
 # The C++ target's agreement test: every example's header, generated at
-# build time at -O0 and -O2, compiled warning-free (-Werror) into one binary.
+# build time at -O0, -O2 and "-O3 --max-rel-error=1e-3" (level 3 here: the
+# approx pass's polynomials), compiled warning-free (-Werror) into one binary.
 file(GLOB_RECURSE CPP_AGREEMENT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.brdf)
 list(APPEND CPP_AGREEMENT_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/Targets/GLSL/Inputs/every-operation.brdf)
 set(CPP_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/cpp-generated)
@@ -48,11 +49,15 @@ set(CPP_AGREEMENT_WRAPPERS)
 foreach(example ${CPP_AGREEMENT_EXAMPLES})
   file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${example})
   string(REGEX REPLACE "[/.]" "_" stem ${relative})
-  foreach(level 0 2)
+  foreach(level 0 2 3)
+    set(extra)
+    if(level EQUAL 3)
+      set(extra --max-rel-error=1e-3)
+    endif()
     set(header ${CPP_GENERATED}/${stem}.O${level}.h)
     set(wrapper ${CPP_GENERATED}/${stem}.O${level}.cpp)
     add_custom_command(OUTPUT ${header} ${wrapper}
-      COMMAND brdf-emit --target=cpp -O${level} ${example} -o ${header}
+      COMMAND brdf-emit --target=cpp -O${level} ${extra} ${example} -o ${header}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/cpp-agreement-wrapper.py
               ${header} ${example} ${level} ${wrapper}
       DEPENDS brdf-emit ${example} ${CMAKE_CURRENT_SOURCE_DIR}/support/cpp-agreement-wrapper.py

@@ -67,11 +67,19 @@ struct CheckReport {
   StressReport stress;
   ErrorStats floatVsDouble, floatVsLongDouble, doubleVsLongDouble;
   ErrorStats floatVsDoubleNonDegenerate; // where isNonDegenerate holds
+  // The compiled program (double) against the source as written (long
+  // double) at non-degenerate points: what the approx pass spent; only
+  // with a source to compare (brdf-check does this at every level).
+  ErrorStats againstSource;
+  bool comparedWithSource = false;
   PhysicsReport physics;
   HalfReport half;
   bool hasNonFinite() const { return stress.nan + stress.positiveInf + stress.negativeInf > 0; }
 };
 
-CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options = {});
+// `source`, when given, is the program before the pipeline: the report's
+// againstSource compares with it. Parameters are matched by name.
+CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options = {},
+                            const Function *source = nullptr);
 
 } // namespace brdf

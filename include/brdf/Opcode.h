@@ -18,6 +18,9 @@ OpcodeKind opcodeKind(Opcode op);
 std::optional<Opcode> parseOpcodeName(std::string_view name);
 // add, mul, min, max, dot, eq, ne, and, or: operands may be swapped.
 bool isCommutative(Opcode op);
+// extract (the component) and the approximations (the degree) carry an
+// integer immediate in Instruction::index, printed after the operands.
+bool hasIndexImmediate(Opcode op);
 
 // The builtin vectors a BRDF reads: I toward the light, O toward the
 // observer, N the normal, H = normalize(I + O), R = reflect(-I, N), T and B

@@ -25,6 +25,9 @@ struct PassOptions {
   // default) or fp16, GLSL ES mediump, where the guard also rewrites
   // 1 - dot(u, v)^2 as |cross(u, v)|^2 and uses fp16-sized epsilons.
   enum class Precision { Float, Half } precision = Precision::Float;
+  // --max-rel-error: the relative error the approx pass may spend on
+  // cheaper forms (0: the pass does nothing, and -O2 does not run it).
+  double maxRelativeError = 0;
   // Where passes report what they did (--remarks); null: nowhere.
   std::vector<Remark> *remarks = nullptr;
 };

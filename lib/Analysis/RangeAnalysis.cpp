@@ -1,4 +1,5 @@
 #include "brdf/RangeAnalysis.h"
+#include "brdf/Approximations.h"
 #include <algorithm>
 #include <numbers>
 
@@ -185,6 +186,21 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
   case Opcode::Atan2: r.value = {-std::numbers::pi, std::numbers::pi}; break;
   case Opcode::Exp: r.value = increasing(a(), [](double x) { return std::exp(x); }); break;
   case Opcode::Exp2: r.value = increasing(a(), [](double x) { return std::exp2(x); }); break;
+  case Opcode::ApproxExp2: {
+    // Within the polynomial's relative error of 2^clamp(x, -126, 127).
+    const PolynomialApproximation *p = findApproximation(true, inst.index);
+    double e = p ? p->maxError : 1;
+    r.value = increasing(a(), [&](double x) { return std::exp2(std::clamp(x, -126.0, 127.0)); });
+    r.value = {r.value.lo * (1 - e), r.value.hi * (1 + e)};
+    break;
+  }
+  case Opcode::ApproxLog2: {
+    const PolynomialApproximation *p = findApproximation(false, inst.index);
+    double e = p ? p->maxError : 1;
+    r.value = increasing(a(), [&](double x) { return std::log2(std::max(x, 0x1p-126)); });
+    r.value = {r.value.lo - e, r.value.hi + e};
+    break;
+  }
   case Opcode::Log:
     if (a().lo > 0)
       r.value = increasing(a(), [](double x) { return std::log(x); });

@@ -371,7 +371,44 @@ HalfReport halfPrecision(const Function &f, const StressSet &set, const std::vec
 
 } // namespace
 
-CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options) {
+// The compiled program against the source, both at the source's
+// configurations mapped by parameter name (dce may drop parameters).
+ErrorStats compareWithSource(const Function &f, const Function &source, const StressSet &set) {
+  Interpreter<double> compiled(f);
+  Interpreter<long double> exact(source);
+  ErrorAccumulator acc;
+  std::vector<Vec3<long double>> refs(set.pairs.size());
+  for (const ParameterConfiguration &config : set.configurations) {
+    std::vector<Vec3d> sourceValues = defaultParamValues(source);
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      int j = source.findParam(f.params[i].name);
+      if (j >= 0)
+        sourceValues[size_t(j)] = config.values[i];
+    }
+    double peak = 0;
+    for (size_t p = 0; p < set.pairs.size(); ++p) {
+      const DirectionPair &pair = set.pairs[p];
+      if (!isNonDegenerate(pair.wi, pair.wo))
+        continue;
+      refs[p] = exact.evaluate(toLong(pair.wi), toLong(pair.wo), sourceValues);
+      for (long double x : refs[p])
+        if (std::isfinite(double(x)))
+          peak = std::max(peak, std::fabs(double(x)));
+    }
+    for (size_t p = 0; p < set.pairs.size(); ++p) {
+      const DirectionPair &pair = set.pairs[p];
+      if (!isNonDegenerate(pair.wi, pair.wo))
+        continue;
+      Vec3d v = compiled.evaluate(pair.wi, pair.wo, config.values);
+      for (int k = 0; k < 3; ++k)
+        acc.add(v[k], double(refs[p][k]), kPeakFloor * peak, inputText(pair, config.label));
+    }
+  }
+  return acc.result();
+}
+
+CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options,
+                            const Function *source) {
   CheckReport report;
   StressSet set = buildStressSet(f, params);
   report.stress.pairs = set.pairs.size();
@@ -441,6 +478,10 @@ CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params,
   report.floatVsDoubleNonDegenerate = fdDefined.result();
   report.floatVsLongDouble = fl.result();
   report.doubleVsLongDouble = dl.result();
+  if (source) {
+    report.againstSource = compareWithSource(f, *source, set);
+    report.comparedWithSource = true;
+  }
   report.physics = physics(f, set, params, options);
   if (options.halfPrecision)
     report.half = halfPrecision(f, set, doubles, peaks, params);

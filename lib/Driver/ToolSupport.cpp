@@ -2,6 +2,7 @@
 #include "brdf/PassManager.h"
 #include "brdf/Specialization.h"
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <iostream>
 
@@ -21,6 +22,7 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--no-guard", false},
           {"--remarks", false},
           {"--precision", true},
+          {"--max-rel-error", true},
           {"--bind", true, true}};
 }
 
@@ -39,6 +41,8 @@ const char *pipelineOptionHelp() {
          "                        formula has them (docs/numerics.md)\n"
          "  --precision=P         what the guards are sized for: float (default) or fp16\n"
          "                        (GLSL ES mediump; also rewrites 1 - dot(u,v)^2 as |u x v|^2)\n"
+         "  --max-rel-error=E     at -O2/-O3, let approx replace pow/exp/exp2 by polynomials\n"
+         "                        while the predicted relative error stays under E\n"
          "  --remarks             print what passes changed and why (every guard), with its line\n"
          "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
          "                        --assume-finite); repeatable\n";
@@ -58,6 +62,13 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
     passOptions.precision = PassOptions::Precision::Half;
   else if (precision != "float")
     return "unknown --precision '" + precision + "'; use float or fp16";
+  if (auto e = cl.value("--max-rel-error")) {
+    char *end = nullptr;
+    double value = std::strtod(e->c_str(), &end);
+    if (e->empty() || *end != 0 || !(value > 0 && value < 1))
+      return "--max-rel-error wants a number between 0 and 1, such as 1e-3, not '" + *e + "'";
+    passOptions.maxRelativeError = value;
+  }
   std::vector<Remark> remarks;
   if (cl.has("--remarks"))
     passOptions.remarks = &remarks;

@@ -1,4 +1,5 @@
 #include "brdf/Interpreter.h"
+#include "brdf/Approximations.h"
 #include <cmath>
 #include <unordered_map>
 
@@ -116,6 +117,18 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
     Vec3<Real> out;
     for (int k = 0; k < 3; ++k)
       out[k] = v[0][k] + (Real(1) - v[0][k]) * m;
+    return out;
+  }
+  case Opcode::ApproxExp2:
+  case Opcode::ApproxLog2: {
+    bool isExp = inst.op == Opcode::ApproxExp2;
+    const PolynomialApproximation *a =
+        findApproximation(isExp, inst.index);
+    if (!a)
+      return splat(Real(NAN));
+    Vec3<Real> out;
+    for (unsigned k = 0; k < 3; ++k)
+      out[k] = isExp ? approxExp2(v[0][k], *a) : approxLog2(v[0][k], *a);
     return out;
   }
   case Opcode::Const:

@@ -370,13 +370,15 @@ private:
           return;
         inst->operands[inst->numOperands++] = operand;
       }
-      if (*op == Opcode::Extract) {
-        double component = 0;
-        if (!expectPunct(",") || !parseNumber(component))
+      if (hasIndexImmediate(*op)) {
+        double immediate = 0;
+        if (!expectPunct(",") || !parseNumber(immediate))
           return;
-        if (component != 0 && component != 1 && component != 2)
+        if (*op == Opcode::Extract && immediate != 0 && immediate != 1 && immediate != 2)
           return error("the component of 'extract' is 0, 1 or 2");
-        inst->index = unsigned(component);
+        if (immediate < 0 || immediate > 64 || immediate != std::floor(immediate))
+          return error("the degree of '" + std::string(opcodeName(*op)) + "' is a small whole number");
+        inst->index = unsigned(immediate);
       }
     }
     inst->loc = parseLocation();

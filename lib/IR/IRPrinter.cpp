@@ -95,7 +95,7 @@ std::string printFunction(const Function &f) {
     default:
       for (unsigned k = 0; k < inst.numOperands; ++k)
         out += (k ? ", " : " ") + ref(inst.operands[k]);
-      if (inst.op == Opcode::Extract)
+      if (hasIndexImmediate(inst.op))
         out += ", " + std::to_string(inst.index);
       break;
     }

@@ -1,4 +1,5 @@
 #include "brdf/IRVerifier.h"
+#include "brdf/Approximations.h"
 #include <unordered_set>
 
 namespace brdf {
@@ -73,6 +74,9 @@ private:
     case OpcodeKind::Elementwise:
       for (unsigned k = 0; k < inst.numOperands; ++k)
         expect(inst, k, inst.type);
+      if ((inst.op == Opcode::ApproxExp2 || inst.op == Opcode::ApproxLog2) &&
+          !findApproximation(inst.op == Opcode::ApproxExp2, inst.index))
+        fail("no polynomial of degree " + std::to_string(inst.index) + " for " + std::string(opcodeName(inst.op)));
       return;
     case OpcodeKind::Logic:
       if (inst.type != Type::Float)

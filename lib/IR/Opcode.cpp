@@ -26,6 +26,10 @@ std::optional<Opcode> parseOpcodeName(std::string_view name) {
   return std::nullopt;
 }
 
+bool hasIndexImmediate(Opcode op) {
+  return op == Opcode::Extract || op == Opcode::ApproxExp2 || op == Opcode::ApproxLog2;
+}
+
 bool isCommutative(Opcode op) {
   switch (op) {
   case Opcode::Add: case Opcode::Mul: case Opcode::Min: case Opcode::Max:

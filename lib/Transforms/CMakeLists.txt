@@ -1,4 +1,5 @@
 add_library(BRDFTransforms STATIC
+  Approximation.cpp
   CommonSubexpressionElimination.cpp
   ConstantFolding.cpp
   DeadCodeElimination.cpp

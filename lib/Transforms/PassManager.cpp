@@ -50,6 +50,8 @@ void PassManager::addOptimizationLevel(unsigned level) {
     stage.untilFixedPoint = true;
   }
   stages_.push_back(std::move(stage));
+  if (level >= 2 && passOptions_.maxRelativeError > 0)
+    stages_.push_back({{"approx", "constfold", "cse", "dce"}, false});
 }
 
 std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &options) const {

@@ -7,6 +7,7 @@
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
+#include "brdf/Approximations.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
 #include <algorithm>
@@ -52,6 +53,71 @@ protected:
   std::string boolToFloat(const std::string &condition) const override { return "Real(" + condition + ")"; }
 };
 
+// The polynomial helpers of the approximations the program uses, printed
+// from include/brdf/Approximations.h: branch-free, no libm call that sets
+// errno, so a loop over them vectorises without -ffast-math. The scale by
+// 2^n and the split into mantissa and exponent go through the bits.
+std::string approximationHelpers(const Function &f) {
+  std::set<std::pair<Opcode, unsigned>> used;
+  for (const auto &inst : f.body)
+    if (inst->op == Opcode::ApproxExp2 || inst->op == Opcode::ApproxLog2)
+      used.insert({inst->op, inst->index});
+  if (used.empty())
+    return "";
+  std::string out = "namespace detail {\n\n"
+                    "// 2^n for a whole n in [-126, 127], built from the exponent bits.\n"
+                    "template <class R> R pow2i(R n) {\n"
+                    "  R out;\n"
+                    "  if constexpr (sizeof(R) == 4) {\n"
+                    "    std::int32_t bits = std::int32_t(n + R(127)) << 23;\n"
+                    "    std::memcpy(&out, &bits, 4);\n"
+                    "  } else {\n"
+                    "    std::int64_t bits = std::int64_t(n + R(1023)) << 52;\n"
+                    "    std::memcpy(&out, &bits, 8);\n"
+                    "  }\n"
+                    "  return out;\n"
+                    "}\n"
+                    "// x = m 2^e with m in [1, 2), for a normal positive x: returns e, stores m.\n"
+                    "template <class R> R split_exponent(R x, R &m) {\n"
+                    "  R e;\n"
+                    "  if constexpr (sizeof(R) == 4) {\n"
+                    "    std::int32_t bits;\n"
+                    "    std::memcpy(&bits, &x, 4);\n"
+                    "    e = R((bits >> 23) - 127);\n"
+                    "    bits = (bits & 0x7fffff) | 0x3f800000;\n"
+                    "    std::memcpy(&m, &bits, 4);\n"
+                    "  } else {\n"
+                    "    std::int64_t bits;\n"
+                    "    std::memcpy(&bits, &x, 8);\n"
+                    "    e = R((bits >> 52) - 1023);\n"
+                    "    bits = (bits & 0xfffffffffffffLL) | 0x3ff0000000000000LL;\n"
+                    "    std::memcpy(&m, &bits, 8);\n"
+                    "  }\n"
+                    "  return e;\n"
+                    "}\n";
+  for (auto [op, degree] : used) {
+    bool isExp = op == Opcode::ApproxExp2;
+    const PolynomialApproximation *a =
+        findApproximation(isExp, degree);
+    std::string horner = "R(" + formatShortest(a->coefficients[a->degree]) + ")";
+    for (unsigned k = a->degree; k-- > 0;)
+      horner = "(" + horner + ") * t + R(" + formatShortest(a->coefficients[k]) + ")";
+    std::string name = std::string(isExp ? "approx_exp2_" : "approx_log2_") + std::to_string(degree);
+    std::string degreeText = " (degree " + std::to_string(degree) + ").\n";
+    if (isExp)
+      out += "// 2^x within " + formatShortest(a->maxError) + " relative" + degreeText + "template <class R> R " +
+             name + "(R x) {\n  x = x < R(-126) ? R(-126) : x > R(127) ? R(127) : x;\n" +
+             "  R n = std::floor(x), t = x - n;\n  return (" + horner + ") * pow2i(n);\n}\n";
+    else
+      out += "// log2 x within " + formatShortest(a->maxError) + " absolute" + degreeText + "template <class R> R " +
+             name + "(R x) {\n  x = x < R(0x1p-126) ? R(0x1p-126) : x;\n" +
+             "  R m, e = split_exponent(x, m), t = m - R(1);\n  return e + (" + horner + ");\n}\n";
+    out += "template <class R> Vec3<R> " + name + "(Vec3<R> v) { return {" + name + "(v.x), " + name + "(v.y), " +
+           name + "(v.z)}; }\n";
+  }
+  return out + "\n} // namespace detail\n\n";
+}
+
 // Defaults are finite (Sema checks): "0.8f", "32.0f", "1e-07f".
 std::string floatInitializer(double v) { return formatFloatLiteral(v) + "f"; }
 
@@ -94,7 +160,7 @@ public:
     out += f.cosineIncluded ? "// the shading value (the formula holds the cosine: @cosine).\n"
                             : "// f_r (the renderer multiplies by max(0, N.I)).\n";
     if (options.emit == EmitKind::Shader)
-      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstring>\n#include <limits>\n\n";
+      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n\n";
     out += "namespace brdf::" + ns + " {\n\n";
     out += "struct Params {\n";
     for (size_t i = 0; i < f.params.size(); ++i) {
@@ -109,7 +175,7 @@ public:
       else
         out += "  float " + members[i] + " = " + floatInitializer(p.defaultValue[0]) + ";" + comment + "\n";
     }
-    out += "};\n\n" + std::string(kCppPrelude) + "\n";
+    out += "};\n\n" + std::string(kCppPrelude) + "\n" + approximationHelpers(f);
     out += "template <class Real>\nvoid eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n";
     out += "  using V3 = detail::Vec3<Real>;\n";
     if (!usesWi)

@@ -249,7 +249,7 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)
     args.push_back(arg(k));
-  return {spellOperation(inst->op, syntax_, args), Primary};
+  return {spellOperation(inst->op, syntax_, args, inst->index), Primary};
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {

@@ -20,12 +20,16 @@ std::string_view operationForm(Opcode op, TargetSyntax syntax) {
   return "";
 }
 
-std::string spellOperation(Opcode op, TargetSyntax syntax, const std::vector<std::string> &operands) {
+std::string spellOperation(Opcode op, TargetSyntax syntax, const std::vector<std::string> &operands,
+                           unsigned immediate) {
   std::string_view form = operationForm(op, syntax);
   std::string out;
   for (size_t i = 0; i < form.size(); ++i) {
     if (form[i] == '$' && i + 1 < form.size() && form[i + 1] >= '0' && form[i + 1] <= '2') {
       out += operands.at(size_t(form[i + 1] - '0'));
+      ++i;
+    } else if (form[i] == '$' && i + 1 < form.size() && form[i + 1] == 'd') {
+      out += std::to_string(immediate);
       ++i;
     } else {
       out += form[i];

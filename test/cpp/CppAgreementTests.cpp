@@ -35,6 +35,11 @@ std::unique_ptr<Function> reference(const std::string &path, std::unique_ptr<Sou
   INFO(diags.str());
   REQUIRE(f);
   PassManager pm;
+  if (level == 3) { // this test's "-O3 --max-rel-error=1e-3" (test/CMakeLists.txt)
+    PassOptions options;
+    options.maxRelativeError = 1e-3;
+    pm.setPassOptions(options);
+  }
   pm.addOptimizationLevel(level);
   REQUIRE(pm.run(*f).empty());
   return f;
@@ -88,7 +93,7 @@ TEST_CASE("cpp: every generated header agrees with the interpreter", "[cpp][agre
     std::unique_ptr<SourceBuffer> buffer, sameBuffer;
     auto f = reference(model.source, buffer);
     auto same = reference(model.source, sameBuffer, model.level); // the IR the header was printed from
-    Interpreter<double> interpreter(*f);
+    Interpreter<double> interpreter(*f), sameInterpreter(*same);
     Interpreter<float> floatInterpreter(*same);
     std::mt19937_64 rng(1234 + model.level);
     const unsigned samples = 4000;
@@ -102,7 +107,11 @@ TEST_CASE("cpp: every generated header agrees with the interpreter", "[cpp][agre
         sameParams.push_back(params.at(size_t(f->findParam(p.name))));
       Vec3<float> wi = randomDirection(rng), wo = randomDirection(rng);
       double wid[3] = {wi[0], wi[1], wi[2]}, wod[3] = {wo[0], wo[1], wo[2]};
-      Vec3d expected = interpreter.evaluate({wid[0], wid[1], wid[2]}, {wod[0], wod[1], wod[2]}, params);
+      // The source in double; with approximations (level 3) eval<double>
+      // is held to the interpreter on the same approximated IR instead.
+      Vec3d expected = model.level == 3
+                           ? sameInterpreter.evaluate({wid[0], wid[1], wid[2]}, {wod[0], wod[1], wod[2]}, sameParams)
+                           : interpreter.evaluate({wid[0], wid[1], wid[2]}, {wod[0], wod[1], wod[2]}, params);
       Vec3<float> expectedFloat = floatInterpreter.evaluate(wi, wo, sameParams);
       double d[3];
       float fl[3], batch[3];
@@ -164,7 +173,8 @@ TEST_CASE("cpp: at the default parameters eval<float> is within 1e-5 of the doub
     // meets 1e-5 (measured 8.2e-5; docs/targets/cpp.md). It is held to the
     // float-interpreter agreement above and to this looser regression bound.
     bool illConditioned = model.source.find("ashikhmin-shirley") != std::string::npos;
-    CHECK(worst <= (illConditioned ? 1e-4 : 1e-5));
+    // Level 3 spends up to 1e-3 on the approx pass's polynomials.
+    CHECK(worst <= (model.level == 3 ? 1e-3 : illConditioned ? 1e-4 : 1e-5));
     WARN(model.source << " -O" << model.level << ": eval<float> vs double reference at the defaults " << worst);
   }
 }
@@ -189,12 +199,12 @@ TEST_CASE("cpp: eval_batch evaluates many directions at once", "[cpp]") {
   }
 }
 
-TEST_CASE("cpp: at -O2 every header is finite on the whole stress set, in float and double", "[cpp][stress]") {
+TEST_CASE("cpp: at -O2 (and with approx) every header is finite on the whole stress set, in float and double", "[cpp][stress]") {
   for (const test::CppModel &model : test::cppModels()) {
-    if (model.level != 2)
+    if (model.level < 2)
       continue;
     std::unique_ptr<SourceBuffer> buffer;
-    auto f = reference(model.source, buffer, 2);
+    auto f = reference(model.source, buffer, model.level);
     StressSet set = buildStressSet(*f, defaultParamValues(*f));
     size_t nonFiniteFloat = 0, nonFiniteDouble = 0, evaluations = 0;
     for (const ParameterConfiguration &config : set.configurations) {
@@ -214,7 +224,7 @@ TEST_CASE("cpp: at -O2 every header is finite on the whole stress set, in float 
         nonFiniteDouble += !(std::isfinite(db[0]) && std::isfinite(db[1]) && std::isfinite(db[2]));
       }
     }
-    INFO(model.source << " -O2 on " << evaluations << " stress evaluations: " << nonFiniteFloat
+    INFO(model.source << " -O" << model.level << " on " << evaluations << " stress evaluations: " << nonFiniteFloat
                       << " non-finite in float, " << nonFiniteDouble << " in double");
     CHECK(evaluations == set.size());
     CHECK(nonFiniteFloat == 0);

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -63,6 +64,9 @@ int main(int argc, char **argv) {
   LoadedModule m = loadModule(cl.positional()[0], std::cerr);
   if (!m.function)
     return 1;
+  // The program as written, to measure what the pipeline changed.
+  std::ostringstream quiet;
+  LoadedModule source = loadModule(cl.positional()[0], quiet);
   if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
     return fail("brdf-check", error);
   const Function &f = *m.function;
@@ -76,7 +80,7 @@ int main(int argc, char **argv) {
                 << "] " << int(done * 100) << "% " << stage << "   " << (done >= 1 ? "\n" : "") << std::flush;
     };
 
-  CheckReport r = runNumericCheck(f, params, options);
+  CheckReport r = runNumericCheck(f, params, options, source.function.get());
   std::string level = "-O" + cl.value("-O").value_or("0");
   bool energyFails = cl.has("--strict-energy") && r.physics.energyGain;
   size_t nonFinite = r.stress.nan + r.stress.positiveInf + r.stress.negativeInf;
@@ -106,7 +110,8 @@ int main(int argc, char **argv) {
                     {"negative_inf", r.stress.negativeInf}, {"negative", r.stress.negative}, {"huge", r.stress.huge},
                     {"origins", origins(r.stress.origins)}}},
         {"precision", {{"float_vs_double", error(r.floatVsDouble)},
-                       {"float_vs_double_non_degenerate", error(r.floatVsDoubleNonDegenerate)}, {"float_vs_long_double", error(r.floatVsLongDouble)},
+                       {"float_vs_double_non_degenerate", error(r.floatVsDoubleNonDegenerate)},
+                       {"against_source", error(r.againstSource)}, {"float_vs_long_double", error(r.floatVsLongDouble)},
                        {"double_vs_long_double", error(r.doubleVsLongDouble)}}},
         {"physics", {{"points_above_horizon", r.physics.pointsAboveHorizon}, {"negative", r.physics.negative},
                      {"reciprocity_max", r.physics.reciprocityMax}, {"reciprocity_relative", r.physics.reciprocityRelative},
@@ -144,6 +149,7 @@ int main(int argc, char **argv) {
     error("  ...non-degenerate:   ", r.floatVsDoubleNonDegenerate);
     error("float vs long double:  ", r.floatVsLongDouble);
     error("double vs long double: ", r.doubleVsLongDouble);
+    error("compiled (double) vs the source (long double), non-degenerate: ", r.againstSource);
     line("physics (at the configuration checked):");
     line("  non-negativity: " + std::to_string(r.physics.negative) + " of " + std::to_string(r.physics.pointsAboveHorizon) +
          " evaluations above the horizon are negative");
