@@ -23,6 +23,7 @@ add_subdirectory(targets)
 add_subdirectory(lib/Scene) # after targets: it links them
 add_subdirectory(lib/Render)
 add_subdirectory(lib/Plot)
+add_subdirectory(lib/Bench) # after targets and Plot: it links them
 add_subdirectory(tools)
 
 option(BRDF_BUILD_TESTS "Build the test suite" ON)

@@ -15,3 +15,6 @@ target_link_libraries(brdf-plot PRIVATE BRDFDriver BRDFPlot)
 find_package(nlohmann_json REQUIRED)
 add_executable(brdf-check brdf-check/brdf-check.cpp)
 target_link_libraries(brdf-check PRIVATE BRDFDriver BRDFCheck nlohmann_json::nlohmann_json)
+
+add_executable(brdf-bench brdf-bench/brdf-bench.cpp)
+target_link_libraries(brdf-bench PRIVATE BRDFBench BRDFPlot nlohmann_json::nlohmann_json)

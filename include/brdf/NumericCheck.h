@@ -32,6 +32,12 @@ struct StressReport {
   std::vector<ProblemOrigin> origins;
 };
 
+// The error metric of brdf-check and brdf-bench: |x - ref| / max(|ref|,
+// kPeakFloorFraction * peak), peak the largest |ref| of the configuration
+// at non-degenerate points (docs/numerics.md).
+inline constexpr double kPeakFloorFraction = 1e-6;
+double relativeErrorWithFloor(double value, double reference, double floor);
+
 // Relative error against a reference, with values below 1e-6 of the
 // configuration's peak compared against that floor (docs/numerics.md).
 struct ErrorStats {

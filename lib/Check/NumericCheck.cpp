@@ -13,7 +13,7 @@ namespace brdf {
 namespace {
 
 constexpr double kHuge = 1e8;          // "absurdly large" for a reflectance
-constexpr double kPeakFloor = 1e-6;    // relative errors below this fraction of the peak use the floor
+constexpr double kPeakFloor = kPeakFloorFraction;
 
 template <class V> bool finite3(const V &v) {
   return std::isfinite(double(v[0])) && std::isfinite(double(v[1])) && std::isfinite(double(v[2]));
@@ -165,7 +165,7 @@ public:
       ++stats_.nonFinite;
       return;
     }
-    double rel = std::fabs(value - reference) / std::max(std::fabs(reference), floor);
+    double rel = relativeErrorWithFloor(value, reference, floor);
     double ulps = ulpDistance(value, reference);
     ++stats_.compared;
     sumRel_ += rel;
@@ -405,6 +405,10 @@ ErrorStats compareWithSource(const Function &f, const Function &source, const St
     }
   }
   return acc.result();
+}
+
+double relativeErrorWithFloor(double value, double reference, double floor) {
+  return std::fabs(value - reference) / std::max(std::fabs(reference), floor);
 }
 
 CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params, const CheckOptions &options,

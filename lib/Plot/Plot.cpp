@@ -1,4 +1,5 @@
 #include "brdf/Plot.h"
+#include "CairoSupport.h"
 #include "brdf/OutputFile.h"
 #include <algorithm>
 #include <cairo-svg.h>
@@ -8,6 +9,7 @@
 #include <numbers>
 
 namespace brdf {
+using namespace plot;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -80,33 +82,6 @@ std::string plotCsv(const std::vector<PlotCurve> &curves) {
 }
 
 namespace {
-const double kColors[][3] = {{0.0, 0.35, 0.7}, {0.85, 0.33, 0.1}, {0.1, 0.6, 0.2}, {0.55, 0.2, 0.65},
-                             {0.8, 0.6, 0.0}, {0.3, 0.3, 0.3}};
-
-void text(cairo_t *cr, double x, double y, const std::string &s, double alignX, double alignY) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - e.width * alignX - e.x_bearing, y + e.height * alignY);
-  cairo_show_text(cr, s.c_str());
-  cairo_new_path(cr); // or the next arc starts with a line from here
-}
-
-// The smallest 1, 1.25, 1.5, 2, 2.5, 3, 4 or 5 times a power of ten at or above v: axis
-// ends that read well.
-double niceCeiling(double v) {
-  double p = std::pow(10.0, std::floor(std::log10(v)));
-  for (double m : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 10.0})
-    if (m * p >= v * (1 - 1e-12))
-      return m * p;
-  return 10 * p;
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 // Each curve in its colour, through `place(x, y) -> (px, py)`, skipping
 // non-finite values.
 template <class Place> void strokeCurves(cairo_t *cr, const std::vector<PlotCurve> &curves, Place place) {
@@ -240,16 +215,17 @@ cairo_status_t appendBytes(void *closure, const unsigned char *data, unsigned in
 }
 } // namespace
 
-std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {
+std::string plot::drawToFile(const std::string &path, unsigned width, unsigned height,
+                             const std::function<void(cairo_t *)> &paint) {
   bool svg = path.size() >= 4 && path.substr(path.size() - 4) == ".svg";
   bool png = path.size() >= 4 && path.substr(path.size() - 4) == ".png";
   if (!svg && !png)
     return "the plot's file must end in .svg or .png";
   std::string bytes;
-  cairo_surface_t *surface = svg ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, s.width, s.height)
-                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(s.width), int(s.height));
+  cairo_surface_t *surface = svg ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, width, height)
+                                 : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(width), int(height));
   cairo_t *cr = cairo_create(surface);
-  draw(cr, curves, s);
+  paint(cr);
   cairo_destroy(cr);
   if (png)
     cairo_surface_write_to_png_stream(surface, appendBytes, &bytes);
@@ -259,6 +235,10 @@ std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s
   if (status != CAIRO_STATUS_SUCCESS)
     return std::string("cairo: ") + cairo_status_to_string(status);
   return writeFileAtomically(path, bytes);
+}
+
+std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {
+  return drawToFile(path, s.width, s.height, [&](cairo_t *cr) { draw(cr, curves, s); });
 }
 
 } // namespace brdf

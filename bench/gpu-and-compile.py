@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""GPU-side cost without a GPU, and compile speed (docs/performance.md).
+
+usage: bench/gpu-and-compile.py [--build DIR] [--quick]
+
+1. SPIR-V instruction counts: each example's GLSL function (brdf-emit -O0
+   and -O2 --emit=function), and the hand-written GLSL in
+   bench/baselines/glsl/ where there is one, inside the same minimal
+   fragment shader, through glslangValidator -G and spirv-opt -O; the count
+   is of the instructions inside functions after optimisation.
+2. Compile time of brdf-opt -O2 | brdf-emit per example against
+   glslangValidator's time on the emitted shader.
+3. Scaling: generated formulas of 10^3, 10^4 and 10^5 IR nodes (a chain of
+   terms), timed the same way, with the growth exponent between sizes.
+Prints Markdown. --quick: one example and sizes up to 10^4 (the smoke test).
+"""
+import argparse, glob, math, os, re, subprocess, sys, tempfile, time
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, capture_output=True, text=True, check=True, **kw)
+
+def best_time(cmd, repeats=3, stdin=None):
+    best = math.inf
+    for _ in range(repeats):
+        t = time.perf_counter()
+        subprocess.run(cmd, capture_output=True, check=True, input=stdin)
+        best = min(best, time.perf_counter() - t)
+    return best
+
+def wrap(function_text, name, params):
+    varyings = ''.join('layout(location = %d) in vec3 v%s;\n' % (i, p) for i, p in enumerate(params))
+    args = ', '.join('normalize(v%s)' % p for p in params)
+    return ('#version 450\n' + varyings + 'layout(location = 0) out vec4 color;\n' + function_text +
+            '\nvoid main() { color = vec4(%s(%s), 1.0); }\n' % (name, args))
+
+def spirv_count(shader, tmp):
+    frag = os.path.join(tmp, 's.frag')
+    open(frag, 'w').write(shader)
+    spv, opt = os.path.join(tmp, 's.spv'), os.path.join(tmp, 'o.spv')
+    run(['glslangValidator', '-G', '--auto-map-locations', '-S', 'frag', frag, '-o', spv])
+    run(['spirv-opt', '-O', spv, '-o', opt])
+    dis = run(['spirv-dis', '--raw-id', opt]).stdout.splitlines()
+    inside, n = False, 0
+    for line in dis:
+        op = line.split('=')[-1].strip().split(' ')[0]
+        if op == 'OpFunction':
+            inside = True
+        elif op == 'OpFunctionEnd':
+            inside = False
+        elif inside and op.startswith('Op') and op not in ('OpLabel',):
+            n += 1
+    return n
+
+def signature(text):
+    m = re.findall(r'vec3 (brdf_\w+)\(([^)]*)\)', text)[-1] # the BRDF is last, after its helpers
+    return m[0], [a.split()[-1] for a in m[1].split(',') if a.strip()]
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
+    ap.add_argument('--quick', action='store_true')
+    args = ap.parse_args()
+    bin_ = os.path.join(os.path.abspath(args.build), 'bin')
+    opt, emit = os.path.join(bin_, 'brdf-opt'), os.path.join(bin_, 'brdf-emit')
+    files = sorted(glob.glob(os.path.join(ROOT, 'examples', '**', '*.brdf'), recursive=True))
+    if args.quick:
+        files = [os.path.join(ROOT, 'examples', 'ggx.brdf')]
+    tmp = tempfile.mkdtemp(prefix='brdf-gpu-')
+    print('## SPIR-V instructions (glslangValidator -G, spirv-opt -O)\n')
+    print('| example | generated -O0 | generated -O2 | hand-written |')
+    print('|---|---:|---:|---:|')
+    for f in files:
+        counts = []
+        for level in ('-O0', '-O2'):
+            text = run([emit, level, '--emit=function', f]).stdout
+            name, params = signature(text)
+            counts.append(spirv_count(wrap(text, name, params), tmp))
+        stem = os.path.splitext(os.path.basename(f))[0]
+        hand = os.path.join(ROOT, 'bench', 'baselines', 'glsl', stem + '.glsl')
+        if os.path.exists(hand):
+            text = open(hand).read()
+            name, params = signature(text.replace('brdf_baseline', 'brdf_baseline'))
+            counts.append(spirv_count(wrap(text, name, params), tmp))
+        else:
+            counts.append('-')
+        print('| `%s` | %s | %s | %s |' % (os.path.relpath(f, ROOT), *counts))
+    print('\n## Compile time per example (best of 3)\n')
+    print('| example | brdf-opt -O2 + brdf-emit | glslangValidator on the output | ratio |')
+    print('|---|---:|---:|---:|')
+    for f in files:
+        ours = best_time(['sh', '-c', '"$0" -O2 "$2" | "$1" -o "$3" -', opt, emit, f, os.path.join(tmp, 'x.frag')])
+        theirs = best_time(['glslangValidator', '-S', 'frag', os.path.join(tmp, 'x.frag')])
+        print('| `%s` | %.1f ms | %.1f ms | %.0f%% |' % (os.path.relpath(f, ROOT), ours * 1e3, theirs * 1e3, 100 * ours / theirs))
+    print('\n## Scaling with formula size\n')
+    print('| IR nodes (-O0) | brdf-opt -O2 | brdf-emit (GLSL) | glslangValidator | exponent (ours) |')
+    print('|---:|---:|---:|---:|---:|')
+    previous = None
+    for n in ([1000, 10000] if args.quick else [1000, 10000, 100000]):
+        lines = ['param k = 0.5 in [0, 1]', 't0 = N.I']
+        for i in range(1, n // 8):
+            lines.append('t%d = t%d * 0.999 + sqrt(abs(N.H * k + %g)) * O.H' % (i, i - 1, i * 1e-4))
+        lines.append('t%d' % (n // 8 - 1))
+        src = os.path.join(tmp, 'big.brdf')
+        open(src, 'w').write('\n'.join(lines) + '\n')
+        nodes = sum(1 for l in run([opt, '-O0', src]).stdout.splitlines() if l.startswith('  %'))
+        bir = os.path.join(tmp, 'big.bir')
+        t_opt = best_time([opt, '-O2', src, '-o', bir], 1 if n > 10000 else 3)
+        frag = os.path.join(tmp, 'big.frag')
+        t_emit = best_time([emit, bir, '-o', frag], 1 if n > 10000 else 3)
+        t_glslang = best_time(['glslangValidator', '-S', 'frag', frag], 1)
+        exponent = '-' if previous is None else '%.2f' % (math.log((t_opt + t_emit) / previous[1]) / math.log(nodes / previous[0]))
+        previous = (nodes, t_opt + t_emit)
+        print('| %d | %.0f ms | %.0f ms | %.0f ms | %s |' % (nodes, t_opt * 1e3, t_emit * 1e3, t_glslang * 1e3, exponent))
+
+if __name__ == '__main__':
+    sys.exit(main())
