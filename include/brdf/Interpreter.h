@@ -12,6 +12,10 @@ namespace brdf {
 template <class Real> using Vec3 = std::array<Real, 3>;
 using Vec3d = Vec3<double>;
 
+// For each instruction, the body index of each of its operands (3 slots
+// per instruction), and the result's index: what an evaluator indexes by.
+std::vector<unsigned> operandSlots(const Function &f, unsigned *resultSlot = nullptr);
+
 // Each parameter's default, in the order of Function::params.
 std::vector<Vec3d> defaultParamValues(const Function &f);
 

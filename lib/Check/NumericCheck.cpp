@@ -124,13 +124,7 @@ void recordOrigin(const Function &f, Interp &interp, size_t resultIndex, const V
   while (lane < 2 && std::isfinite(double(value[lane])))
     ++lane;
   const auto &values = interp.values();
-  auto operandIndex = [&](size_t i, unsigned k) -> size_t {
-    const Instruction *op = f.body[i]->operands[k];
-    for (size_t j = i; j-- > 0;)
-      if (f.body[j].get() == op)
-        return j;
-    return 0;
-  };
+  auto operandIndex = [&](size_t i, unsigned k) -> size_t { return interp.operandIndex(i, k); };
   size_t origin = originOf<Real>(f, values, operandIndex, resultIndex, lane);
   const Instruction &inst = *f.body[origin];
   Vec3<Real> operands[3];

@@ -23,13 +23,7 @@ float roundToHalf(float x) {
 }
 
 HalfInterpreter::HalfInterpreter(const Function &f) : f_(f) {
-  std::unordered_map<const Instruction *, unsigned> slot;
-  for (size_t i = 0; i < f.body.size(); ++i)
-    slot[f.body[i].get()] = unsigned(i);
-  operandSlots_.resize(3 * f.body.size());
-  for (size_t i = 0; i < f.body.size(); ++i)
-    for (unsigned k = 0; k < f.body[i]->numOperands; ++k)
-      operandSlots_[3 * i + k] = slot.at(f.body[i]->operands[k]);
+  operandSlots_ = operandSlots(f, &resultSlot_);
   values_.resize(f.body.size());
 }
 
@@ -59,10 +53,7 @@ Vec3<float> HalfInterpreter::evaluate(const Vec3d &wi, const Vec3d &wo, const st
   }
   if (!f_.result)
     return {NAN, NAN, NAN};
-  for (size_t n = 0; n < f_.body.size(); ++n)
-    if (f_.body[n].get() == f_.result)
-      return values_[n];
-  return {NAN, NAN, NAN};
+  return values_[resultSlot_];
 }
 
 } // namespace brdf

@@ -151,15 +151,22 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
   return out;
 }
 
-template <class Real> Interpreter<Real>::Interpreter(const Function &f) : f_(f) {
+std::vector<unsigned> operandSlots(const Function &f, unsigned *resultSlot) {
   std::unordered_map<const Instruction *, unsigned> slot;
   for (size_t i = 0; i < f.body.size(); ++i)
     slot[f.body[i].get()] = unsigned(i);
-  operandSlots_.resize(3 * f.body.size());
+  std::vector<unsigned> slots(3 * f.body.size());
   for (size_t i = 0; i < f.body.size(); ++i)
     for (unsigned k = 0; k < f.body[i]->numOperands; ++k)
-      operandSlots_[3 * i + k] = slot.at(f.body[i]->operands[k]);
-  resultSlot_ = f.result ? slot.at(f.result) : 0;
+      slots[3 * i + k] = slot.at(f.body[i]->operands[k]);
+  if (resultSlot)
+    *resultSlot = f.result ? slot.at(f.result) : 0;
+  return slots;
+}
+
+template <class Real>
+Interpreter<Real>::Interpreter(const Function &f) : f_(f) {
+  operandSlots_ = operandSlots(f, &resultSlot_);
   values_.resize(f.body.size());
 }
 
