@@ -35,7 +35,7 @@ protected:
         "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
         "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
         "std", "detail", "Real", "V3", "p", "wi", "wo", "rgb", "value", "n", "k", "eval", "eval_batch",
-        "set_param", "Params", "Fast", "I", "O", "N", "H", "R", "T", "B"};
+        "set_param", "Params", "I", "O", "N", "H", "R", "T", "B"};
     return words.count(name) != 0;
   }
   std::string floatLiteral(double value) const override {
@@ -176,9 +176,7 @@ public:
         out += "  float " + members[i] + " = " + floatInitializer(p.defaultValue[0]) + ";" + comment + "\n";
     }
     out += "};\n\n" + std::string(kCppPrelude) + "\n" + approximationHelpers(f);
-    out += "// Fast = true (eval_batch): float sqrt without libm (the same values).\n"
-           "template <class Real, bool Fast = false>\n"
-           "void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n";
+    out += "template <class Real>\nvoid eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n";
     out += "  using V3 = detail::Vec3<Real>;\n";
     if (!usesWi)
       out += "  (void)wi;\n";
@@ -193,7 +191,7 @@ public:
     if (uses(Builtin::N))
       out += "  const V3 N(Real(0), Real(0), Real(1));\n";
     if (uses(Builtin::H))
-      out += "  const V3 H = detail::normalize<Fast>(I + O);\n";
+      out += "  const V3 H = detail::normalize(I + O);\n";
     if (uses(Builtin::R))
       out += "  const V3 R(-wi[0], -wi[1], Real(2) * wi[2] - wi[2]); // 2 (N.I) N - I\n";
     if (uses(Builtin::T))
@@ -206,7 +204,7 @@ public:
     // compilers vectorise (docs/targets/cpp.md says what was measured).
     out += "inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Params &p, float *rgb) {\n"
            "  for (std::size_t k = 0; k < n; ++k)\n"
-           "    eval<float, true>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);\n}\n\n";
+           "    eval<float>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);\n}\n\n";
     out += "// Sets a parameter by its source name; a colour reads three floats.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";

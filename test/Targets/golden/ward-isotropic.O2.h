@@ -54,51 +54,13 @@ template <class R> R smoothstep(R e0, R e1, R x) {
 }
 template <class R> R sign(R x) { return x > R(0) ? R(1) : x < R(0) ? R(-1) : R(0); }
 template <class R> R fract(R x) { return x - std::floor(x); }
-// Fast (eval_batch's): float sqrt without libm, because std::sqrt may set
-// errno and so keeps GCC and clang from vectorising the loop around it
-// unless -fno-math-errno. A bit-level estimate of 1/sqrt, three Newton
-// steps and a Heron step come within an ulp; choosing among the estimate
-// and its two neighbours by their midpoints squared (exact in double)
-// rounds correctly. Equal to std::sqrt on every float (checked over all
-// 2^31 non-negative ones, subnormals included): NaN below 0, -0 to -0.
-inline float sqrtWithoutErrno(float x) {
-  bool tiny = x < 0x1p-100f; // scaled into the range where the estimate converges
-  float xs = tiny ? x * 0x1p100f : x;
-  std::int32_t bits;
-  std::memcpy(&bits, &xs, 4);
-  bits = 0x5f375a86 - (bits >> 1);
-  float y;
-  std::memcpy(&y, &bits, 4);
-  for (int k = 0; k < 3; ++k)
-    y = y * (1.5f - 0.5f * xs * y * y);
-  float s = xs * y;
-  s = 0.5f * (s + xs / (s > 0.0f ? s : 1.0f));
-  std::int32_t sb;
-  std::memcpy(&sb, &s, 4);
-  std::int32_t ub = sb + 1, db = sb - 1;
-  float up, down;
-  std::memcpy(&up, &ub, 4);
-  std::memcpy(&down, &db, 4);
-  double hi = (double(s) + double(up)) * 0.5, lo = (double(s) + double(down)) * 0.5;
-  s = double(xs) > hi * hi ? up : s;
-  s = double(xs) < lo * lo ? down : s;
-  s = tiny ? s * 0x1p-50f : s;
-  return x > 0.0f ? (x < std::numeric_limits<float>::infinity() ? s : x)
-                  : x == 0.0f ? x : std::numeric_limits<float>::quiet_NaN();
-}
-template <bool Fast = false, class R> R sqrt(R x) {
-  if constexpr (Fast && sizeof(R) == 4)
-    return sqrtWithoutErrno(x);
-  else
-    return std::sqrt(x);
-}
-template <bool Fast = false, class R> R inversesqrt(R x) { return R(1) / sqrt<Fast>(x); }
+template <class R> R inversesqrt(R x) { return R(1) / std::sqrt(x); }
 template <class R> R pow(R a, R b) { return std::pow(a, b); }
 template <class R> R atan2(R y, R x) { return std::atan2(y, x); }
 #define BRDF_DETAIL_STD(NAME) template <class R> R NAME(R x) { return std::NAME(x); }
 BRDF_DETAIL_STD(sin) BRDF_DETAIL_STD(cos) BRDF_DETAIL_STD(tan) BRDF_DETAIL_STD(asin) BRDF_DETAIL_STD(acos)
 BRDF_DETAIL_STD(atan) BRDF_DETAIL_STD(exp) BRDF_DETAIL_STD(log) BRDF_DETAIL_STD(exp2) BRDF_DETAIL_STD(log2)
-BRDF_DETAIL_STD(floor) BRDF_DETAIL_STD(ceil)
+BRDF_DETAIL_STD(sqrt) BRDF_DETAIL_STD(floor) BRDF_DETAIL_STD(ceil)
 #undef BRDF_DETAIL_STD
 template <class R> R abs(R x) { return std::fabs(x); }
 
@@ -112,9 +74,9 @@ template <class R> R abs(R x) { return std::fabs(x); }
   }
 BRDF_DETAIL_LIFT1(sin) BRDF_DETAIL_LIFT1(cos) BRDF_DETAIL_LIFT1(tan) BRDF_DETAIL_LIFT1(asin)
 BRDF_DETAIL_LIFT1(acos) BRDF_DETAIL_LIFT1(atan) BRDF_DETAIL_LIFT1(exp) BRDF_DETAIL_LIFT1(log)
-BRDF_DETAIL_LIFT1(exp2) BRDF_DETAIL_LIFT1(log2) BRDF_DETAIL_LIFT1(floor)
+BRDF_DETAIL_LIFT1(exp2) BRDF_DETAIL_LIFT1(log2) BRDF_DETAIL_LIFT1(sqrt) BRDF_DETAIL_LIFT1(floor)
 BRDF_DETAIL_LIFT1(ceil) BRDF_DETAIL_LIFT1(abs) BRDF_DETAIL_LIFT1(sign) BRDF_DETAIL_LIFT1(fract)
-BRDF_DETAIL_LIFT1(saturate)
+BRDF_DETAIL_LIFT1(saturate) BRDF_DETAIL_LIFT1(inversesqrt)
 BRDF_DETAIL_LIFT2(min) BRDF_DETAIL_LIFT2(max) BRDF_DETAIL_LIFT2(pow) BRDF_DETAIL_LIFT2(atan2) BRDF_DETAIL_LIFT2(step)
 BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 #undef BRDF_DETAIL_LIFT1
@@ -122,12 +84,8 @@ BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 #undef BRDF_DETAIL_LIFT3
 
 template <class R> R dot(Vec3<R> a, Vec3<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <bool Fast = false, class R> Vec3<R> sqrt(Vec3<R> a) { return {sqrt<Fast>(a.x), sqrt<Fast>(a.y), sqrt<Fast>(a.z)}; }
-template <bool Fast = false, class R> Vec3<R> inversesqrt(Vec3<R> a) {
-  return {inversesqrt<Fast>(a.x), inversesqrt<Fast>(a.y), inversesqrt<Fast>(a.z)};
-}
-template <bool Fast = false, class R> R length(Vec3<R> a) { return sqrt<Fast>(dot(a, a)); }
-template <bool Fast = false, class R> Vec3<R> normalize(Vec3<R> a) { R l = length<Fast>(a); return {a.x / l, a.y / l, a.z / l}; }
+template <class R> R length(Vec3<R> a) { return std::sqrt(dot(a, a)); }
+template <class R> Vec3<R> normalize(Vec3<R> a) { R l = length(a); return {a.x / l, a.y / l, a.z / l}; }
 template <class R> Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -142,8 +100,7 @@ template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]),
 
 } // namespace detail
 
-// Fast = true (eval_batch): float sqrt without libm (the same values).
-template <class Real, bool Fast = false>
+template <class Real>
 void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   using V3 = detail::Vec3<Real>;
   const V3 I(wi[0], wi[1], wi[2]);
@@ -151,11 +108,11 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
     V3 v0 = I + O;  // line 7
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize<Fast>(v0) : N;  // line 7
+    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 7
     Real v1 = detail::dot(N, H_);  // line 7
     Real v2 = v1 * v1;  // line 7
     Real t2 = (Real(1) - v2) / detail::max(v2, Real(1e-20));  // line 7
-    return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(detail::min(-t2 / (Real(p.alpha) * Real(p.alpha)), Real(88))) / detail::max(Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt<Fast>(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));
+    return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(detail::min(-t2 / (Real(p.alpha) * Real(p.alpha)), Real(88))) / detail::max(Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;
@@ -164,7 +121,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
 
 inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Params &p, float *rgb) {
   for (std::size_t k = 0; k < n; ++k)
-    eval<float, true>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);
+    eval<float>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);
 }
 
 // Sets a parameter by its source name; a colour reads three floats.
