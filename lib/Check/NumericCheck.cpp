@@ -273,10 +273,6 @@ PhysicsReport physics(const Function &f, const StressSet &set, const std::vector
   return r;
 }
 
-double relativeError(double value, double reference, double floor) {
-  return std::fabs(value - reference) / std::max(std::fabs(reference), floor);
-}
-
 HalfReport halfPrecision(const Function &f, const StressSet &set, const std::vector<Vec3d> &refs,
                          const std::vector<double> &peaks, const std::vector<Vec3d> &params) {
   HalfReport r;
@@ -319,12 +315,12 @@ HalfReport halfPrecision(const Function &f, const StressSet &set, const std::vec
           continue;
         double scale = std::max(std::fabs(dv[operandIndex[3 * i]][0]), std::fabs(dv[operandIndex[3 * i + 1]][0]));
         double floor = std::max(1e-3 * scale, 1e-4);
-        if (relativeError(hv[i][0], dv[i][0], floor) < 0.05)
+        if (relativeErrorWithFloor(hv[i][0], dv[i][0], floor) < 0.05)
           continue;
         bool operandsGood = true;
         for (unsigned k = 0; k < 2; ++k) {
           size_t o = operandIndex[3 * i + k];
-          operandsGood &= relativeError(hv[o][0], dv[o][0], 1e-4) < 0.01;
+          operandsGood &= relativeErrorWithFloor(hv[o][0], dv[o][0], 1e-4) < 0.01;
         }
         if (operandsGood) {
           cancelled[i] = true;

@@ -175,7 +175,7 @@ private:
   // smaller than the epsilon flushes to 0 or loses its precision.
   bool mayVanish(const ValueRange &r) const {
     if (options_.precision == PassOptions::Precision::Half)
-      return std::max(r.minMagnitude, r.value.lo > 0 ? r.value.lo : r.value.hi < 0 ? -r.value.hi : 0.0) < eps_.divisor;
+      return r.minMagnitude < eps_.divisor; // the range analysis folds the interval's own bound in
     return r.mayBeZero();
   }
 
