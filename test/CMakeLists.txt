@@ -32,7 +32,7 @@ target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BRDF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
-foreach(suite Frontend IR Transforms Eval Targets Scene Check tools bad examples)
+foreach(suite Frontend IR Transforms Eval Targets Scene Check tools bad examples docs)
   add_test(NAME lit-${suite}
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${CMAKE_BINARY_DIR}
             --param llvm_tools_dir=${LLVM_TOOLS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${suite})

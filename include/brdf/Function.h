@@ -23,6 +23,7 @@ struct Parameter {
   std::array<double, 3> defaultValue{1, 1, 1}; // only [0] for float and bool
   std::optional<std::pair<double, double>> range;
   bool implicit = false; // paper compatibility: used but never declared
+  std::string doc;       // the comment on the declaration's line, for a UI's tooltip
   SourceLocation loc;
 
   Type type() const { return kind == ParamKind::Color ? Type::Vec3 : Type::Float; }
@@ -59,6 +60,10 @@ public:
   std::string name;        // from @name or the file stem
   std::string sourceFile;  // the source's file name (no directory), for generated headers
   bool cosineIncluded = false; // @cosine: the formula already holds max(0, N.I)
+  // The interface takes the tangent frame T, B besides I, O, N. The
+  // frontend sets it (brdf/FrameDependence.h) and no pass changes it, so a
+  // target's signature is the same at every -O level.
+  bool tangentFrame = false;
   std::vector<Parameter> params;
   // In definition order: every operand appears before its users.
   std::vector<std::unique_ptr<Instruction>> body;

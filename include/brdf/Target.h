@@ -10,11 +10,20 @@ namespace brdf {
 
 enum class EmitKind { Shader, Function, Reflection };
 enum class ShaderStage { Fragment, Vertex };
+// --params: how the parameters reach the function.
+enum class ParameterPassing {
+  Uniforms, // globals: uniforms, a constant buffer (the default)
+  Struct,   // one struct argument, for engines that own their uniform layout
+};
 
 struct TargetOptions {
   EmitKind emit = EmitKind::Shader;
   ShaderStage stage = ShaderStage::Fragment;
   std::string profile; // target-specific ("330", "450", ...); "" for the default
+  // Starts every global name the target emits (function, helpers,
+  // uniforms, constant buffer), so several BRDFs share one shader.
+  std::string prefix;
+  ParameterPassing parameters = ParameterPassing::Uniforms;
 };
 
 class Target {

@@ -1,2 +1,2 @@
-add_library(BRDFAnalysis STATIC MagnitudeBounds.cpp RangeAnalysis.cpp)
+add_library(BRDFAnalysis STATIC FrameDependence.cpp MagnitudeBounds.cpp RangeAnalysis.cpp)
 target_link_libraries(BRDFAnalysis PUBLIC BRDFIR)

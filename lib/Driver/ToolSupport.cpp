@@ -1,4 +1,5 @@
 #include "brdf/ToolSupport.h"
+#include "brdf/IRVerifier.h"
 #include "brdf/PassManager.h"
 #include "brdf/Specialization.h"
 #include <charconv>
@@ -23,7 +24,9 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--remarks", false},
           {"--precision", true},
           {"--max-rel-error", true},
-          {"--bind", true, true}};
+          {"--bind", true, true},
+          {"--prune-interface", false},
+          {"--disable-verify", false}};
 }
 
 const char *pipelineOptionHelp() {
@@ -45,7 +48,11 @@ const char *pipelineOptionHelp() {
          "                        while the predicted relative error stays under E\n"
          "  --remarks             print what passes changed and why (every guard), with its line\n"
          "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
-         "                        --assume-finite); repeatable\n";
+         "                        --assume-finite and --prune-interface); repeatable\n"
+         "  --prune-interface     after the pipeline, drop the parameters (and the tangent\n"
+         "                        frame) the program no longer reads: changes the interface\n"
+         "  --disable-verify      do not verify the IR the pipeline produced (it is verified\n"
+         "                        by default)\n";
 }
 
 std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
@@ -91,6 +98,10 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
     for (const std::string &pipeline : cl.values(name))
       if (std::string error = pm.addPipeline(pipeline); !error.empty())
         return error;
+  // Specialisation is the explicit way to change the interface: a bound
+  // parameter often switches a lobe off, and that lobe's parameters go too.
+  if (cl.has("--prune-interface") || cl.has("--bind"))
+    pm.addPipeline("prune-interface");
   PassRunOptions options;
   options.printAfterAll = cl.has("--print-after-all");
   options.verifyEach = cl.has("--verify-each");
@@ -102,6 +113,10 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
     std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
   if (!failures.empty())
     return "the IR is invalid " + failures.front();
+  if (!cl.has("--disable-verify"))
+    for (const VerifierError &problem : verifyFunction(f))
+      return "internal error: the pipeline produced invalid IR: " + problem.message +
+             " (--disable-verify skips this check)";
   return "";
 }
 

@@ -12,6 +12,6 @@ add_library(BRDFFrontend STATIC
   ${BISON_BRDFParser_OUTPUTS}
   ${FLEX_BRDFLexer_OUTPUTS})
 target_include_directories(BRDFFrontend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(BRDFFrontend PUBLIC BRDFIR)
+target_link_libraries(BRDFFrontend PUBLIC BRDFIR BRDFAnalysis)
 # Flex's generated code trips -Wpedantic and friends; that is its code.
 set_source_files_properties(${FLEX_BRDFLexer_OUTPUTS} PROPERTIES COMPILE_OPTIONS "-Wno-sign-compare;-Wno-unused-function;-Wno-pedantic")

@@ -3,11 +3,75 @@
 #include "Parser.h"
 #include "Lexer.h"
 #include "Sema.h"
+#include "brdf/FrameDependence.h"
 #include "brdf/IRVerifier.h"
 #include <algorithm>
 #include <cstdio>
 
 namespace brdf {
+
+namespace {
+// The offset of the first byte that is not part of a well-formed UTF-8
+// character (or of the first NUL, for a binary file); npos when all are.
+size_t firstInvalidUtf8(std::string_view text) {
+  if (size_t nul = text.find('\0'); nul != std::string_view::npos)
+    return nul;
+  for (size_t i = 0; i < text.size();) {
+    unsigned char c = (unsigned char)text[i];
+    size_t length = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    if (length == 0 || c == 0xC0 || c == 0xC1 || c > 0xF4 || i + length > text.size())
+      return i;
+    for (size_t k = 1; k < length; ++k)
+      if (((unsigned char)text[i + k] & 0xC0) != 0x80)
+        return i;
+    if (length == 3) { // no overlong forms, no surrogates
+      unsigned char d = (unsigned char)text[i + 1];
+      if ((c == 0xE0 && d < 0xA0) || (c == 0xED && d >= 0xA0))
+        return i;
+    } else if (length == 4) {
+      unsigned char d = (unsigned char)text[i + 1];
+      if ((c == 0xF0 && d < 0x90) || (c == 0xF4 && d >= 0x90))
+        return i;
+    }
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
+char32_t decodeUtf8(std::string_view s) {
+  unsigned char c = (unsigned char)s[0];
+  if (c < 0x80)
+    return c;
+  unsigned length = (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : 4;
+  char32_t code = c & (0x3F >> (length - 1));
+  for (unsigned k = 1; k < length && k < s.size(); ++k)
+    code = code << 6 | ((unsigned char)s[k] & 0x3F);
+  return code;
+}
+} // namespace
+
+std::string describeUnexpectedCharacter(std::string_view utf8) {
+  struct Spelling {
+    char32_t code;
+    const char *ascii;
+  };
+  // What a paper's or a word processor's character means in this language.
+  static const Spelling kAscii[] = {
+      {0x00D7, "*"},  {0x22C5, "·' or '."}, {0x2219, "·' or '."}, {0x2212, "-"},  {0x2013, "-"},
+      {0x00F7, "/"},  {0x2215, "/"},        {0x2264, "<="},       {0x2265, ">="}, {0x2260, "!="},
+      {0x201C, "\""}, {0x201D, "\""},       {0x00A0, " "},        {0x00B9, "^1"}, {0x2074, "^4"},
+      {0x2227, "&&"}, {0x2228, "||"},       {0x00AC, "!"},        {0x221E, "1e308"},
+  };
+  char32_t code = decodeUtf8(utf8);
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "U+%04X", unsigned(code));
+  std::string what = "unexpected character '" + std::string(utf8) + "' (" + hex + ")";
+  for (const Spelling &s : kAscii)
+    if (s.code == code)
+      return what + "; write '" + s.ascii + "'";
+  return what + "; the non-ASCII characters the language reads are Greek letters in names, "
+                "π, ·, ², ³ and √";
+}
 
 void parseSource(ParseContext &ctx) {
   yyscan_t scanner = nullptr;
@@ -25,20 +89,13 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
     diags.error(SourceRange(), "the source is larger than 1 GiB");
     return nullptr;
   }
-  // A binary file would give one "unexpected byte" per byte: say it once.
+  // The source is UTF-8 (language.md): a NUL byte says it is a binary
+  // file, and any byte that does not decode is one error at that byte,
+  // whatever the file's length.
   const std::string &text = source.text();
-  size_t sample = std::min<size_t>(text.size(), 65536), unprintable = 0, first = std::string::npos;
-  for (size_t i = 0; i < sample; ++i) {
-    unsigned char c = (unsigned char)text[i];
-    if (c == 0 || c >= 0x7f || (c < 0x20 && c != '\n' && c != '\t' && c != '\r' && c != '\f' && c != '\v')) {
-      ++unprintable;
-      if (first == std::string::npos)
-        first = i;
-    }
-  }
-  if (unprintable > 0 && (unprintable * 10 > sample || text.find('\0') != std::string::npos)) {
+  if (size_t bad = firstInvalidUtf8(text); bad != std::string::npos) {
     uint32_t line = 1, column = 1;
-    for (size_t i = 0; i < first; ++i) {
+    for (size_t i = 0; i < bad; ++i) {
       if (text[i] == '\n') {
         ++line;
         column = 1;
@@ -47,9 +104,11 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
       }
     }
     char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", (unsigned char)text[first]);
-    diags.error(SourceLocation{line, column}, std::string("this is a binary file, not a BRDF source (byte ") + byte +
-                                                  "); a BRDF source is plain ASCII text");
+    std::snprintf(byte, sizeof byte, "0x%02X", (unsigned char)text[bad]);
+    diags.error(SourceLocation{line, column},
+                text.find('\0') != std::string::npos
+                    ? std::string("this is a binary file, not a BRDF source (byte ") + byte + "); a BRDF source is UTF-8 text"
+                    : std::string("byte ") + byte + " is not UTF-8; a BRDF source is UTF-8 text (save it as UTF-8)");
     return nullptr;
   }
   ParseContext ctx(source, diags);
@@ -71,6 +130,7 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
     diags.error(SourceRange(), "internal error: the frontend built invalid IR: " + problem.message);
   if (diags.hasErrors())
     return nullptr;
+  f->tangentFrame = needsTangentFrame(*f);
   return f;
 }
 

@@ -41,8 +41,19 @@ static brdf::SourceRange rangeOf(const BRDFYYLTYPE *loc) {
 
 DIGITS   [0-9]+
 EXPONENT [eE][+-]?[0-9]+
+/* Greek letters in UTF-8 (U+0391..U+03C9 and the variant forms papers use),
+   except pi, which is the constant. brdf/Identifier.h spells them in ASCII. */
+GREEK    \xCE[\x91-\xA1\xA3-\xA9\xB1-\xBF]|\xCF[\x81-\x89\x91\x95\xB5]
+LETTER   [A-Za-z_]|{GREEK}
+UTF8     [\xC2-\xF4][\x80-\xBF]+
 
 %%
+                          /* `x²` reads as x ^ 2: the '^' was returned, the 2 is next. */
+                          if (yyextra->pendingExponent) {
+                            yylval->number = yyextra->pendingExponent;
+                            yyextra->pendingExponent = 0;
+                            return NUMBER;
+                          }
 
 [ \t\r\f\v]+              { }
 "#"[^\n]*                 { }
@@ -80,7 +91,22 @@ EXPONENT [eE][+-]?[0-9]+
 "in"                      { return IN; }
 "pi"                      { return PI; }
 
-[A-Za-z_][A-Za-z0-9_]*    { yylval->string = yyextra->addString(yytext); return IDENT; }
+"\xEF\xBB\xBF"            {
+                            // A byte-order mark is ignored at the start of the file.
+                            if (yylloc->first_line != 1 || yylloc->first_column != 1) {
+                              yyextra->diags.error(rangeOf(yylloc), "a byte-order mark (U+FEFF) in the middle of the file");
+                              yyextra->lexerReportedError = true;
+                              yyextra->linesWithSyntaxErrors.insert(yyextra->line);
+                              return BAD_TOKEN;
+                            }
+                          }
+"\xCF\x80"                { return PI; /* π */ }
+"\xC2\xB7"                { return '.'; /* · the dot operator, N·H */ }
+"\xC2\xB2"                { yyextra->pendingExponent = 2; return '^'; /* ² */ }
+"\xC2\xB3"                { yyextra->pendingExponent = 3; return '^'; /* ³ */ }
+"\xE2\x88\x9A"            { return SQRT_SIGN; /* √ */ }
+
+{LETTER}({LETTER}|[0-9])* { yylval->string = yyextra->addString(yytext); return IDENT; }
 "@"[A-Za-z_][A-Za-z0-9_]* { yylval->string = yyextra->addString(yytext + 1); return DIRECTIVE; }
 
 \"[^"\n]*\"               {
@@ -107,6 +133,18 @@ EXPONENT [eE][+-]?[0-9]+
 "||"                      { return OROR; }
 [-+*/^.,=<>!?:]           { return yytext[0]; }
 
+{UTF8}                    {
+                            // Input is valid UTF-8 (Frontend.cpp checks it first): a
+                            // character that is not part of the language.
+                            std::string what = brdf::describeUnexpectedCharacter(std::string_view(yytext, yyleng));
+                            yyextra->diags.error(rangeOf(yylloc), what);
+                            yyextra->lexerReportedError = true;
+                            yyextra->linesWithSyntaxErrors.insert(yyextra->line);
+                            if (yyextra->diags.tooManyErrors())
+                              return 0;
+                            return BAD_TOKEN;
+                          }
+
 .                         {
                             unsigned char c = (unsigned char)yytext[0];
                             std::string what;
@@ -120,7 +158,7 @@ EXPONENT [eE][+-]?[0-9]+
                               char buf[8];
                               std::snprintf(buf, sizeof buf, "0x%02X", c);
                               what = std::string("unexpected byte ") + buf +
-                                     " (a BRDF source is plain ASCII text)";
+                                     " (a BRDF source is UTF-8 text)";
                             }
                             yyextra->diags.error(rangeOf(yylloc), what);
                             yyextra->lexerReportedError = true;

@@ -2,6 +2,8 @@
 #pragma once
 #include "AST.h"
 #include "brdf/Diagnostic.h"
+#include <string>
+#include <string_view>
 #include <unordered_set>
 #include <vector>
 
@@ -21,6 +23,7 @@ struct ParseContext {
   std::vector<SourceLocation> openBrackets;
   uint32_t line = 1, column = 1;
   bool sentFinalNewline = false;
+  double pendingExponent = 0; // after `x²` returned '^': the 2 to return next
   bool lexerReportedError = false; // the next syntax error repeats it: skip
   // Lines with a syntax error: Sema skips statements that start there, so a
   // half-parsed statement does not cascade into more errors.
@@ -40,6 +43,10 @@ struct ParseContext {
     return int(strings.size()) - 1;
   }
 };
+
+// "unexpected character '×' (U+00D7); write '*'": a UTF-8 character that
+// is not part of the language, with its ASCII spelling where one exists.
+std::string describeUnexpectedCharacter(std::string_view utf8);
 
 // Parses the whole source into ctx.program; syntax errors go to ctx.diags.
 void parseSource(ParseContext &ctx);

@@ -93,6 +93,7 @@ static void addStmt(brdf::ParseContext &ctx, Stmt s) { ctx.program.stmts.push_ba
 %token LE "'<='" GE "'>='" EQ "'=='" NE "'!='" ANDAND "'&&'" OROR "'||'"
 %token NEWLINE "end of line" SEMICOLON "';'" END_OF_INPUT_LINE "end of file"
 %token BAD_TOKEN "invalid token"
+%token SQRT_SIGN "'√'"
 
 %type <node> expr primary
 %type <list> args
@@ -106,6 +107,8 @@ static void addStmt(brdf::ParseContext &ctx, Stmt s) { ctx.program.stmts.push_ba
 %precedence UNARY
 %right '^'
 %left '.'
+%precedence SQRT_SIGN   /* √x[0] is √(x[0]) */
+%precedence '['
 
 %%
 
@@ -269,6 +272,15 @@ primary
       n.range = {beginOf(@1), endOf(@3)};
       $$ = ctx.addNode(std::move(n));
     }
+  | SQRT_SIGN primary {
+      // √x and √(e), as papers print them: sqrt of the operand that follows.
+      Node n{NodeKind::Call};
+      n.name = "sqrt";
+      n.children = {$2};
+      n.opLoc = beginOf(@1);
+      n.range = {beginOf(@1), ctx.program.nodes[$2].range.end};
+      $$ = ctx.addNode(std::move(n));
+    }
   | primary '[' expr ']' {
       Node n{NodeKind::Index};
       n.children = {$1, $3};
@@ -313,6 +325,26 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, void *, brdf::ParseC
   }
   if (found == YYSYMBOL_YYEOF)
     message = "unexpected end of file";
+  // `float x = 1`, `vec3 c = ...`: a declaration from a shading language.
+  if (found == YYSYMBOL_IDENT && where->first_line == where->last_line) {
+    std::string_view line = ctx.source.lineText(uint32_t(where->first_line));
+    std::string_view before = line.substr(0, std::min(line.size(), size_t(where->first_column - 1)));
+    while (!before.empty() && (before.back() == ' ' || before.back() == '\t'))
+      before.remove_suffix(1);
+    size_t start = before.find_last_of(" \t;");
+    std::string_view word = before.substr(start == std::string_view::npos ? 0 : start + 1);
+    static const char *const kTypes[] = {"float", "vec3", "float3", "int", "double", "half", "const", "uniform",
+                                         "auto", "var", "let", "real", "Real"};
+    for (const char *type : kTypes)
+      if (word == type && word.size() < before.size() + 1) {
+        std::string name(line.substr(size_t(where->first_column - 1), size_t(where->last_column - where->first_column)));
+        brdf::Diagnostic &d = ctx.diags.error(rangeOf(*where), "the language has no type declarations: '" +
+                                                                   std::string(word) + "' is not needed here");
+        brdf::DiagnosticEngine::addNote(d, rangeOf(*where), "write '" + name + " = ...': a name's type comes "
+                                                                         "from its value (a float or an rgb/vec3)");
+        return 0;
+      }
+  }
   bool atEnd = found == YYSYMBOL_YYEOF || found == YYSYMBOL_END_OF_INPUT_LINE;
   if (atEnd && !ctx.openBrackets.empty()) {
     message = "the file ends inside a bracket that is never closed";

@@ -7,7 +7,9 @@
 #include "brdf/Spelling.h"
 #include <cmath>
 #include <numbers>
+#include <cctype>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace brdf {
 
@@ -97,6 +99,57 @@ std::optional<Builtin> builtinVector(std::string_view name) {
   return parseBuiltinName(std::string_view(&c, 1));
 }
 
+// theta_i, θh, cos_theta_o, phi_d...: the angles papers name, written
+// with the builtins; "" for any other name.
+std::string angleSpelling(const std::string &name) {
+  std::string s;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name.compare(i, 2, "\xCE\xB8") == 0) { // θ
+      s += "theta";
+      ++i;
+    } else if (name.compare(i, 2, "\xCF\x86") == 0 || name.compare(i, 2, "\xCF\x95") == 0) { // φ ϕ
+      s += "phi";
+      ++i;
+    } else if (name[i] != '_') {
+      s += char(std::tolower((unsigned char)name[i]));
+    }
+  }
+  bool cosine = s.rfind("cos", 0) == 0;
+  if (cosine)
+    s = s.substr(3);
+  struct Angle {
+    const char *suffix, *theta, *phi;
+  };
+  static const Angle kAngles[] = {
+      {"i", "acos(dot(N, I))", "atan2(dot(I, B), dot(I, T))"}, {"l", "acos(dot(N, I))", "atan2(dot(I, B), dot(I, T))"},
+      {"o", "acos(dot(N, O))", "atan2(dot(O, B), dot(O, T))"}, {"v", "acos(dot(N, O))", "atan2(dot(O, B), dot(O, T))"},
+      {"r", "acos(dot(N, O))", "atan2(dot(O, B), dot(O, T))"}, {"h", "acos(dot(N, H))", "atan2(dot(H, B), dot(H, T))"},
+      {"d", "acos(dot(I, H))", ""},
+  };
+  for (const Angle &a : kAngles) {
+    if (s == std::string("theta") + a.suffix)
+      return cosine ? std::string(a.theta).substr(5, std::string(a.theta).size() - 6) : a.theta;
+    if (!cosine && *a.phi && s == std::string("phi") + a.suffix)
+      return a.phi;
+  }
+  return "";
+}
+
+// The text of a `#` or `//` comment on a declaration's line (language.md
+// v1.1: a parameter's documentation), trimmed; "" when there is none.
+std::string trailingComment(std::string_view line) {
+  size_t hash = line.find('#'), slashes = line.find("//");
+  size_t at = std::min(hash, slashes);
+  if (at == std::string_view::npos)
+    return "";
+  std::string_view text = line.substr(at + (at == hash ? 1 : 2));
+  while (!text.empty() && std::isspace((unsigned char)text.front()))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace((unsigned char)text.back()))
+    text.remove_suffix(1);
+  return std::string(text);
+}
+
 std::string plural(unsigned n, const char *word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
@@ -131,16 +184,27 @@ std::string Sema::describe(int node) const {
 }
 
 bool Sema::checkNewName(const std::string &name, SourceRange where, const char *what) {
-  if (name == "n") {
-    auto &d = diags_.error(where, "'n' is the normal vector N, not a " + std::string(what) +
-                                      " (the builtin vectors I, O, N, H, R are case-insensitive)");
-    DiagnosticEngine::addNote(d, where, "choose another name, such as 'n_exp'");
-    return false;
+  bool lowercaseAlias = name.size() == 1 && name[0] >= 'a' && name[0] <= 'z' && builtinVector(name);
+  bool mayShadow = std::string_view(what) == "parameter name" || std::string_view(what) == "variable";
+  if (lowercaseAlias && mayShadow) {
+    // The paper's grammar makes n the normal; Phong's exponent and Hapke's
+    // h are older: the declaration wins from here on, with a word.
+    if (shadowedAliases_.insert(name).second) {
+      std::string upper(1, char(name[0] - 'a' + 'A'));
+      auto &d = diags_.warning(where, "'" + name + "' names this " + (what[0] == 'p' ? "parameter" : "variable") +
+                                          " from here on, not the builtin vector");
+      DiagnosticEngine::addNote(d, where, "the vector is still '" + upper + "'");
+    }
+    return true;
   }
+  if (shadowedAliases_.count(name))
+    return true;
   if (builtinVector(name)) {
     auto &d = diags_.error(where, "cannot use the builtin vector '" + name + "' as a " + what);
-    DiagnosticEngine::addNote(d, where, "I, O, N, H, R (any case), T and B are the shading vectors; "
-                                        "choose another name");
+    DiagnosticEngine::addNote(d, where, lowercaseAlias ? "I, O, N, H, R (any case), T and B are the shading vectors; "
+                                                         "a parameter or a variable may take a lowercase one's name"
+                                                       : "I, O, N, H, R (any case), T and B are the shading vectors; "
+                                                         "choose another name");
     return false;
   }
   if (findFunction(name)) {
@@ -325,6 +389,7 @@ void Sema::declareParam(const Stmt &s) {
   Parameter p;
   p.name = s.name;
   p.loc = s.nameRange.begin;
+  p.doc = trailingComment(source_.lineText(s.range.begin.line));
   if (s.typeName == "color")
     p.kind = ParamKind::Color;
   else if (s.typeName == "bool")
@@ -441,7 +506,7 @@ Instruction *Sema::assign(const Stmt &s) {
 }
 
 Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
-  if (auto b = builtinVector(n.name))
+  if (auto b = builtinVector(n.name); b && !shadowedAliases_.count(n.name))
     return builder_.input(*b);
   if (locals)
     if (auto it = locals->values.find(n.name); it != locals->values.end())
@@ -469,7 +534,10 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
   std::string near = closestMatch(n.name, candidates);
   if (!quietImplicitParams_) {
     auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
-    if (!near.empty())
+    if (std::string angle = angleSpelling(n.name); !angle.empty())
+      DiagnosticEngine::addNote(d, n.range, "there are no angle builtins: the angle is '" + angle +
+                                                "' (the builtins are the vectors I, O, N, H, R, T, B)");
+    else if (!near.empty())
       DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
     else
       DiagnosticEngine::addNote(d, n.range, "declare it to set its default and range: 'param " + n.name + " = 1'");
@@ -502,8 +570,12 @@ Instruction *Sema::lowerCall(const Node &n) {
     for (const auto &[name, index] : functionsByName_)
       candidates.push_back(name);
     auto &d = diags_.error(nameRange, "unknown function '" + n.name + "'");
+    static const std::unordered_set<std::string> vectorConstructors = {"vec3", "float3", "vec", "colour",
+                                                                       "make_float3", "Vec3", "RGB", "Color"};
     std::string near = closestMatch(n.name, candidates);
-    if (!near.empty())
+    if (vectorConstructors.count(n.name))
+      DiagnosticEngine::addNote(d, nameRange, "a vector or colour is built with 'rgb(x, y, z)'");
+    else if (!near.empty())
       DiagnosticEngine::addNote(d, nameRange, "did you mean '" + near + "'?");
     return nullptr;
   }

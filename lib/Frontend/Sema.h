@@ -66,6 +66,8 @@ private:
   bool quietImplicitParams_ = false;
   const std::unordered_set<uint32_t> *linesToSkip_ = nullptr;
   std::unordered_set<std::string> failedNames_; // bindings whose statement had an error
+  // Lowercase builtin aliases (n, h, ...) a parameter or binding took over.
+  std::unordered_set<std::string> shadowedAliases_;
 };
 
 } // namespace brdf

@@ -245,6 +245,10 @@ private:
       f_->cosineIncluded = true;
       advance();
     }
+    if (isIdent("tangents")) {
+      f_->tangentFrame = true;
+      advance();
+    }
     return expectPunct("{");
   }
 
@@ -287,6 +291,13 @@ private:
     }
     if (isIdent("implicit")) {
       p.implicit = true;
+      advance();
+    }
+    if (isIdent("doc")) {
+      advance();
+      if (tok_.kind != Tok::String)
+        return error("expected the parameter's documentation as a string after 'doc'");
+      p.doc = tok_.text;
       advance();
     }
     p.loc = parseLocation();

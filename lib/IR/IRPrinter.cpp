@@ -61,7 +61,8 @@ std::string printFunction(const Function &f) {
   };
 
   std::string out = "brdf " + quoted(f.name) + (f.sourceFile.empty() ? "" : " source " + quoted(f.sourceFile)) +
-                    (f.cosineIncluded ? " cosine" : "") + " {\n";
+                    (f.cosineIncluded ? " cosine" : "") +
+                    (f.tangentFrame ? " tangents" : "") + " {\n";
   for (const Parameter &p : f.params) {
     out += "  param @" + p.name + ": " + paramKindName(p.kind) + " = ";
     if (p.kind == ParamKind::Color)
@@ -73,6 +74,8 @@ std::string printFunction(const Function &f) {
       out += " in [" + formatShortest(p.range->first) + ", " + formatShortest(p.range->second) + "]";
     if (p.implicit)
       out += " implicit";
+    if (!p.doc.empty())
+      out += " doc " + quoted(p.doc);
     out += locSuffix(p.loc) + "\n";
   }
   for (size_t i = 0; i < f.body.size(); ++i) {

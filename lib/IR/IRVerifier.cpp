@@ -1,5 +1,6 @@
 #include "brdf/IRVerifier.h"
 #include "brdf/Approximations.h"
+#include <cstring>
 #include <unordered_set>
 
 namespace brdf {
@@ -17,6 +18,7 @@ public:
       where_ = "instruction " + std::to_string(i) + " (" + std::string(opcodeName(inst.op)) + ")";
       current_ = long(i);
       checkOperands(inst);
+      checkImmediates(inst);
       checkTypes(inst);
       defined_.insert(&inst);
     }
@@ -45,6 +47,26 @@ private:
     for (unsigned k = 0; k < inst.numOperands; ++k)
       if (!inst.operands[k] || !defined_.count(inst.operands[k]))
         fail("operand " + std::to_string(k) + " is used before it is defined");
+  }
+
+  // Every field an instruction carries is printed in the textual IR or
+  // unused and zero, so a pass sees the same IR from memory and from text.
+  void checkImmediates(const Instruction &inst) {
+    bool usesIndex = inst.op == Opcode::Param || inst.op == Opcode::Input || hasIndexImmediate(inst.op);
+    if (!usesIndex && inst.index != 0)
+      fail("carries an immediate (" + std::to_string(inst.index) + ") that its opcode does not have");
+    if (inst.op != Opcode::Const) {
+      if (inst.constant != std::array<double, 3>{0, 0, 0})
+        fail("carries a constant value that its opcode does not have");
+    } else if (inst.type == Type::Float && !sameBits(inst.constant[0], inst.constant[1], inst.constant[2])) {
+      fail("a float constant holds its number in all three lanes");
+    }
+    for (unsigned k = inst.numOperands; k < inst.operands.size(); ++k)
+      if (inst.operands[k])
+        fail("has an operand beyond its operand count");
+  }
+  static bool sameBits(double a, double b, double c) {
+    return std::memcmp(&a, &b, sizeof a) == 0 && std::memcmp(&a, &c, sizeof a) == 0;
   }
 
   Type operandType(const Instruction &inst, unsigned k) const {

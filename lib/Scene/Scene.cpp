@@ -351,6 +351,7 @@ private:
     passOptions.assumeFinite = true; // a bound 0 switches its lobe off (docs/scenes.md)
     pm.setPassOptions(passOptions);
     pm.addOptimizationLevel(options_.optimizationLevel);
+    pm.addPipeline("prune-interface"); // specialisation: unread parameters go
     if (auto failures = pm.run(f); !failures.empty()) {
       fail(where, "internal error: " + failures.front());
       return nullptr;

@@ -1,5 +1,6 @@
 add_library(BRDFSupport STATIC
   Diagnostic.cpp
+  Identifier.cpp
   Remark.cpp
   NumberFormat.cpp
   OutputFile.cpp

@@ -37,41 +37,88 @@ static const char *severityName(Severity s) {
   return "error";
 }
 
-// Echoing the line: control and non-ASCII bytes would garble a terminal (a
-// binary file is a valid input), so they print as '?'; tabs stay tabs so the
-// caret line below lines up whatever the tab width.
+// Echoing the line: control bytes would garble a terminal (a binary file
+// is a valid input), so they print as '?'; UTF-8 characters print as
+// themselves; tabs stay tabs so the caret line below lines up whatever the
+// tab width. A byte-order mark at the start of the file is not shown.
+static bool isContinuationByte(unsigned char c) { return (c & 0xC0) == 0x80; }
+static bool isByteOrderMark(std::string_view line, size_t i) { return i == 0 && line.substr(0, 3) == "\xEF\xBB\xBF"; }
+
+// The length of the well-formed UTF-8 character at line[i], or 0.
+static size_t utf8Length(std::string_view line, size_t i) {
+  unsigned char c = (unsigned char)line[i];
+  size_t n = (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > line.size())
+    return 0;
+  for (size_t k = 1; k < n; ++k)
+    if (!isContinuationByte((unsigned char)line[i + k]))
+      return 0;
+  return n;
+}
+
 static std::string printable(std::string_view line) {
   std::string out;
   out.reserve(line.size());
-  for (unsigned char c : line)
-    out += (c == '\t' || (c >= 0x20 && c < 0x7f)) ? char(c) : '?';
+  for (size_t i = 0; i < line.size(); ++i) {
+    unsigned char c = (unsigned char)line[i];
+    if (isByteOrderMark(line, i)) {
+      i += 2;
+      continue;
+    }
+    if (c >= 0x80) {
+      size_t n = utf8Length(line, i);
+      out += n ? std::string(line.substr(i, n)) : "?";
+      i += n ? n - 1 : 0;
+      continue;
+    }
+    out += (c == '\t' || (c >= 0x20 && c != 0x7f)) ? char(c) : '?';
+  }
   return out;
 }
 
+// Columns count bytes inside the compiler; a person counts characters.
+static uint32_t displayColumn(std::string_view line, uint32_t byteColumn) {
+  uint32_t column = 1;
+  for (size_t i = 0; i + 1 < byteColumn && i < line.size(); ++i) {
+    if (isByteOrderMark(line, i)) {
+      i += 2;
+      continue;
+    }
+    column += !isContinuationByte((unsigned char)line[i]);
+  }
+  return column + (byteColumn > line.size() + 1 ? byteColumn - uint32_t(line.size()) - 1 : 0);
+}
+
 static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d, bool echo = true) {
+  std::string_view line = buffer && d.range.begin.valid() ? buffer->lineText(d.range.begin.line) : std::string_view();
   if (buffer)
     os << buffer->name() << ':';
   if (d.range.begin.valid())
-    os << d.range.begin.line << ':' << d.range.begin.column << ':';
+    os << d.range.begin.line << ':' << (buffer ? displayColumn(line, d.range.begin.column) : d.range.begin.column)
+       << ':';
   os << ' ' << severityName(d.severity) << ": " << d.message << '\n';
   if (!buffer || !d.range.begin.valid() || !echo)
     return;
-  std::string_view line = buffer->lineText(d.range.begin.line);
   size_t unprintable = 0;
   for (unsigned char c : line)
-    unprintable += !(c == '\t' || (c >= 0x20 && c < 0x7f));
+    unprintable += !(c == '\t' || c >= 0x20) || c == 0x7f;
   if (line.size() > 400 || unprintable * 4 > line.size())
     return; // a 5 MB line or binary bytes are not worth echoing
   os << printable(line) << '\n';
   uint32_t col = d.range.begin.column;
   uint32_t endCol = d.range.end.line == d.range.begin.line ? d.range.end.column
                                                            : uint32_t(line.size()) + 1;
+  // One marker character per character of the line, not per byte.
   std::string marker;
-  for (uint32_t c = 1; c < col; ++c)
+  for (uint32_t c = 1; c < col; ++c) {
+    if (c - 1 < line.size() && (isContinuationByte((unsigned char)line[c - 1]) || isByteOrderMark(line, c - 1)))
+      continue;
     marker += (c - 1 < line.size() && line[c - 1] == '\t') ? '\t' : ' ';
+  }
   marker += '^';
   for (uint32_t c = col + 1; c < endCol && c <= line.size(); ++c)
-    marker += '~';
+    if (!isContinuationByte((unsigned char)line[c - 1]))
+      marker += '~';
   os << marker << '\n';
 }
 

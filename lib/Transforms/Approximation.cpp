@@ -198,11 +198,25 @@ public:
       Instruction *logarithm = approx(Opcode::ApproxLog2, x, o.logDegree);
       Instruction *product = r.create(Opcode::Mul, t, {y, logarithm});
       Instruction *value = approx(Opcode::ApproxExp2, product, o.expDegree);
-      if (ranges.at(x).value.lo > 0 || t != Type::Float)
+      if (ranges.at(x).value.lo > 0)
         return value;
-      // pow(0, y) is 0 for the y > 0 guard leaves here; the polynomial's is 2^-126.
-      Instruction *positive = r.create(Opcode::Gt, Type::Float, {x, r.constFloat(0)});
-      return r.create(Opcode::Select, t, {positive, value, r.constFloat(0)});
+      // pow(0, y) is 0 for the y > 0 guard leaves here; the polynomial's is
+      // 2^-126. A vec3 takes the same select in each lane.
+      auto zeroAtZero = [&](Instruction *base, Instruction *power) {
+        Instruction *positive = r.create(Opcode::Gt, Type::Float, {base, r.constFloat(0)});
+        return r.create(Opcode::Select, Type::Float, {positive, power, r.constFloat(0)});
+      };
+      if (t == Type::Float)
+        return zeroAtZero(x, value);
+      Instruction *lanes[3];
+      for (unsigned k = 0; k < 3; ++k) {
+        Instruction *baseLane = r.create(Opcode::Extract, Type::Float, {x});
+        baseLane->index = k;
+        Instruction *valueLane = r.create(Opcode::Extract, Type::Float, {value});
+        valueLane->index = k;
+        lanes[k] = zeroAtZero(baseLane, valueLane);
+      }
+      return r.create(Opcode::MakeVec3, Type::Vec3, {lanes[0], lanes[1], lanes[2]});
     });
   }
 

@@ -8,5 +8,6 @@ add_library(BRDFTransforms STATIC
   InstSimplify.cpp
   PassManager.cpp
   PowerReduction.cpp
+  PruneInterface.cpp
   PassRegistry.cpp)
 target_link_libraries(BRDFTransforms PUBLIC BRDFIR BRDFEval BRDFAnalysis)

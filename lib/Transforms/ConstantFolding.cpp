@@ -30,7 +30,12 @@ public:
       if (!allConstant)
         continue;
       inst->constant = evaluateInstruction<double>(*inst, values);
+      if (inst->type == Type::Float) // a float holds its number in every lane
+        inst->constant[1] = inst->constant[2] = inst->constant[0];
+      // A constant carries nothing but its value: the component or degree
+      // the instruction had would make CSE tell equal constants apart.
       inst->op = Opcode::Const;
+      inst->index = 0;
       inst->numOperands = 0;
       inst->operands = {};
       changed = true;

@@ -1,7 +1,7 @@
 // dce: drops instructions whose values never reach the result (a variable
-// bound and never used, operands orphaned by other passes), and then the
-// parameters nothing reads any more, so a renderer need not set them.
-// Builtins live as `input` instructions, so unused ones go with them.
+// bound and never used, operands orphaned by other passes). Builtins live
+// as `input` instructions, so unused ones go with them; parameters stay,
+// because they are the interface (prune-interface drops them on request).
 #include "brdf/Pass.h"
 
 namespace brdf {
@@ -12,23 +12,7 @@ public:
   bool run(Function &f) override {
     size_t before = f.body.size();
     f.removeDeadInstructions();
-    std::vector<bool> used(f.params.size(), false);
-    for (const auto &inst : f.body)
-      if (inst->op == Opcode::Param)
-        used[inst->index] = true;
-    std::vector<unsigned> newIndex(f.params.size());
-    std::vector<Parameter> kept;
-    for (size_t i = 0; i < f.params.size(); ++i)
-      if (used[i]) {
-        newIndex[i] = unsigned(kept.size());
-        kept.push_back(std::move(f.params[i]));
-      }
-    bool removedParams = kept.size() != f.params.size();
-    f.params = std::move(kept);
-    for (auto &inst : f.body)
-      if (inst->op == Opcode::Param)
-        inst->index = newIndex[inst->index];
-    return removedParams || f.body.size() != before;
+    return f.body.size() != before;
   }
 };
 } // namespace

@@ -159,6 +159,72 @@ private:
     return make(Opcode::MakeVec3, Type::Vec3, {parts[0], parts[1], parts[2]});
   }
 
+  // select(floor(y) == y, x, clamped), lane by lane for a vec3 exponent:
+  // the base as written where the power is whole (defined for any x).
+  Instruction *keepAtWholeExponent(Instruction *x, Instruction *y, Instruction *clamped) {
+    auto lane = [&](Instruction *xs, Instruction *ys, Instruction *cs) {
+      Instruction *floorY = make(Opcode::Floor, Type::Float, {ys});
+      return make(Opcode::Select, xs->type, {make(Opcode::Eq, Type::Float, {floorY, ys}), xs, cs});
+    };
+    if (x->type == Type::Float)
+      return lane(x, y, clamped);
+    if (y->op == Opcode::Splat) // one exponent for the three lanes
+      return lane(x, y->operands[0], clamped);
+    Instruction *parts[3];
+    for (unsigned k = 0; k < 3; ++k) {
+      Instruction *lanes[3];
+      for (Instruction **slot = lanes; Instruction *v : {x, y, clamped}) {
+        Instruction *e = r_->create(Opcode::Extract, Type::Float, {v});
+        e->index = k;
+        ranges_[e] = rangeOf(*e);
+        *slot++ = e;
+      }
+      parts[k] = lane(lanes[0], lanes[1], lanes[2]);
+    }
+    return make(Opcode::MakeVec3, Type::Vec3, {parts[0], parts[1], parts[2]});
+  }
+
+  // select(|x| < tiny, tiny, x), lane by lane.
+  Instruction *awayFromZero(Instruction *x) {
+    Instruction *magnitude = make(Opcode::Abs, x->type, {x});
+    Instruction *tiny = constant(eps_.tiny, x->type);
+    if (x->type == Type::Float)
+      return make(Opcode::Select, Type::Float, {make(Opcode::Lt, Type::Float, {magnitude, tiny}), tiny, x});
+    Instruction *parts[3];
+    for (unsigned k = 0; k < 3; ++k) {
+      Instruction *lane = r_->create(Opcode::Extract, Type::Float, {x});
+      lane->index = k;
+      ranges_[lane] = rangeOf(*lane);
+      parts[k] = awayFromZero(lane);
+    }
+    return make(Opcode::MakeVec3, Type::Vec3, {parts[0], parts[1], parts[2]});
+  }
+
+  // Whether `base` is keepAtWholeExponent's select for the exponent `y`.
+  static bool isWholeExponentGuard(const Instruction *base, const Instruction *y) {
+    auto isLaneGuard = [](const Instruction *b, const Instruction *ys) {
+      if (b->op != Opcode::Select || b->operands[0]->op != Opcode::Eq)
+        return false;
+      const Instruction *eq = b->operands[0];
+      return eq->operands[1] == ys && eq->operands[0]->op == Opcode::Floor && eq->operands[0]->operands[0] == ys;
+    };
+    if (y->op == Opcode::Splat)
+      return isLaneGuard(base, y->operands[0]);
+    if (base->type == Type::Float)
+      return isLaneGuard(base, y);
+    if (base->op != Opcode::MakeVec3)
+      return false;
+    for (unsigned k = 0; k < 3; ++k) {
+      const Instruction *lane = base->operands[k];
+      if (lane->op != Opcode::Select || lane->operands[0]->op != Opcode::Eq)
+        return false;
+      const Instruction *ys = lane->operands[0]->operands[1];
+      if (ys->op != Opcode::Extract || ys->operands[0] != y || ys->index != k || !isLaneGuard(lane, ys))
+        return false;
+    }
+    return true;
+  }
+
   // Replaces operand k of `inst` by fix(operand), once per value and rule.
   template <class Fix> void guardOperand(Instruction &inst, unsigned k, int rule, Fix fix, const std::string &why) {
     Instruction *x = inst.operands[k];
@@ -228,17 +294,33 @@ private:
                          formatShortest(eps_.tiny) + "))");
       return nullptr;
     case Opcode::Pow: {
+      // The language defines pow(x, y) for x < 0 when y is whole (pow(-0.9, 2)
+      // = 0.81): only a fractional y at x < 0 is NaN, and only there may the
+      // base change. pow(0, y <= 0) is 1 or inf; its floor keeps it finite.
+      if (isWholeExponentGuard(inst.operands[0], inst.operands[1]))
+        return nullptr; // this pass's own form, from an earlier run
       Interval base = range(inst.operands[0]).value, exponent = range(inst.operands[1]).value;
-      bool integerExponent = exponent.isPoint() && std::floor(exponent.lo) == exponent.lo;
-      bool negativeBase = base.lo < 0 && !integerExponent;
-      bool zeroToNonPositive = base.contains(0) && exponent.lo <= 0 && !integerExponent;
+      bool wholeExponent = exponent.isPoint() && std::floor(exponent.lo) == exponent.lo;
+      bool negativeBase = base.lo < 0 && !wholeExponent;
+      bool zeroToNonPositive = base.contains(0) && exponent.lo <= 0 && !wholeExponent;
       if (negativeBase || zeroToNonPositive) {
         double floor = zeroToNonPositive || exponent.lo <= 0 ? eps_.tiny : 0;
+        bool fractionalExponent = exponent.isPoint() && !wholeExponent;
+        Instruction *y = inst.operands[1];
         guardOperand(inst, 0, floor == 0 ? 3 : 4,
-                     [&](Instruction *x) { return make(Opcode::Max, x->type, {x, constant(floor, x->type)}); },
+                     [&](Instruction *x) {
+                       Instruction *clamped = make(Opcode::Max, x->type, {x, constant(floor, x->type)});
+                       if (fractionalExponent)
+                         return clamped;
+                       // A whole y <= 0 at x = 0 is 1 or inf: x keeps its sign
+                       // but stays the epsilon away from 0 there.
+                       Instruction *whole = floor == 0 ? x : awayFromZero(x);
+                       return keepAtWholeExponent(whole, y, clamped);
+                     },
                      "pow of " + describe(inst.operands[0]) + " (range " + rangeText(base) + ") to the power " +
                          describe(inst.operands[1]) + " (range " + rangeText(exponent) + "): pow(max(x, " +
-                         formatShortest(floor) + "), y) (Filament clamps NoH to [0, 1] before pow)");
+                         formatShortest(floor) + "), y)" + (fractionalExponent ? "" : " where y is fractional") +
+                         " (Filament clamps NoH to [0, 1] before pow)");
       }
       return nullptr;
     }

@@ -26,8 +26,10 @@ public:
   std::string_view name() const override { return "brdf-explorer"; }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
-    if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function) {
-      error = "the brdf-explorer target writes one whole .brdf file: no profile, stage or --emit=function";
+    if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||
+        !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms) {
+      error = "the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
+              "--emit=function, --prefix or --params=struct";
       return "";
     }
     GlslEmitter emitter;
@@ -60,23 +62,18 @@ public:
       out += "float " + names[i] + " " + formatShortest(lo) + " " + formatShortest(hi) + " " + formatShortest(d) + "\n";
     }
     out += "::end parameters\n\n::begin shader\n\n";
-    out += emitter.emitFunction(f, entry) + "\n";
+    std::string function = emitter.emitFunction(f, entry, error);
+    if (!error.empty())
+      return "";
+    out += function + "\n";
     out += "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{\n";
-    std::vector<Builtin> used = f.usedBuiltins();
-    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
-    if (uses(Builtin::I))
-      out += "  vec3 I = L;\n";
-    if (uses(Builtin::O))
-      out += "  vec3 O = V;\n";
-    if (uses(Builtin::H))
-      out += "  vec3 H = normalize(L + V);\n";
-    if (uses(Builtin::R))
-      out += "  vec3 R = reflect(-L, N);\n";
-    if (uses(Builtin::T))
-      out += "  vec3 T = X;\n";
-    if (uses(Builtin::B))
-      out += "  vec3 B = Y;\n";
-    std::string call = entry + "(" + CLikeEmitter::builtinArguments(f) + ")";
+    std::vector<std::string> arguments(kBuiltinCount);
+    arguments[unsigned(Builtin::I)] = "L";
+    arguments[unsigned(Builtin::O)] = "V";
+    arguments[unsigned(Builtin::N)] = "N";
+    arguments[unsigned(Builtin::T)] = "X";
+    arguments[unsigned(Builtin::B)] = "Y";
+    std::string call = entry + "(" + CLikeEmitter::builtinArguments(f, arguments) + ")";
     if (f.cosineIncluded)
       // BRDF Explorer wants f_r and applies N.L itself (useNDotL).
       out += "  // @cosine: the formula holds max(0, N.L); BRDF Explorer wants f_r.\n"

@@ -2,12 +2,13 @@
 // library only) declaring, in namespace brdf::<name>, struct Params, the
 // template eval<Real>(wi, wo, params, rgb), eval_batch for arrays of float
 // triples, and set_param by source name; the contract is
-// shared/spec/architecture.md, the details docs/targets/cpp.md.
+// docs/targets/cpp.md.
 #include "CLikeEmitter.h"
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
 #include "brdf/Approximations.h"
+#include "brdf/Identifier.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
 #include <algorithm>
@@ -23,20 +24,13 @@ public:
 
 protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "Real" : "V3"; }
+  // Names a local may not take: the keywords, and the names eval and the
+  // header use around the body.
   bool isReserved(const std::string &name) const override {
-    static const std::set<std::string> words = {
-        "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-        "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-        "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-        "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-        "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-        "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-        "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
-        "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-        "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
-        "std", "detail", "Real", "V3", "p", "wi", "wo", "rgb", "value", "n", "k", "eval", "eval_batch",
-        "set_param", "Params", "I", "O", "N", "H", "R", "T", "B"};
-    return words.count(name) != 0;
+    static const std::set<std::string> words = {"std", "detail", "Real", "V3", "p", "wi", "wo", "rgb", "value",
+                                                "n", "k", "eval", "eval_batch", "set_param", "Params",
+                                                "I", "O", "N", "H", "R", "T", "B"};
+    return isKeyword(name) || words.count(name) != 0;
   }
   std::string floatLiteral(double value) const override {
     if (std::isinf(value))
@@ -51,6 +45,34 @@ protected:
     return "V3(" + x + ", " + y + ", " + z + ")";
   }
   std::string boolToFloat(const std::string &condition) const override { return "Real(" + condition + ")"; }
+  // std::pow is the language's pow, negative bases included.
+  bool powNeedsNonNegativeBase() const override { return false; }
+  // Params members carry the source names: they are only ever read as
+  // p.NAME, so no local can clash with them. Only a C++ keyword, or a macro
+  // of the headers the file includes, moves aside.
+  std::string parameterName(const std::string &sourceName) const override {
+    static const std::set<std::string> macros = {"NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "NULL",
+                                                 "EOF", "errno", "assert", "offsetof", "math_errhandling"};
+    std::string s = asciiIdentifier(sourceName);
+    if (isKeyword(s) || macros.count(s))
+      s += "_";
+    return s;
+  }
+
+private:
+  static bool isKeyword(const std::string &name) {
+    static const std::set<std::string> keywords = {
+        "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+        "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+        "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+        "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+        "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+        "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+        "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+        "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+        "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+    return keywords.count(name) != 0;
+  }
 };
 
 // The polynomial helpers of the approximations the program uses, printed

@@ -1,5 +1,8 @@
 #include "CLikeEmitter.h"
+#include "brdf/FrameDependence.h"
+#include "brdf/Identifier.h"
 #include "brdf/NumberFormat.h"
+#include "brdf/RangeAnalysis.h"
 #include <cctype>
 #include <cmath>
 
@@ -56,9 +59,7 @@ std::string snakeCaseIdentifier(const std::string &name) {
 }
 
 std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
-  std::string s;
-  for (char c : hint)
-    s += (std::isalnum((unsigned char)c) || c == '_') ? c : '_';
+  std::string s = asciiIdentifier(hint);
   if (s.empty() || std::isdigit((unsigned char)s[0]))
     s = "v" + s;
   while (s.find("__") != std::string::npos)
@@ -100,44 +101,109 @@ std::string CLikeEmitter::lineComment(SourceLocation loc) const {
   return loc.valid() ? "  // line " + std::to_string(loc.line) : "";
 }
 
+void CLikeEmitter::configure(const TargetOptions &options) {
+  prefix_ = options.prefix;
+  parameterStruct_ = options.parameters == ParameterPassing::Struct ? prefix_ + "BrdfParameters" : "";
+  if (!parameterStruct_.empty())
+    reserveName(parameterStruct_);
+}
+
+std::string CLikeEmitter::entryName(const Function &f) const { return prefix_ + "brdf_" + snakeCaseIdentifier(f.name); }
+
+std::string CLikeEmitter::parameterName(const std::string &sourceName) const {
+  return (parameterStruct_.empty() ? prefix_ : "") + legalIdentifier(sourceName);
+}
+
 std::vector<std::string> CLikeEmitter::assignParamNames(const Function &f) {
   std::vector<std::string> names;
   std::set<std::string> used;
   for (const Parameter &p : f.params) {
-    std::string name = legalIdentifier(p.name);
-    while (used.count(name) || taken_.count(name))
+    std::string name = parameterName(p.name);
+    while (used.count(name) || (parameterStruct_.empty() && taken_.count(name)))
       name += "_";
     used.insert(name);
     names.push_back(name);
   }
-  for (const std::string &n : names)
-    reserveName(n);
-  paramNames_ = names;
+  paramNames_.clear();
+  for (const std::string &n : names) {
+    if (parameterStruct_.empty())
+      reserveName(n);
+    paramNames_.push_back(parameterStruct_.empty() ? n : "params." + n);
+  }
+  if (!parameterStruct_.empty())
+    reserveName("params");
   return names;
 }
 
-std::string CLikeEmitter::builtinArguments(const Function &f) {
-  std::string out;
-  for (Builtin b : f.usedBuiltins())
-    out += (out.empty() ? "" : ", ") + std::string(1, builtinName(b));
+std::string CLikeEmitter::parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const {
+  std::string out = "struct " + parameterStruct_ + " {\n";
+  for (size_t i = 0; i < f.params.size(); ++i)
+    out += "  " + typeName(f.params[i].type()) + " " + names.at(i) + ";\n";
+  if (f.params.empty()) // an empty struct is an error in GLSL and HLSL
+    out += "  " + typeName(Type::Float) + " unused;\n";
+  return out + "};\n";
+}
+
+std::vector<Builtin> CLikeEmitter::interfaceBuiltins(const Function &f) {
+  std::vector<Builtin> out = {Builtin::I, Builtin::O, Builtin::N};
+  if (f.tangentFrame)
+    out.insert(out.end(), {Builtin::T, Builtin::B});
   return out;
 }
 
-std::string CLikeEmitter::emitFunction(const Function &f, const std::string &entry) {
+std::string CLikeEmitter::builtinArguments(const Function &f, const std::vector<std::string> &names) {
+  std::string out;
+  for (Builtin b : interfaceBuiltins(f))
+    out += (out.empty() ? "" : ", ") + (names.empty() ? std::string(1, builtinName(b)) : names.at(unsigned(b)));
+  return out;
+}
+
+std::string CLikeEmitter::emitFunction(const Function &f, const std::string &entry, std::string &error) {
   reserveName(entry);
+  bool localFrame = dependsOnFrame(f);
+  if (localFrame && !f.tangentFrame) {
+    error = "internal error: the optimised BRDF depends on the shading frame but its interface has no tangent frame";
+    return "";
+  }
   std::string body = emitBody(f, "  ");
   std::string out;
-  bool fresnel[2] = {false, false};
-  for (const auto &inst : f.body)
+  bool fresnel[2] = {false, false}, pow[2] = {false, false};
+  for (const auto &inst : f.body) {
     if (inst->op == Opcode::Fresnel)
       fresnel[inst->type == Type::Vec3] = true;
-  for (int t = 0; t < 2; ++t)
+    if (signCorrectPow_.count(inst.get()) && !uniformConstantValue(inst->operands[1]))
+      pow[inst->type == Type::Vec3] = pow[0] = true; // the vec3 form calls the float one
+  }
+  for (int t = 0; t < 2; ++t) {
     if (fresnel[t])
       out += fresnelHelper(t ? Type::Vec3 : Type::Float) + "\n";
-  std::string params;
-  for (Builtin b : f.usedBuiltins())
-    params += (params.empty() ? "" : ", ") + typeName(Type::Vec3) + " " + builtinName(b);
-  return out + typeName(Type::Vec3) + " " + entry + "(" + params + ") {\n" + body + "}\n";
+    if (pow[t])
+      out += powHelper(t ? Type::Vec3 : Type::Float) + "\n";
+  }
+  std::string V = typeName(Type::Vec3), params;
+  for (Builtin b : interfaceBuiltins(f))
+    params += (params.empty() ? "" : ", ") + V + " " + builtinName(b);
+  if (!parameterStruct_.empty())
+    params += ", " + parameterStruct_ + " params";
+
+  std::string prologue;
+  auto call = [&](Opcode op, std::vector<std::string> args) { return spellOperation(op, syntax_, args); };
+  if (localFrame) {
+    prologue += "  // Components are local-frame coordinates (v[0] = dot(v, T)): express the\n"
+                "  // directions in the frame T, B, N, where N = +z.\n";
+    for (const char *v : {"I", "O"})
+      prologue += std::string("  ") + v + " = " + makeVector(call(Opcode::Dot, {v, "T"}), call(Opcode::Dot, {v, "B"}),
+                                                            call(Opcode::Dot, {v, "N"})) + ";\n";
+    prologue += "  N = " + vectorLiteral(0, 0, 1) + ";\n  T = " + vectorLiteral(1, 0, 0) + ";\n  B = " +
+                vectorLiteral(0, 1, 0) + ";\n";
+  }
+  std::vector<Builtin> used = f.usedBuiltins();
+  auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
+  if (uses(Builtin::H))
+    prologue += "  " + V + " H = " + call(Opcode::Normalize, {"I + O"}) + ";\n";
+  if (uses(Builtin::R))
+    prologue += "  " + V + " R = " + call(Opcode::Reflect, {"-I", "N"}) + ";  // 2 dot(N, I) N - I\n";
+  return out + V + " " + entry + "(" + params + ") {\n" + prologue + body + "}\n";
 }
 
 std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
@@ -147,10 +213,29 @@ std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const st
 std::string CLikeEmitter::fresnelHelper(Type t) const {
   std::string T = typeName(t), F = typeName(Type::Float), one = floatLiteral(1);
   // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
-  return T + " brdf_fresnel(" + T + " f0, " + F + " c) {\n" +
+  return T + " " + prefix_ + "brdf_fresnel(" + T + " f0, " + F + " c) {\n" +
          "  " + F + " m = " + one + " - c;\n" +
          "  " + F + " m2 = m * m;\n" +
          "  return f0 + (" + one + " - f0) * (m2 * m2 * m);\n}\n";
+}
+
+std::string CLikeEmitter::powHelper(Type t) const {
+  std::string F = typeName(Type::Float), name = prefix_ + "brdf_pow";
+  if (t == Type::Vec3) {
+    std::string V = typeName(Type::Vec3);
+    return V + " " + name + "(" + V + " x, " + V + " y) {\n  return " +
+           makeVector(name + "(x.x, y.x)", name + "(x.y, y.y)", name + "(x.z, y.z)") + ";\n}\n";
+  }
+  // The language's pow: a negative base to a whole power keeps its sign
+  // (pow(-2, 3) = -8) and pow(0, 0) = 1, where this language's own pow is
+  // undefined. At a negative base and a fractional power the reference is
+  // NaN and any value will do.
+  std::string zero = floatLiteral(0), one = floatLiteral(1);
+  return F + " " + name + "(" + F + " x, " + F + " y) {\n" +
+         "  " + F + " m = y == " + zero + " ? " + one + " : " +
+         spellOperation(Opcode::Pow, syntax_, {spellOperation(Opcode::Abs, syntax_, {"x"}), "y"}) + ";\n" +
+         "  return x < " + zero + " && " + spellOperation(Opcode::Fract, syntax_, {"y * " + floatLiteral(0.5)}) +
+         " != " + zero + " ? -m : m;\n}\n";
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
@@ -249,7 +334,24 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)
     args.push_back(arg(k));
-  return {spellOperation(inst->op, syntax_, args, inst->index), Primary};
+  if (signCorrectPow_.count(inst)) {
+    // A constant whole exponent needs no helper: |x|^y, with x's sign for
+    // an odd y; y = 0 is 1.
+    if (auto y = uniformConstantValue(inst->operands[1]); y && std::floor(*y) == *y && std::abs(*y) < 0x1p52) {
+      if (*y == 0)
+        return {inst->type == Type::Float ? floatLiteral(1) : splat(floatLiteral(1)), Primary};
+      std::string magnitude = spellOperation(Opcode::Pow, syntax_,
+                                             {spellOperation(Opcode::Abs, syntax_, {args[0]}), args[1]});
+      if (std::fmod(*y, 2) == 0)
+        return {magnitude, Primary};
+      return {spellOperation(Opcode::Sign, syntax_, {args[0]}) + " * " + magnitude, Multiplicative};
+    }
+    return {prefix_ + "brdf_pow(" + args[0] + ", " + args[1] + ")", Primary};
+  }
+  std::string text = spellOperation(inst->op, syntax_, args, inst->index);
+  if (inst->op == Opcode::Fresnel && text.rfind("brdf_", 0) == 0) // the helper above, a global name
+    text = prefix_ + text;
+  return {text, Primary};
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
@@ -265,6 +367,23 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
     if (!inst->name.empty())
       sourceNames.insert(legalIdentifier(inst->name));
 
+  // A pow whose base the range analysis cannot keep >= 0, at an exponent
+  // that may be whole (or 0 at a zero base), needs the language's
+  // definition spelled out where the target's pow leaves it undefined.
+  signCorrectPow_.clear();
+  if (powNeedsNonNegativeBase()) {
+    std::unordered_map<const Instruction *, ValueRange> ranges = computeRanges(f);
+    for (const auto &inst : f.body) {
+      if (inst->op != Opcode::Pow || !uses[inst.get()])
+        continue;
+      Interval base = ranges.at(inst->operands[0]).value, exponent = ranges.at(inst->operands[1]).value;
+      bool fractionalExponent = exponent.isPoint() && std::floor(exponent.lo) != exponent.lo;
+      bool negativeBase = base.lo < 0 && !fractionalExponent;
+      bool zeroToZero = base.contains(0) && exponent.contains(0);
+      if (negativeBase || zeroToZero)
+        signCorrectPow_[inst.get()] = true;
+    }
+  }
   std::string out;
   unsigned counter = 0;
   locals_.clear();

@@ -6,6 +6,8 @@
 #pragma once
 #include "OperationTable.h"
 #include "brdf/Function.h"
+#include "brdf/Target.h"
+#include <algorithm>
 #include <optional>
 #include <set>
 #include <string>
@@ -31,14 +33,36 @@ public:
   // with "return ...;" of a vec3.
   std::string emitBody(const Function &f, const std::string &indent);
 
-  // The shading-language form of the BRDF: a brdf_fresnel helper per type
-  // that the function uses, then `VEC3 entry(VEC3 I, ...)` taking the
-  // builtins it reads in the order I, O, N, H, R, T, B.
-  std::string emitFunction(const Function &f, const std::string &entry);
-  // "I, N, H": the arguments a caller passes to emitFunction's function.
-  static std::string builtinArguments(const Function &f);
-  // A helper implementing Schlick's fresnel(f0, c) for f0 of type `t`.
-  std::string fresnelHelper(Type t) const;
+  // The shading-language form of the BRDF: the helpers the function uses
+  // (fresnel, the sign-correct pow), then `VEC3 entry(VEC3 I, VEC3 O,
+  // VEC3 N[, VEC3 T, VEC3 B][, STRUCT params])`. The signature is the
+  // interface, fixed by the source (interfaceBuiltins), whatever the body
+  // still reads; the body computes H and R itself, and first expresses the
+  // directions in the local shading frame when the BRDF depends on the
+  // frame (brdf/FrameDependence.h), as the language defines components.
+  // Returns "" and sets `error` if the body needs a frame the interface
+  // lacks.
+  std::string emitFunction(const Function &f, const std::string &entry, std::string &error);
+  // I, O, N, then T, B when the interface has the tangent frame.
+  static std::vector<Builtin> interfaceBuiltins(const Function &f);
+  // "I, O, N": the arguments a caller passes to emitFunction's function,
+  // spelled with `names` (indexed by Builtin) when given.
+  static std::string builtinArguments(const Function &f, const std::vector<std::string> &names = {});
+
+  // --prefix and --params: every global name this emitter writes
+  // (parameters as uniforms, helpers, the function, the parameter struct)
+  // starts with the prefix; under --params=struct the parameters are
+  // members of one struct the function takes as its last argument.
+  void configure(const TargetOptions &options);
+  const std::string &globalPrefix() const { return prefix_; }
+  bool parametersInStruct() const { return !parameterStruct_.empty(); }
+  // "brdf_blinn_phong", after the prefix.
+  std::string entryName(const Function &f) const;
+  // The struct type, and the name of its one uniform in a whole shader.
+  const std::string &parameterStructType() const { return parameterStruct_; }
+  std::string parameterStructInstance() const { return prefix_ + "brdf_parameters"; }
+  // "struct T {\n  TYPE member;\n ...};\n" for the members `names`.
+  std::string parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const;
 
   // The identifier rules of this target: a legal, non-reserved name.
   std::string legalIdentifier(const std::string &hint) const;
@@ -67,8 +91,17 @@ protected:
   virtual std::string declareLocal(Type t, const std::string &name, const std::string &value) const;
   // Appended to a local's declaration: where in the source it comes from.
   virtual std::string lineComment(SourceLocation loc) const;
+  // Whether the language's pow(x, y) is undefined for x < 0 (GLSL, HLSL):
+  // then a pow whose base may be negative calls a sign-correct helper,
+  // since the language defines pow(-2, 3) = -8.
+  virtual bool powNeedsNonNegativeBase() const { return true; }
+  // The name a parameter gets in this target, before uniqueness: a legal
+  // identifier, with the global prefix when parameters are globals.
+  virtual std::string parameterName(const std::string &sourceName) const;
 
 private:
+  std::string fresnelHelper(Type t) const;
+  std::string powHelper(Type t) const;
   Expr print(const Instruction *inst) const;
   Expr printInline(const Instruction *inst) const;
   Expr condition(const Instruction *inst) const;
@@ -76,6 +109,8 @@ private:
   std::string operand(const Instruction *inst, int minimumPrecedence) const;
 
   TargetSyntax syntax_;
+  std::string prefix_, parameterStruct_;
+  std::unordered_map<const Instruction *, bool> signCorrectPow_;
   std::vector<std::string> paramNames_;
   std::set<std::string> taken_;
   std::unordered_map<const Instruction *, std::string> locals_;

@@ -8,4 +8,4 @@ add_library(BRDFTargetCommon STATIC
   ShaderInterface.cpp
   TargetSupport.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR nlohmann_json::nlohmann_json)
+target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis nlohmann_json::nlohmann_json)

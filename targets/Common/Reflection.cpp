@@ -1,4 +1,5 @@
 #include "Reflection.h"
+#include "CLikeEmitter.h"
 #include "brdf/IRPrinter.h"
 
 namespace brdf {
@@ -13,12 +14,14 @@ static const char *kindName(ParamKind k) {
 }
 
 nlohmann::ordered_json reflect(const Function &f, const std::string &targetName, const std::string &entryPoint,
-                               const std::vector<std::string> &uniformNames) {
+                               const std::vector<std::string> &uniformNames, const std::string &parameterStruct) {
   nlohmann::ordered_json j;
   j["name"] = f.name;
   j["target"] = targetName;
   j["function"] = entryPoint;
   j["cosine_included"] = f.cosineIncluded;
+  if (!parameterStruct.empty())
+    j["parameter_struct"] = parameterStruct;
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (size_t i = 0; i < f.params.size(); ++i) {
     const Parameter &p = f.params[i];
@@ -37,11 +40,15 @@ nlohmann::ordered_json reflect(const Function &f, const std::string &targetName,
     else
       q["range"] = nullptr;
     q["implicit"] = p.implicit;
+    if (!p.doc.empty())
+      q["doc"] = p.doc;
     params.push_back(q);
   }
   j["parameters"] = params;
+  // The function's direction arguments, in order: the interface, the same
+  // at every -O level (docs/targets.md).
   nlohmann::ordered_json builtins = nlohmann::ordered_json::array();
-  for (Builtin b : f.usedBuiltins())
+  for (Builtin b : CLikeEmitter::interfaceBuiltins(f))
     builtins.push_back(std::string(1, builtinName(b)));
   j["builtins"] = builtins;
   return j;

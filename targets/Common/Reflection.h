@@ -10,8 +10,9 @@
 
 namespace brdf {
 
-// `uniformNames[i]` is parameter i's name in the target's code.
+// `uniformNames[i]` is parameter i's name in the target's code: a uniform,
+// or a member of `parameterStruct` when the parameters are passed as one.
 nlohmann::ordered_json reflect(const Function &f, const std::string &targetName, const std::string &entryPoint,
-                               const std::vector<std::string> &uniformNames);
+                               const std::vector<std::string> &uniformNames, const std::string &parameterStruct = "");
 
 } // namespace brdf

@@ -1,6 +1,6 @@
 // What a shader pair must pass from vertex to fragment stage for one BRDF:
-// derived from the builtins the IR reads, so the vertex stage computes
-// only what the fragment stage uses.
+// the interface (I, O and N always, the tangent frame when the function
+// takes it), so the pair, like the function, is the same at every -O level.
 #pragma once
 #include "brdf/Function.h"
 #include <string>
@@ -33,6 +33,8 @@ struct ShaderBody {
   std::string statements;
   std::string radiance;
 };
-ShaderBody shaderBody(const Function &f, const ShaderInputNames &names, const std::string &entry);
+// `parameters` is the struct argument under --params=struct, or "".
+ShaderBody shaderBody(const Function &f, const ShaderInputNames &names, const std::string &entry,
+                      const std::string &parameters = "");
 
 } // namespace brdf

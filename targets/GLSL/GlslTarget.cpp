@@ -36,25 +36,37 @@ public:
       return "";
     }
     GlslEmitter emitter;
+    emitter.configure(options);
     std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
-    std::string uniforms = parameterUniforms(f, names, profile.es);
-    std::string function = emitter.emitFunction(f, entry);
+    std::string entry = emitter.entryName(f);
+    bool inStruct = emitter.parametersInStruct();
+    // Under --params=struct a whole shader holds the struct in one uniform.
+    std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
+                                    : parameterUniforms(f, names, profile.es);
+    std::string function = emitter.emitFunction(f, entry, error);
+    if (!error.empty())
+      return "";
     switch (options.emit) {
     case EmitKind::Reflection: {
-      auto j = reflect(f, "glsl", entry, names);
+      auto j = reflect(f, "glsl", entry, names, emitter.parameterStructType());
       j["interface"] = interfaceJson(f);
       return j.dump(2) + "\n";
     }
     case EmitKind::Function:
-      return generatedHeader(f, "the BRDF function and its parameter uniforms, to embed in a shader") +
+      return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
+                                         : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
     case EmitKind::Shader:
       break;
     }
     if (options.stage == ShaderStage::Vertex)
       return vertexShader(f, profile);
-    return fragmentShader(f, profile, uniforms, function, entry);
+    std::string instance;
+    if (inStruct) {
+      instance = emitter.parameterStructInstance();
+      uniforms += "uniform " + emitter.parameterStructType() + " " + instance + ";\n";
+    }
+    return fragmentShader(f, profile, uniforms, function, entry, instance);
   }
 
 private:
@@ -141,7 +153,8 @@ private:
   }
 
   static std::string fragmentShader(const Function &f, const Profile &profile, const std::string &uniforms,
-                                    const std::string &function, const std::string &entry) {
+                                    const std::string &function, const std::string &entry,
+                                    const std::string &parameterStruct) {
     ShaderInterface s = ShaderInterface::forFunction(f);
     std::string out = profile.version + "\n" + generatedHeader(f, "fragment shader") +
                       "// Interface: docs/targets/glsl.md\n" + precision(profile) + "\n";
@@ -161,7 +174,7 @@ private:
       out += "in vec3 brdf_vTangent;\nin vec3 brdf_vBitangent;\n";
     out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + function + "\nvoid main() {\n";
     ShaderBody body = shaderBody(f, {"vec3", "brdf_vWorldPosition", "brdf_vNormal", "brdf_vTangent", "brdf_vBitangent"},
-                                 entry);
+                                 entry, parameterStruct);
     return out + body.statements + "  brdf_FragColor = vec4(" + body.radiance + ", 1.0);\n}\n";
   }
 };

@@ -63,30 +63,46 @@ public:
       return "";
     }
     HlslEmitter emitter;
+    emitter.configure(options);
     std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
-    std::string function = emitter.emitFunction(f, entry);
+    std::string entry = emitter.entryName(f);
+    std::string function = emitter.emitFunction(f, entry, error);
+    if (!error.empty())
+      return "";
+    bool inStruct = emitter.parametersInStruct();
+    std::string parameters = inStruct ? "\n" + emitter.parameterStructDeclaration(f, names) + "\n"
+                                      : parameterBuffer(f, names, emitter.globalPrefix());
     switch (options.emit) {
     case EmitKind::Reflection:
-      return reflect(f, "hlsl", entry, names).dump(2) + "\n";
+      return reflect(f, "hlsl", entry, names, emitter.parameterStructType()).dump(2) + "\n";
     case EmitKind::Function:
-      return generatedHeader(f, "the BRDF function and its parameter constant buffer, to embed in a shader") +
-             "// Interface: docs/targets/hlsl.md\n" + parameterBuffer(f, names) + function;
+      return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
+                                         : "the BRDF function and its parameter constant buffer, to embed in a shader") +
+             "// Interface: docs/targets/hlsl.md\n" + parameters + function;
     case EmitKind::Shader:
       break;
     }
     if (options.stage == ShaderStage::Vertex)
       return vertexShader(f);
-    return pixelShader(f, parameterBuffer(f, names), function, entry);
+    std::string instance;
+    if (inStruct) {
+      instance = emitter.parameterStructInstance();
+      parameters += "cbuffer " + emitter.globalPrefix() + "BrdfParameterBuffer\n{\n  " + emitter.parameterStructType() +
+                    " " + instance + ";\n};\n\n";
+    }
+    return pixelShader(f, parameters, function, entry, instance);
   }
 
 private:
   // Constant buffers hold no initialisers: the defaults are comments here
   // and values in the reflection JSON.
-  static std::string parameterBuffer(const Function &f, const std::vector<std::string> &names) {
+  // Under --prefix the buffer has no register of its own: several BRDFs
+  // share the shader, and the engine binds each buffer.
+  static std::string parameterBuffer(const Function &f, const std::vector<std::string> &names,
+                                     const std::string &prefix) {
     if (f.params.empty())
       return "\n";
-    std::string out = "\ncbuffer BrdfParameters : register(b0)\n{\n";
+    std::string out = "\ncbuffer " + prefix + "BrdfParameters" + (prefix.empty() ? " : register(b0)" : "") + "\n{\n";
     for (size_t i = 0; i < f.params.size(); ++i) {
       const Parameter &p = f.params[i];
       std::string value = p.kind == ParamKind::Color ? "(" + formatShortest(p.defaultValue[0]) + ", " +
@@ -140,7 +156,7 @@ private:
   }
 
   static std::string pixelShader(const Function &f, const std::string &parameters, const std::string &function,
-                                 const std::string &entry) {
+                                 const std::string &entry, const std::string &parameterStruct) {
     ShaderInterface s = ShaderInterface::forFunction(f);
     std::string out = generatedHeader(f, "pixel shader") + "// Interface: docs/targets/hlsl.md\n" + parameters;
     out += "cbuffer BrdfLight : register(b1)\n{\n";
@@ -148,7 +164,7 @@ private:
     out += "  float3 brdf_LightIntensity;\n};\n\n" + varyings(s) + "\n" + function + "\n";
     out += "float4 main(BrdfVaryings input) : SV_Target\n{\n";
     ShaderBody body = shaderBody(f, {"float3", "input.worldPosition", "input.normal", "input.tangent", "input.bitangent"},
-                                 entry);
+                                 entry, parameterStruct);
     return out + body.statements + "  return float4(" + body.radiance + ", 1.0);\n}\n";
   }
 };

@@ -19,7 +19,7 @@ using namespace brdf;
 
 namespace {
 
-std::unique_ptr<Function> load(const std::string &path, std::unique_ptr<SourceBuffer> &buffer) {
+std::unique_ptr<Function> load(const std::string &path, std::unique_ptr<SourceBuffer> &buffer, unsigned level = 2) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -28,7 +28,7 @@ std::unique_ptr<Function> load(const std::string &path, std::unique_ptr<SourceBu
   auto f = compileSource(*buffer, diags, {"x"});
   REQUIRE(f);
   PassManager pm;
-  pm.addOptimizationLevel(2);
+  pm.addOptimizationLevel(level);
   REQUIRE(pm.run(*f).empty());
   return f;
 }
@@ -145,6 +145,27 @@ TEST_CASE("render: edge cases agree too and stay finite", "[render]") {
     CHECK(c.psnr >= 45);
     WARN(k.what << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
   }
+}
+
+TEST_CASE("render: components and negative bases mean the same on GL and CPU", "[render]") {
+  // v[0] is dot(v, T) in every target, and pow(-0.5, 2) = 0.25: the GL
+  // image would lose the anisotropic highlight, or shade the sphere NaN,
+  // if the GLSL read world-space components or used GLSL's bare pow.
+  for (const char *name : {"lafortune-components.brdf", "negative-base.brdf"})
+    for (unsigned level : {0u, 2u}) {
+      std::unique_ptr<SourceBuffer> buffer;
+      auto f = load(std::string(BRDF_SOURCE_DIR "/test/render/Inputs/") + name, buffer, level);
+      RenderSettings s;
+      s.width = s.height = 128;
+      s.params = defaultParamValues(*f);
+      bool finite = false;
+      Comparison c = renderBoth(*f, s, finite);
+      INFO(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+      CHECK(finite);
+      CHECK(c.maxDifference <= 2);
+      CHECK(c.psnr >= 45);
+      WARN(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+    }
 }
 
 TEST_CASE("render: the paper's two models match their golden images", "[render][golden]") {

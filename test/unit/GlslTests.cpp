@@ -73,7 +73,9 @@ TEST_CASE("glsl: float literals are always written as floats", "[glsl]") {
   CHECK(function.find("uniform float k = 2.0;") != std::string::npos);
 }
 
-TEST_CASE("glsl: the vertex shader passes only what the fragment shader reads", "[glsl]") {
+TEST_CASE("glsl: the vertex shader passes the interface: the tangent frame only when taken", "[glsl]") {
+  // Position and normal always (the function takes I, O, N at every -O
+  // level); the tangent frame only for a function that takes it.
   Compiled lambert = compile("@cosine\ndot(N, I)\n");
   std::string vs = emit(*lambert.function, EmitKind::Shader, ShaderStage::Vertex);
   CHECK(vs.find("brdf_vNormal") != std::string::npos);
@@ -81,8 +83,8 @@ TEST_CASE("glsl: the vertex shader passes only what the fragment shader reads", 
   CHECK(vs.find("brdf_Tangent") == std::string::npos);
   Compiled constant = compile("@cosine\n0.5\n");
   std::string vs2 = emit(*constant.function, EmitKind::Shader, ShaderStage::Vertex);
-  CHECK(vs2.find("brdf_vNormal") == std::string::npos);
-  CHECK(vs2.find("brdf_vWorldPosition") == std::string::npos);
+  CHECK(vs2.find("brdf_vNormal") != std::string::npos);
+  CHECK(vs2.find("brdf_Tangent") == std::string::npos);
   Compiled ward = compile("dot(H, T) * dot(H, B)\n");
   std::string vs3 = emit(*ward.function, EmitKind::Shader, ShaderStage::Vertex);
   CHECK(vs3.find("brdf_vTangent") != std::string::npos);
@@ -102,7 +104,7 @@ TEST_CASE("glsl: reflection lists parameters and builtins", "[glsl][reflection]"
   CHECK(j["parameters"][1]["range"] == nlohmann::json::array({0.0, 1.0}));
   CHECK(j["parameters"][2]["default"] == false);
   CHECK(j["parameters"][3]["implicit"] == true);
-  CHECK(j["builtins"] == nlohmann::json::array({"I", "N"}));
+  CHECK(j["builtins"] == nlohmann::json::array({"I", "O", "N"})); // the function's direction arguments
 }
 
 TEST_CASE("glsl: parameters named like GLSL keywords get a legal uniform name", "[glsl]") {

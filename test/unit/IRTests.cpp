@@ -21,7 +21,7 @@ static std::unique_ptr<Function> parseText(const std::string &text, std::string 
 
 TEST_CASE("builder: broadcasting inserts splats and shares leaves", "[ir][builder]") {
   Function f;
-  f.params.push_back(Parameter{"kd", ParamKind::Color, {1, 1, 1}, std::nullopt, false, {}});
+  f.params.push_back(Parameter{"kd", ParamKind::Color, {1, 1, 1}, std::nullopt, false, "", {}});
   IRBuilder b(f);
   Instruction *kd = b.param(0);
   CHECK(b.param(0) == kd);
@@ -133,4 +133,50 @@ TEST_CASE("IR parser: errors name the line and column", "[ir][parser][diagnostic
     INFO(messages);
     CHECK(messages.find(k.message) != std::string::npos);
   }
+}
+
+TEST_CASE("ir: every pass gives the same text on the printed IR as in memory", "[ir]") {
+  // The textual IR is the whole IR: a field a pass leaves behind that the
+  // printer does not show (constfold's immediate, once) would make the two
+  // differ, and the verifier rejects it.
+  for (const std::string &path : brdf::test::exampleFiles()) {
+    for (unsigned level : {0u, 1u}) {
+      brdf::test::Compiled c = brdf::test::compile(brdf::test::readFile(path), path);
+      REQUIRE(c.function);
+      brdf::PassManager start;
+      start.addOptimizationLevel(level);
+      REQUIRE(start.run(*c.function).empty());
+      for (const brdf::PassInfo &pass : brdf::registeredPasses()) {
+        INFO(path << " -O" << level << " then " << pass.name);
+        std::string text = brdf::printFunction(*c.function);
+        brdf::SourceBuffer buffer("x.bir", text);
+        brdf::DiagnosticEngine diags(&buffer);
+        std::unique_ptr<brdf::Function> parsed = brdf::parseIR(buffer, diags);
+        REQUIRE(parsed);
+        // The in-memory IR goes through every pass in turn, so whatever a
+        // pass leaves hidden reaches the next one.
+        brdf::PassOptions options;
+        options.maxRelativeError = 1e-3;
+        for (brdf::Function *f : {c.function.get(), parsed.get()}) {
+          auto p = pass.create(options);
+          p->run(*f);
+          CHECK(brdf::verifyFunction(*f).empty());
+        }
+        CHECK(brdf::printFunction(*c.function) == brdf::printFunction(*parsed));
+      }
+    }
+  }
+}
+
+TEST_CASE("ir: constfold, cse and dce leave one copy of each constant", "[ir]") {
+  brdf::test::Compiled c = brdf::test::compile("a = rgb(2, 1, 3)[1]\nx = dot(N, I)\nx * a + x * 1");
+  REQUIRE(c.function);
+  brdf::PassManager pm;
+  REQUIRE(pm.addPipeline("constfold,cse,dce").empty());
+  REQUIRE(pm.run(*c.function).empty());
+  std::string text = brdf::printFunction(*c.function);
+  INFO(text);
+  size_t first = text.find("const float 1");
+  REQUIRE(first != std::string::npos);
+  CHECK(text.find("const float 1", first + 1) == std::string::npos);
 }

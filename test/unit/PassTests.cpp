@@ -113,6 +113,7 @@ static void expectSameValues(const Function &reference, const Function &optimise
                              double tolerance, unsigned samples, uint64_t seed) {
   std::mt19937_64 rng(seed);
   Interpreter<double> a(reference), b(optimised);
+  Interpreter<long double> exact(reference);
   unsigned mismatches = 0;
   for (unsigned s = 0; s < samples; ++s) {
     Vec3d wi = randomDirection(rng), wo = randomDirection(rng);
@@ -120,12 +121,23 @@ static void expectSameValues(const Function &reference, const Function &optimise
     for (const Parameter &p : optimised.params)
       reduced.push_back(params.at(size_t(reference.findParam(p.name))));
     Vec3d x = a.evaluate(wi, wo, params), y = b.evaluate(wi, wo, reduced);
+    auto xl = exact.evaluate({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, params);
     for (int k = 0; k < 3; ++k) {
-      bool same = std::isfinite(x[k]) ? std::isfinite(y[k]) && relativelyClose(y[k], x[k], tolerance)
+      // Equal to rounding: within the tolerance of the -O0 value, or (where
+      // the formula itself cancels, as 1 - (1 - x)^5 at x -> 0) no farther
+      // from the long double value than twice -O0's own rounding error.
+      long double ownError = std::fabs((long double)x[k] - xl[k]);
+      bool withinRounding = std::fabs((long double)y[k] - xl[k]) <= 2 * ownError + tolerance * std::fabs(xl[k]);
+      bool same = std::isfinite(x[k]) ? std::isfinite(y[k]) && (relativelyClose(y[k], x[k], tolerance) || withinRounding)
                                       : !std::isfinite(y[k]);
       if (!same && mismatches++ < 3) {
-        INFO(label << ": wi " << wi[0] << " " << wi[1] << " " << wi[2] << " wo " << wo[0] << " " << wo[1] << " "
-                   << wo[2] << " channel " << k << ": " << x[k] << " became " << y[k]);
+        std::ostringstream at;
+        at.precision(17);
+        at << label << ": wi " << wi[0] << " " << wi[1] << " " << wi[2] << " wo " << wo[0] << " " << wo[1] << " "
+           << wo[2] << " channel " << k << ": " << x[k] << " became " << y[k] << "; parameters";
+        for (const Vec3d &v : params)
+          at << " " << v[0];
+        INFO(at.str());
         CHECK(same);
       }
     }
@@ -254,8 +266,10 @@ TEST_CASE("instsimplify: sqrt(x * x) becomes abs(x) only under fast math", "[pas
   CHECK(countOp(*f, Opcode::Abs) == 1);
 }
 
-TEST_CASE("dce: removes parameters nothing reads", "[passes][dce]") {
-  auto f = run("param unused = 3\nparam k = 2\nparam gone = 1\nx = gone * 2\nk * dot(N, I)\n", "dce");
+TEST_CASE("dce keeps the interface; prune-interface removes parameters nothing reads", "[passes][dce]") {
+  const char *source = "param unused = 3\nparam k = 2\nparam gone = 1\nx = gone * 2\nk * dot(N, I)\n";
+  CHECK(run(source, "dce")->params.size() == 3);
+  auto f = run(source, "dce,prune-interface");
   REQUIRE(f->params.size() == 1);
   CHECK(f->params[0].name == "k");
   CHECK(evaluateAt(*f, {0, 0, 1}, {0, 0, 1})[0] == 2);

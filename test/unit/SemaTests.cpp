@@ -87,8 +87,7 @@ TEST_CASE("sema: the errors of language.md", "[sema][diagnostics]") {
   };
   const Case cases[] = {
       {"N = normalize(I)\nN\n", "test.brdf:1:1: error: cannot use the builtin vector 'N'"},
-      {"n = 2\nn\n", "test.brdf:1:1: error: 'n' is the normal vector N"},
-      {"param n = 2\n1\n", "test.brdf:1:7: error: 'n' is the normal vector N"},
+      {"N = 2\nN\n", "test.brdf:1:1: error: cannot use the builtin vector 'N'"},
       {"pi = 3\n1\n", "test.brdf:1:1: error: cannot assign to 'pi', the constant"},
       {"param c = 1\nc = 2\nc\n", "test.brdf:2:1: error: cannot assign to parameter 'c'"},
       {"a = 2\nd = dot(a, N)\n", "test.brdf:2:9: error: 'dot' needs a vec3, but 'a' is a float"},
@@ -166,4 +165,13 @@ TEST_CASE("sema: a 120 000-line chain compiles without recursion", "[sema][limit
   Compiled s = compile(sum + "\n");
   REQUIRE(s.function);
   CHECK(evaluateAt(*s.function, {0, 0, 1}, {0, 0, 1})[0] == 1000001);
+}
+
+TEST_CASE("sema: a parameter or binding named n or h shadows the lowercase builtin", "[sema]") {
+  Compiled c = compile("param n = 20\nh = 0.5\npow(max(0, dot(N, H)), n) * h\n");
+  REQUIRE(c.function);
+  CHECK(c.messages.find("warning: 'n' names this parameter from here on, not the builtin vector") != std::string::npos);
+  CHECK(c.messages.find("warning: 'h' names this variable from here on, not the builtin vector") != std::string::npos);
+  // At I = O = N: N.H = 1, so the value is h = 0.5 whatever n is.
+  CHECK(evaluateAt(*c.function, {0, 0, 1}, {0, 0, 1})[0] == 0.5);
 }

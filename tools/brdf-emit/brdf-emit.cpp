@@ -6,13 +6,16 @@
 #include <filesystem>
 #include "brdf/Target.h"
 #include "brdf/ToolSupport.h"
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 
 using namespace brdf;
 
 static const char *kUsage =
     "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection]\n"
-    "                 [--profile=P] [-O...] [-passes=LIST] [-o FILE] INPUT\n"
+    "                 [--profile=P] [--prefix=NAME] [--params=uniforms|struct] [-O...] [-passes=LIST]\n"
+    "                 [-o FILE] INPUT\n"
     "\n"
     "Reads a BRDF source (.brdf) or textual IR (.bir); INPUT '-' is standard input.\n"
     "\n"
@@ -22,7 +25,11 @@ static const char *kUsage =
     "  --emit=KIND           shader (default): a complete shader; function: the BRDF\n"
     "                        function and its parameter declarations; reflection: JSON\n"
     "                        of the name, parameters and builtins\n"
-    "  --profile=P           a target's dialect (GLSL: 330, the default, or 450)\n"
+    "  --profile=P           a target's dialect (GLSL: 330, the default, 450 or es300)\n"
+    "  --prefix=NAME         start every global name (function, helpers, uniforms,\n"
+    "                        constant buffer) with NAME, so several BRDFs share a shader\n"
+    "  --params=MODE         uniforms (default): parameters are globals; struct: one\n"
+    "                        struct argument, for engines that own their uniform layout\n"
     "  -o FILE               write to FILE (default: standard output); written only\n"
     "                        when the whole run succeeds\n"
     "  --scene=FILE --out-dir=DIR [--report]\n"
@@ -64,9 +71,15 @@ static int emitScene(const CommandLine &cl, const std::string &scene) {
   return 0;
 }
 
+static bool isIdentifierPrefix(const std::string &s) {
+  if (std::isdigit((unsigned char)s[0]))
+    return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_'; });
+}
+
 int main(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--scene", "--out-dir"})
+  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--prefix", "--params", "--scene", "--out-dir"})
     specs.push_back({name, true});
   specs.push_back({"--list-targets", false});
   specs.push_back({"--report", false});
@@ -102,6 +115,15 @@ int main(int argc, char **argv) {
   else if (emit != "shader")
     return fail("brdf-emit", "unknown --emit kind '" + emit + "'; use shader, function or reflection");
   options.profile = cl.value("--profile").value_or("");
+  options.prefix = cl.value("--prefix").value_or("");
+  if (!options.prefix.empty() && !isIdentifierPrefix(options.prefix))
+    return fail("brdf-emit", "--prefix '" + options.prefix + "' cannot start an identifier: use letters, digits and "
+                                                             "'_', not starting with a digit (such as --prefix=ggx_)");
+  std::string parameters = cl.value("--params").value_or("uniforms");
+  if (parameters == "struct")
+    options.parameters = ParameterPassing::Struct;
+  else if (parameters != "uniforms")
+    return fail("brdf-emit", "unknown --params '" + parameters + "'; use uniforms or struct");
   if (cl.positional().size() != 1)
     return fail("brdf-emit", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
 

@@ -22,11 +22,17 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_ashikhmin_shirley(vec3 I, vec3 O, vec3 N, vec3 H) {
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+}
+
+vec3 brdf_ashikhmin_shirley(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float ci = dot(N, I);  // line 8
   float co = dot(N, O);  // line 9
   float ih = dot(I, H);  // line 10
-  float spec = (n_exp + 1.0) / (8.0 * 3.141592653589793) * pow(dot(N, H), n_exp) / (ih * max(ci, co)) * brdf_fresnel(rs, ih);  // line 11
+  float spec = (n_exp + 1.0) / (8.0 * 3.141592653589793) * brdf_pow(dot(N, H), n_exp) / (ih * max(ci, co)) * brdf_fresnel(rs, ih);  // line 11
   vec3 diff = 28.0 * rd / (23.0 * 3.141592653589793) * (1.0 - rs) * (1.0 - pow(1.0 - ci / 2.0, 5.0)) * (1.0 - pow(1.0 - co / 2.0, 5.0));  // line 12
   return spec + diff;
 }
@@ -35,7 +41,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ashikhmin_shirley(I, O, N, H);
+  vec3 value = brdf_ashikhmin_shirley(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

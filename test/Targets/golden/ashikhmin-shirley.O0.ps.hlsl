@@ -28,11 +28,17 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_ashikhmin_shirley(float3 I, float3 O, float3 N, float3 H) {
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && frac(y * 0.5) != 0.0 ? -m : m;
+}
+
+float3 brdf_ashikhmin_shirley(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float ci = dot(N, I);  // line 8
   float co = dot(N, O);  // line 9
   float ih = dot(I, H);  // line 10
-  float spec = (n_exp + 1.0) / (8.0 * 3.141592653589793) * pow(dot(N, H), n_exp) / (ih * max(ci, co)) * brdf_fresnel(rs, ih);  // line 11
+  float spec = (n_exp + 1.0) / (8.0 * 3.141592653589793) * brdf_pow(dot(N, H), n_exp) / (ih * max(ci, co)) * brdf_fresnel(rs, ih);  // line 11
   float3 diff = 28.0 * rd / (23.0 * 3.141592653589793) * (1.0 - rs) * (1.0 - pow(1.0 - ci / 2.0, 5.0)) * (1.0 - pow(1.0 - co / 2.0, 5.0));  // line 12
   return spec + diff;
 }
@@ -42,7 +48,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ashikhmin_shirley(I, O, N, H);
+  float3 value = brdf_ashikhmin_shirley(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

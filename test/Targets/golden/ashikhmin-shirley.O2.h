@@ -112,16 +112,17 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     V3 v0 = I + O;  // line 10
     V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 10
     Real ih = detail::dot(I, H_);  // line 10
-    Real v1 = ih * detail::max(ci, co);  // line 11
-    Real v2 = Real(1) - ih;  // line 11
-    Real v3 = v2 * v2;  // line 11
-    Real v4 = Real(1) - Real(p.rs);  // line 11
-    Real spec = (Real(p.n_exp) + Real(1)) / Real(25.132741228718345) * detail::pow(detail::max(detail::dot(N, H_), Real(0)), Real(p.n_exp)) / (detail::abs(v1) < Real(1e-20) ? Real(1e-20) : v1) * (Real(p.rs) + v4 * (v3 * v3 * v2));  // line 11
-    Real v5 = Real(1) - ci * Real(0.5);  // line 12
-    Real v6 = v5 * v5;  // line 12
-    Real v7 = Real(1) - co * Real(0.5);  // line 12
-    Real v8 = v7 * v7;  // line 12
-    V3 diff = Real(28) * detail::load<Real>(p.rd) / Real(72.25663103256524) * v4 * (Real(1) - v6 * v6 * v5) * (Real(1) - v8 * v8 * v7);  // line 12
+    Real v1 = detail::dot(N, H_);  // line 11
+    Real v2 = ih * detail::max(ci, co);  // line 11
+    Real v3 = Real(1) - ih;  // line 11
+    Real v4 = v3 * v3;  // line 11
+    Real v5 = Real(1) - Real(p.rs);  // line 11
+    Real spec = (Real(p.n_exp) + Real(1)) / Real(25.132741228718345) * detail::pow(detail::floor(Real(p.n_exp)) == Real(p.n_exp) ? v1 : detail::max(v1, Real(0)), Real(p.n_exp)) / (detail::abs(v2) < Real(1e-20) ? Real(1e-20) : v2) * (Real(p.rs) + v5 * (v4 * v4 * v3));  // line 11
+    Real v6 = Real(1) - ci * Real(0.5);  // line 12
+    Real v7 = v6 * v6;  // line 12
+    Real v8 = Real(1) - co * Real(0.5);  // line 12
+    Real v9 = v8 * v8;  // line 12
+    V3 diff = Real(28) * detail::load<Real>(p.rd) / Real(72.25663103256524) * v5 * (Real(1) - v7 * v7 * v6) * (Real(1) - v9 * v9 * v8);  // line 12
     return spec + diff;
   }();
   rgb[0] = value.x;

@@ -15,7 +15,8 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_blinn_phong_normalised(vec3 N, vec3 H) {
+vec3 brdf_blinn_phong_normalised(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   return kd / 3.141592653589793 + ks * (shininess + 8.0) / (8.0 * 3.141592653589793) * pow(max(0.0, dot(N, H)), shininess);
 }
 
@@ -23,7 +24,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_blinn_phong_normalised(N, H);
+  vec3 value = brdf_blinn_phong_normalised(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -22,7 +22,8 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_blinn_phong_normalised(float3 N, float3 H) {
+float3 brdf_blinn_phong_normalised(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   return kd / 3.141592653589793 + ks * (shininess + 8.0) / (8.0 * 3.141592653589793) * pow(max(0.0, dot(N, H)), shininess);
 }
 
@@ -31,7 +32,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_blinn_phong_normalised(N, H);
+  float3 value = brdf_blinn_phong_normalised(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -15,16 +15,16 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N, vec3 H) {
-  float fd90 = 0.5 + 2.0 * roughness * pow(dot(I, H), 2.0);  // line 7
-  return base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * pow(1.0 - dot(N, I), 5.0)) * (1.0 + (fd90 - 1.0) * pow(1.0 - dot(N, O), 5.0));
+vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
+  float fd90 = 0.5 + 2.0 * roughness * pow(abs(dot(I, H)), 2.0);  // line 7
+  return base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * (sign(1.0 - dot(N, I)) * pow(abs(1.0 - dot(N, I)), 5.0))) * (1.0 + (fd90 - 1.0) * (sign(1.0 - dot(N, O)) * pow(abs(1.0 - dot(N, O)), 5.0)));
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_burley_diffuse(I, O, N, H);
+  vec3 value = brdf_burley_diffuse(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -21,9 +21,10 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_burley_diffuse(float3 I, float3 O, float3 N, float3 H) {
-  float fd90 = 0.5 + 2.0 * roughness * pow(dot(I, H), 2.0);  // line 7
-  return base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * pow(1.0 - dot(N, I), 5.0)) * (1.0 + (fd90 - 1.0) * pow(1.0 - dot(N, O), 5.0));
+float3 brdf_burley_diffuse(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
+  float fd90 = 0.5 + 2.0 * roughness * pow(abs(dot(I, H)), 2.0);  // line 7
+  return base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * (sign(1.0 - dot(N, I)) * pow(abs(1.0 - dot(N, I)), 5.0))) * (1.0 + (fd90 - 1.0) * (sign(1.0 - dot(N, O)) * pow(abs(1.0 - dot(N, O)), 5.0)));
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -31,7 +32,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_burley_diffuse(I, O, N, H);
+  float3 value = brdf_burley_diffuse(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -23,12 +23,13 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_cook_torrance(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_cook_torrance(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float nh = dot(N, H);  // line 9
   float nl = dot(N, I);  // line 10
   float nv = dot(N, O);  // line 11
   float t2 = (1.0 - nh * nh) / (nh * nh);  // line 12
-  float D = exp(-t2 / (m * m)) / (3.141592653589793 * m * m * pow(nh, 4.0));  // line 13
+  float D = exp(-t2 / (m * m)) / (3.141592653589793 * m * m * pow(abs(nh), 4.0));  // line 13
   float G = min(1.0, min(2.0 * nh * nv / dot(O, H), 2.0 * nh * nl / dot(O, H)));  // line 14
   float F = brdf_fresnel(f0, dot(O, H));  // line 15
   return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (4.0 * nl * nv);
@@ -38,7 +39,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_cook_torrance(I, O, N, H);
+  vec3 value = brdf_cook_torrance(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

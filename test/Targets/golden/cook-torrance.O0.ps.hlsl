@@ -29,12 +29,13 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_cook_torrance(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_cook_torrance(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float nh = dot(N, H);  // line 9
   float nl = dot(N, I);  // line 10
   float nv = dot(N, O);  // line 11
   float t2 = (1.0 - nh * nh) / (nh * nh);  // line 12
-  float D = exp(-t2 / (m * m)) / (3.141592653589793 * m * m * pow(nh, 4.0));  // line 13
+  float D = exp(-t2 / (m * m)) / (3.141592653589793 * m * m * pow(abs(nh), 4.0));  // line 13
   float G = min(1.0, min(2.0 * nh * nv / dot(O, H), 2.0 * nh * nl / dot(O, H)));  // line 14
   float F = brdf_fresnel(f0, dot(O, H));  // line 15
   return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (4.0 * nl * nv);
@@ -45,7 +46,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_cook_torrance(I, O, N, H);
+  float3 value = brdf_cook_torrance(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

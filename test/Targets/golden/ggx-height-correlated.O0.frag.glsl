@@ -20,7 +20,8 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_ggx_height_correlated_smith(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_ggx_height_correlated_smith(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float a2 = alpha * alpha;  // line 8
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
@@ -34,7 +35,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ggx_height_correlated_smith(I, O, N, H);
+  vec3 value = brdf_ggx_height_correlated_smith(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -27,7 +27,8 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_ggx_height_correlated_smith(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_ggx_height_correlated_smith(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float a2 = alpha * alpha;  // line 8
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
@@ -42,7 +43,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ggx_height_correlated_smith(I, O, N, H);
+  float3 value = brdf_ggx_height_correlated_smith(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -21,9 +21,10 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_ggx(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_ggx(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float a2 = pow(alpha, 2.0);  // line 9
-  float D = a2 / (3.141592653589793 * pow(pow(dot(N, H), 2.0) * (a2 - 1.0) + 1.0, 2.0));  // line 10
+  float D = a2 / (3.141592653589793 * pow(pow(abs(dot(N, H)), 2.0) * (a2 - 1.0) + 1.0, 2.0));  // line 10
   float F = brdf_fresnel(f0, dot(O, H));  // line 12
   float v0 = dot(N, I);  // line 13
   float v1 = dot(N, O);  // line 13
@@ -35,7 +36,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ggx(I, O, N, H);
+  vec3 value = brdf_ggx(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

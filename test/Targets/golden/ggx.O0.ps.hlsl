@@ -28,9 +28,10 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_ggx(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_ggx(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float a2 = pow(alpha, 2.0);  // line 9
-  float D = a2 / (3.141592653589793 * pow(pow(dot(N, H), 2.0) * (a2 - 1.0) + 1.0, 2.0));  // line 10
+  float D = a2 / (3.141592653589793 * pow(pow(abs(dot(N, H)), 2.0) * (a2 - 1.0) + 1.0, 2.0));  // line 10
   float F = brdf_fresnel(f0, dot(O, H));  // line 12
   float v0 = dot(N, I);  // line 13
   float v1 = dot(N, O);  // line 13
@@ -43,7 +44,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ggx(I, O, N, H);
+  float3 value = brdf_ggx(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

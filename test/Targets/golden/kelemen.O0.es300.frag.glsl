@@ -22,17 +22,17 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_kelemen_szirmay_kalos(vec3 I, vec3 N, vec3 H) {
+vec3 brdf_kelemen_szirmay_kalos(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float nh = dot(N, H);  // line 9
-  float D = exp((nh * nh - 1.0) / (m * m * nh * nh)) / (3.141592653589793 * m * m * pow(nh, 4.0));  // line 10
-  return kd / 3.141592653589793 + D * brdf_fresnel(f0, dot(I, H)) / (4.0 * pow(dot(I, H), 2.0));
+  float D = exp((nh * nh - 1.0) / (m * m * nh * nh)) / (3.141592653589793 * m * m * pow(abs(nh), 4.0));  // line 10
+  return kd / 3.141592653589793 + D * brdf_fresnel(f0, dot(I, H)) / (4.0 * pow(abs(dot(I, H)), 2.0));
 }
 
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_kelemen_szirmay_kalos(I, N, H);
+  vec3 value = brdf_kelemen_szirmay_kalos(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -28,10 +28,11 @@ float brdf_fresnel(float f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_kelemen_szirmay_kalos(float3 I, float3 N, float3 H) {
+float3 brdf_kelemen_szirmay_kalos(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float nh = dot(N, H);  // line 9
-  float D = exp((nh * nh - 1.0) / (m * m * nh * nh)) / (3.141592653589793 * m * m * pow(nh, 4.0));  // line 10
-  return kd / 3.141592653589793 + D * brdf_fresnel(f0, dot(I, H)) / (4.0 * pow(dot(I, H), 2.0));
+  float D = exp((nh * nh - 1.0) / (m * m * nh * nh)) / (3.141592653589793 * m * m * pow(abs(nh), 4.0));  // line 10
+  return kd / 3.141592653589793 + D * brdf_fresnel(f0, dot(I, H)) / (4.0 * pow(abs(dot(I, H)), 2.0));
 }
 
 float4 main(BrdfVaryings input) : SV_Target
@@ -39,7 +40,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_kelemen_szirmay_kalos(I, N, H);
+  float3 value = brdf_kelemen_szirmay_kalos(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -13,7 +13,7 @@ namespace brdf::minnaert {
 
 struct Params {
   float rho[3] = {0.7f, 0.7f, 0.7f};  // colour
-  float k_ = 0.8f;  // range [0, 2], parameter 'k'
+  float k = 0.8f;  // range [0, 2]
 };
 
 namespace detail {
@@ -106,7 +106,7 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
   const V3 O(wo[0], wo[1], wo[2]);
   const V3 N(Real(0), Real(0), Real(1));
   const V3 value = [&]() -> V3 {
-    return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::dot(N, I) * detail::dot(N, O), Real(p.k_) - Real(1));
+    return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::dot(N, I) * detail::dot(N, O), Real(p.k) - Real(1));
   }();
   rgb[0] = value.x;
   rgb[1] = value.y;
@@ -128,7 +128,7 @@ inline bool set_param(Params &p, const char *name, const float *value) {
     return true;
   }
   if (std::strcmp(name, "k") == 0) {
-    p.k_ = value[0];
+    p.k = value[0];
     return true;
   }
   return false;

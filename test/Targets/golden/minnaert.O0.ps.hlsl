@@ -21,8 +21,13 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && frac(y * 0.5) != 0.0 ? -m : m;
+}
+
 float3 brdf_minnaert(float3 I, float3 O, float3 N) {
-  return rho / 3.141592653589793 * pow(dot(N, I) * dot(N, O), k - 1.0);
+  return rho / 3.141592653589793 * brdf_pow(dot(N, I) * dot(N, O), k - 1.0);
 }
 
 float4 main(BrdfVaryings input) : SV_Target

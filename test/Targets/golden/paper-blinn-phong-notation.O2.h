@@ -110,7 +110,8 @@ void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
     Real d = detail::max(Real(0), detail::dot(N, I));  // line 8
     V3 v0 = I + O;  // line 9
     V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 9
-    Real s = detail::pow(detail::max(detail::dot(N, H_), Real(0)), Real(p.c));  // line 9
+    Real v1 = detail::dot(N, H_);  // line 9
+    Real s = detail::pow(detail::floor(Real(p.c)) == Real(p.c) ? v1 : detail::max(v1, Real(0)), Real(p.c));  // line 9
     return detail::load<Real>(p.kd) * d + Real(p.ks) * s;
   }();
   rgb[0] = value.x;

@@ -22,11 +22,17 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && frac(y * 0.5) != 0.0 ? -m : m;
+}
+
 float3 brdf_blinn_phong_paper_notation(float3 I, float3 O, float3 N) {
   float d = max(0.0, dot(N, I));  // line 8
   float3 v0 = I + O;  // line 9
   float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
-  float s = pow(max(dot(N, H_), 0.0), c);  // line 9
+  float v1 = dot(N, H_);  // line 9
+  float s = brdf_pow(floor(c) == c ? v1 : max(v1, 0.0), c);  // line 9
   return kd * d + ks * s;
 }
 

@@ -22,9 +22,15 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_blinn_phong(float3 I, float3 N, float3 H) {
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && frac(y * 0.5) != 0.0 ? -m : m;
+}
+
+float3 brdf_blinn_phong(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float d = max(0.0, dot(N, I));  // line 8
-  float s = pow(dot(N, H), c);  // line 9
+  float s = brdf_pow(dot(N, H), c);  // line 9
   return kd * d + ks * s;
 }
 
@@ -33,8 +39,7 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_blinn_phong(I, N, H);
+  float3 value = brdf_blinn_phong(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   return float4(value * brdf_LightIntensity, 1.0);
 }

@@ -16,9 +16,15 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_blinn_phong_paper(vec3 I, vec3 N, vec3 H) {
+float brdf_pow(float x, float y) {
+  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
+  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+}
+
+vec3 brdf_blinn_phong_paper(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float d = max(0.0, dot(N, I));  // line 7
-  float s = pow(dot(N, H), c);  // line 8
+  float s = brdf_pow(dot(N, H), c);  // line 8
   return vec3(kd * d + ks * s);
 }
 
@@ -26,8 +32,7 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_blinn_phong_paper(I, N, H);
+  vec3 value = brdf_blinn_phong_paper(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   brdf_FragColor = vec4(value * brdf_LightIntensity, 1.0);
 }

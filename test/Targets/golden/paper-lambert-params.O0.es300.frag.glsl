@@ -7,13 +7,14 @@ precision highp float;
 uniform vec3 L;  // default vec3(0.8, 0.8, 0.8), colour
 
 uniform vec3 brdf_LightPosition;   // world space
+uniform vec3 brdf_CameraPosition;  // world space
 uniform vec3 brdf_LightIntensity;  // set it: ES has no initialisers
 
 in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_lambert(vec3 I, vec3 N) {
+vec3 brdf_lambert(vec3 I, vec3 O, vec3 N) {
   vec3 d = L * dot(N, I);  // line 6
   return d;
 }
@@ -21,7 +22,8 @@ vec3 brdf_lambert(vec3 I, vec3 N) {
 void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
-  vec3 value = brdf_lambert(I, N);
+  vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
+  vec3 value = brdf_lambert(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   brdf_FragColor = vec4(value * brdf_LightIntensity, 1.0);
 }

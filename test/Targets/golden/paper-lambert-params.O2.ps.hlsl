@@ -20,7 +20,7 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_lambert(float3 I, float3 N) {
+float3 brdf_lambert(float3 I, float3 O, float3 N) {
   float3 d = L * dot(N, I);  // line 6
   return d;
 }
@@ -29,7 +29,8 @@ float4 main(BrdfVaryings input) : SV_Target
 {
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
-  float3 value = brdf_lambert(I, N);
+  float3 O = normalize(brdf_CameraPosition - input.worldPosition);
+  float3 value = brdf_lambert(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   return float4(value * brdf_LightIntensity, 1.0);
 }

@@ -20,7 +20,7 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_lambert_paper(float3 I, float3 N) {
+float3 brdf_lambert_paper(float3 I, float3 O, float3 N) {
   float d = L * dot(N, I);  // line 8
   return float3(d, d, d);
 }
@@ -29,7 +29,8 @@ float4 main(BrdfVaryings input) : SV_Target
 {
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
-  float3 value = brdf_lambert_paper(I, N);
+  float3 O = normalize(brdf_CameraPosition - input.worldPosition);
+  float3 value = brdf_lambert_paper(I, O, N);
   // @cosine: the formula already holds the cosine factor.
   return float4(value * brdf_LightIntensity, 1.0);
 }

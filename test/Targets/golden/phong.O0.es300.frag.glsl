@@ -16,7 +16,8 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_phong(vec3 O, vec3 R) {
+vec3 brdf_phong(vec3 I, vec3 O, vec3 N) {
+  vec3 R = reflect(-I, N);  // 2 dot(N, I) N - I
   return kd / 3.141592653589793 + ks * pow(max(0.0, dot(R, O)), shininess);
 }
 
@@ -24,7 +25,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 R = reflect(-I, N);
-  vec3 value = brdf_phong(O, R);
+  vec3 value = brdf_phong(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

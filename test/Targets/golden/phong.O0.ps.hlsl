@@ -22,7 +22,8 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_phong(float3 O, float3 R) {
+float3 brdf_phong(float3 I, float3 O, float3 N) {
+  float3 R = reflect(-I, N);  // 2 dot(N, I) N - I
   return kd / 3.141592653589793 + ks * pow(max(0.0, dot(R, O)), shininess);
 }
 
@@ -31,7 +32,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 R = reflect(-I, N);
-  float3 value = brdf_phong(O, R);
+  float3 value = brdf_phong(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -29,17 +29,18 @@ vec3 brdf_fresnel(vec3 f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N, vec3 H) {
+vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   float nl = dot(N, I);  // line 16
   float nv = dot(N, O);  // line 17
   float nh = dot(N, H);  // line 18
   float lh = dot(I, H);  // line 19
   float s2 = dot(cross(N, H), cross(N, H));  // line 20
   float fd90 = 0.5 + 2.0 * lh * lh * roughness;  // line 22
-  vec3 diffuse = base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * pow(1.0 - nl, 5.0)) * (1.0 + (fd90 - 1.0) * pow(1.0 - nv, 5.0)) * (1.0 - metallic);  // line 23
+  vec3 diffuse = base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * (sign(1.0 - nl) * pow(abs(1.0 - nl), 5.0))) * (1.0 + (fd90 - 1.0) * (sign(1.0 - nv) * pow(abs(1.0 - nv), 5.0))) * (1.0 - metallic);  // line 23
   float a = roughness * roughness;  // line 24
   float a2 = a * a;  // line 25
-  float Ds = a2 / (3.141592653589793 * pow(a2 * nh * nh + s2, 2.0));  // line 26
+  float Ds = a2 / (3.141592653589793 * pow(abs(a2 * nh * nh + s2), 2.0));  // line 26
   vec3 f0 = mix(vec3(0.04, 0.04, 0.04), base_color, vec3(metallic));  // line 28
   vec3 specular = brdf_fresnel(f0, lh) * Ds * (2.0 * nl / (nl + sqrt(a2 + (1.0 - a2) * nl * nl))) * (2.0 * nv / (nv + sqrt(a2 + (1.0 - a2) * nv * nv))) / (4.0 * nl * nv);  // line 29
   float ac = mix(0.1, 0.001, clearcoat_gloss);  // line 30
@@ -54,7 +55,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_principled_lite(I, O, N, H);
+  vec3 value = brdf_principled_lite(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -36,17 +36,18 @@ float3 brdf_fresnel(float3 f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_principled_lite(float3 I, float3 O, float3 N, float3 H) {
+float3 brdf_principled_lite(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   float nl = dot(N, I);  // line 16
   float nv = dot(N, O);  // line 17
   float nh = dot(N, H);  // line 18
   float lh = dot(I, H);  // line 19
   float s2 = dot(cross(N, H), cross(N, H));  // line 20
   float fd90 = 0.5 + 2.0 * lh * lh * roughness;  // line 22
-  float3 diffuse = base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * pow(1.0 - nl, 5.0)) * (1.0 + (fd90 - 1.0) * pow(1.0 - nv, 5.0)) * (1.0 - metallic);  // line 23
+  float3 diffuse = base_color / 3.141592653589793 * (1.0 + (fd90 - 1.0) * (sign(1.0 - nl) * pow(abs(1.0 - nl), 5.0))) * (1.0 + (fd90 - 1.0) * (sign(1.0 - nv) * pow(abs(1.0 - nv), 5.0))) * (1.0 - metallic);  // line 23
   float a = roughness * roughness;  // line 24
   float a2 = a * a;  // line 25
-  float Ds = a2 / (3.141592653589793 * pow(a2 * nh * nh + s2, 2.0));  // line 26
+  float Ds = a2 / (3.141592653589793 * pow(abs(a2 * nh * nh + s2), 2.0));  // line 26
   float3 f0 = lerp(float3(0.04, 0.04, 0.04), base_color, float3(metallic, metallic, metallic));  // line 28
   float3 specular = brdf_fresnel(f0, lh) * Ds * (2.0 * nl / (nl + sqrt(a2 + (1.0 - a2) * nl * nl))) * (2.0 * nv / (nv + sqrt(a2 + (1.0 - a2) * nv * nv))) / (4.0 * nl * nv);  // line 29
   float ac = lerp(0.1, 0.001, clearcoat_gloss);  // line 30
@@ -62,7 +63,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_principled_lite(I, O, N, H);
+  float3 value = brdf_principled_lite(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

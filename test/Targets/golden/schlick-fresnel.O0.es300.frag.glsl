@@ -20,7 +20,8 @@ vec3 brdf_fresnel(vec3 f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-vec3 brdf_schlick_fresnel(vec3 O, vec3 H) {
+vec3 brdf_schlick_fresnel(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
   return brdf_fresnel(f0, dot(O, H));
 }
 
@@ -28,7 +29,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_schlick_fresnel(O, H);
+  vec3 value = brdf_schlick_fresnel(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

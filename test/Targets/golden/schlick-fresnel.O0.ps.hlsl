@@ -26,7 +26,8 @@ float3 brdf_fresnel(float3 f0, float c) {
   return f0 + (1.0 - f0) * (m2 * m2 * m);
 }
 
-float3 brdf_schlick_fresnel(float3 O, float3 H) {
+float3 brdf_schlick_fresnel(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
   return brdf_fresnel(f0, dot(O, H));
 }
 
@@ -35,7 +36,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_schlick_fresnel(O, H);
+  float3 value = brdf_schlick_fresnel(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -18,10 +18,11 @@ in vec3 brdf_vTangent;
 in vec3 brdf_vBitangent;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 H, vec3 T, vec3 B) {
+vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 T, vec3 B) {
+  vec3 H = normalize(I + O);
   float hx = dot(H, T) / ax;  // line 8
   float hy = dot(H, B) / ay;  // line 9
-  float spec = rho_s * exp(-(pow(hx, 2.0) + pow(hy, 2.0)) / pow(dot(N, H), 2.0)) / (4.0 * 3.141592653589793 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
+  float spec = rho_s * exp(-(pow(abs(hx), 2.0) + pow(abs(hy), 2.0)) / pow(abs(dot(N, H)), 2.0)) / (4.0 * 3.141592653589793 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
   return rho_d / 3.141592653589793 + spec;
 }
 
@@ -29,9 +30,8 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
   vec3 T = normalize(brdf_vTangent);
   vec3 B = normalize(brdf_vBitangent);
-  vec3 value = brdf_ward_anisotropic(I, O, N, H, T, B);
+  vec3 value = brdf_ward_anisotropic(I, O, N, T, B);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

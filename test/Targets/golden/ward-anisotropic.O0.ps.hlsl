@@ -25,10 +25,11 @@ struct BrdfVaryings
   float3 bitangent : TEXCOORD3;
 };
 
-float3 brdf_ward_anisotropic(float3 I, float3 O, float3 N, float3 H, float3 T, float3 B) {
+float3 brdf_ward_anisotropic(float3 I, float3 O, float3 N, float3 T, float3 B) {
+  float3 H = normalize(I + O);
   float hx = dot(H, T) / ax;  // line 8
   float hy = dot(H, B) / ay;  // line 9
-  float spec = rho_s * exp(-(pow(hx, 2.0) + pow(hy, 2.0)) / pow(dot(N, H), 2.0)) / (4.0 * 3.141592653589793 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
+  float spec = rho_s * exp(-(pow(abs(hx), 2.0) + pow(abs(hy), 2.0)) / pow(abs(dot(N, H)), 2.0)) / (4.0 * 3.141592653589793 * ax * ay * sqrt(dot(N, I) * dot(N, O)));  // line 10
   return rho_d / 3.141592653589793 + spec;
 }
 
@@ -37,9 +38,8 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
   float3 T = normalize(input.tangent);
   float3 B = normalize(input.bitangent);
-  float3 value = brdf_ward_anisotropic(I, O, N, H, T, B);
+  float3 value = brdf_ward_anisotropic(I, O, N, T, B);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -16,8 +16,9 @@ in vec3 brdf_vWorldPosition;
 in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
-vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N, vec3 H) {
-  float t2 = (1.0 - pow(dot(N, H), 2.0)) / pow(dot(N, H), 2.0);  // line 7
+vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N) {
+  vec3 H = normalize(I + O);
+  float t2 = (1.0 - pow(abs(dot(N, H)), 2.0)) / pow(abs(dot(N, H)), 2.0);  // line 7
   return rho_d / 3.141592653589793 + rho_s * exp(-t2 / (alpha * alpha)) / (4.0 * 3.141592653589793 * alpha * alpha * sqrt(dot(N, I) * dot(N, O)));
 }
 
@@ -25,7 +26,6 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 H = normalize(I + O);
-  vec3 value = brdf_ward_isotropic(I, O, N, H);
+  vec3 value = brdf_ward_isotropic(I, O, N);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

@@ -22,8 +22,9 @@ struct BrdfVaryings
   float3 normal : TEXCOORD1;
 };
 
-float3 brdf_ward_isotropic(float3 I, float3 O, float3 N, float3 H) {
-  float t2 = (1.0 - pow(dot(N, H), 2.0)) / pow(dot(N, H), 2.0);  // line 7
+float3 brdf_ward_isotropic(float3 I, float3 O, float3 N) {
+  float3 H = normalize(I + O);
+  float t2 = (1.0 - pow(abs(dot(N, H)), 2.0)) / pow(abs(dot(N, H)), 2.0);  // line 7
   return rho_d / 3.141592653589793 + rho_s * exp(-t2 / (alpha * alpha)) / (4.0 * 3.141592653589793 * alpha * alpha * sqrt(dot(N, I) * dot(N, O)));
 }
 
@@ -32,7 +33,6 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 H = normalize(I + O);
-  float3 value = brdf_ward_isotropic(I, O, N, H);
+  float3 value = brdf_ward_isotropic(I, O, N);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }
