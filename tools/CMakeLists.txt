@@ -3,6 +3,7 @@ foreach(tool brdf-opt brdf-emit brdf-eval)
   target_link_libraries(${tool} PRIVATE BRDFDriver BRDFTargets)
 endforeach()
 target_link_libraries(brdf-emit PRIVATE BRDFScene)
+target_link_libraries(brdf-eval PRIVATE BRDFCheck) # directionAt, for --angles
 foreach(tool)
 endforeach()
 
