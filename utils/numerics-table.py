@@ -47,7 +47,8 @@ def row(build, path):
     fd = o2['precision']['float_vs_double_non_degenerate']
     whole = o2['precision']['float_vs_double']
     ph = o2['physics']
-    best = max(ph['albedo'], key=lambda a: a['albedo'])
+    # The largest channel of any angle's albedo (brdf-check's max albedo).
+    best = max((a[c] for a in ph['albedo'] if a['samples'] > 1 for c in 'rgb'), key=lambda v: v['albedo'])
     half = o2['fp16']
     half16 = check(tool, '-O2', path, ['--precision=fp16'])['fp16']
     return '| `%s` | %s | %s | %s / %s | %s | %s ± %s%s | %s; %d → %d |' % (

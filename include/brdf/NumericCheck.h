@@ -3,6 +3,7 @@
 // error, fp16 (mediump) breakage, and the physics of the BRDF:
 // non-negativity, reciprocity and directional albedo.
 #pragma once
+#include "brdf/Albedo.h"
 #include "brdf/StressSet.h"
 #include <functional>
 #include <string>
@@ -10,10 +11,20 @@
 
 namespace brdf {
 
+// What the compiled program may differ from its source by at
+// non-degenerate points when no approximation was asked for: the passes'
+// rewrites are exact or exact to rounding (within 1e-12 in double on the
+// corpus) and the guards change only degenerate values. With the approx
+// pass's budget --max-rel-error=E, the bound is E.
+inline constexpr double kSourceAgreementBound = 1e-6;
+
 struct CheckOptions {
   unsigned albedoSamples = 4096; // per incident angle (a square number is stratified exactly)
   std::vector<double> albedoAnglesDegrees = {0, 10, 20, 30, 40, 50, 60, 70, 80, 85, 89};
   bool halfPrecision = true;
+  // How far (relative, with the peak floor) the compiled program may be
+  // from the source at a non-degenerate point (docs/numerics.md).
+  double sourceBound = kSourceAgreementBound;
   // Called now and then with the fraction done and the stage's name.
   std::function<void(double, const char *)> progress;
 };
@@ -46,11 +57,9 @@ struct ErrorStats {
   size_t compared = 0;
   size_t nonFinite = 0; // non-finite here where the reference is finite
   std::string worst;
-};
-
-struct AlbedoEstimate {
-  double thetaDegrees = 0, albedo = 0, sigma = 0;
-  size_t nonFinite = 0;
+  // With no finite pair compared, the maxima and means are undefined
+  // (reported as "n/a", null in JSON), not 0.
+  bool defined() const { return compared > 0; }
 };
 
 struct PhysicsReport {
@@ -58,8 +67,9 @@ struct PhysicsReport {
   double reciprocityMax = 0, reciprocityRelative = 0;
   std::string reciprocityWorst;
   std::vector<AlbedoEstimate> albedo;
-  double maxAlbedo = 0;
-  bool energyGain = false; // some albedo > 1 + 3 sigma
+  double maxAlbedo = 0;      // the largest channel of any angle's estimate
+  bool albedoDefined = false; // some angle had finite samples to estimate from
+  bool energyGain = false;   // some channel's albedo > 1 + 3 sigma
 };
 
 struct HalfReport {
@@ -78,6 +88,12 @@ struct CheckReport {
   // with a source to compare (brdf-check does this at every level).
   ErrorStats againstSource;
   bool comparedWithSource = false;
+  double againstSourceBound = 0; // CheckOptions::sourceBound
+  // Beyond the bound, or non-finite where the source is finite, at some
+  // non-degenerate point.
+  bool differsFromSource() const {
+    return comparedWithSource && (againstSource.maxRelative > againstSourceBound || againstSource.nonFinite > 0);
+  }
   PhysicsReport physics;
   HalfReport half;
   bool hasNonFinite() const { return stress.nan + stress.positiveInf + stress.negativeInf > 0; }

@@ -4,6 +4,7 @@
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
+#include "brdf/Pass.h"
 #include "brdf/Version.h"
 #include <string>
 #include <vector>
@@ -17,6 +18,15 @@ const char *pipelineOptionHelp();
 
 // Applies --bind NAME=VALUE (range-checked). Returns "" or an error.
 std::string applyBindings(const CommandLine &cl, Function &f);
+
+// The pass options the pipeline options give (--remarks aside). Returns ""
+// or an error.
+std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &options);
+
+// The program as written with the changes of meaning the command line
+// asks for explicitly: --bind, and --fresnel=exact|sg (fresnel-inline with
+// that choice). What brdf-check compares the compiled program with.
+std::string applyChosenMeaning(const CommandLine &cl, Function &f);
 
 // Applies --bind, then runs the pipeline the command line asks for on `f`.
 // Returns "" or an error.

@@ -1,3 +1,3 @@
 # brdf-check's measurements: the stress set, fp16 evaluation, and the report.
-add_library(BRDFCheck STATIC StressSet.cpp ReducedPrecision.cpp NumericCheck.cpp)
+add_library(BRDFCheck STATIC StressSet.cpp ReducedPrecision.cpp NumericCheck.cpp Albedo.cpp)
 target_link_libraries(BRDFCheck PUBLIC BRDFEval BRDFIR)

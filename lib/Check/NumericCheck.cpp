@@ -1,12 +1,12 @@
 #include "brdf/NumericCheck.h"
+#include "brdf/Albedo.h"
 #include "brdf/ExpressionPrinter.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/ReducedPrecision.h"
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <map>
-#include <numbers>
-#include <random>
 
 namespace brdf {
 
@@ -143,7 +143,10 @@ size_t resultIndexOf(const Function &f) {
 }
 
 double ulpDistance(double value, double reference) {
-  float a = float(value), b = float(reference);
+  // Saturated, so a value beyond float's range is a finite count from the
+  // largest float rather than inf / inf.
+  auto saturated = [](double x) { return float(std::clamp(x, -double(FLT_MAX), double(FLT_MAX))); };
+  float a = saturated(value), b = saturated(reference);
   if (a == b)
     return 0;
   double ulp = std::fabs(double(std::nextafter(b, a)) - double(b));
@@ -221,51 +224,17 @@ PhysicsReport physics(const Function &f, const StressSet &set, const std::vector
         r.reciprocityRelative = std::max(r.reciprocityRelative, d / scale);
     }
   }
-  // Directional albedo: integral of f cos(theta_i) over the incident
-  // hemisphere for a fixed O, cosine-weighted and stratified (one jittered
-  // sample per cell), so each sample is pi * f. sigma = stddev / sqrt(n).
+  // Directional albedo (brdf/Albedo.h), on a grid of about --samples cells.
   unsigned side = std::max(1u, unsigned(std::lround(std::sqrt(double(options.albedoSamples)))));
-  std::mt19937_64 rng(20261214);
-  std::uniform_real_distribution<double> jitter(0, 1);
   for (size_t a = 0; a < options.albedoAnglesDegrees.size(); ++a) {
-    double theta = options.albedoAnglesDegrees[a];
-    Vec3d wo = directionAt(theta, 0);
-    AlbedoEstimate est;
-    est.thetaDegrees = theta;
-    double best = -INFINITY;
-    double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
-    size_t n = 0;
-    for (unsigned i = 0; i < side; ++i)
-      for (unsigned j = 0; j < side; ++j) {
-        double u1 = (i + jitter(rng)) / side, u2 = (j + jitter(rng)) / side;
-        double rad = std::sqrt(u1), phi = 2 * std::numbers::pi * u2, z = std::sqrt(std::max(0.0, 1 - u1));
-        Vec3d wi{rad * std::cos(phi), rad * std::sin(phi), z};
-        if (z <= 0)
-          continue;
-        Vec3d v = interp.evaluate(wi, wo, params);
-        if (!finite3(v)) {
-          ++est.nonFinite;
-          continue;
-        }
-        ++n;
-        for (int k = 0; k < 3; ++k) {
-          double sample = std::numbers::pi * reflectance(f, v[k], wi);
-          sum[k] += sample;
-          sum2[k] += sample * sample;
-        }
+    AlbedoEstimate est = directionalAlbedo(f, interp, params, options.albedoAnglesDegrees[a], side);
+    if (est.defined())
+      for (int k = 0; k < 3; ++k) {
+        r.maxAlbedo = r.albedoDefined ? std::max(r.maxAlbedo, est.albedo[k]) : est.albedo[k];
+        r.albedoDefined = true;
+        if (est.albedo[k] > 1 + 3 * est.sigma[k])
+          r.energyGain = true;
       }
-    for (int k = 0; k < 3 && n > 1; ++k) {
-      double mean = sum[k] / double(n);
-      double var = std::max(0.0, (sum2[k] / double(n) - mean * mean) * double(n) / double(n - 1));
-      if (mean > best) {
-        best = mean;
-        est.albedo = mean;
-        est.sigma = std::sqrt(var / double(n));
-      }
-    }
-    r.maxAlbedo = std::max(r.maxAlbedo, est.albedo);
-    if (est.albedo > 1 + 3 * est.sigma)
-      r.energyGain = true;
     r.albedo.push_back(est);
     if (options.progress)
       options.progress(double(a + 1) / double(options.albedoAnglesDegrees.size()), "albedo");
@@ -362,42 +331,52 @@ HalfReport halfPrecision(const Function &f, const StressSet &set, const std::vec
 } // namespace
 
 // The compiled program against the source, both at the source's
-// configurations mapped by parameter name (dce may drop parameters).
+// configurations mapped by parameter name. The floor is 1e-6 of the larger
+// of the configuration's peak and the checked configuration's (the first):
+// a configuration whose BRDF is 0 (f0 = 0 under the exact Fresnel) has only
+// rounding residue to compare, 9e-26 against 8e-33, which is no difference.
 ErrorStats compareWithSource(const Function &f, const Function &source, const StressSet &set) {
   Interpreter<double> compiled(f);
   Interpreter<long double> exact(source);
   ErrorAccumulator acc;
-  std::vector<Vec3<long double>> refs(set.pairs.size());
-  for (const ParameterConfiguration &config : set.configurations) {
+  size_t pairs = set.pairs.size();
+  std::vector<Vec3<long double>> refs(set.size());
+  std::vector<double> peaks(set.configurations.size(), 0);
+  for (size_t c = 0; c < set.configurations.size(); ++c) {
     std::vector<Vec3d> sourceValues = defaultParamValues(source);
     for (size_t i = 0; i < f.params.size(); ++i) {
       int j = source.findParam(f.params[i].name);
       if (j >= 0)
-        sourceValues[size_t(j)] = config.values[i];
+        sourceValues[size_t(j)] = set.configurations[c].values[i];
     }
-    double peak = 0;
-    for (size_t p = 0; p < set.pairs.size(); ++p) {
+    for (size_t p = 0; p < pairs; ++p) {
       const DirectionPair &pair = set.pairs[p];
       if (!isNonDegenerate(pair.wi, pair.wo))
         continue;
-      refs[p] = exact.evaluate(toLong(pair.wi), toLong(pair.wo), sourceValues);
-      for (long double x : refs[p])
+      refs[c * pairs + p] = exact.evaluate(toLong(pair.wi), toLong(pair.wo), sourceValues);
+      for (long double x : refs[c * pairs + p])
         if (std::isfinite(double(x)))
-          peak = std::max(peak, std::fabs(double(x)));
+          peaks[c] = std::max(peaks[c], std::fabs(double(x)));
     }
-    for (size_t p = 0; p < set.pairs.size(); ++p) {
+  }
+  for (size_t c = 0; c < set.configurations.size(); ++c) {
+    const ParameterConfiguration &config = set.configurations[c];
+    double floor = kPeakFloor * std::max(peaks[c], peaks[0]);
+    for (size_t p = 0; p < pairs; ++p) {
       const DirectionPair &pair = set.pairs[p];
       if (!isNonDegenerate(pair.wi, pair.wo))
         continue;
       Vec3d v = compiled.evaluate(pair.wi, pair.wo, config.values);
       for (int k = 0; k < 3; ++k)
-        acc.add(v[k], double(refs[p][k]), kPeakFloor * peak, inputText(pair, config.label));
+        acc.add(v[k], double(refs[c * pairs + p][k]), floor, inputText(pair, config.label));
     }
   }
   return acc.result();
 }
 
 double relativeErrorWithFloor(double value, double reference, double floor) {
+  if (value == reference)
+    return 0; // also where both are 0 and so is the floor (a configuration whose peak is 0)
   return std::fabs(value - reference) / std::max(std::fabs(reference), floor);
 }
 
@@ -475,6 +454,7 @@ CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params,
   if (source) {
     report.againstSource = compareWithSource(f, *source, set);
     report.comparedWithSource = true;
+    report.againstSourceBound = options.sourceBound;
   }
   report.physics = physics(f, set, params, options);
   if (options.halfPrecision)

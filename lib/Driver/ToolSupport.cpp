@@ -48,9 +48,7 @@ const char *pipelineOptionHelp() {
          "                        --assume-finite); repeatable\n";
 }
 
-std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
-  PassManager pm;
-  PassOptions passOptions;
+std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passOptions) {
   passOptions.fastMath = cl.has("--fast-math");
   // A bound parameter is usually a lobe switched off (ks = 0): its product
   // with the lobe must fold even where the lobe could be inf at a
@@ -69,11 +67,6 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
       return "--max-rel-error wants a number between 0 and 1, such as 1e-3, not '" + *e + "'";
     passOptions.maxRelativeError = value;
   }
-  std::vector<Remark> remarks;
-  if (cl.has("--remarks"))
-    passOptions.remarks = &remarks;
-  if (std::string error = applyBindings(cl, f); !error.empty())
-    return error;
   std::string fresnel = cl.value("--fresnel").value_or("schlick");
   if (fresnel == "exact")
     passOptions.fresnel = FresnelExpansion::Exact;
@@ -81,6 +74,19 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
     passOptions.fresnel = FresnelExpansion::SphericalGaussian;
   else if (fresnel != "schlick")
     return "unknown --fresnel kind '" + fresnel + "'; use schlick, exact or sg";
+  return "";
+}
+
+std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
+  PassManager pm;
+  PassOptions passOptions;
+  if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
+    return error;
+  std::vector<Remark> remarks;
+  if (cl.has("--remarks"))
+    passOptions.remarks = &remarks;
+  if (std::string error = applyBindings(cl, f); !error.empty())
+    return error;
   pm.setPassOptions(passOptions);
   if (auto level = cl.value("-O")) {
     if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
@@ -103,6 +109,22 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   if (!failures.empty())
     return "the IR is invalid " + failures.front();
   return "";
+}
+
+std::string applyChosenMeaning(const CommandLine &cl, Function &f) {
+  PassOptions passOptions;
+  if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
+    return error;
+  if (std::string error = applyBindings(cl, f); !error.empty())
+    return error;
+  if (passOptions.fresnel == FresnelExpansion::Schlick)
+    return ""; // the language's own fresnel()
+  PassManager pm;
+  pm.setPassOptions(passOptions);
+  if (std::string error = pm.addPipeline("fresnel-inline"); !error.empty())
+    return error;
+  std::vector<std::string> failures = pm.run(f, PassRunOptions{});
+  return failures.empty() ? "" : "the IR is invalid " + failures.front();
 }
 
 std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,

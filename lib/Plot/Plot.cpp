@@ -1,4 +1,6 @@
 #include "brdf/Plot.h"
+#include "brdf/Albedo.h"
+#include "brdf/StressSet.h"
 #include "CairoSupport.h"
 #include "brdf/OutputFile.h"
 #include <algorithm>
@@ -14,17 +16,10 @@ using namespace plot;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-double luminance(const Vec3d &c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
-
 // f_r, with the cosine divided out of an @cosine formula.
 double brdfValue(Interpreter<double> &interp, const PlotInput &in, const Vec3d &wi, const Vec3d &wo) {
-  double v = luminance(interp.evaluate(wi, wo, in.params));
+  double v = rec709Luminance(interp.evaluate(wi, wo, in.params));
   return in.function->cosineIncluded ? (wi[2] > 0 ? v / wi[2] : 0) : v;
-}
-
-Vec3d direction(double thetaDegrees, double phiDegrees) {
-  double t = thetaDegrees * kPi / 180, p = phiDegrees * kPi / 180;
-  return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
 }
 } // namespace
 
@@ -35,34 +30,24 @@ std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const Pl
     PlotCurve c;
     c.label = in.label;
     if (s.kind == PlotKind::Polar) {
-      Vec3d wi = direction(s.thetaIncidentDegrees, 180); // light from the left
+      Vec3d wi = directionAt(s.thetaIncidentDegrees, 180); // light from the left
       for (int k = -89; k <= 89; ++k) {
-        Vec3d wo = direction(std::fabs(k), k < 0 ? 180 : 0);
+        Vec3d wo = directionAt(std::fabs(k), k < 0 ? 180 : 0);
         c.x.push_back(k);
         c.y.push_back(brdfValue(interp, in, wi, wo));
       }
     } else if (s.kind == PlotKind::ThetaH) {
       for (int k = 0; k <= 89; ++k) { // theta_d = 0: I = O = H
-        Vec3d w = direction(k, 0);
+        Vec3d w = directionAt(k, 0);
         c.x.push_back(k);
         c.y.push_back(brdfValue(interp, in, w, w));
       }
     } else {
-      for (int k = 0; k <= 89; k += 1) {
-        Vec3d wi = direction(k, 0);
-        double sum = 0;
-        unsigned n = std::max(2u, s.samples);
-        // Cosine-weighted stratified samples: integral = pi * mean(f_r).
-        for (unsigned a = 0; a < n; ++a)
-          for (unsigned b = 0; b < n; ++b) {
-            double u = (a + 0.5) / n, v = (b + 0.5) / n;
-            double r = std::sqrt(u), phi = 2 * kPi * v;
-            Vec3d wo{r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - u))};
-            double f = brdfValue(interp, in, wi, wo);
-            sum += std::isfinite(f) ? f : 0;
-          }
+      // The directional albedo of brdf-check (brdf/Albedo.h), in luminance.
+      for (int k = 0; k <= 89; ++k) {
+        AlbedoEstimate est = directionalAlbedo(*in.function, interp, in.params, k, std::max(2u, s.samples));
         c.x.push_back(k);
-        c.y.push_back(kPi * sum / (double(n) * n));
+        c.y.push_back(est.defined() ? est.luminance : NAN);
       }
     }
     curves.push_back(std::move(c));
@@ -120,7 +105,7 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
   std::string title = s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
                                                         number(s.thetaIncidentDegrees) + " deg"
                       : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = 0)"
-                                                   : "Directional albedo against theta_i";
+                                                   : "Directional albedo (luminance) against theta_o";
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 15);
   text(cr, W / 2, 24, title, 0.5, 0.5);
@@ -180,7 +165,7 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, left, top, right - left, bottom - top);
     cairo_stroke(cr);
-    text(cr, (left + right) / 2, H - 20, s.kind == PlotKind::ThetaH ? "theta_h (degrees)" : "theta_i (degrees)", 0.5, 0.5);
+    text(cr, (left + right) / 2, H - 20, s.kind == PlotKind::ThetaH ? "theta_h (degrees)" : "theta_o (degrees)", 0.5, 0.5);
     cairo_save(cr);
     cairo_translate(cr, 16, (top + bottom) / 2);
     cairo_rotate(cr, -kPi / 2);
