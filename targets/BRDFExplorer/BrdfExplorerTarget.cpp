@@ -34,6 +34,13 @@ public:
     for (const char *name : kExplorerUniforms)
       emitter.reserveName(name);
     std::vector<std::string> names = emitter.assignParamNames(f);
+    // BRDF Explorer declares a bool parameter as `uniform bool` (a
+    // checkbox); the formula reads it as a number, 1 or 0.
+    std::vector<std::string> references = names;
+    for (size_t i = 0; i < f.params.size(); ++i)
+      if (f.params[i].kind == ParamKind::Bool)
+        references[i] = "float(" + names[i] + ")";
+    emitter.setParamReferences(references);
     std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
     if (options.emit == EmitKind::Reflection)
       return reflect(f, "brdf-explorer", "BRDF", names).dump(2) + "\n";
@@ -51,12 +58,16 @@ public:
                " " + formatShortest(p.defaultValue[2]) + "\n";
         continue;
       }
-      // A bool is a float 0..1 here: the formula uses it as a number, and
-      // BRDF Explorer's bool would be a GLSL bool. A parameter without a
-      // range gets a slider from min(0, default) to max(1, 2 default).
+      if (p.kind == ParamKind::Bool) {
+        // The loader reads the default with `>>` into a bool: 1 or 0.
+        out += "bool " + names[i] + " " + (p.defaultValue[0] != 0 ? "1" : "0") + "\n";
+        continue;
+      }
+      // A parameter without a range gets a slider from min(0, default) to
+      // max(1, 2 default).
       double d = p.defaultValue[0];
-      double lo = p.kind == ParamKind::Bool ? 0 : p.range ? p.range->first : std::min(0.0, d);
-      double hi = p.kind == ParamKind::Bool ? 1 : p.range ? p.range->second : std::max(1.0, 2 * d);
+      double lo = p.range ? p.range->first : std::min(0.0, d);
+      double hi = p.range ? p.range->second : std::max(1.0, 2 * d);
       out += "float " + names[i] + " " + formatShortest(lo) + " " + formatShortest(hi) + " " + formatShortest(d) + "\n";
     }
     out += "::end parameters\n\n::begin shader\n\n";

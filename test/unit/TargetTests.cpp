@@ -42,9 +42,10 @@ std::string explorerHost(const std::string &file) {
                      "uniform float exposure;\nuniform bool useNDotL;\n";
   std::smatch m;
   std::string parameters = file.substr(0, file.find("::end parameters"));
-  std::regex line(R"((float|color) (\w+) )");
+  std::regex line(R"((float|color|bool) (\w+) )");
   for (auto it = std::sregex_iterator(parameters.begin(), parameters.end(), line); it != std::sregex_iterator(); ++it)
-    host += std::string("uniform ") + ((*it)[1] == "color" ? "vec3 " : "float ") + (*it)[2].str() + ";\n";
+    host += std::string("uniform ") + ((*it)[1] == "color" ? "vec3 " : (*it)[1] == "bool" ? "bool " : "float ") +
+            (*it)[2].str() + ";\n";
   return host + shader +
          "out vec4 color;\nvoid main() { color = vec4(BRDF(vec3(0.0, 0.0, 1.0), normalize(vec3(1.0, 0.0, 1.0)), "
          "vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 1.0); }\n";
@@ -129,6 +130,22 @@ TEST_CASE("brdf-explorer: the shader section is GLSL with no '#' line", "[target
       INFO(host << r.log);
       CHECK(r.ok);
     }
+}
+
+// BRDF Explorer declares a `bool` parameter as `uniform bool` (its
+// loader's `bool NAME DEFAULT`, a checkbox): the shader must read it as a
+// number, or GLSL rejects `on * x`.
+TEST_CASE("brdf-explorer: a bool parameter is a bool uniform the shader reads as a number", "[targets][explorer]") {
+  Compiled c = compile("param on: bool = true\nparam off: bool = false\non * dot(N, I) + (off ? 1 : 0.5) * dot(N, O)\n");
+  REQUIRE(c.function);
+  std::string file = emitWith(*c.function, "brdf-explorer", EmitKind::Shader, ShaderStage::Fragment);
+  CHECK(file.find("bool on 1\n") != std::string::npos);
+  CHECK(file.find("bool off 0\n") != std::string::npos);
+  std::string host = explorerHost(file);
+  CHECK(host.find("uniform bool on;") != std::string::npos);
+  ValidationResult r = validateShader(host, ShaderLanguage::GLSL, ShaderKind::Fragment);
+  INFO(host << r.log);
+  CHECK(r.ok);
 }
 
 TEST_CASE("targets: reflection has the same content in every target", "[targets][reflection]") {

@@ -18,8 +18,9 @@ static const char *kUsage =
     "Plots the luminance of each BRDF (f_r; the cosine of an @cosine file divided out):\n"
     "  polar    in the plane of incidence, for the incident angle --theta-i (default 45)\n"
     "  theta-h  against the half-angle, with theta_d = 0 (log scale)\n"
-    "  albedo   the directional albedo against the incident angle, by stratified\n"
-    "           cosine-weighted integration over N x N samples (--samples, default 64)\n"
+    "  albedo   the directional albedo rho(O) = integral of f_r(I, O) cos theta_I over\n"
+    "           I's hemisphere, against theta_o: brdf-check's estimate, on N x N\n"
+    "           stratified cosine-weighted samples (--samples, default 64)\n"
     "--param applies to every input that has the parameter. --data writes the curves as CSV.\n";
 
 int main(int argc, char **argv) {
