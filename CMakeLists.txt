@@ -8,23 +8,45 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Every library is also linked into the shared libbrdfc and the Python
+# module, so all code is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Every tool lands in build/bin so tests, the README and the conformance
 # floor find them in one place.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+include(GNUInstallDirs)
 find_package(FLEX REQUIRED)
 find_package(BISON 3.6 REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
-include_directories(${CMAKE_SOURCE_DIR}/include)
+include_directories(${PROJECT_SOURCE_DIR}/include)
+
+# Optional components: each is built when what it needs is found, and
+# skipped with a one-line notice otherwise (never silently).
+option(BRDF_WITH_RENDER "build brdf-render (OSMesa, tinyobjloader)" ON)
+option(BRDF_WITH_PLOT "build brdf-plot and brdf-bench (cairo)" ON)
+option(BRDF_WITH_PYTHON "build the brdfc Python module (pybind11)" ON)
+include(cmake/OptionalComponents.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(targets)
+add_subdirectory(lib/API) # after targets: the facade links them
 add_subdirectory(lib/Scene) # after targets: it links them
-add_subdirectory(lib/Render)
-add_subdirectory(lib/Plot)
-add_subdirectory(lib/Bench) # after targets and Plot: it links them
+if(BRDF_HAVE_RENDER)
+  add_subdirectory(lib/Render)
+endif()
+if(BRDF_HAVE_PLOT)
+  add_subdirectory(lib/Plot)
+  add_subdirectory(lib/Bench) # after targets and Plot: it links them
+endif()
 add_subdirectory(tools)
+if(BRDF_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/Install.cmake)
 
 option(BRDF_BUILD_TESTS "Build the test suite" ON)
 if(BRDF_BUILD_TESTS)

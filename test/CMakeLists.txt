@@ -6,11 +6,32 @@ find_package(Threads REQUIRED) # glslang 12's CMake config needs it first
 find_package(glslang REQUIRED)
 include(Catch)
 
-set(LLVM_TOOLS_DIR /usr/lib/llvm-14/bin CACHE PATH "where FileCheck, not and count live")
-set(LIT ${LLVM_TOOLS_DIR}/../build/utils/lit/lit.py)
-if(NOT EXISTS ${LIT})
-  message(FATAL_ERROR "lit not found at ${LIT}: install llvm-14-tools")
+# FileCheck, not and lit: on the path, or from any installed LLVM (Debian
+# puts them under /usr/lib/llvm-N); the newest is tried first.
+file(GLOB LLVM_INSTALLS LIST_DIRECTORIES true /usr/lib/llvm-*)
+list(SORT LLVM_INSTALLS COMPARE NATURAL ORDER DESCENDING)
+set(LLVM_HINTS)
+foreach(llvm ${LLVM_INSTALLS})
+  list(APPEND LLVM_HINTS ${llvm}/bin ${llvm}/build/utils/lit)
+endforeach()
+find_program(FILECHECK_EXECUTABLE FileCheck HINTS ${LLVM_HINTS})
+find_program(LIT_EXECUTABLE NAMES lit.py lit llvm-lit HINTS ${LLVM_HINTS})
+if(NOT FILECHECK_EXECUTABLE OR NOT LIT_EXECUTABLE)
+  message(FATAL_ERROR "FileCheck or lit not found: install llvm-14-tools (or set FILECHECK_EXECUTABLE and LIT_EXECUTABLE)")
 endif()
+get_filename_component(LLVM_TOOLS_DIR ${FILECHECK_EXECUTABLE} DIRECTORY)
+set(LIT ${LIT_EXECUTABLE})
+
+# The lit site configuration: where the tools are and which optional
+# components were built (REQUIRES: render, plot, python in a test).
+set(LIT_FEATURES)
+foreach(component RENDER PLOT PYTHON)
+  if(BRDF_HAVE_${component})
+    string(TOLOWER ${component} feature)
+    list(APPEND LIT_FEATURES ${feature})
+  endif()
+endforeach()
+configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py @ONLY)
 
 # glslang through its C++ API, for every test that validates a shader.
 add_library(BRDFTestSupport STATIC support/ShaderValidation.cpp)
@@ -25,29 +46,29 @@ target_link_libraries(brdf-validate-shader PRIVATE BRDFTestSupport)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(brdf-unit-tests ${UNIT_SOURCES})
-target_include_directories(brdf-unit-tests PRIVATE ${CMAKE_SOURCE_DIR}/lib/Frontend ${CMAKE_BINARY_DIR}/lib/Frontend
-                           ${CMAKE_SOURCE_DIR}/targets/Common)
+target_include_directories(brdf-unit-tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/Frontend ${PROJECT_BINARY_DIR}/lib/Frontend
+                           ${PROJECT_SOURCE_DIR}/targets/Common)
 target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFTestSupport Catch2::Catch2)
 target_compile_definitions(brdf-unit-tests PRIVATE
-  BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BRDF_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
 foreach(suite Frontend IR Transforms Eval Targets Scene Check tools bad examples)
   add_test(NAME lit-${suite}
-    COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${CMAKE_BINARY_DIR}
-            --param llvm_tools_dir=${LLVM_TOOLS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${suite})
+    COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${suite})
 endforeach()
 
 # The C++ target's agreement test: every example's header, generated at
 # build time at -O0, -O2 and "-O3 --max-rel-error=1e-3" (level 3 here: the
 # approx pass's polynomials), compiled warning-free (-Werror) into one binary.
-file(GLOB_RECURSE CPP_AGREEMENT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.brdf)
+file(GLOB_RECURSE CPP_AGREEMENT_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.brdf)
 list(APPEND CPP_AGREEMENT_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/Targets/GLSL/Inputs/every-operation.brdf)
 set(CPP_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/cpp-generated)
 file(MAKE_DIRECTORY ${CPP_GENERATED})
 set(CPP_AGREEMENT_WRAPPERS)
 foreach(example ${CPP_AGREEMENT_EXAMPLES})
-  file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${example})
+  file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${example})
   string(REGEX REPLACE "[/.]" "_" stem ${relative})
   foreach(level 0 2 3)
     set(extra)
@@ -71,9 +92,33 @@ target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOUR
 target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval BRDFCheck Catch2::Catch2)
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
-# The renderer's agreement and golden-image tests (OSMesa, no GPU needed).
-add_executable(brdf-render-tests render/RenderTests.cpp unit/main.cpp)
-target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms Catch2::Catch2)
-target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
-catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")
+if(BRDF_HAVE_RENDER)
+  # The renderer's agreement and golden-image tests (OSMesa, no GPU needed).
+  add_executable(brdf-render-tests render/RenderTests.cpp unit/main.cpp)
+  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms Catch2::Catch2)
+  target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
+  catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")
+endif()
+add_subdirectory(api)
+
+# The Python module against the tools, and docs/python.md's example.
+if(BRDF_HAVE_PYTHON)
+  add_test(NAME python-module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_brdfc.py)
+  add_test(NAME python-doc-example
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py python
+            ${PROJECT_SOURCE_DIR}/docs/python.md 0)
+  set_tests_properties(python-module python-doc-example PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BRDF_TOOLS=${PROJECT_BINARY_DIR}/bin"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
+# The installed package: cmake --install into a temporary prefix, then the
+# consumer project of test/package with Ninja and Make (docs/cmake.md shows
+# its CMakeLists.txt, which must be the one tested).
+add_test(NAME package
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/package-test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/package-work)
+add_test(NAME cmake-doc-example
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py same
+          ${PROJECT_SOURCE_DIR}/docs/cmake.md cmake 0 ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)

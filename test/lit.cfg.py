@@ -1,6 +1,8 @@
 # lit configuration for the BRDF compiler's tests. ctest runs each folder
-# with --param build_dir=BUILD; by hand:
-#   python3 /usr/lib/llvm-14/build/utils/lit/lit.py -sv --param build_dir=build test
+# with --param build_dir=BUILD; by hand, with lit.py from LLVM:
+#   lit.py -sv --param build_dir=build test
+# Where FileCheck lives and which optional components were built come from
+# BUILD/test/lit.site.cfg.py, which CMake writes.
 import os
 import lit.formats
 
@@ -14,7 +16,13 @@ build_dir = lit_config.params.get('build_dir')
 if not build_dir:
     lit_config.fatal('run lit with --param build_dir=PATH_TO_BUILD')
 build_dir = os.path.abspath(build_dir)
-llvm_tools_dir = lit_config.params.get('llvm_tools_dir', '/usr/lib/llvm-14/bin')
+site_config = os.path.join(build_dir, 'test', 'lit.site.cfg.py')
+if not os.path.exists(site_config):
+    lit_config.fatal(f'{site_config} is missing: configure the build with CMake first')
+exec(open(site_config).read())
+llvm_tools_dir = lit_config.params.get('llvm_tools_dir', config.brdf_llvm_tools_dir)
+for feature in config.brdf_features:
+    config.available_features.add(feature)
 config.test_exec_root = os.path.join(build_dir, 'test')
 
 source_root = os.path.dirname(config.test_source_root)

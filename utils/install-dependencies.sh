@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(cmake make g++ python3 flex bison catch2 nlohmann-json3-dev
           glslang-dev glslang-tools spirv-tools llvm-14-tools clang
-          libosmesa6-dev libstb-dev libtinyobjloader-dev libcairo2-dev pkg-config)
+          libosmesa6-dev libstb-dev libtinyobjloader-dev libcairo2-dev pkg-config
+          libfmt-dev ninja-build pybind11-dev python3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -2,6 +2,7 @@
 // tool decides how to print them (file:line:col, the line, a caret).
 #pragma once
 #include "brdf/SourceBuffer.h"
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -10,12 +11,34 @@ namespace brdf {
 
 enum class Severity { Note, Warning, Error };
 
+// A suggested edit: replace the text of `range` by `replacement` (an empty
+// range inserts). Printed under the caret line, as clang prints its fix-its.
+struct FixIt {
+  SourceRange range;
+  std::string replacement;
+};
+
 struct Diagnostic {
   Severity severity = Severity::Error;
   SourceRange range;
   std::string message;
   std::vector<Diagnostic> notes; // printed after the diagnostic, in order
+  std::vector<FixIt> fixIts;
+  std::string file; // the source's display name; "" when there is none
+
+  uint32_t line() const { return range.begin.line; }
+  uint32_t column() const { return range.begin.column; }
 };
+
+// The one formatter for diagnostics, used by the tools and the public API:
+// each diagnostic clang-style ("file:line:col: error: msg", the source line
+// from `buffer` when given, a caret or a ~~~ underline, fix-its), in source
+// order, its notes after it.
+void printDiagnostics(std::ostream &os, const std::vector<Diagnostic> &diagnostics, const SourceBuffer *buffer);
+// As printDiagnostics, then "N errors generated." when there are errors:
+// exactly what a tool prints for an input that does not compile.
+std::string formatDiagnosticReport(const std::vector<Diagnostic> &diagnostics, const SourceBuffer *buffer);
+unsigned countErrors(const std::vector<Diagnostic> &diagnostics);
 
 class DiagnosticEngine {
 public:
@@ -28,6 +51,7 @@ public:
   Diagnostic &error(SourceRange range, std::string message);
   Diagnostic &warning(SourceRange range, std::string message);
   static void addNote(Diagnostic &d, SourceRange range, std::string message);
+  static void addFixIt(Diagnostic &d, SourceRange range, std::string replacement);
 
   bool hasErrors() const { return errorCount_ != 0; }
   unsigned errorCount() const { return errorCount_; }

@@ -10,9 +10,15 @@
 namespace brdf {
 
 struct LoadedModule {
-  std::unique_ptr<SourceBuffer> source;
-  std::unique_ptr<Function> function; // null when loading failed
+  std::shared_ptr<const SourceBuffer> source; // what the diagnostics point into
+  std::unique_ptr<Function> function;         // null when loading failed
+  std::vector<Diagnostic> diagnostics;        // warnings, and errors when function is null
 };
+
+// Compiles `text` (a .brdf source or .bir IR, told apart by content) that
+// diagnostics call `displayName`, and verifies it. Prints nothing. The
+// BRDF is named after the display name's stem unless the source has @name.
+LoadedModule loadModuleFromText(const std::string &displayName, std::string text);
 
 // Reads `path` ("-" is standard input), compiles or parses it, verifies it,
 // and prints every diagnostic to `errors`.

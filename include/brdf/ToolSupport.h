@@ -4,6 +4,7 @@
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
+#include "brdf/Pipeline.h"
 #include "brdf/Version.h"
 #include <string>
 #include <vector>
@@ -15,8 +16,9 @@ std::vector<OptionSpec> pipelineOptionSpecs();
 // Text for --help describing them.
 const char *pipelineOptionHelp();
 
-// Applies --bind NAME=VALUE (range-checked). Returns "" or an error.
-std::string applyBindings(const CommandLine &cl, Function &f);
+// Reads the pipeline options of a command line into `pipeline`. Returns
+// "" or an error.
+std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline);
 
 // Applies --bind, then runs the pipeline the command line asks for on `f`.
 // Returns "" or an error.

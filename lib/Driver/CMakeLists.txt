@@ -2,6 +2,8 @@
 add_library(BRDFDriver STATIC
   CommandLine.cpp
   ModuleLoader.cpp
+  Pipeline.cpp
   Specialization.cpp
+  TargetOutputs.cpp
   ToolSupport.cpp)
 target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval)

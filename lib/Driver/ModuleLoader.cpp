@@ -7,8 +7,10 @@
 
 namespace brdf {
 
+static const char *kStdinName = "<stdin>";
+
 std::string fileStem(const std::string &path) {
-  if (path == "-")
+  if (path == "-" || path == kStdinName)
     return "stdin";
   size_t slash = path.find_last_of('/');
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -16,18 +18,14 @@ std::string fileStem(const std::string &path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-LoadedModule loadModule(const std::string &path, std::ostream &errors) {
+LoadedModule loadModuleFromText(const std::string &displayName, std::string text) {
   LoadedModule m;
-  std::string text, error;
-  if (!readWholeFile(path, text, error)) {
-    errors << "error: " << error << "\n";
-    return m;
-  }
-  m.source = std::make_unique<SourceBuffer>(path == "-" ? "<stdin>" : path, std::move(text));
-  DiagnosticEngine diags(m.source.get());
-  if (looksLikeIR(m.source->text())) {
+  auto source = std::make_shared<SourceBuffer>(displayName, std::move(text));
+  m.source = source;
+  DiagnosticEngine diags(source.get());
+  if (looksLikeIR(source->text())) {
     std::vector<SourceLocation> positions;
-    m.function = parseIR(*m.source, diags, &positions);
+    m.function = parseIR(*source, diags, &positions);
     if (m.function)
       for (const VerifierError &problem : verifyFunction(*m.function)) {
         SourceRange where;
@@ -37,19 +35,31 @@ LoadedModule loadModule(const std::string &path, std::ostream &errors) {
       }
   } else {
     FrontendOptions options;
-    options.defaultName = fileStem(path);
-    m.function = compileSource(*m.source, diags, options);
+    options.defaultName = fileStem(displayName);
+    m.function = compileSource(*source, diags, options);
   }
   if (m.function && m.function->sourceFile.empty()) {
-    size_t slash = path.find_last_of('/');
-    m.function->sourceFile = path == "-" ? "<stdin>" : path.substr(slash == std::string::npos ? 0 : slash + 1);
+    size_t slash = displayName.find_last_of('/');
+    m.function->sourceFile = displayName.substr(slash == std::string::npos ? 0 : slash + 1);
   }
-  diags.print(errors);
-  if (diags.hasErrors()) {
+  if (diags.hasErrors())
     m.function.reset();
-    unsigned n = diags.errorCount();
-    errors << n << (n == 1 ? " error" : " errors") << " generated.\n";
+  m.diagnostics = diags.diagnostics();
+  return m;
+}
+
+LoadedModule loadModule(const std::string &path, std::ostream &errors) {
+  std::string text, error;
+  if (!readWholeFile(path, text, error)) {
+    Diagnostic unreadable;
+    unreadable.message = error;
+    LoadedModule m;
+    m.diagnostics.push_back(unreadable);
+    errors << formatDiagnosticReport(m.diagnostics, nullptr);
+    return m;
   }
+  LoadedModule m = loadModuleFromText(path == "-" ? kStdinName : path, std::move(text));
+  errors << formatDiagnosticReport(m.diagnostics, m.source.get());
   return m;
 }
 

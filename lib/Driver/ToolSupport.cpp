@@ -1,5 +1,6 @@
 #include "brdf/ToolSupport.h"
 #include "brdf/PassManager.h"
+#include "brdf/Pipeline.h"
 #include "brdf/Specialization.h"
 #include <charconv>
 #include <cstdlib>
@@ -48,14 +49,10 @@ const char *pipelineOptionHelp() {
          "                        --assume-finite); repeatable\n";
 }
 
-std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
-  PassManager pm;
-  PassOptions passOptions;
+std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
+  PassOptions &passOptions = pipeline.passOptions;
   passOptions.fastMath = cl.has("--fast-math");
-  // A bound parameter is usually a lobe switched off (ks = 0): its product
-  // with the lobe must fold even where the lobe could be inf at a
-  // degenerate direction (docs/scenes.md).
-  passOptions.assumeFinite = cl.has("--assume-finite") || cl.has("--bind");
+  passOptions.assumeFinite = cl.has("--assume-finite");
   passOptions.guard = !cl.has("--no-guard");
   std::string precision = cl.value("--precision").value_or("float");
   if (precision == "fp16")
@@ -69,11 +66,6 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
       return "--max-rel-error wants a number between 0 and 1, such as 1e-3, not '" + *e + "'";
     passOptions.maxRelativeError = value;
   }
-  std::vector<Remark> remarks;
-  if (cl.has("--remarks"))
-    passOptions.remarks = &remarks;
-  if (std::string error = applyBindings(cl, f); !error.empty())
-    return error;
   std::string fresnel = cl.value("--fresnel").value_or("schlick");
   if (fresnel == "exact")
     passOptions.fresnel = FresnelExpansion::Exact;
@@ -81,28 +73,35 @@ std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
     passOptions.fresnel = FresnelExpansion::SphericalGaussian;
   else if (fresnel != "schlick")
     return "unknown --fresnel kind '" + fresnel + "'; use schlick, exact or sg";
-  pm.setPassOptions(passOptions);
   if (auto level = cl.value("-O")) {
     if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
       return "unknown optimisation level '-O" + *level + "'; use -O0, -O1, -O2 or -O3";
-    pm.addOptimizationLevel(unsigned((*level)[0] - '0'));
+    pipeline.level = unsigned((*level)[0] - '0');
   }
   for (const char *name : {"-passes", "--passes"})
-    for (const std::string &pipeline : cl.values(name))
-      if (std::string error = pm.addPipeline(pipeline); !error.empty())
-        return error;
-  PassRunOptions options;
+    for (const std::string &passes : cl.values(name))
+      pipeline.passes.push_back(passes);
+  pipeline.bindings = cl.values("--bind");
+  PassRunOptions &options = pipeline.runOptions;
   options.printAfterAll = cl.has("--print-after-all");
   options.verifyEach = cl.has("--verify-each");
   options.stats = cl.has("--stats");
   options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
-  std::vector<std::string> failures = pm.run(f, options);
+  return "";
+}
+
+std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
+  Pipeline pipeline;
+  if (std::string error = pipelineFromCommandLine(cl, pipeline); !error.empty())
+    return error;
+  std::vector<Remark> remarks;
+  if (cl.has("--remarks"))
+    pipeline.passOptions.remarks = &remarks;
+  std::string error = runPipeline(f, pipeline);
   for (const Remark &remark : remarks)
     std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
-  if (!failures.empty())
-    return "the IR is invalid " + failures.front();
-  return "";
+  return error;
 }
 
 std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
@@ -113,21 +112,6 @@ std::string applyParamOverrides(const Function &f, const std::vector<std::string
       return "--param: " + error;
     values[binding.index] = binding.value;
   }
-  return "";
-}
-
-std::string applyBindings(const CommandLine &cl, Function &f) {
-  std::vector<ParameterBinding> bindings;
-  for (const std::string &a : cl.values("--bind")) {
-    ParameterBinding binding;
-    std::string error = parseParameterAssignment(f, a, binding);
-    if (error.empty())
-      error = checkParameterRange(f, binding);
-    if (!error.empty())
-      return "--bind: " + error;
-    bindings.push_back(binding);
-  }
-  bindParameters(f, bindings);
   return "";
 }
 

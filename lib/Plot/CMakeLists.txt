@@ -1,5 +1,4 @@
-# BRDF plots, drawn with cairo (SVG and PNG from the same drawing code).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# BRDF plots, drawn with cairo (SVG and PNG from the same drawing code;
+# found in cmake/OptionalComponents.cmake).
 add_library(BRDFPlot STATIC Plot.cpp ParetoPlot.cpp)
 target_link_libraries(BRDFPlot PUBLIC BRDFEval BRDFSupport PkgConfig::CAIRO)

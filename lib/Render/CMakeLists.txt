@@ -1,8 +1,5 @@
 # The renderer: OSMesa for OpenGL without a GPU or display, tinyobjloader
-# for OBJ meshes, stb_image_write for PNG.
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-find_library(TINYOBJLOADER_LIBRARY tinyobjloader REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# for OBJ meshes, stb_image_write for PNG (found in cmake/OptionalComponents.cmake).
 add_library(BRDFRender STATIC Camera.cpp CpuRenderer.cpp GlRenderer.cpp Image.cpp Mesh.cpp)
 target_link_libraries(BRDFRender PUBLIC BRDFEval BRDFTargets BRDFSupport ${OSMESA_LIBRARY} ${TINYOBJLOADER_LIBRARY}
                       nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include "brdf/Specialization.h"
 #include "brdf/Spelling.h"
 #include "brdf/Target.h"
+#include "brdf/TargetOutputs.h"
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -22,31 +23,8 @@ struct TargetChoice {
   std::string target, profile, spelling; // spelling as the scene wrote it
 };
 
-struct Output {
-  std::string suffix;
-  TargetOptions options;
-};
-
 // The files one target writes for one material, by suffix.
-std::vector<Output> outputsFor(const TargetChoice &t) {
-  auto with = [&](EmitKind kind, ShaderStage stage) {
-    TargetOptions o;
-    o.emit = kind;
-    o.stage = stage;
-    o.profile = t.profile;
-    return o;
-  };
-  std::string p = t.profile.empty() ? "" : "." + t.profile;
-  if (t.target == "glsl")
-    return {{p + ".frag", with(EmitKind::Shader, ShaderStage::Fragment)},
-            {p + ".vert", with(EmitKind::Shader, ShaderStage::Vertex)}};
-  if (t.target == "hlsl")
-    return {{".ps.hlsl", with(EmitKind::Shader, ShaderStage::Fragment)},
-            {".vs.hlsl", with(EmitKind::Shader, ShaderStage::Vertex)}};
-  if (t.target == "cpp")
-    return {{".h", with(EmitKind::Shader, ShaderStage::Fragment)}};
-  return {{"." + t.target, with(EmitKind::Shader, ShaderStage::Fragment)}};
-}
+std::vector<TargetOutput> outputsFor(const TargetChoice &t) { return targetOutputs(t.target, t.profile); }
 
 unsigned varyingCount(const Function &f) {
   ShaderInterface s = ShaderInterface::forFunction(f);
@@ -386,7 +364,7 @@ private:
     f.name = name; // names the C++ namespace and the shader function after the material
     for (const TargetChoice &t : targets) {
       auto target = createTarget(t.target);
-      for (const Output &o : outputsFor(t)) {
+      for (const TargetOutput &o : outputsFor(t)) {
         std::string error;
         std::string text = target->emit(f, o.options, error);
         if (!error.empty()) {
@@ -404,7 +382,7 @@ private:
     Json files = Json::object();
     for (const TargetChoice &t : targets) {
       Json list = Json::array();
-      for (const Output &o : outputsFor(t))
+      for (const TargetOutput &o : outputsFor(t))
         list.push_back(stem + o.suffix);
       files[t.spelling] = list;
     }

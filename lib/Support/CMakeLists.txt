@@ -5,4 +5,4 @@ add_library(BRDFSupport STATIC
   OutputFile.cpp
   SourceBuffer.cpp
   Spelling.cpp)
-target_include_directories(BRDFSupport PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(BRDFSupport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

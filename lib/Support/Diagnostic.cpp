@@ -8,7 +8,13 @@
 namespace brdf {
 
 Diagnostic &DiagnosticEngine::add(Severity s, SourceRange range, std::string message) {
-  diagnostics_.push_back(Diagnostic{s, range, std::move(message), {}});
+  Diagnostic d;
+  d.severity = s;
+  d.range = range;
+  d.message = std::move(message);
+  if (buffer_)
+    d.file = buffer_->name();
+  diagnostics_.push_back(std::move(d));
   if (s == Severity::Error)
     ++errorCount_;
   else if (s == Severity::Warning)
@@ -25,7 +31,16 @@ Diagnostic &DiagnosticEngine::warning(SourceRange range, std::string message) {
 }
 
 void DiagnosticEngine::addNote(Diagnostic &d, SourceRange range, std::string message) {
-  d.notes.push_back(Diagnostic{Severity::Note, range, std::move(message), {}});
+  Diagnostic note;
+  note.severity = Severity::Note;
+  note.range = range;
+  note.message = std::move(message);
+  note.file = d.file;
+  d.notes.push_back(std::move(note));
+}
+
+void DiagnosticEngine::addFixIt(Diagnostic &d, SourceRange range, std::string replacement) {
+  d.fixIts.push_back(FixIt{range, std::move(replacement)});
 }
 
 static const char *severityName(Severity s) {
@@ -48,12 +63,29 @@ static std::string printable(std::string_view line) {
   return out;
 }
 
+// Spaces up to column `col` of `line`, keeping its tabs so that what is
+// printed under the line lines up whatever the tab width.
+static std::string indentTo(std::string_view line, uint32_t col) {
+  std::string indent;
+  for (uint32_t c = 1; c < col; ++c)
+    indent += (c - 1 < line.size() && line[c - 1] == '\t') ? '\t' : ' ';
+  return indent;
+}
+
 static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d, bool echo = true) {
-  if (buffer)
-    os << buffer->name() << ':';
-  if (d.range.begin.valid())
+  // A diagnostic about another file (or none) is not echoed from this buffer.
+  if (buffer && !d.file.empty() && d.file != buffer->name())
+    buffer = nullptr;
+  bool placed = false;
+  if (!d.file.empty() || buffer) {
+    os << (d.file.empty() ? buffer->name() : d.file) << ':';
+    placed = true;
+  }
+  if (d.range.begin.valid()) {
     os << d.range.begin.line << ':' << d.range.begin.column << ':';
-  os << ' ' << severityName(d.severity) << ": " << d.message << '\n';
+    placed = true;
+  }
+  os << (placed ? " " : "") << severityName(d.severity) << ": " << d.message << '\n';
   if (!buffer || !d.range.begin.valid() || !echo)
     return;
   std::string_view line = buffer->lineText(d.range.begin.line);
@@ -66,19 +98,26 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
   uint32_t col = d.range.begin.column;
   uint32_t endCol = d.range.end.line == d.range.begin.line ? d.range.end.column
                                                            : uint32_t(line.size()) + 1;
-  std::string marker;
-  for (uint32_t c = 1; c < col; ++c)
-    marker += (c - 1 < line.size() && line[c - 1] == '\t') ? '\t' : ' ';
-  marker += '^';
+  std::string marker = indentTo(line, col) + '^';
   for (uint32_t c = col + 1; c < endCol && c <= line.size(); ++c)
     marker += '~';
   os << marker << '\n';
+  for (const FixIt &fix : d.fixIts)
+    if (fix.range.begin.line == d.range.begin.line)
+      os << indentTo(line, fix.range.begin.column) << printable(fix.replacement) << '\n';
 }
 
-void DiagnosticEngine::print(std::ostream &os) const {
+unsigned countErrors(const std::vector<Diagnostic> &diagnostics) {
+  unsigned n = 0;
+  for (const Diagnostic &d : diagnostics)
+    n += d.severity == Severity::Error;
+  return n;
+}
+
+void printDiagnostics(std::ostream &os, const std::vector<Diagnostic> &diagnostics, const SourceBuffer *buffer) {
   // In source order, whichever stage found them; those without a place last.
   std::vector<const Diagnostic *> ordered;
-  for (const Diagnostic &d : diagnostics_)
+  for (const Diagnostic &d : diagnostics)
     ordered.push_back(&d);
   std::stable_sort(ordered.begin(), ordered.end(), [](const Diagnostic *a, const Diagnostic *b) {
     auto key = [](const Diagnostic *d) {
@@ -88,12 +127,27 @@ void DiagnosticEngine::print(std::ostream &os) const {
   });
   for (const Diagnostic *p : ordered) {
     const Diagnostic &d = *p;
-    printOne(os, buffer_, d);
+    printOne(os, buffer, d);
     // A note about the same place as its diagnostic needs no second caret.
     for (const Diagnostic &n : d.notes)
-      printOne(os, buffer_, n, !(n.range.begin == d.range.begin));
+      printOne(os, buffer, n, !(n.range.begin == d.range.begin));
   }
 }
+
+std::string formatDiagnosticReport(const std::vector<Diagnostic> &diagnostics, const SourceBuffer *buffer) {
+  std::ostringstream os;
+  printDiagnostics(os, diagnostics, buffer);
+  // Only a located diagnostic is counted: a file that cannot be read is one
+  // line, as it always was.
+  unsigned errors = countErrors(diagnostics);
+  bool located = std::any_of(diagnostics.begin(), diagnostics.end(),
+                             [](const Diagnostic &d) { return d.range.begin.valid() || !d.file.empty(); });
+  if (errors && located)
+    os << errors << (errors == 1 ? " error" : " errors") << " generated.\n";
+  return os.str();
+}
+
+void DiagnosticEngine::print(std::ostream &os) const { printDiagnostics(os, diagnostics_, buffer_); }
 
 std::string DiagnosticEngine::str() const {
   std::ostringstream os;

@@ -7,5 +7,5 @@ add_library(BRDFTargetCommon STATIC
   Reflection.cpp
   ShaderInterface.cpp
   TargetSupport.cpp)
-target_include_directories(BRDFTargetCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(BRDFTargetCommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR nlohmann_json::nlohmann_json)

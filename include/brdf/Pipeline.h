@@ -1,0 +1,29 @@
+// A pass pipeline as data: what -O, -passes, --bind and the pass options
+// of a tool ask for, and what the library's Compiler::optimize takes.
+#pragma once
+#include "brdf/Function.h"
+#include "brdf/PassManager.h"
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+struct Pipeline {
+  std::optional<unsigned> level;     // -O0..-O3, run first
+  std::vector<std::string> passes;   // each "a,b,c", run after the level's passes
+  PassOptions passOptions;           // --fresnel, --fast-math, --no-guard, --precision, ...
+  // "NAME=VALUE" or "NAME=r,g,b": parameters made constants before any pass
+  // (specialisation); binding any implies passOptions.assumeFinite.
+  std::vector<std::string> bindings;
+  PassRunOptions runOptions;         // --print-after-all, --verify-each, ...
+};
+
+// Binds, then runs the passes on `f`. Returns "" or an error; on an error
+// `f` may be partly transformed.
+std::string runPipeline(Function &f, const Pipeline &pipeline);
+
+// Applies "NAME=VALUE" bindings (range-checked). Returns "" or an error.
+std::string applyBindings(const std::vector<std::string> &assignments, Function &f);
+
+} // namespace brdf

@@ -1,0 +1,111 @@
+// brdfc::Compiler, the library's entry point: compile a BRDF from memory
+// or a file, optimise it, emit it for any registered target, evaluate it
+// with the reference interpreter and reflect its interface. A Compiler
+// holds no mutable state: use one per thread, or share one between threads
+// (every member is const). Errors are returned as Diagnostics, never thrown.
+#pragma once
+#include "brdf/Pipeline.h"
+#include "brdf/Target.h"
+#include "brdfc/Diagnostics.h"
+#include "brdfc/Module.h"
+#include "brdfc/Reflection.h"
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace brdfc {
+
+// The options of brdf-emit (--emit, --stage, --profile, and whatever the
+// targets grow), passed through to the target unchanged.
+using EmitOptions = brdf::TargetOptions;
+using brdf::EmitKind;
+using brdf::ShaderStage;
+// -O level, -passes lists, pass options, --bind: what brdf-opt takes.
+using Pipeline = brdf::Pipeline;
+using brdf::PassOptions;
+
+// A value, or the diagnostics that say why there is none. Warnings come
+// with a value too.
+template <class T> struct Result {
+  std::optional<T> value;
+  Diagnostics diagnostics;
+
+  explicit operator bool() const { return value.has_value(); }
+  T &operator*() & { return *value; }
+  const T &operator*() const & { return *value; }
+  // By value from a temporary, so `for (auto &o : *compiler.emitAll(...))`
+  // iterates a live vector, not one destroyed with the Result.
+  T operator*() && { return std::move(*value); }
+  T *operator->() { return &*value; }
+  const T *operator->() const { return &*value; }
+};
+
+// One generated file: a name (the BRDF's name and the target's suffix,
+// "ggx.frag") and its contents.
+struct Output {
+  std::string name;
+  std::string text;
+};
+
+struct RegistryEntry {
+  std::string name;
+  std::string description;
+};
+
+// "-O2" (a level) or "constfold,cse,dce" (a pass list) as a Pipeline; the
+// pass names are checked when it runs.
+Result<Pipeline> parsePipeline(std::string_view levelOrPasses);
+
+class Compiler {
+public:
+  Compiler();
+  ~Compiler();
+  Compiler(Compiler &&) noexcept;
+  Compiler &operator=(Compiler &&) noexcept;
+
+  // A .brdf source or textual IR (.bir), told apart by content.
+  // `displayName` is what diagnostics call it; its stem names the BRDF
+  // unless the source has @name.
+  Result<Module> compile(std::string_view source, std::string_view displayName = "<memory>") const;
+  // Reads `path` and compiles it; a file that cannot be read is an error.
+  Result<Module> compileFile(const std::string &path) const;
+
+  // Runs a pipeline on `module` in place. The returned diagnostics hold an
+  // error when a pass name, option or binding is wrong.
+  Diagnostics optimize(Module &module, const Pipeline &pipeline) const;
+  // "-O2", "-O0", ... or a pass list "constfold,cse,dce".
+  Diagnostics optimize(Module &module, std::string_view levelOrPasses) const;
+
+  // The text brdf-emit writes for `target` with these options.
+  Result<std::string> emit(const Module &module, std::string_view target, const EmitOptions &options = {}) const;
+  // Every file the target writes for a BRDF (GLSL: .frag and .vert; HLSL:
+  // .ps.hlsl and .vs.hlsl; C++: .h), with `options` for everything but the
+  // emit kind and the stage.
+  Result<std::vector<Output>> emitAll(const Module &module, std::string_view target,
+                                      const EmitOptions &options = {}) const;
+
+  // The target's reflection, as data.
+  Result<Reflection> reflect(const Module &module, std::string_view target = "glsl",
+                             const EmitOptions &options = {}) const;
+
+  // The reference interpreter (double precision) at `wi.size() / 3` pairs of
+  // directions (xyz triples in the local frame, N = +z); returns r, g, b per
+  // pair. `parameters` are brdf-eval's --param assignments: "ks=0.5",
+  // "albedo=1,0.5,0"; the others take their defaults.
+  Result<std::vector<double>> evaluate(const Module &module, std::span<const double> wi, std::span<const double> wo,
+                                       const std::vector<std::string> &parameters = {}) const;
+
+  // The registered targets and passes.
+  std::vector<RegistryEntry> targets() const;
+  std::vector<RegistryEntry> passes() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace brdfc

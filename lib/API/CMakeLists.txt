@@ -1,0 +1,19 @@
+# The public API (include/brdfc/): a facade over the libraries above, built
+# static (libbrdfc.a, with the internal archives it needs) and shared
+# (libbrdfc.so, self-contained).
+set(BRDFC_API_SOURCES Compiler.cpp Diagnostics.cpp Module.cpp)
+set(BRDFC_API_LIBRARIES BRDFDriver BRDFTargets)
+
+add_library(brdfc STATIC ${BRDFC_API_SOURCES})
+target_link_libraries(brdfc PUBLIC ${BRDFC_API_LIBRARIES})
+
+add_library(brdfc_shared SHARED ${BRDFC_API_SOURCES})
+target_link_libraries(brdfc_shared PRIVATE ${BRDFC_API_LIBRARIES})
+set_target_properties(brdfc_shared PROPERTIES OUTPUT_NAME brdfc
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+foreach(library brdfc brdfc_shared)
+  target_include_directories(${library} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${library} PUBLIC cxx_std_20)
+endforeach()

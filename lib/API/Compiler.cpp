@@ -1,0 +1,196 @@
+#include "brdfc/Compiler.h"
+#include "brdf/Interpreter.h"
+#include "brdf/ModuleLoader.h"
+#include "brdf/OutputFile.h"
+#include "brdf/Pass.h"
+#include "brdf/TargetOutputs.h"
+#include "brdf/ToolSupport.h"
+#include <nlohmann/json.hpp>
+
+namespace brdfc {
+
+// The targets, created once: Target::emit is const, so every thread may
+// use them at once.
+struct Compiler::Impl {
+  std::vector<std::pair<std::string, std::unique_ptr<brdf::Target>>> targets;
+
+  const brdf::Target *find(std::string_view name) const {
+    for (const auto &[n, t] : targets)
+      if (n == name)
+        return t.get();
+    return nullptr;
+  }
+};
+
+Compiler::Compiler() : impl_(std::make_unique<Impl>()) {
+  for (const brdf::TargetInfo &info : brdf::registeredTargets())
+    impl_->targets.emplace_back(std::string(info.name), info.create());
+}
+Compiler::~Compiler() = default;
+Compiler::Compiler(Compiler &&) noexcept = default;
+Compiler &Compiler::operator=(Compiler &&) noexcept = default;
+
+template <class T> static Result<T> failure(std::string message) {
+  Result<T> r;
+  r.diagnostics.addError(std::move(message));
+  return r;
+}
+
+Result<Module> Compiler::compile(std::string_view source, std::string_view displayName) const {
+  brdf::LoadedModule loaded = brdf::loadModuleFromText(std::string(displayName), std::string(source));
+  Result<Module> r;
+  r.diagnostics = Diagnostics(std::move(loaded.diagnostics), loaded.source);
+  if (loaded.function)
+    r.value.emplace(std::move(loaded.function), std::move(loaded.source));
+  return r;
+}
+
+Result<Module> Compiler::compileFile(const std::string &path) const {
+  std::string text, error;
+  if (!brdf::readWholeFile(path, text, error))
+    return failure<Module>(error);
+  return compile(text, path == "-" ? "<stdin>" : path);
+}
+
+Diagnostics Compiler::optimize(Module &module, const Pipeline &pipeline) const {
+  Diagnostics d({}, module.source());
+  if (std::string error = brdf::runPipeline(module.function(), pipeline); !error.empty())
+    d.addError(std::move(error));
+  return d;
+}
+
+Result<Pipeline> parsePipeline(std::string_view levelOrPasses) {
+  Pipeline pipeline;
+  if (levelOrPasses.substr(0, 2) == "-O") {
+    std::string_view level = levelOrPasses.substr(2);
+    if (level.size() != 1 || level[0] < '0' || level[0] > '3')
+      return failure<Pipeline>("unknown optimisation level '" + std::string(levelOrPasses) +
+                               "'; use -O0, -O1, -O2 or -O3");
+    pipeline.level = unsigned(level[0] - '0');
+  } else {
+    pipeline.passes.emplace_back(levelOrPasses);
+  }
+  return {pipeline, {}};
+}
+
+Diagnostics Compiler::optimize(Module &module, std::string_view levelOrPasses) const {
+  Result<Pipeline> pipeline = parsePipeline(levelOrPasses);
+  return pipeline ? optimize(module, *pipeline) : pipeline.diagnostics;
+}
+
+Result<std::string> Compiler::emit(const Module &module, std::string_view target, const EmitOptions &options) const {
+  const brdf::Target *t = impl_->find(target);
+  if (!t)
+    return failure<std::string>("unknown target '" + std::string(target) + "'; the targets are: " +
+                                brdf::knownTargetList());
+  std::string error;
+  std::string text = t->emit(module.function(), options, error);
+  if (!error.empty())
+    return failure<std::string>(std::move(error));
+  Result<std::string> r;
+  r.value = std::move(text);
+  return r;
+}
+
+Result<std::vector<Output>> Compiler::emitAll(const Module &module, std::string_view target,
+                                              const EmitOptions &options) const {
+  Result<std::vector<Output>> r;
+  r.value.emplace();
+  for (const brdf::TargetOutput &o : brdf::targetOutputs(target, options.profile)) {
+    EmitOptions each = options;
+    each.emit = o.options.emit;
+    each.stage = o.options.stage;
+    Result<std::string> text = emit(module, target, each);
+    if (!text)
+      return {std::nullopt, text.diagnostics};
+    r.value->push_back({module.name() + o.suffix, std::move(*text)});
+  }
+  return r;
+}
+
+static ParamKind kindNamed(const std::string &name) {
+  if (name == "color")
+    return ParamKind::Color;
+  if (name == "bool")
+    return ParamKind::Bool;
+  return ParamKind::Float;
+}
+
+// The target's reflection JSON is the one description of names in its
+// code (a prefix, a keyword moved aside): read it rather than recompute.
+static Reflection reflectionFromJson(std::string text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  Reflection r;
+  r.name = j.at("name").get<std::string>();
+  r.target = j.at("target").get<std::string>();
+  r.function = j.at("function").get<std::string>();
+  r.cosineIncluded = j.at("cosine_included").get<bool>();
+  for (const nlohmann::json &p : j.at("parameters")) {
+    ParameterReflection q;
+    q.name = p.at("name").get<std::string>();
+    q.uniform = p.at("uniform").get<std::string>();
+    q.kind = kindNamed(p.at("type").get<std::string>());
+    const nlohmann::json &d = p.at("default");
+    if (d.is_array())
+      for (size_t k = 0; k < 3; ++k)
+        q.defaultValue[k] = d.at(k).get<double>();
+    else
+      q.defaultValue[0] = d.is_boolean() ? double(d.get<bool>()) : d.get<double>();
+    if (!p.at("range").is_null())
+      q.range = std::make_pair(p["range"].at(0).get<double>(), p["range"].at(1).get<double>());
+    q.implicit = p.at("implicit").get<bool>();
+    r.parameters.push_back(std::move(q));
+  }
+  for (const nlohmann::json &b : j.at("builtins"))
+    r.builtins.push_back(b.get<std::string>());
+  r.json = std::move(text);
+  return r;
+}
+
+Result<Reflection> Compiler::reflect(const Module &module, std::string_view target, const EmitOptions &options) const {
+  EmitOptions reflection = options;
+  reflection.emit = EmitKind::Reflection;
+  Result<std::string> text = emit(module, target, reflection);
+  if (!text)
+    return {std::nullopt, text.diagnostics};
+  Result<Reflection> r;
+  r.value = reflectionFromJson(std::move(*text));
+  return r;
+}
+
+Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<const double> wi,
+                                               std::span<const double> wo,
+                                               const std::vector<std::string> &parameters) const {
+  if (wi.size() != wo.size() || wi.size() % 3 != 0)
+    return failure<std::vector<double>>("evaluate wants as many incident as outgoing directions, each three numbers; got " +
+                                        std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
+  const brdf::Function &f = module.function();
+  std::vector<brdf::Vec3d> values = brdf::defaultParamValues(f);
+  if (std::string error = brdf::applyParamOverrides(f, parameters, values); !error.empty())
+    return failure<std::vector<double>>(std::move(error));
+  brdf::Interpreter<double> interpreter(f);
+  Result<std::vector<double>> r;
+  r.value.emplace();
+  r.value->reserve(wi.size());
+  for (size_t i = 0; i < wi.size(); i += 3) {
+    brdf::Vec3d rgb = interpreter.evaluate({wi[i], wi[i + 1], wi[i + 2]}, {wo[i], wo[i + 1], wo[i + 2]}, values);
+    r.value->insert(r.value->end(), rgb.begin(), rgb.end());
+  }
+  return r;
+}
+
+std::vector<RegistryEntry> Compiler::targets() const {
+  std::vector<RegistryEntry> list;
+  for (const brdf::TargetInfo &info : brdf::registeredTargets())
+    list.push_back({std::string(info.name), std::string(info.description)});
+  return list;
+}
+
+std::vector<RegistryEntry> Compiler::passes() const {
+  std::vector<RegistryEntry> list;
+  for (const brdf::PassInfo &info : brdf::registeredPasses())
+    list.push_back({std::string(info.name), std::string(info.description)});
+  return list;
+}
+
+} // namespace brdfc

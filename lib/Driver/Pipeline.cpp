@@ -1,0 +1,45 @@
+#include "brdf/Pipeline.h"
+#include "brdf/Specialization.h"
+
+namespace brdf {
+
+std::string applyBindings(const std::vector<std::string> &assignments, Function &f) {
+  std::vector<ParameterBinding> bindings;
+  for (const std::string &a : assignments) {
+    ParameterBinding binding;
+    std::string error = parseParameterAssignment(f, a, binding);
+    if (error.empty())
+      error = checkParameterRange(f, binding);
+    if (!error.empty())
+      return "--bind: " + error;
+    bindings.push_back(binding);
+  }
+  bindParameters(f, bindings);
+  return "";
+}
+
+std::string runPipeline(Function &f, const Pipeline &pipeline) {
+  PassOptions passOptions = pipeline.passOptions;
+  // A bound parameter is usually a lobe switched off (ks = 0): its product
+  // with the lobe must fold even where the lobe could be inf at a
+  // degenerate direction (docs/scenes.md).
+  if (!pipeline.bindings.empty())
+    passOptions.assumeFinite = true;
+  if (pipeline.level && *pipeline.level > 3)
+    return "unknown optimisation level '-O" + std::to_string(*pipeline.level) + "'; use -O0, -O1, -O2 or -O3";
+  PassManager pm;
+  pm.setPassOptions(passOptions);
+  if (pipeline.level)
+    pm.addOptimizationLevel(*pipeline.level);
+  for (const std::string &passes : pipeline.passes)
+    if (std::string error = pm.addPipeline(passes); !error.empty())
+      return error;
+  if (std::string error = applyBindings(pipeline.bindings, f); !error.empty())
+    return error;
+  std::vector<std::string> failures = pm.run(f, pipeline.runOptions);
+  if (!failures.empty())
+    return "the IR is invalid " + failures.front();
+  return "";
+}
+
+} // namespace brdf

@@ -1,0 +1,25 @@
+#include "brdf/TargetOutputs.h"
+
+namespace brdf {
+
+std::vector<TargetOutput> targetOutputs(std::string_view target, const std::string &profile) {
+  auto with = [&](EmitKind kind, ShaderStage stage) {
+    TargetOptions o;
+    o.emit = kind;
+    o.stage = stage;
+    o.profile = profile;
+    return o;
+  };
+  std::string p = profile.empty() ? "" : "." + profile;
+  if (target == "glsl")
+    return {{p + ".frag", with(EmitKind::Shader, ShaderStage::Fragment)},
+            {p + ".vert", with(EmitKind::Shader, ShaderStage::Vertex)}};
+  if (target == "hlsl")
+    return {{".ps.hlsl", with(EmitKind::Shader, ShaderStage::Fragment)},
+            {".vs.hlsl", with(EmitKind::Shader, ShaderStage::Vertex)}};
+  if (target == "cpp")
+    return {{".h", with(EmitKind::Shader, ShaderStage::Fragment)}};
+  return {{"." + std::string(target), with(EmitKind::Shader, ShaderStage::Fragment)}};
+}
+
+} // namespace brdf

@@ -1,0 +1,243 @@
+// The `brdfc` Python module: the public API (include/brdfc) for Python,
+// with errors raised as brdfc.Error carrying the diagnostics as data.
+#include "brdfc/Compiler.h"
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+using namespace brdfc;
+
+namespace {
+
+// A compiled BRDF with the warnings it compiled with.
+struct PyModule {
+  Module module;
+  Diagnostics diagnostics;
+};
+
+// Thrown inside the bindings, raised in Python as brdfc.Error.
+struct DiagnosticsError {
+  Diagnostics diagnostics;
+};
+
+const char *severityName(Severity s) {
+  switch (s) {
+  case Severity::Note: return "note";
+  case Severity::Warning: return "warning";
+  case Severity::Error: return "error";
+  }
+  return "error";
+}
+
+template <class T> T valueOrRaise(Result<T> r) {
+  if (!r)
+    throw DiagnosticsError{std::move(r.diagnostics)};
+  return std::move(*r.value);
+}
+
+void raiseOnError(Diagnostics d) {
+  if (d.hasErrors())
+    throw DiagnosticsError{std::move(d)};
+}
+
+EmitOptions emitOptions(const std::string &emit, const std::string &stage, const std::string &profile) {
+  EmitOptions o;
+  if (emit == "function")
+    o.emit = EmitKind::Function;
+  else if (emit == "reflection")
+    o.emit = EmitKind::Reflection;
+  else if (emit != "shader")
+    throw py::value_error("unknown emit kind '" + emit + "'; use shader, function or reflection");
+  if (stage == "vertex")
+    o.stage = ShaderStage::Vertex;
+  else if (stage != "fragment")
+    throw py::value_error("unknown stage '" + stage + "'; use fragment or vertex");
+  o.profile = profile;
+  return o;
+}
+
+// {"ks": 0.5, "kd": (1, 0.5, 0)} as brdf-eval's --param / brdf-opt's --bind
+// assignments; repr() keeps every float exactly.
+std::vector<std::string> assignments(const py::dict &values) {
+  std::vector<std::string> out;
+  for (auto [key, value] : values) {
+    std::string text = py::str(key).cast<std::string>() + "=";
+    if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
+      std::string sep;
+      for (py::handle component : value.cast<py::sequence>()) {
+        text += sep + py::repr(py::float_(component.cast<double>())).cast<std::string>();
+        sep = ",";
+      }
+    } else {
+      text += py::repr(py::float_(value.cast<double>())).cast<std::string>();
+    }
+    out.push_back(text);
+  }
+  return out;
+}
+
+std::vector<double> flatten(const std::vector<std::array<double, 3>> &directions) {
+  std::vector<double> flat;
+  flat.reserve(3 * directions.size());
+  for (const auto &d : directions)
+    flat.insert(flat.end(), d.begin(), d.end());
+  return flat;
+}
+
+py::handle errorType;
+
+} // namespace
+
+PYBIND11_MODULE(brdfc, m) {
+  m.doc() = "brdfc: compile analytic BRDFs to GLSL, HLSL and C++, optimise and evaluate them";
+  m.attr("__version__") = BRDFC_VERSION;
+
+  py::class_<FixIt>(m, "FixIt")
+      .def_property_readonly("line", [](const FixIt &f) { return f.range.begin.line; })
+      .def_property_readonly("column", [](const FixIt &f) { return f.range.begin.column; })
+      .def_property_readonly("end_line", [](const FixIt &f) { return f.range.end.line; })
+      .def_property_readonly("end_column", [](const FixIt &f) { return f.range.end.column; })
+      .def_readonly("replacement", &FixIt::replacement);
+
+  py::class_<Diagnostic>(m, "Diagnostic")
+      .def_property_readonly("severity", [](const Diagnostic &d) { return severityName(d.severity); })
+      .def_readonly("file", &Diagnostic::file)
+      .def_property_readonly("line", &Diagnostic::line)
+      .def_property_readonly("column", &Diagnostic::column)
+      .def_property_readonly("end_line", [](const Diagnostic &d) { return d.range.end.line; })
+      .def_property_readonly("end_column", [](const Diagnostic &d) { return d.range.end.column; })
+      .def_readonly("message", &Diagnostic::message)
+      .def_readonly("notes", &Diagnostic::notes)
+      .def_readonly("fixits", &Diagnostic::fixIts)
+      .def("__repr__", [](const Diagnostic &d) {
+        return "<Diagnostic " + d.file + ":" + std::to_string(d.line()) + ":" + std::to_string(d.column()) + " " +
+               severityName(d.severity) + ": " + d.message + ">";
+      });
+
+  py::class_<ParameterReflection>(m, "Parameter")
+      .def_readonly("name", &ParameterReflection::name)
+      .def_readonly("uniform", &ParameterReflection::uniform)
+      .def_property_readonly("type",
+                             [](const ParameterReflection &p) {
+                               return p.kind == ParamKind::Color ? "color" : p.kind == ParamKind::Bool ? "bool" : "float";
+                             })
+      .def_property_readonly("default",
+                             [](const ParameterReflection &p) -> py::object {
+                               if (p.kind == ParamKind::Color)
+                                 return py::make_tuple(p.defaultValue[0], p.defaultValue[1], p.defaultValue[2]);
+                               if (p.kind == ParamKind::Bool)
+                                 return py::bool_(p.defaultValue[0] != 0);
+                               return py::float_(p.defaultValue[0]);
+                             })
+      .def_readonly("range", &ParameterReflection::range)
+      .def_readonly("implicit", &ParameterReflection::implicit);
+
+  py::class_<Reflection>(m, "Reflection")
+      .def_readonly("name", &Reflection::name)
+      .def_readonly("target", &Reflection::target)
+      .def_readonly("function", &Reflection::function)
+      .def_readonly("cosine_included", &Reflection::cosineIncluded)
+      .def_readonly("parameters", &Reflection::parameters)
+      .def_readonly("builtins", &Reflection::builtins)
+      .def_readonly("json", &Reflection::json);
+
+  py::class_<PyModule>(m, "Module")
+      .def_property_readonly("name", [](const PyModule &p) { return p.module.name(); })
+      .def_property_readonly("ir", [](const PyModule &p) { return p.module.ir(); })
+      .def_property_readonly("instruction_count", [](const PyModule &p) { return p.module.instructionCount(); })
+      .def_property_readonly("warnings", [](const PyModule &p) { return p.diagnostics.all(); });
+
+  static py::exception<DiagnosticsError> error(m, "Error");
+  errorType = error;
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p)
+        std::rethrow_exception(p);
+    } catch (const DiagnosticsError &e) {
+      py::object exception = py::reinterpret_borrow<py::object>(errorType)(e.diagnostics.format());
+      exception.attr("diagnostics") = py::cast(e.diagnostics.all());
+      PyErr_SetObject(errorType.ptr(), exception.ptr());
+    }
+  });
+
+  py::class_<Compiler>(m, "Compiler")
+      .def(py::init<>())
+      .def(
+          "compile",
+          [](const Compiler &c, const std::string &source, const std::string &name) {
+            Result<Module> r = c.compile(source, name);
+            Diagnostics d = r.diagnostics;
+            return PyModule{valueOrRaise(std::move(r)), std::move(d)};
+          },
+          py::arg("source"), py::arg("name") = "<memory>",
+          "Compiles a .brdf source (or .bir IR) held in a string; raises brdfc.Error.")
+      .def(
+          "compile_file",
+          [](const Compiler &c, const std::string &path) {
+            Result<Module> r = c.compileFile(path);
+            Diagnostics d = r.diagnostics;
+            return PyModule{valueOrRaise(std::move(r)), std::move(d)};
+          },
+          py::arg("path"))
+      .def(
+          "optimize",
+          [](const Compiler &c, PyModule &p, const std::string &pipeline, const py::dict &bind, bool fastMath,
+             bool guard) {
+            Pipeline spec = valueOrRaise(parsePipeline(pipeline));
+            spec.bindings = assignments(bind);
+            spec.passOptions.fastMath = fastMath;
+            spec.passOptions.guard = guard;
+            raiseOnError(c.optimize(p.module, spec));
+          },
+          py::arg("module"), py::arg("pipeline") = "-O2", py::arg("bind") = py::dict(), py::arg("fast_math") = false,
+          py::arg("guard") = true,
+          "Runs '-O0'..'-O3' or a pass list 'constfold,cse' on the module in place; bind={'ks': 0} specialises.")
+      .def(
+          "emit",
+          [](const Compiler &c, const PyModule &p, const std::string &target, const std::string &emit,
+             const std::string &stage, const std::string &profile) {
+            return valueOrRaise(c.emit(p.module, target, emitOptions(emit, stage, profile)));
+          },
+          py::arg("module"), py::arg("target") = "glsl", py::arg("emit") = "shader", py::arg("stage") = "fragment",
+          py::arg("profile") = "")
+      .def(
+          "emit_all",
+          [](const Compiler &c, const PyModule &p, const std::string &target, const std::string &profile) {
+            py::dict files;
+            for (Output &o : valueOrRaise(c.emitAll(p.module, target, emitOptions("shader", "fragment", profile))))
+              files[py::str(o.name)] = o.text;
+            return files;
+          },
+          py::arg("module"), py::arg("target") = "glsl", py::arg("profile") = "",
+          "Every file the target writes for the module: {file name: text}.")
+      .def(
+          "reflect",
+          [](const Compiler &c, const PyModule &p, const std::string &target) {
+            return valueOrRaise(c.reflect(p.module, target));
+          },
+          py::arg("module"), py::arg("target") = "glsl")
+      .def(
+          "evaluate",
+          [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 3>> &wi,
+             const std::vector<std::array<double, 3>> &wo, const py::dict &params) {
+            std::vector<double> rgb = valueOrRaise(c.evaluate(p.module, flatten(wi), flatten(wo), assignments(params)));
+            py::list out;
+            for (size_t i = 0; i < rgb.size(); i += 3)
+              out.append(py::make_tuple(rgb[i], rgb[i + 1], rgb[i + 2]));
+            return out;
+          },
+          py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(),
+          "The reference interpreter (double) at pairs of directions in the local frame: a list of (r, g, b).")
+      .def("targets", [](const Compiler &c) {
+        std::vector<std::string> names;
+        for (const RegistryEntry &t : c.targets())
+          names.push_back(t.name);
+        return names;
+      })
+      .def("passes", [](const Compiler &c) {
+        std::vector<std::string> names;
+        for (const RegistryEntry &t : c.passes())
+          names.push_back(t.name);
+        return names;
+      });
+}

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""The brdfc Python module against the tools: every example compiles, every
+target's output equals brdf-emit's, and evaluation equals brdf-eval's.
+
+Run by ctest with PYTHONPATH holding the module and BRDF_TOOLS the tools'
+folder; by hand: PYTHONPATH=build/python BRDF_TOOLS=build/bin python3 test/python/test_brdfc.py
+"""
+import glob
+import math
+import os
+import subprocess
+import unittest
+
+import brdfc
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOLS = os.environ.get('BRDF_TOOLS', os.path.join(SOURCE, 'build', 'bin'))
+EXAMPLES = sorted(glob.glob(os.path.join(SOURCE, 'examples', '**', '*.brdf'), recursive=True))
+
+
+def unit(x, y, z):
+    n = math.sqrt(x * x + y * y + z * z)
+    return (x / n, y / n, z / n)
+
+
+# Normal, oblique, near-grazing and below-horizon pairs in the local frame.
+WI = [unit(0, 0, 1), unit(0.3, 0.2, 0.9), unit(-0.5, 0.1, 0.3), unit(0.99, 0, 0.01), unit(0.2, -0.7, 0.4), unit(0, 0, -1)]
+WO = [unit(0, 0, 1), unit(-0.4, 0.1, 0.8), unit(0.6, 0.6, 0.2), unit(-0.99, 0, 0.01), unit(0.1, 0.1, 0.99), unit(0, 0.6, 0.8)]
+
+
+def run_tool(name, *args, stdin=None):
+    return subprocess.run([os.path.join(TOOLS, name), *args], input=stdin, stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True)
+
+
+def tool(name, *args, stdin=None):
+    run = run_tool(name, *args, stdin=stdin)
+    if run.returncode != 0:
+        raise AssertionError(f'{name} {" ".join(args)}: {run.stderr}')
+    return run.stdout
+
+
+def same_numbers(rows):
+    # repr() compares NaN equal to NaN, and every other double exactly.
+    return [tuple(repr(v) for v in row) for row in rows]
+
+
+class Examples(unittest.TestCase):
+    compiler = brdfc.Compiler()
+
+    def test_corpus_is_there(self):
+        self.assertGreaterEqual(len(EXAMPLES), 15)
+
+    def test_every_target_matches_brdf_emit(self):
+        for path in EXAMPLES:
+            for level in ('-O2',):  # -O0's IR is compared through evaluation below
+                module = self.compiler.compile_file(path)
+                self.compiler.optimize(module, level)
+                for target in self.compiler.targets():
+                    with self.subTest(path=path, level=level, target=target):
+                        for emit in ('shader', 'function', 'reflection'):
+                            run = run_tool('brdf-emit', level, f'--target={target}', f'--emit={emit}', path)
+                            if run.returncode == 0:
+                                self.assertEqual(self.compiler.emit(module, target, emit=emit), run.stdout)
+                                continue
+                            # What the tool refuses, the module refuses with the same message.
+                            with self.assertRaises(brdfc.Error) as caught:
+                                self.compiler.emit(module, target, emit=emit)
+                            self.assertTrue(run.stderr.endswith('brdf-emit: ' + str(caught.exception)), run.stderr)
+                        files = self.compiler.emit_all(module, target)
+                        self.assertTrue(files)
+                        if target in ('glsl', 'hlsl'):
+                            vertex = tool('brdf-emit', level, f'--target={target}', '--stage=vertex', path)
+                            self.assertIn(vertex, files.values())
+
+    def test_evaluation_matches_brdf_eval(self):
+        lines = ''.join(' '.join(repr(c) for c in wi + wo) + '\n' for wi, wo in zip(WI, WO))
+        for path in EXAMPLES:
+            for level in ('-O0', '-O2'):
+                with self.subTest(path=path, level=level):
+                    module = self.compiler.compile_file(path)
+                    self.compiler.optimize(module, level)
+                    got = self.compiler.evaluate(module, WI, WO)
+                    expected = [tuple(float(v) for v in line.split())
+                                for line in tool('brdf-eval', level, path, stdin=lines).splitlines()]
+                    # brdf-eval prints 17 significant digits: the same doubles.
+                    self.assertEqual(same_numbers(got), same_numbers(expected))
+
+    def test_parameters_by_name(self):
+        module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'phong.brdf'))
+        got = self.compiler.evaluate(module, WI[:2], WO[:2], params={'ks': 0.125, 'kd': (1, 0.5, 0.25)})
+        lines = ''.join(' '.join(repr(c) for c in wi + wo) + '\n' for wi, wo in zip(WI[:2], WO[:2]))
+        out = tool('brdf-eval', '--param', 'ks=0.125', '--param', 'kd=1,0.5,0.25',
+                   os.path.join(SOURCE, 'examples', 'phong.brdf'), stdin=lines)
+        self.assertEqual(same_numbers(got), same_numbers(tuple(float(v) for v in line.split()) for line in out.splitlines()))
+
+
+class Api(unittest.TestCase):
+    compiler = brdfc.Compiler()
+
+    def test_errors_carry_diagnostics(self):
+        with self.assertRaises(brdfc.Error) as caught:
+            self.compiler.compile('x = 1\nd = flor(2.5)\nd\n', 'typo.brdf')
+        e = caught.exception
+        self.assertEqual(len(e.diagnostics), 1)
+        d = e.diagnostics[0]
+        self.assertEqual((d.severity, d.file, d.line, d.column, d.end_column), ('error', 'typo.brdf', 2, 5, 9))
+        self.assertEqual(d.message, "unknown function 'flor'")
+        self.assertEqual([n.message for n in d.notes], ["did you mean 'floor'?"])
+        self.assertEqual(str(e), "typo.brdf:2:5: error: unknown function 'flor'\nd = flor(2.5)\n    ^~~~\n"
+                                 "typo.brdf:2:5: note: did you mean 'floor'?\n1 error generated.\n")
+
+    def test_error_text_is_the_tools(self):
+        bad = os.path.join(SOURCE, 'test', 'bad', 'assign-pi.brdf')
+        with self.assertRaises(brdfc.Error) as caught:
+            self.compiler.compile_file(bad)
+        run = subprocess.run([os.path.join(TOOLS, 'brdf-opt'), bad], stderr=subprocess.PIPE, text=True)
+        self.assertEqual(run.returncode, 1)
+        self.assertEqual(str(caught.exception), run.stderr)
+
+    def test_wrong_target_pass_and_binding_raise(self):
+        module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'phong.brdf'))
+        with self.assertRaisesRegex(brdfc.Error, "unknown target 'wgsl'"):
+            self.compiler.emit(module, 'wgsl')
+        with self.assertRaisesRegex(brdfc.Error, 'nosuchpass'):
+            self.compiler.optimize(module, 'cse,nosuchpass')
+        with self.assertRaisesRegex(brdfc.Error, 'did you mean'):
+            self.compiler.optimize(module, '-O2', bind={'kss': 0})
+
+    def test_reflection_and_binding(self):
+        module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'phong.brdf'))
+        r = self.compiler.reflect(module, 'glsl')
+        self.assertEqual(r.name, 'Phong')
+        self.assertEqual([p.name for p in r.parameters], ['kd', 'ks', 'shininess'])
+        self.assertEqual(r.parameters[0].type, 'color')
+        self.assertEqual(r.parameters[0].default, (0.5, 0.4, 0.3))
+        self.assertEqual(r.parameters[1].range, (0.0, 1.0))
+        self.assertIn('R', r.builtins)
+        self.compiler.optimize(module, '-O2', bind={'ks': 0})
+        self.assertEqual([p.name for p in self.compiler.reflect(module).parameters], ['kd'])
+
+
+if __name__ == '__main__':
+    unittest.main(verbosity=1)
