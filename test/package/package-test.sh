@@ -15,6 +15,19 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 env -i PATH=/usr/bin:/bin "$prefix/bin/brdf-emit" --target=cpp -O2 "$prefix/share/brdfc/examples/ggx.brdf" > "$work/ggx.h"
 grep -q "namespace brdf" "$work/ggx.h"
 env -i PATH=/usr/bin:/bin "$prefix/bin/brdf-opt" --version
+# Nothing installed loads anything from the build tree.
+build_abs=$(cd "$build" && pwd)
+if ldd "$prefix"/bin/* "$prefix"/lib*/libbrdfc.so* "$(find "$prefix" -name 'brdfc.cpython*')" 2>/dev/null | grep -F "$build_abs"; then
+  echo "an installed file still loads from $build_abs"
+  exit 1
+fi
+
+# The installed Python module, when it was built.
+module=$(find "$prefix" -name 'brdfc.cpython*' | head -n 1)
+if [ -n "$module" ]; then
+  env -i PATH=/usr/bin:/bin PYTHONPATH="$(dirname "$module")" python3 -c \
+    "import brdfc; c = brdfc.Compiler(); m = c.compile_file('$prefix/share/brdfc/examples/ggx.brdf'); print('python:', m.name, sorted(c.emit_all(m, 'glsl')))"
+fi
 
 # pkg-config finds the library and its headers.
 PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name brdfc.pc)")
@@ -30,15 +43,16 @@ for generator in Ninja "Unix Makefiles"; do
   dir=$work/$(echo "$generator" | tr ' ' '_')
   mkdir -p "$dir"
   cp -r "$source/test/package" "$dir/src" # touched below: a copy, not the repository's
-  cmake -S "$dir/src" -B "$dir/build" -G "$generator" -DCMAKE_PREFIX_PATH="$prefix" > "$dir/configure.log"
-  cmake --build "$dir/build" > "$dir/build.log"
+  cmake -S "$dir/src" -B "$dir/build" -G "$generator" -DCMAKE_PREFIX_PATH="$prefix" > "$dir/configure.log" 2>&1 ||
+    { cat "$dir/configure.log"; exit 1; }
+  cmake --build "$dir/build" > "$dir/build.log" 2>&1 || { cat "$dir/build.log"; exit 1; }
   "$dir/build/consumer"
   shaders=$dir/build/brdf-shaders objects=$dir/build/CMakeFiles/consumer.dir
   before_header=$(mtime "$shaders/glossy.h") before_frag=$(mtime "$shaders/glossy.frag")
   before_object=$(mtime "$objects/glossy.cpp.o") before_lambert=$(mtime "$objects/lambert.cpp.o")
   sleep 1
   touch "$dir/src/lambert.brdf"
-  cmake --build "$dir/build" > "$dir/rebuild.log"
+  cmake --build "$dir/build" > "$dir/rebuild.log" 2>&1 || { cat "$dir/rebuild.log"; exit 1; }
   [ "$(mtime "$shaders/glossy.h")" = "$before_header" ] || { echo "$generator: glossy.h was regenerated"; exit 1; }
   [ "$(mtime "$shaders/glossy.frag")" = "$before_frag" ] || { echo "$generator: glossy.frag was regenerated"; exit 1; }
   [ "$(mtime "$objects/glossy.cpp.o")" = "$before_object" ] || { echo "$generator: glossy.cpp was recompiled"; exit 1; }
