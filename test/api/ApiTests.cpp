@@ -57,7 +57,7 @@ TEST_CASE("the formatter prints a fix-it under the caret") {
                          "1 error generated.\n");
 }
 
-TEST_CASE("a file is compiled under its path; an unreadable one is an error without a place") {
+TEST_CASE("a file is compiled under its path, an unreadable one is an error without a place") {
   Compiler compiler;
   Result<Module> m = compiler.compileFile(BRDF_SOURCE_DIR "/examples/ggx.brdf");
   REQUIRE(m);
@@ -70,7 +70,7 @@ TEST_CASE("a file is compiled under its path; an unreadable one is an error with
   CHECK(missing.diagnostics.format().rfind("error: cannot", 0) == 0);
 }
 
-TEST_CASE("optimise by level or pass list; a wrong pass name is an error") {
+TEST_CASE("optimise by level or pass list, a wrong pass name is an error") {
   Compiler compiler;
   Result<Module> m = compiler.compile(kPhong, "phong.brdf");
   REQUIRE(m);
@@ -106,7 +106,7 @@ TEST_CASE("a pipeline binds parameters before its passes") {
   CHECK(compiler.optimize(*m, unknown).hasErrors());
 }
 
-TEST_CASE("emit returns the target's text; emitAll names every file; an unknown target lists the known") {
+TEST_CASE("emit returns the target's text, emitAll names every file, an unknown target lists the known") {
   Compiler compiler;
   Result<Module> m = compiler.compile(kPhong, "phong.brdf");
   REQUIRE(m);

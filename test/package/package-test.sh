@@ -17,7 +17,7 @@ grep -q "namespace brdf" "$work/ggx.h"
 env -i PATH=/usr/bin:/bin "$prefix/bin/brdf-opt" --version
 # Nothing installed loads anything from the build tree.
 build_abs=$(cd "$build" && pwd)
-if ldd "$prefix"/bin/* "$prefix"/lib*/libbrdfc.so* "$(find "$prefix" -name 'brdfc.cpython*')" 2>/dev/null | grep -F "$build_abs"; then
+if ldd "$prefix"/bin/* "$prefix"/lib*/libbrdfc.so* "$(find "$prefix" -name 'brdfc.cpython*')" 2>/dev/null | grep -F "=> $build_abs"; then
   echo "an installed file still loads from $build_abs"
   exit 1
 fi
