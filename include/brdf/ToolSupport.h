@@ -5,6 +5,7 @@
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
 #include "brdf/Pass.h"
+#include "brdf/Pipeline.h"
 #include "brdf/Version.h"
 #include <string>
 #include <vector>
@@ -16,8 +17,9 @@ std::vector<OptionSpec> pipelineOptionSpecs();
 // Text for --help describing them.
 const char *pipelineOptionHelp();
 
-// Applies --bind NAME=VALUE (range-checked). Returns "" or an error.
-std::string applyBindings(const CommandLine &cl, Function &f);
+// Reads the pipeline options of a command line into `pipeline`. Returns
+// "" or an error.
+std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline);
 
 // The pass options the pipeline options give (--remarks aside). Returns ""
 // or an error.

@@ -1,6 +1,7 @@
 #include "brdf/ToolSupport.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/PassManager.h"
+#include "brdf/Pipeline.h"
 #include "brdf/Specialization.h"
 #include <charconv>
 #include <cstdlib>
@@ -57,10 +58,7 @@ const char *pipelineOptionHelp() {
 
 std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passOptions) {
   passOptions.fastMath = cl.has("--fast-math");
-  // A bound parameter is usually a lobe switched off (ks = 0): its product
-  // with the lobe must fold even where the lobe could be inf at a
-  // degenerate direction (docs/scenes.md).
-  passOptions.assumeFinite = cl.has("--assume-finite") || cl.has("--bind");
+  passOptions.assumeFinite = cl.has("--assume-finite");
   passOptions.guard = !cl.has("--no-guard");
   std::string precision = cl.value("--precision").value_or("float");
   if (precision == "fp16")
@@ -84,53 +82,47 @@ std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passO
   return "";
 }
 
-std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
-  PassManager pm;
-  PassOptions passOptions;
-  if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
+std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
+  if (std::string error = passOptionsFromCommandLine(cl, pipeline.passOptions); !error.empty())
     return error;
-  std::vector<Remark> remarks;
-  if (cl.has("--remarks"))
-    passOptions.remarks = &remarks;
-  if (std::string error = applyBindings(cl, f); !error.empty())
-    return error;
-  pm.setPassOptions(passOptions);
   if (auto level = cl.value("-O")) {
     if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
       return "unknown optimisation level '-O" + *level + "'; use -O0, -O1, -O2 or -O3";
-    pm.addOptimizationLevel(unsigned((*level)[0] - '0'));
+    pipeline.level = unsigned((*level)[0] - '0');
   }
   for (const char *name : {"-passes", "--passes"})
-    for (const std::string &pipeline : cl.values(name))
-      if (std::string error = pm.addPipeline(pipeline); !error.empty())
-        return error;
-  // Specialisation is the explicit way to change the interface: a bound
-  // parameter often switches a lobe off, and that lobe's parameters go too.
-  if (cl.has("--prune-interface") || cl.has("--bind"))
-    pm.addPipeline("prune-interface");
-  PassRunOptions options;
+    for (const std::string &passes : cl.values(name))
+      pipeline.passes.push_back(passes);
+  pipeline.bindings = cl.values("--bind");
+  pipeline.pruneInterface = cl.has("--prune-interface");
+  pipeline.verify = !cl.has("--disable-verify");
+  PassRunOptions &options = pipeline.runOptions;
   options.printAfterAll = cl.has("--print-after-all");
   options.verifyEach = cl.has("--verify-each");
   options.stats = cl.has("--stats");
   options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
-  std::vector<std::string> failures = pm.run(f, options);
+  return "";
+}
+
+std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
+  Pipeline pipeline;
+  if (std::string error = pipelineFromCommandLine(cl, pipeline); !error.empty())
+    return error;
+  std::vector<Remark> remarks;
+  if (cl.has("--remarks"))
+    pipeline.passOptions.remarks = &remarks;
+  std::string error = runPipeline(f, pipeline);
   for (const Remark &remark : remarks)
     std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
-  if (!failures.empty())
-    return "the IR is invalid " + failures.front();
-  if (!cl.has("--disable-verify"))
-    for (const VerifierError &problem : verifyFunction(f))
-      return "internal error: the pipeline produced invalid IR: " + problem.message +
-             " (--disable-verify skips this check)";
-  return "";
+  return error;
 }
 
 std::string applyChosenMeaning(const CommandLine &cl, Function &f) {
   PassOptions passOptions;
   if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
     return error;
-  if (std::string error = applyBindings(cl, f); !error.empty())
+  if (std::string error = applyBindings(cl.values("--bind"), f); !error.empty())
     return error;
   if (passOptions.fresnel == FresnelExpansion::Schlick)
     return ""; // the language's own fresnel()
@@ -150,21 +142,6 @@ std::string applyParamOverrides(const Function &f, const std::vector<std::string
       return "--param: " + error;
     values[binding.index] = binding.value;
   }
-  return "";
-}
-
-std::string applyBindings(const CommandLine &cl, Function &f) {
-  std::vector<ParameterBinding> bindings;
-  for (const std::string &a : cl.values("--bind")) {
-    ParameterBinding binding;
-    std::string error = parseParameterAssignment(f, a, binding);
-    if (error.empty())
-      error = checkParameterRange(f, binding);
-    if (!error.empty())
-      return "--bind: " + error;
-    bindings.push_back(binding);
-  }
-  bindParameters(f, bindings);
   return "";
 }
 

@@ -145,10 +145,9 @@ std::string CLikeEmitter::parameterStructDeclaration(const Function &f, const st
 }
 
 std::vector<Builtin> CLikeEmitter::interfaceBuiltins(const Function &f) {
-  std::vector<Builtin> out = {Builtin::I, Builtin::O, Builtin::N};
   if (f.tangentFrame)
-    out.insert(out.end(), {Builtin::T, Builtin::B});
-  return out;
+    return {Builtin::I, Builtin::O, Builtin::N, Builtin::T, Builtin::B};
+  return {Builtin::I, Builtin::O, Builtin::N};
 }
 
 std::string CLikeEmitter::builtinArguments(const Function &f, const std::vector<std::string> &names) {
