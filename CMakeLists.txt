@@ -9,6 +9,30 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer over everything
+# (docs/reliability.md). UBSan's vptr check needs the type information of
+# every polymorphic class it meets, and the system's glslang is built
+# without RTTI: it stays off unless BRDF_SANITIZE_VPTR says otherwise.
+option(BRDF_SANITIZE "Build with ASan and UBSan" OFF)
+option(BRDF_SANITIZE_VPTR "Keep UBSan's vptr check (needs a glslang built with RTTI)" OFF)
+# libFuzzer harnesses in test/fuzz (clang only); implies coverage
+# instrumentation of every library.
+option(BRDF_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
+if(BRDF_SANITIZE)
+  set(BRDF_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(NOT BRDF_SANITIZE_VPTR)
+    list(APPEND BRDF_SANITIZER_FLAGS -fno-sanitize=vptr)
+  endif()
+  add_compile_options(${BRDF_SANITIZER_FLAGS})
+  add_link_options(${BRDF_SANITIZER_FLAGS})
+endif()
+if(BRDF_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BRDF_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every tool lands in build/bin so tests, the README and the conformance
 # floor find them in one place.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -25,6 +49,10 @@ add_subdirectory(lib/Render)
 add_subdirectory(lib/Plot)
 add_subdirectory(lib/Bench) # after targets and Plot: it links them
 add_subdirectory(tools)
+
+if(BRDF_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
+endif()
 
 option(BRDF_BUILD_TESTS "Build the test suite" ON)
 if(BRDF_BUILD_TESTS)

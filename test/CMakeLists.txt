@@ -77,3 +77,15 @@ target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTran
 target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
 catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")
+
+# The fuzz harnesses (test/fuzz, docs/reliability.md): their own clang tree
+# with ASan + UBSan + libFuzzer, the regression inputs, a short slice of
+# fuzzing per harness, and the g++ / clang++ comparison of the -O2 IR.
+find_program(CLANGXX_FOR_FUZZING clang++)
+set(BRDF_FUZZ_SECONDS 45 CACHE STRING "seconds of fuzzing per harness in ctest's fuzz-short-run")
+if(CLANGXX_FOR_FUZZING AND NOT BRDF_BUILD_FUZZERS)
+  add_test(NAME fuzz-short-run
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzzers.py ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/fuzz-tree ${CMAKE_BINARY_DIR}/bin ${BRDF_FUZZ_SECONDS})
+  set_tests_properties(fuzz-short-run PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+endif()

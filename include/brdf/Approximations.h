@@ -70,6 +70,10 @@ template <class Real> Real evaluatePolynomial(const PolynomialApproximation &a, 
 }
 
 template <class Real> Real approxExp2(Real x, const PolynomialApproximation &a) {
+  // NaN in, NaN out, as exp2: std::clamp lets NaN through, and int(NaN)
+  // below would be undefined.
+  if (std::isnan(x))
+    return x;
   x = std::clamp(x, Real(-126), Real(127));
   Real n = std::floor(x);
   return std::ldexp(evaluatePolynomial(a, x - n), int(n));

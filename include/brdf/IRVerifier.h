@@ -11,6 +11,15 @@ struct VerifierError {
   std::string message;   // names the instruction or parameter it is about
 };
 
+// What is wrong with a parameter's default or range, as the language
+// would reject it (not finite, outside the range, an empty range, a bool
+// that is not 0 or 1); an empty message when nothing is.
+struct ParameterProblem {
+  std::string message;
+  bool aboutRange = false; // else about the default
+};
+ParameterProblem checkParameterValues(const Parameter &p);
+
 // Returns one error per broken invariant; empty when the function is valid.
 std::vector<VerifierError> verifyFunction(const Function &f);
 

@@ -18,6 +18,10 @@ struct LoadedModule {
 // and prints every diagnostic to `errors`.
 LoadedModule loadModule(const std::string &path, std::ostream &errors);
 
+// The same for text already read from `path` (which names it in
+// diagnostics and gives the default function name).
+LoadedModule loadModuleFromText(const std::string &path, std::string text, std::ostream &errors);
+
 // "materials/blinn-phong.brdf" -> "blinn-phong"; "-" -> "stdin".
 std::string fileStem(const std::string &path);
 

@@ -35,4 +35,14 @@ bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::strin
 // Prints "TOOL: error: MESSAGE" to stderr and returns 1, for `return fail(...)`.
 int fail(const char *tool, const std::string &message);
 
+// Runs a tool's body and turns any exception that escapes it (out of
+// memory, a library defect) into "TOOL: error: ..." and exit status 1, so
+// that no input makes a tool abort. Every tool's main is
+// `return runTool("brdf-x", argc, argv, toolMain);`.
+int runTool(const char *tool, int argc, char **argv, int (*body)(int, char **));
+
+// "" or the error for `-o OUTPUT` that names the input file itself (the
+// run would destroy what it reads).
+std::string refuseOutputOverInput(const std::string &output, const std::string &input);
+
 } // namespace brdf

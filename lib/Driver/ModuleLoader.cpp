@@ -17,12 +17,16 @@ std::string fileStem(const std::string &path) {
 }
 
 LoadedModule loadModule(const std::string &path, std::ostream &errors) {
-  LoadedModule m;
   std::string text, error;
   if (!readWholeFile(path, text, error)) {
     errors << "error: " << error << "\n";
-    return m;
+    return {};
   }
+  return loadModuleFromText(path, std::move(text), errors);
+}
+
+LoadedModule loadModuleFromText(const std::string &path, std::string text, std::ostream &errors) {
+  LoadedModule m;
   m.source = std::make_unique<SourceBuffer>(path == "-" ? "<stdin>" : path, std::move(text));
   DiagnosticEngine diags(m.source.get());
   if (looksLikeIR(m.source->text())) {

@@ -1,10 +1,13 @@
 #include "brdf/ToolSupport.h"
+#include "brdf/OutputFile.h"
 #include "brdf/PassManager.h"
 #include "brdf/Specialization.h"
 #include <charconv>
 #include <cstdlib>
 #include <cmath>
+#include <exception>
 #include <iostream>
+#include <new>
 
 namespace brdf {
 
@@ -151,6 +154,24 @@ bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::strin
 int fail(const char *tool, const std::string &message) {
   std::cerr << tool << ": error: " << message << "\n";
   return 1;
+}
+
+int runTool(const char *tool, int argc, char **argv, int (*body)(int, char **)) {
+  try {
+    return body(argc, argv);
+  } catch (const std::bad_alloc &) {
+    return fail(tool, "out of memory");
+  } catch (const std::exception &e) {
+    return fail(tool, std::string("internal error: ") + e.what());
+  } catch (...) {
+    return fail(tool, "internal error: an unknown exception");
+  }
+}
+
+std::string refuseOutputOverInput(const std::string &output, const std::string &input) {
+  if (isSameRegularFile(output, input))
+    return "the output file '" + output + "' is the input file: it would be overwritten";
+  return "";
 }
 
 } // namespace brdf

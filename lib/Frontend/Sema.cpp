@@ -308,7 +308,7 @@ void Sema::declareParam(const Stmt &s) {
   } claim{*this, s, f_.params.size()};
   if (!checkNewName(s.name, s.nameRange, "parameter name"))
     return;
-  int existing = f_.findParam(s.name);
+  int existing = paramIndexOf(s.name);
   if (existing >= 0) {
     const Parameter &p = f_.params[size_t(existing)];
     auto &d = diags_.error(s.nameRange, p.implicit ? "parameter '" + s.name + "' is declared after its first use"
@@ -385,6 +385,7 @@ void Sema::declareParam(const Stmt &s) {
       }
     p.range = std::make_pair(a, b);
   }
+  paramIndex_[p.name] = unsigned(f_.params.size());
   f_.params.push_back(std::move(p));
 }
 
@@ -396,7 +397,7 @@ void Sema::defineFunction(const Stmt &s) {
     DiagnosticEngine::addNote(d, functions_[it->second].stmt->nameRange, "first defined here");
     return;
   }
-  if (scope_.count(s.name) || f_.findParam(s.name) >= 0) {
+  if (scope_.count(s.name) || paramIndexOf(s.name) >= 0) {
     diags_.error(s.nameRange, "'" + s.name + "' is already a variable or parameter; a function needs a new name");
     return;
   }
@@ -417,7 +418,7 @@ Instruction *Sema::assign(const Stmt &s) {
   failedNames_.insert(s.name); // until the value is bound below
   if (!checkNewName(s.name, s.nameRange, "variable"))
     return nullptr;
-  if (int p = f_.findParam(s.name); p >= 0) {
+  if (int p = paramIndexOf(s.name); p >= 0) {
     const Parameter &param = f_.params[size_t(p)];
     auto &d = diags_.error(s.nameRange, "cannot assign to parameter '" + s.name +
                                             "'; the engine sets parameters (bind a new name instead)");
@@ -449,8 +450,8 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
   const Scope &scope = locals ? *locals->captured : scope_;
   if (auto it = scope.find(n.name); it != scope.end())
     return it->second.value;
-  if (int p = f_.findParam(n.name); p >= 0)
-    return builder_.param(unsigned(p));
+  if (auto p = paramIndex_.find(n.name); p != paramIndex_.end())
+    return builder_.param(p->second);
   if (failedNames_.count(n.name))
     return nullptr; // its definition already failed with an error
   if (findFunction(n.name) || functionsByName_.count(n.name)) {
@@ -458,16 +459,8 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
     return nullptr;
   }
   // Paper compatibility: an unknown name is an implicit float parameter.
-  std::vector<std::string> candidates;
-  for (const auto &[name, binding] : scope)
-    candidates.push_back(name);
-  for (const Parameter &p : f_.params)
-    candidates.push_back(p.name);
-  if (locals)
-    for (const auto &[name, value] : locals->values)
-      candidates.push_back(name);
-  std::string near = closestMatch(n.name, candidates);
   if (!quietImplicitParams_) {
+    std::string near = suggestionsLeft_ ? suggest(n.name, suggestionCandidates(locals)) : "";
     auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
     if (!near.empty())
       DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
@@ -478,8 +471,27 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
   p.name = n.name;
   p.implicit = true;
   p.loc = n.range.begin;
+  paramIndex_[p.name] = unsigned(f_.params.size());
   f_.params.push_back(p);
   return builder_.param(unsigned(f_.params.size() - 1));
+}
+
+std::vector<std::string> Sema::suggestionCandidates(const Locals *locals) const {
+  const Scope &scope = locals ? *locals->captured : scope_;
+  std::vector<std::string> candidates;
+  for (const auto &[name, binding] : scope)
+    candidates.push_back(name);
+  for (const Parameter &p : f_.params)
+    candidates.push_back(p.name);
+  if (locals)
+    for (const auto &[name, value] : locals->values)
+      candidates.push_back(name);
+  return candidates;
+}
+
+std::string Sema::suggest(const std::string &name, const std::vector<std::string> &candidates) {
+  --suggestionsLeft_;
+  return closestMatch(name, candidates);
 }
 
 bool Sema::expectType(int node, Type want, const std::string &context) {
@@ -498,11 +510,14 @@ Instruction *Sema::lowerCall(const Node &n) {
   const BuiltinFunction *fn = findFunction(n.name);
   SourceRange nameRange{n.opLoc, {n.opLoc.line, uint32_t(n.opLoc.column + n.name.size())}};
   if (!fn) {
-    std::vector<std::string> candidates = builtinFunctionNames();
-    for (const auto &[name, index] : functionsByName_)
-      candidates.push_back(name);
     auto &d = diags_.error(nameRange, "unknown function '" + n.name + "'");
-    std::string near = closestMatch(n.name, candidates);
+    std::string near;
+    if (suggestionsLeft_) {
+      std::vector<std::string> candidates = builtinFunctionNames();
+      for (const auto &[name, index] : functionsByName_)
+        candidates.push_back(name);
+      near = suggest(n.name, candidates);
+    }
     if (!near.empty())
       DiagnosticEngine::addNote(d, nameRange, "did you mean '" + near + "'?");
     return nullptr;
@@ -583,6 +598,17 @@ Instruction *Sema::expandUserFunction(const Node &call, size_t index) {
     diags_.error(call.range, "user function calls are nested more than 256 deep");
     return nullptr;
   }
+  if (expandedOperations_ > kMaxExpandedOperations) {
+    if (!expansionLimitReported_) {
+      auto &d = diags_.error(call.range, "expanding the user functions makes more than " +
+                                             std::to_string(kMaxExpandedOperations) +
+                                             " operations (each call is a copy of the function's body)");
+      DiagnosticEngine::addNote(d, fn.stmt->nameRange,
+                                "'" + call.name + "' is defined here; compute a value once and reuse it");
+    }
+    expansionLimitReported_ = true;
+    return nullptr;
+  }
   Locals locals;
   locals.captured = &fn.captured;
   for (size_t i = 0; i < call.children.size(); ++i)
@@ -621,6 +647,8 @@ Instruction *Sema::lower(int root, const Locals *locals) {
     }
     int index = top.node;
     stack.pop_back();
+    if (locals)
+      ++expandedOperations_;
     nodeValues_[size_t(index)] = finishNode(index, locals);
   }
   return nodeValues_[size_t(root)];

@@ -11,6 +11,11 @@ namespace brdf {
 
 class Sema {
 public:
+  // How many names one compilation looks for "did you mean" suggestions for.
+  static constexpr unsigned kSuggestionLimit = 50;
+  // The most operations that expanding user functions may produce
+  // (docs/reliability.md).
+  static constexpr size_t kMaxExpandedOperations = 1000000;
   Sema(const ast::Program &program, const SourceBuffer &source, DiagnosticEngine &diags, Function &function);
   void run(const FrontendOptions &options);
   // After syntax errors a name's binding may have been lost with its line:
@@ -64,6 +69,25 @@ private:
   std::vector<size_t> expansionStack_;
   std::vector<Instruction *> nodeValues_;
   bool quietImplicitParams_ = false;
+  // "Did you mean" searches left (as clang's -fspell-checking-limit): a
+  // file with thousands of unknown names gets suggestions for the first
+  // ones instead of a search quadratic in the number of names.
+  unsigned suggestionsLeft_ = kSuggestionLimit;
+  // Operations lowered inside user-function expansions so far, against
+  // kMaxExpandedOperations (a chain of functions that each call the
+  // previous twice doubles at every step).
+  size_t expandedOperations_ = 0;
+  bool expansionLimitReported_ = false;
+  // Parameter name -> index in f_.params, for the name lookup of every use
+  // (Function::findParam is linear: 20 000 implicit parameters made it
+  // quadratic). Sema is the only one adding parameters while it runs.
+  std::unordered_map<std::string, unsigned> paramIndex_;
+  int paramIndexOf(const std::string &name) const {
+    auto it = paramIndex_.find(name);
+    return it == paramIndex_.end() ? -1 : int(it->second);
+  }
+  std::vector<std::string> suggestionCandidates(const Locals *locals) const;
+  std::string suggest(const std::string &name, const std::vector<std::string> &candidates);
   const std::unordered_set<uint32_t> *linesToSkip_ = nullptr;
   std::unordered_set<std::string> failedNames_; // bindings whose statement had an error
 };

@@ -1,4 +1,6 @@
 #include "brdf/IRParser.h"
+#include "brdf/IRVerifier.h"
+#include "brdf/Utf8.h"
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -59,8 +61,17 @@ public:
         advance();
       }
       if (i_ < s_.size() && s_[i_] == '"') {
+        // Names go into JSON and generated code: they must be text.
+        std::string_view raw = std::string_view(s_).substr(start + 1, i_ - start - 1);
         advance();
         t.kind = Tok::String;
+        if (size_t bad = findInvalidUtf8(raw); bad != std::string_view::npos) {
+          t.kind = Tok::Bad;
+          t.loc.column += uint32_t(bad + 1); // a string is on one line
+          t.text = invalidUtf8Message(raw, bad);
+          t.length = 1;
+          return t;
+        }
       } else {
         t.kind = Tok::Bad;
         t.text = "unterminated string";
@@ -159,15 +170,19 @@ private:
   bool isPunct(const char *p) const { return tok_.kind == Tok::Punct && tok_.text == p; }
   bool isIdent(const char *p) const { return tok_.kind == Tok::Ident && tok_.text == p; }
 
-  void error(const std::string &message) {
+  void error(const std::string &message) { errorAt(tok_, message); }
+
+  // An error about `at`, a token already read (a number that was parsed
+  // and then found wrong), not about the token after it.
+  void errorAt(const Token &at, const std::string &message) {
     if (failed_)
       return;
     failed_ = true;
-    std::string found = tok_.kind == Tok::End ? "end of file" : "'" + tok_.text + "'";
-    if (tok_.kind == Tok::Bad)
-      found = tok_.text;
-    bool named = !tok_.text.empty() && message.find(tok_.text) != std::string::npos;
-    diags_.error(SourceRange(tok_.loc, {tok_.loc.line, tok_.loc.column + tok_.length}),
+    std::string found = at.kind == Tok::End ? "end of file" : "'" + at.text + "'";
+    if (at.kind == Tok::Bad)
+      found = at.text;
+    bool named = !at.text.empty() && message.find(at.text) != std::string::npos;
+    diags_.error(SourceRange(at.loc, {at.loc.line, at.loc.column + at.length}),
                  named ? message : message + " (found " + found + ")");
   }
 
@@ -212,6 +227,7 @@ private:
     SourceLocation loc;
     if (!isPunct("!"))
       return loc;
+    Token start = tok_;
     advance();
     double line = 0, col = 0;
     if (tok_.kind != Tok::Number || !parseNumber(line) || !expectPunct(":") ||
@@ -220,7 +236,7 @@ private:
       return loc;
     }
     if (line < 1 || col < 1 || line > 1e9 || col > 1e9 || line != std::floor(line) || col != std::floor(col)) {
-      error("a source location is two positive integers");
+      errorAt(start, "a source location is two positive integers");
       return loc;
     }
     return {uint32_t(line), uint32_t(col)};
@@ -270,6 +286,7 @@ private:
     advance();
     if (!expectPunct("="))
       return;
+    Token defaultToken = tok_;
     if (p.kind == ParamKind::Color) {
       if (!parseTriple(p.defaultValue))
         return;
@@ -278,6 +295,7 @@ private:
         return;
       p.defaultValue[1] = p.defaultValue[2] = p.defaultValue[0];
     }
+    Token rangeToken = tok_;
     if (isIdent("in")) {
       advance();
       double lo = 0, hi = 0;
@@ -289,6 +307,8 @@ private:
       p.implicit = true;
       advance();
     }
+    if (ParameterProblem problem = checkParameterValues(p); !problem.message.empty())
+      return errorAt(problem.aboutRange ? rangeToken : defaultToken, "parameter @" + p.name + ": " + problem.message);
     p.loc = parseLocation();
     f_->params.push_back(std::move(p));
   }
@@ -372,12 +392,16 @@ private:
       }
       if (hasIndexImmediate(*op)) {
         double immediate = 0;
-        if (!expectPunct(",") || !parseNumber(immediate))
+        if (!expectPunct(","))
+          return;
+        Token immediateToken = tok_;
+        if (!parseNumber(immediate))
           return;
         if (*op == Opcode::Extract && immediate != 0 && immediate != 1 && immediate != 2)
-          return error("the component of 'extract' is 0, 1 or 2");
+          return errorAt(immediateToken, "the component of 'extract' is 0, 1 or 2");
         if (immediate < 0 || immediate > 64 || immediate != std::floor(immediate))
-          return error("the degree of '" + std::string(opcodeName(*op)) + "' is a small whole number");
+          return errorAt(immediateToken,
+                         "the degree of '" + std::string(opcodeName(*op)) + "' is a small whole number");
         inst->index = unsigned(immediate);
       }
     }

@@ -1,5 +1,7 @@
 #include "brdf/IRVerifier.h"
 #include "brdf/Approximations.h"
+#include "brdf/NumberFormat.h"
+#include <cmath>
 #include <unordered_set>
 
 namespace brdf {
@@ -34,8 +36,8 @@ private:
   void checkParam(const Parameter &p) {
     where_ = "parameter @" + p.name;
     current_ = -1;
-    if (p.range && p.range->first > p.range->second)
-      fail("its range is empty");
+    if (ParameterProblem problem = checkParameterValues(p); !problem.message.empty())
+      fail(problem.message);
   }
 
   void checkOperands(const Instruction &inst) {
@@ -147,6 +149,33 @@ private:
   long current_ = -1;
 };
 } // namespace
+
+ParameterProblem checkParameterValues(const Parameter &p) {
+  // What the language accepts for a parameter (language.md, "Parameters"),
+  // so that no emitter has to write a literal its language lacks (GLSL has
+  // no 'inf').
+  unsigned components = p.kind == ParamKind::Color ? 3 : 1;
+  for (unsigned k = 0; k < components; ++k)
+    if (!std::isfinite(p.defaultValue[k]))
+      return {"its default " + formatShortest(p.defaultValue[k]) + " is not a finite number", false};
+  if (p.kind == ParamKind::Bool && p.defaultValue[0] != 0 && p.defaultValue[0] != 1)
+    return {"the default of a bool parameter is 0 or 1 (false or true), not " + formatShortest(p.defaultValue[0]),
+            false};
+  if (!p.range)
+    return {};
+  if (p.kind == ParamKind::Bool)
+    return {"a bool parameter takes no range", true};
+  auto [lo, hi] = *p.range;
+  std::string range = "[" + formatShortest(lo) + ", " + formatShortest(hi) + "]";
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    return {"its range " + range + " has an end that is not a finite number", true};
+  if (lo > hi)
+    return {"its range " + range + " is empty: its minimum is greater than its maximum", true};
+  for (unsigned k = 0; k < components; ++k)
+    if (p.defaultValue[k] < lo || p.defaultValue[k] > hi)
+      return {"its default " + formatShortest(p.defaultValue[k]) + " is outside its range " + range, false};
+  return {};
+}
 
 std::vector<VerifierError> verifyFunction(const Function &f) { return Verifier(f).run(); }
 

@@ -1,4 +1,5 @@
 #include "brdf/Scene.h"
+#include "brdf/JsonText.h"
 #include "ShaderInterface.h"
 #include "brdf/IRPrinter.h"
 #include "brdf/ModuleLoader.h"
@@ -120,7 +121,7 @@ public:
       return std::move(result_);
     }
     manifest["materials"] = materials;
-    result_.files["manifest.json"] = manifest.dump(2) + "\n";
+    result_.files["manifest.json"] = jsonText(manifest);
     result_.report = report.str();
     return std::move(result_);
   }
@@ -154,6 +155,13 @@ private:
       size_t colon = what.find("syntax error");
       result_.errors.push_back(name_ + ":" + std::to_string(line) + ":" + std::to_string(column) +
                                ": error: " + (colon == std::string::npos ? what : what.substr(colon)));
+      return false;
+    } catch (const Json::exception &e) {
+      // A number beyond double ("alpha": 1e400) is out_of_range.406, with
+      // no position: say what nlohmann says without its tag.
+      std::string what = e.what();
+      size_t tag = what.find("] ");
+      fail("(top level)", tag == std::string::npos ? what : what.substr(tag + 2));
       return false;
     }
     if (!scene.is_object()) {
@@ -246,7 +254,7 @@ private:
     const char *want = p.kind == ParamKind::Color ? "a colour: [r, g, b] or one number"
                        : p.kind == ParamKind::Bool ? "a bool: true or false"
                                                    : "a number";
-    return "parameter '" + p.name + "' is " + want + ", not " + v.dump();
+    return "parameter '" + p.name + "' is " + want + ", not " + v.dump(-1, ' ', false, Json::error_handler_t::replace);
   }
 
   Json buildMaterial(const Json &m, const std::string &where, const std::string &name, const std::string &brdf,
@@ -254,11 +262,16 @@ private:
                      std::ostringstream &report) {
     size_t errorsBefore = result_.errors.size();
     std::filesystem::path source = std::filesystem::path(path_).parent_path() / brdf;
-    if (!std::filesystem::exists(source)) {
-      fail(where + ".brdf", "no such file '" + source.string() + "'");
+    // Read once: the source may be a pipe or a device that a second read
+    // would find empty (or wait on for ever).
+    std::string text, error;
+    if (!readWholeFile(source.string(), text, error)) {
+      std::error_code ec;
+      bool missing = std::filesystem::symlink_status(source, ec).type() == std::filesystem::file_type::not_found;
+      fail(where + ".brdf", missing ? "no such file '" + source.string() + "'" : error);
       return nullptr;
     }
-    LoadedModule module = loadModule(source.string(), diagnostics_);
+    LoadedModule module = loadModuleFromText(source.string(), text, diagnostics_);
     if (!module.function) {
       fail(where + ".brdf", "'" + brdf + "' does not compile (see the diagnostics above)");
       return nullptr;
@@ -338,7 +351,7 @@ private:
     // Before: the generic program at the same level.
     {
       std::ostringstream quiet; // its diagnostics were printed once already
-      LoadedModule again = loadModule(source.string(), quiet);
+      LoadedModule again = loadModuleFromText(source.string(), text, quiet);
       PassManager pm;
       pm.addOptimizationLevel(options_.optimizationLevel);
       pm.run(*again.function);

@@ -4,5 +4,6 @@ add_library(BRDFSupport STATIC
   NumberFormat.cpp
   OutputFile.cpp
   SourceBuffer.cpp
-  Spelling.cpp)
+  Spelling.cpp
+  Utf8.cpp)
 target_include_directories(BRDFSupport PUBLIC ${CMAKE_SOURCE_DIR}/include)

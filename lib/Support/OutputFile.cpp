@@ -1,69 +1,206 @@
 #include "brdf/OutputFile.h"
 #include <cerrno>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iostream>
-#include <iterator>
-#include <sstream>
+#include <fcntl.h>
+#include <filesystem>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace brdf {
+namespace {
 
-std::string writeFileAtomically(const std::string &path, std::string_view contents) {
-  if (path == "-") {
-    std::cout.write(contents.data(), std::streamsize(contents.size()));
-    std::cout.flush();
-    return std::cout ? "" : "cannot write to standard output";
-  }
-  std::string temp = path + ".tmp.XXXXXX";
-  int fd = mkstemp(temp.data());
-  if (fd < 0)
-    return "cannot create '" + temp + "': " + std::strerror(errno);
+std::string errnoText() { return std::strerror(errno); }
+
+// Writes all of `contents` to `fd`; returns "" or the reason it could not.
+std::string writeAll(int fd, std::string_view contents) {
   size_t written = 0;
   while (written < contents.size()) {
     ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
     if (n < 0) {
       if (errno == EINTR)
         continue;
-      std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(temp.c_str());
-      return "cannot write '" + path + "': " + why;
+      return errnoText();
     }
     written += size_t(n);
-  }
-  // mkstemp creates 0600; an output file should have the usual mode.
-  mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  if (::close(fd) != 0 || std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::string why = std::strerror(errno);
-    ::unlink(temp.c_str());
-    return "cannot write '" + path + "': " + why;
   }
   return "";
 }
 
-bool readWholeFile(const std::string &path, std::string &contents, std::string &error) {
+// Follows `path` through symbolic links to the file they finally name
+// (which may not exist yet: a dangling link creates its target). A loop
+// is an error.
+std::string resolveLinks(const std::string &path, std::string &resolved) {
+  resolved = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat st;
+    if (::lstat(resolved.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
+      return "";
+    std::string target(PATH_MAX, '\0');
+    ssize_t n = ::readlink(resolved.c_str(), target.data(), target.size());
+    if (n < 0)
+      return "cannot write '" + path + "': " + errnoText();
+    target.resize(size_t(n));
+    std::filesystem::path next(target);
+    resolved = next.is_absolute() ? target : (std::filesystem::path(resolved).parent_path() / next).string();
+  }
+  return "cannot write '" + path + "': " + std::strerror(ELOOP);
+}
+
+// In place, for what cannot be renamed over: devices, FIFOs, terminals.
+std::string writeInPlace(const std::string &path, std::string_view contents) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0)
+    return "cannot open '" + path + "': " + errnoText();
+  std::string why = writeAll(fd, contents);
+  if (::close(fd) != 0 && why.empty())
+    why = errnoText();
+  return why.empty() ? "" : "cannot write '" + path + "': " + why;
+}
+
+std::string writeThroughTemporary(const std::string &shown, const std::string &path, std::string_view contents,
+                                  const struct stat *existing) {
+  std::string temp = path + ".tmp.XXXXXX";
+  int fd = mkstemp(temp.data());
+  if (fd < 0)
+    return "cannot create '" + temp + "': " + errnoText();
+  std::string why = writeAll(fd, contents);
+  // mkstemp creates 0600: keep the replaced file's mode, or use the usual one.
+  mode_t mode;
+  if (existing) {
+    mode = existing->st_mode & 07777;
+  } else {
+    mode_t mask = umask(0);
+    umask(mask);
+    mode = 0666 & ~mask;
+  }
+  if (why.empty() && fchmod(fd, mode) != 0)
+    why = errnoText();
+  if (::close(fd) != 0 && why.empty())
+    why = errnoText();
+  if (why.empty() && std::rename(temp.c_str(), path.c_str()) != 0)
+    why = errnoText();
+  if (!why.empty()) {
+    ::unlink(temp.c_str());
+    return "cannot write '" + shown + "': " + why;
+  }
+  return "";
+}
+
+} // namespace
+
+std::string writeFileAtomically(const std::string &path, std::string_view contents) {
   if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    contents = ss.str();
-    return true;
+    std::fflush(stdout);
+    std::string why = writeAll(STDOUT_FILENO, contents);
+    return why.empty() ? "" : "cannot write to standard output: " + why;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open '" + path + "': " + std::strerror(errno);
+  std::string target;
+  if (std::string error = resolveLinks(path, target); !error.empty())
+    return error;
+  struct stat st;
+  if (::stat(target.c_str(), &st) != 0) {
+    if (errno != ENOENT)
+      return "cannot write '" + path + "': " + errnoText();
+    return writeThroughTemporary(path, target, contents, nullptr);
+  }
+  if (S_ISDIR(st.st_mode))
+    return "cannot write '" + path + "': " + std::strerror(EISDIR);
+  if (!S_ISREG(st.st_mode))
+    return writeInPlace(path, contents);
+  return writeThroughTemporary(path, target, contents, &st);
+}
+
+bool readWholeFile(const std::string &path, std::string &contents, std::string &error) {
+  int fd = path == "-" ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  std::string shown = path == "-" ? "standard input" : "'" + path + "'";
+  if (fd < 0) {
+    error = "cannot open " + shown + ": " + errnoText();
     return false;
   }
-  contents.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    error = "cannot read '" + path + "'";
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    error = "cannot read " + shown + ": " + std::strerror(EISDIR);
+    if (fd != STDIN_FILENO)
+      ::close(fd);
     return false;
   }
+  contents.clear();
+  char buffer[65536];
+  for (;;) {
+    ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n < 0) {
+      error = "cannot read " + shown + ": " + errnoText();
+      if (fd != STDIN_FILENO)
+        ::close(fd);
+      return false;
+    }
+    if (n == 0)
+      break;
+    contents.append(buffer, size_t(n));
+  }
+  if (fd != STDIN_FILENO)
+    ::close(fd);
   return true;
+}
+
+bool isSameRegularFile(const std::string &a, const std::string &b) {
+  if (a == "-" || b == "-")
+    return false;
+  struct stat sa, sb;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && S_ISREG(sa.st_mode) &&
+         sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+std::string writeFilesAtomically(const std::string &directory,
+                                 const std::vector<std::pair<std::string, std::string>> &files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  bool created = !fs::exists(directory, ec);
+  fs::create_directories(directory, ec);
+  if (ec)
+    return "cannot create '" + directory + "': " + ec.message();
+  std::string temp = (fs::path(directory) / ".tmp.XXXXXX").string();
+  auto undo = [&] {
+    fs::remove_all(temp, ec);
+    if (created)
+      fs::remove(directory, ec);
+  };
+  if (!mkdtemp(temp.data())) {
+    std::string why = errnoText();
+    undo();
+    return "cannot create a folder in '" + directory + "': " + why;
+  }
+  mode_t mask = umask(0);
+  umask(mask);
+  for (const auto &[name, text] : files) {
+    std::string path = (fs::path(temp) / name).string();
+    int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666 & ~mask);
+    std::string why = fd < 0 ? errnoText() : writeAll(fd, text);
+    if (fd >= 0 && ::close(fd) != 0 && why.empty())
+      why = errnoText();
+    if (!why.empty()) {
+      undo();
+      return "cannot write '" + (fs::path(directory) / name).string() + "': " + why;
+    }
+  }
+  // Renames within one folder need no space: once every file is written,
+  // they all land.
+  for (const auto &[name, text] : files) {
+    (void)text;
+    std::string from = (fs::path(temp) / name).string(), to = (fs::path(directory) / name).string();
+    if (std::rename(from.c_str(), to.c_str()) != 0) {
+      std::string why = errnoText();
+      undo();
+      return "cannot write '" + to + "': " + why;
+    }
+  }
+  fs::remove(temp, ec);
+  return "";
 }
 
 } // namespace brdf

@@ -198,7 +198,14 @@ private:
       // N rather than 0 keeps H a unit vector, so N.H^2 + |N x H|^2 and
       // every microfacet denominator built from them stay away from 0.
       remark(inst, "H = normalize(I + O) is undefined at I = -O: it becomes N there, so H stays a unit vector");
-      return safeNormalize(make(Opcode::Add, Type::Vec3, {input(Builtin::I), input(Builtin::O)}), input(Builtin::N));
+      {
+        // One statement per instruction: the order of a call's arguments is
+        // unspecified, and the IR must not depend on the compiler that built
+        // brdfc (a braced list, as in make's operands, is ordered).
+        Instruction *sum = make(Opcode::Add, Type::Vec3, {input(Builtin::I), input(Builtin::O)});
+        Instruction *normal = input(Builtin::N);
+        return safeNormalize(sum, normal);
+      }
     case Opcode::Normalize:
       if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.count(&inst))
         return nullptr;

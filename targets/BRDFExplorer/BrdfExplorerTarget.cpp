@@ -6,6 +6,7 @@
 // shader holds no preprocessor lines and no '#' comments (it uses //), and
 // the '#' lines outside the sections are free comments.
 #include "GlslEmitter.h"
+#include "brdf/JsonText.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
@@ -36,7 +37,7 @@ public:
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = "brdf_" + snakeCaseIdentifier(f.name);
     if (options.emit == EmitKind::Reflection)
-      return reflect(f, "brdf-explorer", "BRDF", names).dump(2) + "\n";
+      return jsonText(reflect(f, "brdf-explorer", "BRDF", names));
 
     std::string out = "analytic\n\n" + generatedHeader(f, "a BRDF Explorer analytic BRDF", "# ");
     for (size_t i = 0; i < f.params.size(); ++i)

@@ -4,6 +4,7 @@
 // triples, and set_param by source name; the contract is
 // shared/spec/architecture.md, the details docs/targets/cpp.md.
 #include "CLikeEmitter.h"
+#include "brdf/JsonText.h"
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -119,7 +120,13 @@ std::string approximationHelpers(const Function &f) {
 }
 
 // Defaults are finite (Sema checks): "0.8f", "32.0f", "1e-07f".
-std::string floatInitializer(double v) { return formatFloatLiteral(v) + "f"; }
+// A parameter's default (finite in verified IR; "inff" is not C++ either way).
+std::string floatInitializer(double v) {
+  if (!std::isfinite(v))
+    return std::isnan(v) ? "std::numeric_limits<float>::quiet_NaN()"
+                         : std::string(v < 0 ? "-" : "") + "std::numeric_limits<float>::infinity()";
+  return formatFloatLiteral(v) + "f";
+}
 
 class CppTarget final : public Target {
 public:
@@ -145,7 +152,7 @@ public:
     emitter.setParamReferences(references);
     std::string ns = snakeCaseIdentifier(f.name);
     if (options.emit == EmitKind::Reflection)
-      return reflect(f, "cpp", "brdf::" + ns + "::eval", members).dump(2) + "\n";
+      return jsonText(reflect(f, "cpp", "brdf::" + ns + "::eval", members));
 
     std::string body = emitter.emitBody(f, "    ");
     std::vector<Builtin> used = f.usedBuiltins();

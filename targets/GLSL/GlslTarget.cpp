@@ -4,6 +4,7 @@
 // The renderer-facing interface is fixed and documented in
 // docs/targets/glsl.md, so one renderer drives any BRDF.
 #include "GlslEmitter.h"
+#include "brdf/JsonText.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
@@ -44,7 +45,7 @@ public:
     case EmitKind::Reflection: {
       auto j = reflect(f, "glsl", entry, names);
       j["interface"] = interfaceJson(f);
-      return j.dump(2) + "\n";
+      return jsonText(j);
     }
     case EmitKind::Function:
       return generatedHeader(f, "the BRDF function and its parameter uniforms, to embed in a shader") +

@@ -4,6 +4,7 @@
 // (lerp, frac, rsqrt, atan2, saturate) and here (float3, mul, semantics,
 // constant buffers, asfloat for inf and NaN). Interface: docs/targets/hlsl.md.
 #include "CLikeEmitter.h"
+#include "brdf/JsonText.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
@@ -68,7 +69,7 @@ public:
     std::string function = emitter.emitFunction(f, entry);
     switch (options.emit) {
     case EmitKind::Reflection:
-      return reflect(f, "hlsl", entry, names).dump(2) + "\n";
+      return jsonText(reflect(f, "hlsl", entry, names));
     case EmitKind::Function:
       return generatedHeader(f, "the BRDF function and its parameter constant buffer, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + parameterBuffer(f, names) + function;

@@ -2,6 +2,7 @@
 // measuring is lib/Bench; this prints and writes the tables and the
 // Pareto plot. See docs/tools/brdf-bench.md.
 #include "brdf/Benchmark.h"
+#include "brdf/JsonText.h"
 #include "brdf/OutputFile.h"
 #include "brdf/ParetoPlot.h"
 #include "brdf/ToolSupport.h"
@@ -42,7 +43,7 @@ static std::string fmt(const char *format, double v) {
   return buffer;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = {{"--variants", true}, {"--flags", true, true}, {"--cxx", true},
                                    {"--baselines", true}, {"--repetitions", true}, {"--out-dir", true},
                                    {"--work-dir", true}};
@@ -157,7 +158,7 @@ int main(int argc, char **argv) {
       series[index[r.brdf]].points.push_back({r.nanoseconds * 1e-9, r.maxRelative, r.variant});
     }
     for (auto [name, text] : {std::pair{"bench.md", md + "\n" + summary}, std::pair{"bench.csv", csv},
-                              std::pair{"bench.json", json.dump(2) + "\n"}})
+                              std::pair{"bench.json", jsonText(json)}})
       if (std::string e = writeFileAtomically(*dir + "/" + name, text); !e.empty())
         return fail("brdf-bench", e);
     for (const char *plot : {"pareto.svg", "pareto.png"})
@@ -167,3 +168,5 @@ int main(int argc, char **argv) {
   }
   return claimsHold ? 0 : 1;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-bench", argc, argv, toolMain); }

@@ -1,6 +1,7 @@
 // brdf-check: stress and physics tests of one BRDF as compiled at the given
 // level. See docs/tools/brdf-check.md; the measurements live in lib/Check.
 #include "brdf/ModuleLoader.h"
+#include "brdf/JsonText.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/NumericCheck.h"
 #include "brdf/OutputFile.h"
@@ -38,7 +39,7 @@ static std::string sci(double x) {
   return buffer;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *flag : {"--json", "--strict-energy", "--no-fp16", "--progress"})
     specs.push_back({flag, false});
@@ -122,7 +123,7 @@ int main(int argc, char **argv) {
       j["fp16"] = {{"error", error(r.half.error)}, {"non_finite", r.half.nonFinite}, {"evaluations", r.half.evaluations},
                    {"breaks", origins(r.half.breaks)}, {"parameter_floors", r.half.parameterFloors}};
     j["verdict"] = nonFinite == 0 && !energyFails ? "pass" : "fail";
-    out = j.dump(2) + "\n";
+    out = jsonText(j);
   } else {
     auto line = [&](const std::string &s) { out += s + "\n"; };
     auto origin = [&](const ProblemOrigin &o) {
@@ -189,3 +190,5 @@ int main(int argc, char **argv) {
     return fail("brdf-check", e);
   return nonFinite || energyFails ? 1 : 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-check", argc, argv, toolMain); }

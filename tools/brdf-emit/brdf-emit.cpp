@@ -3,7 +3,6 @@
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
 #include "brdf/Scene.h"
-#include <filesystem>
 #include "brdf/Target.h"
 #include "brdf/ToolSupport.h"
 #include <iostream>
@@ -50,21 +49,22 @@ static int emitScene(const CommandLine &cl, const std::string &scene) {
       std::cerr << (e.find(": error: ") == std::string::npos ? "brdf-emit: error: " : "") << e << "\n";
     return 1;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(*outDir, ec);
-  if (ec)
-    return fail("brdf-emit", "cannot create '" + *outDir + "': " + ec.message());
-  // Everything was generated before the first file is written.
+  // Everything was generated before the first file is written, and the
+  // files land all at once, the manifest last.
+  std::vector<std::pair<std::string, std::string>> files;
   for (const auto &[name, text] : result.files)
-    if (std::string e = writeFileAtomically((std::filesystem::path(*outDir) / name).string(), text); !e.empty())
-      return fail("brdf-emit", e);
+    if (name != "manifest.json")
+      files.emplace_back(name, text);
+  files.emplace_back("manifest.json", result.files.at("manifest.json"));
+  if (std::string e = writeFilesAtomically(*outDir, files); !e.empty())
+    return fail("brdf-emit", e);
   if (options.report)
     std::cout << result.report;
   std::cerr << "brdf-emit: wrote " << result.files.size() << " files to " << *outDir << " (manifest.json lists them)\n";
   return 0;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--scene", "--out-dir"})
     specs.push_back({name, true});
@@ -104,6 +104,8 @@ int main(int argc, char **argv) {
   options.profile = cl.value("--profile").value_or("");
   if (cl.positional().size() != 1)
     return fail("brdf-emit", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
+  if (std::string error = refuseOutputOverInput(cl.value("-o").value_or("-"), cl.positional()[0]); !error.empty())
+    return fail("brdf-emit", error);
 
   LoadedModule m = loadModule(cl.positional()[0], std::cerr);
   if (!m.function)
@@ -118,3 +120,5 @@ int main(int argc, char **argv) {
     return fail("brdf-emit", e);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-emit", argc, argv, toolMain); }

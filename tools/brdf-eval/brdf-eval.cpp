@@ -58,7 +58,7 @@ static bool parseLine(std::string_view line, double out[6], std::string &why) {
   return true;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"--dirs", true});
   specs.push_back({"--param", true, true});
@@ -107,3 +107,5 @@ int main(int argc, char **argv) {
     return fail("brdf-eval", e);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-eval", argc, argv, toolMain); }

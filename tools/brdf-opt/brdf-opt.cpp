@@ -19,7 +19,7 @@ static const char *kUsage =
     "  -o FILE               write the IR to FILE (default: standard output); written\n"
     "                        only when the whole run succeeds\n";
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"-o", true});
   specs.push_back({"--list-passes", false});
@@ -38,6 +38,8 @@ int main(int argc, char **argv) {
   }
   if (cl.positional().size() != 1)
     return fail("brdf-opt", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
+  if (std::string error = refuseOutputOverInput(cl.value("-o").value_or("-"), cl.positional()[0]); !error.empty())
+    return fail("brdf-opt", error);
   LoadedModule m = loadModule(cl.positional()[0], std::cerr);
   if (!m.function)
     return 1;
@@ -47,3 +49,5 @@ int main(int argc, char **argv) {
     return fail("brdf-opt", error);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-opt", argc, argv, toolMain); }

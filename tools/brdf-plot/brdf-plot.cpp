@@ -22,7 +22,7 @@ static const char *kUsage =
     "           cosine-weighted integration over N x N samples (--samples, default 64)\n"
     "--param applies to every input that has the parameter. --data writes the curves as CSV.\n";
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--kind", "--theta-i", "--samples", "--size", "--data"})
     specs.push_back({name, true});
@@ -95,3 +95,5 @@ int main(int argc, char **argv) {
     return fail("brdf-plot", e);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-plot", argc, argv, toolMain); }

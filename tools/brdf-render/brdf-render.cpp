@@ -49,7 +49,7 @@ static bool parseFloats(const std::string &text, std::vector<float> &out) {
   return true;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--backend", "--mesh", "--size", "--light", "--light-intensity", "--camera",
                            "--exposure", "--gamma"})
@@ -145,3 +145,5 @@ int main(int argc, char **argv) {
     return fail("brdf-render", e);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-render", argc, argv, toolMain); }

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Builds the fuzz harnesses in their own clang tree (ASan + UBSan +
+libFuzzer), replays every regression input, fuzzes each harness for a
+slice of time from seeds (the examples, the tests' inputs and generated
+valid programs), and compares the -O2 IR of the clang-built brdf-opt with
+the g++-built one's (the IR must not depend on the compiler that built
+brdfc). Prints one line per harness: executions, coverage, crashes.
+
+usage: run-fuzzers.py SOURCE_DIR FUZZ_BUILD_DIR MAIN_BIN_DIR SECONDS_EACH
+"""
+import glob, os, re, shutil, subprocess, sys, tempfile
+
+source, build, main_bin, seconds = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+here = os.path.join(source, 'test', 'fuzz')
+failures = []
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, capture_output=True, text=True, errors='replace', **kw)
+
+env = dict(os.environ)
+env['ASAN_OPTIONS'] = 'detect_leaks=1:abort_on_error=1'
+env['UBSAN_OPTIONS'] = 'print_stacktrace=1:halt_on_error=1'
+env['LSAN_OPTIONS'] = 'suppressions=' + os.path.join(here, 'lsan.supp')
+
+# 1. The clang tree: configured once, rebuilt incrementally.
+if not os.path.exists(os.path.join(build, 'build.ninja')):
+    launcher = ['-DCMAKE_CXX_COMPILER_LAUNCHER=ccache', '-DCMAKE_C_COMPILER_LAUNCHER=ccache'] if shutil.which('ccache') else []
+    p = run(['cmake', '-S', source, '-B', build, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
+             '-DCMAKE_C_COMPILER=clang', '-DCMAKE_CXX_COMPILER=clang++', '-DBRDF_SANITIZE=ON',
+             '-DBRDF_BUILD_FUZZERS=ON', '-DBRDF_BUILD_TESTS=OFF'] + launcher)
+    if p.returncode:
+        sys.exit('FAIL configure\n' + p.stdout[-3000:] + p.stderr[-3000:])
+p = run(['cmake', '--build', build, '-j2', '--target', 'fuzz-frontend', 'fuzz-ir', 'fuzz-scene', 'brdf-opt'])
+if p.returncode:
+    sys.exit('FAIL build\n' + p.stdout[-5000:])
+bin_dir = os.path.join(build, 'bin')
+
+# 2. Seeds.
+work = tempfile.mkdtemp(prefix='brdf-fuzz-')
+def seed_dir(name, files):
+    d = os.path.join(work, name)
+    os.makedirs(d)
+    for i, f in enumerate(files):
+        shutil.copy(f, os.path.join(d, '%04d-%s' % (i, os.path.basename(f))))
+    return d
+
+brdf_sources = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True) +
+                      glob.glob(os.path.join(source, 'test', '**', '*.brdf'), recursive=True))
+generated = os.path.join(work, 'generated')
+run([sys.executable, os.path.join(here, 'generate-programs.py'), '2026', '200', generated])
+brdf_sources += sorted(glob.glob(os.path.join(generated, '*.brdf')))
+bir_sources = sorted(glob.glob(os.path.join(source, 'test', '**', '*.bir'), recursive=True))
+printed = os.path.join(work, 'printed')
+os.makedirs(printed)
+for i, f in enumerate(brdf_sources[:120]):
+    for level in ('0', '2'):
+        out = os.path.join(printed, '%04d-O%s.bir' % (i, level))
+        run([os.path.join(bin_dir, 'brdf-opt'), '-O' + level, f, '-o', out], env=env)
+bir_sources += sorted(glob.glob(os.path.join(printed, '*.bir')))
+scene_sources = sorted(glob.glob(os.path.join(here, 'seeds', 'scene', '*.json')))
+seeds = {'frontend': brdf_sources, 'ir': bir_sources, 'scene': scene_sources}
+dicts = {'frontend': 'brdf.dict', 'ir': 'bir.dict', 'scene': 'scene.dict'}
+
+# 3. Regressions first, then a slice of fuzzing each.
+for harness in ('frontend', 'ir', 'scene'):
+    exe = os.path.join(bin_dir, 'fuzz-' + harness)
+    regressions = sorted(glob.glob(os.path.join(here, 'regressions', harness, '*')))
+    if regressions:
+        p = run([exe] + regressions, env=env, timeout=600)
+        if p.returncode:
+            failures.append('%s: a regression input fails again\n%s' % (harness, p.stderr[-3000:]))
+    corpus = seed_dir(harness, seeds[harness])
+    artifacts = os.path.join(work, harness + '-artifacts') + '/'
+    os.makedirs(artifacts)
+    p = run([exe, corpus, '-max_total_time=%d' % seconds, '-timeout=20', '-rss_limit_mb=2560',
+             '-dict=' + os.path.join(here, dicts[harness]), '-artifact_prefix=' + artifacts, '-print_final_stats=1'],
+            env=env, timeout=seconds + 600)
+    runs = re.findall(r'stat::number_of_executed_units:\s*(\d+)', p.stderr)
+    cov = re.findall(r'cov: (\d+) ft: (\d+)', p.stderr)
+    print('%s: %s executions, cov %s ft %s, %d seeds, exit %d' % (
+        harness, runs[-1] if runs else '?', cov[-1][0] if cov else '?', cov[-1][1] if cov else '?',
+        len(seeds[harness]), p.returncode))
+    if p.returncode:
+        kept = os.listdir(artifacts)
+        failures.append('%s: the fuzzer stopped (%s)\n%s' % (harness, ' '.join(kept), p.stderr[-4000:]))
+
+# 4. The IR does not depend on the compiler that built brdfc.
+examples = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True))
+for f in examples:
+    for flags in (['-O2'], ['-O3', '--max-rel-error=1e-3'], ['-O2', '--precision=fp16']):
+        a = run([os.path.join(main_bin, 'brdf-opt')] + flags + [f])
+        b = run([os.path.join(bin_dir, 'brdf-opt')] + flags + [f], env=env)
+        if a.returncode or b.returncode or a.stdout != b.stdout:
+            failures.append('g++ and clang++ builds differ: brdf-opt %s %s' % (' '.join(flags), f))
+print('%d examples compared between the g++ and clang++ builds' % len(examples))
+
+shutil.rmtree(work, ignore_errors=True)
+for f in failures:
+    print('FAIL', f)
+print('fuzzing: %d failed' % len(failures))
+sys.exit(1 if failures else 0)
