@@ -122,3 +122,20 @@ add_test(NAME package
 add_test(NAME cmake-doc-example
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py same
           ${PROJECT_SOURCE_DIR}/docs/cmake.md cmake 0 ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)
+
+# The fuzz harnesses (test/fuzz, docs/reliability.md): their own clang tree
+# with ASan + UBSan + libFuzzer, the regression inputs, a short slice of
+# fuzzing per harness, and the g++ / clang++ comparison of the -O2 IR. Not
+# yet part of the default suite: it builds a second, sanitised tree (about
+# ten minutes on two cores) and has not been timed in CI.
+option(BRDF_FUZZ_IN_CTEST "add the fuzz-short-run test (a sanitised clang build and short fuzzing) to ctest" OFF)
+find_program(CLANGXX_FOR_FUZZING clang++)
+set(BRDF_FUZZ_SECONDS 45 CACHE STRING "seconds of fuzzing per harness in ctest's fuzz-short-run")
+if(BRDF_FUZZ_IN_CTEST AND CLANGXX_FOR_FUZZING AND NOT BRDF_BUILD_FUZZERS)
+  add_test(NAME fuzz-short-run
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzzers.py ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR}/fuzz-tree ${PROJECT_BINARY_DIR}/bin ${BRDF_FUZZ_SECONDS})
+  set_tests_properties(fuzz-short-run PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+elseif(NOT BRDF_FUZZ_IN_CTEST)
+  message(STATUS "brdfc: fuzz-short-run not in ctest (-DBRDF_FUZZ_IN_CTEST=ON adds it)")
+endif()

@@ -58,6 +58,10 @@ LoadedModule loadModule(const std::string &path, std::ostream &errors) {
     errors << formatDiagnosticReport(m.diagnostics, nullptr);
     return m;
   }
+  return loadModuleFromText(path, std::move(text), errors);
+}
+
+LoadedModule loadModuleFromText(const std::string &path, std::string text, std::ostream &errors) {
   LoadedModule m = loadModuleFromText(path == "-" ? kStdinName : path, std::move(text));
   errors << formatDiagnosticReport(m.diagnostics, m.source.get());
   return m;

@@ -5,5 +5,6 @@ add_library(BRDFSupport STATIC
   NumberFormat.cpp
   OutputFile.cpp
   SourceBuffer.cpp
-  Spelling.cpp)
+  Spelling.cpp
+  Utf8.cpp)
 target_include_directories(BRDFSupport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -4,6 +4,7 @@
 // (lerp, frac, rsqrt, atan2, saturate) and here (float3, mul, semantics,
 // constant buffers, asfloat for inf and NaN). Interface: docs/targets/hlsl.md.
 #include "CLikeEmitter.h"
+#include "brdf/JsonText.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
@@ -74,7 +75,7 @@ public:
                                       : parameterBuffer(f, names, emitter.globalPrefix());
     switch (options.emit) {
     case EmitKind::Reflection:
-      return reflect(f, "hlsl", entry, names, emitter.parameterStructType()).dump(2) + "\n";
+      return jsonText(reflect(f, "hlsl", entry, names, emitter.parameterStructType()));
     case EmitKind::Function:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +

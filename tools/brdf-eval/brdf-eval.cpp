@@ -101,7 +101,7 @@ static bool checkDirection(const char *name, Vec3d &v, bool normalizeIt, std::st
   return true;
 }
 
-int main(int argc, char **argv) {
+static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"--dirs", true});
   specs.push_back({"--normalize", false});
@@ -167,3 +167,5 @@ int main(int argc, char **argv) {
     return fail("brdf-eval", e);
   return 0;
 }
+
+int main(int argc, char **argv) { return runTool("brdf-eval", argc, argv, toolMain); }
