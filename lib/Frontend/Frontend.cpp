@@ -5,37 +5,18 @@
 #include "Sema.h"
 #include "brdf/FrameDependence.h"
 #include "brdf/IRVerifier.h"
+#include "brdf/Utf8.h"
 #include <algorithm>
 #include <cstdio>
 
 namespace brdf {
 
 namespace {
-// The offset of the first byte that is not part of a well-formed UTF-8
-// character (or of the first NUL, for a binary file); npos when all are.
+// The offset of the first NUL (a binary file) or of the first byte that is
+// not part of a well-formed UTF-8 character; npos when there is none.
 size_t firstInvalidUtf8(std::string_view text) {
-  if (size_t nul = text.find('\0'); nul != std::string_view::npos)
-    return nul;
-  for (size_t i = 0; i < text.size();) {
-    unsigned char c = (unsigned char)text[i];
-    size_t length = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-    if (length == 0 || c == 0xC0 || c == 0xC1 || c > 0xF4 || i + length > text.size())
-      return i;
-    for (size_t k = 1; k < length; ++k)
-      if (((unsigned char)text[i + k] & 0xC0) != 0x80)
-        return i;
-    if (length == 3) { // no overlong forms, no surrogates
-      unsigned char d = (unsigned char)text[i + 1];
-      if ((c == 0xE0 && d < 0xA0) || (c == 0xED && d >= 0xA0))
-        return i;
-    } else if (length == 4) {
-      unsigned char d = (unsigned char)text[i + 1];
-      if ((c == 0xF0 && d < 0x90) || (c == 0xF4 && d >= 0x90))
-        return i;
-    }
-    i += length;
-  }
-  return std::string_view::npos;
+  size_t nul = text.find('\0');
+  return nul != std::string_view::npos ? nul : findInvalidUtf8(text);
 }
 
 char32_t decodeUtf8(std::string_view s) {
