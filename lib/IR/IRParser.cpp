@@ -48,7 +48,9 @@ public:
     size_t start = i_;
     if (c == '%' || c == '@') {
       advance();
-      while (i_ < s_.size() && (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '_' || s_[i_] == '.'))
+      // Names are the source's, Greek letters included (UTF-8 bytes).
+      while (i_ < s_.size() && (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '_' || s_[i_] == '.' ||
+                                (unsigned char)s_[i_] >= 0x80))
         advance();
       t.kind = c == '%' ? Tok::Local : Tok::Global;
       t.text = s_.substr(start + 1, i_ - start - 1);

@@ -1,4 +1,5 @@
 #include "brdf/Diagnostic.h"
+#include "brdf/Utf8.h"
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -65,10 +66,7 @@ static size_t utf8Length(std::string_view line, size_t i) {
   size_t n = (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
   if (n == 0 || i + n > line.size())
     return 0;
-  for (size_t k = 1; k < n; ++k)
-    if (!isContinuationByte((unsigned char)line[i + k]))
-      return 0;
-  return n;
+  return isValidUtf8(line.substr(i, n)) ? n : 0; // no overlong forms or surrogates either
 }
 
 static std::string printable(std::string_view line) {
