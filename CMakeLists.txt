@@ -44,6 +44,7 @@ include(GNUInstallDirs)
 find_package(FLEX REQUIRED)
 find_package(BISON 3.6 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED) # {fmt}: emitted text and tool output (docs/dependencies.md)
 
 include_directories(${PROJECT_SOURCE_DIR}/include)
 
@@ -52,6 +53,7 @@ include_directories(${PROJECT_SOURCE_DIR}/include)
 option(BRDF_WITH_RENDER "build brdf-render (OSMesa, tinyobjloader)" ON)
 option(BRDF_WITH_PLOT "build brdf-plot and brdf-bench (cairo)" ON)
 option(BRDF_WITH_PYTHON "build the brdfc Python module (pybind11)" ON)
+option(BRDF_WITH_STUDIO "build brdf-studio (Qt 6 Widgets, OpenGL)" ON)
 include(cmake/OptionalComponents.cmake)
 
 add_subdirectory(lib)
@@ -64,6 +66,9 @@ endif()
 if(BRDF_HAVE_PLOT)
   add_subdirectory(lib/Plot)
   add_subdirectory(lib/Bench) # after targets and Plot: it links them
+endif()
+if(BRDF_HAVE_RENDER)
+  add_subdirectory(lib/Studio) # the studio's logic, no Qt: unit-tested everywhere
 endif()
 add_subdirectory(tools)
 if(BRDF_HAVE_PYTHON)

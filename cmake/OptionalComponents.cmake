@@ -1,5 +1,6 @@
 # Finds what the optional components need; sets BRDF_HAVE_RENDER,
-# BRDF_HAVE_PLOT and BRDF_HAVE_PYTHON and prints one line for each.
+# BRDF_HAVE_PLOT, BRDF_HAVE_PYTHON and BRDF_HAVE_STUDIO and prints one line
+# for each.
 # The core (frontend, IR, passes, text targets, libbrdfc) needs only flex,
 # bison and nlohmann-json.
 
@@ -49,4 +50,18 @@ if(BRDF_WITH_PYTHON)
   brdf_component("python (the brdfc module)" ${BRDF_HAVE_PYTHON} "pybind11 or the Python headers not found: pybind11-dev python3-dev")
 else()
   brdf_component("python (the brdfc module)" OFF "BRDF_WITH_PYTHON=OFF")
+endif()
+
+set(BRDF_HAVE_STUDIO OFF)
+if(BRDF_WITH_STUDIO AND BRDF_HAVE_RENDER AND BRDF_HAVE_PLOT)
+  find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent Test)
+  find_package(OpenGL QUIET COMPONENTS OpenGL)
+  if(Qt6_FOUND AND TARGET OpenGL::GL)
+    set(BRDF_HAVE_STUDIO ON)
+  endif()
+  brdf_component("studio (brdf-studio)" ${BRDF_HAVE_STUDIO} "Qt 6 Widgets/OpenGL or libGL not found: qt6-base-dev libgl-dev")
+elseif(NOT BRDF_WITH_STUDIO)
+  brdf_component("studio (brdf-studio)" OFF "BRDF_WITH_STUDIO=OFF")
+else()
+  brdf_component("studio (brdf-studio)" OFF "it needs the render and plot components")
 endif()

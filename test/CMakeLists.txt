@@ -25,12 +25,19 @@ set(LIT ${LIT_EXECUTABLE})
 # The lit site configuration: where the tools are and which optional
 # components were built (REQUIRES: render, plot, python in a test).
 set(LIT_FEATURES)
-foreach(component RENDER PLOT PYTHON)
+foreach(component RENDER PLOT PYTHON STUDIO)
   if(BRDF_HAVE_${component})
     string(TOLOWER ${component} feature)
     list(APPEND LIT_FEATURES ${feature})
   endif()
 endforeach()
+# A virtual X server for the tests that open a window (REQUIRES: xvfb).
+find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+if(XVFB_RUN_EXECUTABLE)
+  list(APPEND LIT_FEATURES xvfb)
+else()
+  message(NOTICE "brdfc: tests that open a window are skipped (xvfb-run not found: xvfb xauth)")
+endif()
 configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py @ONLY)
 
 # glslang through its C++ API, for every test that validates a shader.
@@ -101,6 +108,9 @@ if(BRDF_HAVE_RENDER)
   catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")
 endif()
 add_subdirectory(api)
+if(BRDF_HAVE_RENDER)
+  add_subdirectory(studio) # brdf-studio: its logic always, its window where Qt is
+endif()
 
 # The Python module against the tools, and docs/python.md's example.
 if(BRDF_HAVE_PYTHON)

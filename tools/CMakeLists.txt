@@ -20,6 +20,11 @@ if(BRDF_HAVE_PLOT)
   list(APPEND BRDF_TOOLS brdf-plot brdf-bench)
 endif()
 
+if(BRDF_HAVE_STUDIO)
+  add_subdirectory(brdf-studio)
+  list(APPEND BRDF_TOOLS brdf-studio)
+endif()
+
 add_executable(brdf-check brdf-check/brdf-check.cpp)
 target_link_libraries(brdf-check PRIVATE BRDFDriver BRDFCheck nlohmann_json::nlohmann_json)
 

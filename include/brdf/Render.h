@@ -19,15 +19,29 @@ struct Mesh {
 
 // A UV sphere of radius 1 with normals and tangents (T along +phi).
 Mesh makeSphere(unsigned slices = 64, unsigned stacks = 32);
+// A torus about +y, radii 0.7 (to the tube's centre) and 0.3, with normals
+// and tangents (T along the big circle): a mesh whose curvature changes
+// sign, so a BRDF shows on concave and convex parts.
+Mesh makeTorus(unsigned rings = 96, unsigned sides = 48);
 // An OBJ file (tinyobjloader); normals computed where the file has none,
 // tangents from the normal and the world up axis. Returns "" or an error.
 std::string loadObj(const std::string &path, Mesh &mesh);
+
+// brdf-studio's background (and brdf-render --background=grey): linear
+// mid grey, so the unlit side of the mesh stands out.
+inline constexpr float kNeutralGreyBackground = 0.18f;
 
 struct RenderSettings {
   unsigned width = 256, height = 256;
   std::array<float, 3> light{2.5f, 3.0f, 4.0f};  // world-space point light
   std::array<float, 3> camera{0.0f, 0.0f, 3.2f}; // looking at the origin, +y up
   float fovDegrees = 45;
+  // The mesh's rotation about the origin, a unit quaternion (w, x, y, z):
+  // what brdf-studio's arcball turns.
+  std::array<float, 4> rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  // Linear radiance where no triangle covers a pixel (toneMap fills it in):
+  // black by default; brdf-studio's neutral grey shows the unlit side.
+  std::array<float, 3> background{0.0f, 0.0f, 0.0f};
   // The light's intensity (no falloff: the shaders' brdf_LightIntensity).
   // Unset (< 0): pi for an f_r file, so a white Lambertian shows its
   // albedo, and 1 for an @cosine file, whose formula is the shading value.
@@ -50,7 +64,8 @@ struct LinearImage {
 std::string renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
 std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
 
-// Exposure, then gamma (or sRGB), to 8-bit RGBA.
+// Exposure, then gamma (or sRGB), to 8-bit RGBA; uncovered pixels get the
+// background.
 std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSettings &s);
 // Writes the linear radiance as a PFM (float RGB, for tests and
 // compositing); returns "" or an error. Atomic.

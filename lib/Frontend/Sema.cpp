@@ -530,9 +530,10 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
     if (std::string angle = angleSpelling(n.name); !angle.empty())
       DiagnosticEngine::addNote(d, n.range, "there are no angle builtins: the angle is '" + angle +
                                                 "' (the builtins are the vectors I, O, N, H, R, T, B)");
-    else if (!near.empty())
+    else if (!near.empty()) {
       DiagnosticEngine::addNote(d, n.range, "did you mean '" + near + "'?");
-    else
+      DiagnosticEngine::addFixIt(d, n.range, near);
+    } else
       DiagnosticEngine::addNote(d, n.range, "declare it to set its default and range: 'param " + n.name + " = 1'");
   }
   Parameter p;
@@ -590,8 +591,10 @@ Instruction *Sema::lowerCall(const Node &n) {
     }
     if (vectorConstructors.count(n.name))
       DiagnosticEngine::addNote(d, nameRange, "a vector or colour is built with 'rgb(x, y, z)'");
-    else if (!near.empty())
+    else if (!near.empty()) {
       DiagnosticEngine::addNote(d, nameRange, "did you mean '" + near + "'?");
+      DiagnosticEngine::addFixIt(d, nameRange, near);
+    }
     return nullptr;
   }
   if (args.size() != fn->arity) {

@@ -1,4 +1,4 @@
-#include "Camera.h"
+#include "brdf/Camera.h"
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +34,21 @@ Matrix4 viewProjection(const RenderSettings &s) {
   Matrix4 projection = {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (farPlane + nearPlane) / (nearPlane - farPlane), -1,
                         0, 0, 2 * farPlane * nearPlane / (nearPlane - farPlane), 0};
   return multiply(projection, view);
+}
+
+std::array<float, 9> normalMatrix(const RenderSettings &s) {
+  // Normalised first, so a quaternion typed by hand still rotates.
+  auto [w0, x0, y0, z0] = s.rotation;
+  float l = std::sqrt(w0 * w0 + x0 * x0 + y0 * y0 + z0 * z0);
+  float w = l > 0 ? w0 / l : 1, x = l > 0 ? x0 / l : 0, y = l > 0 ? y0 / l : 0, z = l > 0 ? z0 / l : 0;
+  return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z),     2 * (x * z - w * y),
+          2 * (x * y - w * z),     1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
+          2 * (x * z + w * y),     2 * (y * z - w * x),     1 - 2 * (x * x + y * y)}; // column-major
+}
+
+Matrix4 modelMatrix(const RenderSettings &s) {
+  std::array<float, 9> r = normalMatrix(s);
+  return {r[0], r[1], r[2], 0, r[3], r[4], r[5], 0, r[6], r[7], r[8], 0, 0, 0, 0, 1};
 }
 
 std::array<float, 4> transformPoint(const Matrix4 &m, const std::array<float, 3> &p) {

@@ -2,7 +2,7 @@
 // generated vertex shader, perspective-correct interpolation at pixel
 // centres, and the interpreter (double precision) for the BRDF in the
 // local frame built from the interpolated normal and tangent.
-#include "Camera.h"
+#include "brdf/Camera.h"
 #include "brdf/Render.h"
 #include <algorithm>
 #include <cmath>
@@ -18,9 +18,30 @@ V normalize(V a) {
   return l > 0 ? V{a[0] / l, a[1] / l, a[2] / l} : a;
 }
 V of(const std::array<float, 3> &a) { return {a[0], a[1], a[2]}; }
+
+// The mesh in world space: the model rotation applied to positions,
+// normals and tangents, as the vertex shader does.
+Mesh rotated(const Mesh &mesh, const RenderSettings &s) {
+  std::array<float, 9> r = normalMatrix(s);
+  auto apply = [&](float x, float y, float z) {
+    return std::array<float, 3>{r[0] * x + r[3] * y + r[6] * z, r[1] * x + r[4] * y + r[7] * z,
+                                r[2] * x + r[5] * y + r[8] * z};
+  };
+  Mesh m = mesh;
+  for (auto &p : m.positions)
+    p = apply(p[0], p[1], p[2]);
+  for (auto &n : m.normals)
+    n = apply(n[0], n[1], n[2]);
+  for (auto &t : m.tangents) {
+    auto v = apply(t[0], t[1], t[2]);
+    t = {v[0], v[1], v[2], t[3]};
+  }
+  return m;
+}
 } // namespace
 
-std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out) {
+std::string renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSettings &s, LinearImage &out) {
+  const Mesh mesh = rotated(objectMesh, s);
   Matrix4 vp = viewProjection(s);
   size_t n = mesh.positions.size();
   std::vector<std::array<float, 4>> clip(n);

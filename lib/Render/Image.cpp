@@ -11,7 +11,8 @@ std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSetting
   std::vector<unsigned char> out(size_t(image.width) * image.height * 4);
   for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
     for (int c = 0; c < 3; ++c) {
-      double v = image.rgba[i * 4 + size_t(c)] * s.exposure;
+      bool covered = image.rgba[i * 4 + 3] != 0;
+      double v = covered ? image.rgba[i * 4 + size_t(c)] * s.exposure : s.background[size_t(c)];
       v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; // NaN shows as black
       double encoded = s.gamma > 0 ? std::pow(v, 1.0 / s.gamma)
                                    : (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055);

@@ -29,6 +29,27 @@ Mesh makeSphere(unsigned slices, unsigned stacks) {
   return m;
 }
 
+Mesh makeTorus(unsigned rings, unsigned sides) {
+  Mesh m;
+  const double big = 0.7, small = 0.3;
+  for (unsigned j = 0; j <= sides; ++j) {
+    double v = 2 * std::numbers::pi * j / sides;
+    for (unsigned i = 0; i <= rings; ++i) {
+      double u = 2 * std::numbers::pi * i / rings;
+      double nx = std::cos(v) * std::cos(u), ny = std::sin(v), nz = std::cos(v) * std::sin(u);
+      m.positions.push_back({float(big * std::cos(u) + small * nx), float(small * ny), float(big * std::sin(u) + small * nz)});
+      m.normals.push_back({float(nx), float(ny), float(nz)});
+      m.tangents.push_back({float(-std::sin(u)), 0.0f, float(std::cos(u)), 1.0f});
+    }
+  }
+  for (unsigned j = 0; j < sides; ++j)
+    for (unsigned i = 0; i < rings; ++i) {
+      unsigned a = j * (rings + 1) + i, b = a + rings + 1;
+      m.indices.insert(m.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+    }
+  return m;
+}
+
 std::string loadObj(const std::string &path, Mesh &mesh) {
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(path))

@@ -35,9 +35,15 @@ TEST_CASE("compile errors come back as data with file, line, column, range and n
   CHECK(d.notes[0].severity == Severity::Note);
   CHECK(d.notes[0].message == "did you mean 'floor'?");
   CHECK(d.notes[0].file == "dir/typo.brdf");
+  // The suggestion is also an edit a tool can apply (brdf-studio's fix-it).
+  REQUIRE(d.fixIts.size() == 1);
+  CHECK(d.fixIts[0].replacement == "floor");
+  CHECK(d.fixIts[0].range.begin.column == 5);
+  CHECK(d.fixIts[0].range.end.column == 9);
   CHECK(r.diagnostics.format() == "dir/typo.brdf:2:5: error: unknown function 'flor'\n"
                                   "d = flor(2.5)\n"
                                   "    ^~~~\n"
+                                  "    floor\n"
                                   "dir/typo.brdf:2:5: note: did you mean 'floor'?\n"
                                   "1 error generated.\n");
 }

@@ -107,7 +107,7 @@ class Api(unittest.TestCase):
         self.assertEqual((d.severity, d.file, d.line, d.column, d.end_column), ('error', 'typo.brdf', 2, 5, 9))
         self.assertEqual(d.message, "unknown function 'flor'")
         self.assertEqual([n.message for n in d.notes], ["did you mean 'floor'?"])
-        self.assertEqual(str(e), "typo.brdf:2:5: error: unknown function 'flor'\nd = flor(2.5)\n    ^~~~\n"
+        self.assertEqual(str(e), "typo.brdf:2:5: error: unknown function 'flor'\nd = flor(2.5)\n    ^~~~\n    floor\n"
                                  "typo.brdf:2:5: note: did you mean 'floor'?\n1 error generated.\n")
 
     def test_error_text_is_the_tools(self):

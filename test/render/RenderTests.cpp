@@ -194,3 +194,32 @@ TEST_CASE("render: the paper's two models match their golden images", "[render][
     CHECK(worst <= 1);
   }
 }
+
+TEST_CASE("render: a turned mesh and a grey background mean the same on GL and CPU", "[render]") {
+  // Ward's anisotropic lobe follows the tangent, so turning the sphere
+  // about its view axis turns the highlight: the rotation must reach the
+  // tangent frame in both backends, not only the positions.
+  std::unique_ptr<SourceBuffer> buffer;
+  auto f = load(BRDF_SOURCE_DIR "/examples/ward-anisotropic.brdf", buffer);
+  RenderSettings s;
+  s.width = s.height = 128;
+  s.params = defaultParamValues(*f);
+  s.lightIntensity = 3.14159265f;
+  s.background.fill(kNeutralGreyBackground);
+  Mesh mesh = makeSphere();
+  LinearImage still, turnedGl, turnedCpu;
+  REQUIRE(renderWithGl(*f, mesh, s, still).empty());
+  s.rotation = {0.9238795f, 0.0f, 0.0f, 0.3826834f}; // 45 degrees about +z
+  REQUIRE(renderWithGl(*f, mesh, s, turnedGl).empty());
+  REQUIRE(renderWithCpu(*f, mesh, s, turnedCpu).empty());
+  Comparison agree = compare(toneMap(turnedGl, s), toneMap(turnedCpu, s), turnedGl, turnedCpu);
+  INFO("turned: GL against CPU max " << agree.maxDifference << "/255, PSNR " << agree.psnr << " dB");
+  CHECK(agree.maxDifference <= 2);
+  CHECK(agree.psnr >= 45);
+  Comparison moved = compare(toneMap(still, s), toneMap(turnedGl, s), still, turnedGl);
+  INFO("still against turned: PSNR " << moved.psnr << " dB");
+  CHECK(moved.psnr < 40); // the highlight did turn
+  // Uncovered pixels show the background, encoded as any radiance is.
+  std::vector<unsigned char> bytes = toneMap(turnedGl, s);
+  CHECK(int(bytes[0]) == int(std::lround((1.055 * std::pow(0.18, 1 / 2.4) - 0.055) * 255)));
+}

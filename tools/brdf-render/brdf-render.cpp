@@ -10,9 +10,10 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-render [--backend=gl|cpu] [--mesh=sphere|PATH.obj] [--size=W[xH]] [--light=x,y,z]\n"
+    "usage: brdf-render [--backend=gl|cpu] [--mesh=sphere|torus|PATH.obj] [--size=W[xH]] [--light=x,y,z]\n"
     "                   [--light-intensity=I] [--camera=x,y,z] [--param NAME=VALUE]... [--exposure=E]\n"
-    "                   [--gamma=G|srgb] [-O...] INPUT -o OUT.png\n"
+    "                   [--gamma=G|srgb] [--rotation=w,x,y,z] [--background=black|grey|r,g,b]\n"
+    "                   [-O...] INPUT -o OUT.png\n"
     "\n"
     "Renders a unit sphere (or an OBJ mesh) at the origin, seen from the camera, lit by a\n"
     "point light, with the BRDF of INPUT (.brdf or .bir), to an 8-bit PNG.\n"
@@ -20,7 +21,7 @@ static const char *kUsage =
     "options:\n"
     "  --backend=gl|cpu      gl (default): OSMesa OpenGL 3.3 core and the generated GLSL;\n"
     "                        cpu: a rasteriser shading with the interpreter\n"
-    "  --mesh=sphere|PATH    the built-in UV sphere (default) or an OBJ file\n"
+    "  --mesh=sphere|torus|PATH  the built-in UV sphere (default), torus, or an OBJ file\n"
     "  --size=W[xH]          image size in pixels (default 256)\n"
     "  --light=x,y,z         world-space point light (default 2.5,3,4)\n"
     "  --light-intensity=I   its intensity (default pi for f_r, 1 for an @cosine file)\n"
@@ -28,6 +29,10 @@ static const char *kUsage =
     "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n"
     "  --exposure=E          multiply the radiance before encoding (default 1)\n"
     "  --gamma=G|srgb        encode with 1/G or the sRGB curve (default srgb)\n"
+    "  --rotation=w,x,y,z    turn the mesh about the origin by a unit quaternion (default\n"
+    "                        1,0,0,0); brdf-studio's arcball, as a number\n"
+    "  --background=B        black (default), grey (linear 0.18, brdf-studio's), or a linear\n"
+    "                        r,g,b where no triangle covers a pixel (PNG only)\n"
     "  -o OUT.png|OUT.pfm    the image (required): 8-bit sRGB PNG, or linear float PFM;\n"
     "                        written only when the run succeeds\n";
 
@@ -52,7 +57,7 @@ static bool parseFloats(const std::string &text, std::vector<float> &out) {
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--backend", "--mesh", "--size", "--light", "--light-intensity", "--camera",
-                           "--exposure", "--gamma"})
+                           "--exposure", "--gamma", "--rotation", "--background"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
   addInfoOptionSpecs(specs);
@@ -102,6 +107,21 @@ static int toolMain(int argc, char **argv) {
     else
       settings.gamma = v[0];
   }
+  if (auto text = cl.value("--rotation")) {
+    if (!parseFloats(*text, v) || v.size() != 4 || !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0))
+      return fail("brdf-render", "--rotation takes a quaternion w,x,y,z, not all zero");
+    settings.rotation = {v[0], v[1], v[2], v[3]};
+  }
+  if (auto text = cl.value("--background")) {
+    if (*text == "black")
+      settings.background = {0, 0, 0};
+    else if (*text == "grey" || *text == "gray")
+      settings.background.fill(kNeutralGreyBackground);
+    else if (!parseFloats(*text, v) || v.size() != 3)
+      return fail("brdf-render", "--background takes black, grey or a linear r,g,b");
+    else
+      settings.background = {v[0], v[1], v[2]};
+  }
   if (settings.camera[0] == 0 && settings.camera[1] == 0 && settings.camera[2] == 0)
     return fail("brdf-render", "the camera cannot sit at the origin, where it looks");
 
@@ -109,6 +129,8 @@ static int toolMain(int argc, char **argv) {
   std::string meshName = cl.value("--mesh").value_or("sphere");
   if (meshName == "sphere")
     mesh = makeSphere();
+  else if (meshName == "torus")
+    mesh = makeTorus();
   else if (std::string error = loadObj(meshName, mesh); !error.empty())
     return fail("brdf-render", error);
 

@@ -1,0 +1,21 @@
+// What an OpenGL front end needs of a BRDF to draw it: the GLSL pair and
+// the uniforms its parameters became. No GL calls, so the studio's session
+// (lib/Studio) builds it without a context.
+#pragma once
+#include "brdf/Function.h"
+#include <string>
+#include <vector>
+
+namespace brdf {
+
+// The vertex + fragment pair `brdf-emit --target=glsl` writes for a BRDF,
+// and its parameters' uniform names (from the reflection) and kinds.
+struct GlslProgramSources {
+  std::string vertex, fragment;
+  std::vector<std::string> uniforms;
+  std::vector<ParamKind> kinds;
+};
+// Returns "" or the target's error.
+std::string emitGlslProgram(const Function &f, GlslProgramSources &out);
+
+} // namespace brdf

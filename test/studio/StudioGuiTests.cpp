@@ -1,0 +1,220 @@
+// brdf-studio's window under QTest, as a user drives it: set a parameter
+// through its widget, move the light with the mouse, compare the viewport
+// with brdf-render for the same state; type an error, fix it; rewrite the
+// file on disk. Run under a virtual X server (run-gui-tests.sh).
+#include "FormulaEditor.h"
+#include "StudioWindow.h"
+#include "Viewport.h"
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+using namespace brdf::studio;
+
+namespace {
+
+double psnr(const QImage &a, const QImage &b) {
+  QImage x = a.convertToFormat(QImage::Format_RGB888), y = b.convertToFormat(QImage::Format_RGB888);
+  if (x.size() != y.size())
+    return 0;
+  double sum = 0;
+  for (int row = 0; row < x.height(); ++row) {
+    const uchar *p = x.constScanLine(row), *q = y.constScanLine(row);
+    for (int i = 0; i < x.width() * 3; ++i)
+      sum += double(p[i] - q[i]) * double(p[i] - q[i]);
+  }
+  double mse = sum / (double(x.width()) * x.height() * 3);
+  return mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+void writeFile(const QString &path, const QByteArray &text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  f.write(text);
+}
+
+QByteArray readFile(const QString &path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void sendMouse(QWidget *w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers) {
+  QMouseEvent event(type, at, w->mapToGlobal(at), button, buttons, modifiers);
+  QApplication::sendEvent(w, &event);
+}
+
+} // namespace
+
+class StudioGuiTests : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString file_;
+
+  StudioOptions options() {
+    StudioOptions o;
+    o.file = file_;
+    o.debounce = std::chrono::milliseconds(100);
+    return o;
+  }
+
+private Q_SLOTS:
+  void init() {
+    file_ = dir_.filePath("blinn-phong-params.brdf");
+    QFile::remove(file_);
+    writeFile(file_, readFile(BRDF_SOURCE_DIR "/examples/paper/blinn-phong-params.brdf"));
+  }
+
+  void parameterAndLightMatchBrdfRender() {
+    StudioWindow window(options());
+    window.resize(1200, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Viewport *view = window.viewport();
+    QTRY_VERIFY(view->framesDrawn() > 0);
+    QVERIFY2(view->glError().isEmpty(), qPrintable(view->glError()));
+    window.findChild<QPushButton *>("hide-light")->click();
+
+    // A parameter, through its widget.
+    auto *ks = window.findChild<QDoubleSpinBox *>("param-ks");
+    QVERIFY(ks);
+    ks->setValue(0.9);
+    QCOMPARE(window.session().values()[1][0], 0.9);
+    // The light, by a Shift-drag across the viewport.
+    std::array<float, 3> before = view->settings().light;
+    QPointF a(view->width() * 0.5, view->height() * 0.5), b(view->width() * 0.3, view->height() * 0.6);
+    sendMouse(view, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton, Qt::ShiftModifier);
+    sendMouse(view, QEvent::MouseMove, b, Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
+    sendMouse(view, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton, Qt::ShiftModifier);
+    QVERIFY(view->settings().light != before);
+    // And the mesh, by a plain drag (the sphere's tangents turn with it).
+    sendMouse(view, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    sendMouse(view, QEvent::MouseMove, b, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    sendMouse(view, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QVERIFY(view->settings().rotation[0] < 1);
+
+    unsigned frames = view->framesDrawn();
+    view->update();
+    QTRY_VERIFY(view->framesDrawn() > frames);
+    QImage shown = view->grabFramebuffer();
+    QVERIFY(!shown.isNull());
+
+    QString reference = dir_.filePath("reference.png");
+    QStringList command = QProcess::splitCommand(window.renderCommand(reference));
+    QCOMPARE(command.takeFirst(), QString("brdf-render"));
+    QProcess render;
+    render.start(BRDF_TOOLS_DIR "/brdf-render", command);
+    QVERIFY(render.waitForFinished(60000));
+    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
+    QImage expected(reference);
+    QCOMPARE(expected.size(), shown.size() * shown.devicePixelRatio());
+    double db = psnr(shown, expected);
+    qInfo("viewport against brdf-render --backend=gl: PSNR %.1f dB (%dx%d)", db, shown.width(), shown.height());
+    QVERIFY2(db >= 40, qPrintable(QString("PSNR %1 dB").arg(db)));
+    // Save image writes the frame as drawn, which is brdf-render's too.
+    QVERIFY(psnr(view->frame(), expected) >= 40);
+  }
+
+  void errorKeepsLastGoodShaderThenFixUpdates() {
+    StudioWindow window(options());
+    window.resize(1200, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Viewport *view = window.viewport();
+    QTRY_VERIFY(view->framesDrawn() > 0);
+    QImage good = view->frame().copy();
+    QSignalSpy compiled(&window, &StudioWindow::compiled);
+
+    // Type at the end of the last line: "kd * d + ks * s" becomes an error.
+    FormulaEditor *editor = window.editor();
+    QTextCursor cursor = editor->cursorAt(10, 1);
+    cursor.movePosition(QTextCursor::EndOfBlock);
+    editor->setTextCursor(cursor);
+    editor->setFocus();
+    QTest::keyClicks(editor, " * 0.1 + ");
+    QTRY_COMPARE(compiled.size(), 1);
+    QCOMPARE(compiled.takeFirst().at(0).toBool(), false);
+    QVERIFY(window.session().stale());
+    QVERIFY(window.diagnosticList()->count() >= 1);
+    QVERIFY(!editor->diagnostics().empty());
+    QCOMPARE(editor->diagnostics().front().line(), 10u);
+    QVERIFY2(window.diagnosticList()->item(0)->text().startsWith("10:"),
+             qPrintable(window.diagnosticList()->item(0)->text()));
+    QVERIFY(window.statusText().contains("showing the last good shader"));
+    unsigned frames = view->framesDrawn();
+    view->update();
+    QTRY_VERIFY(view->framesDrawn() > frames);
+    QCOMPARE(psnr(view->frame(), good), 99.0); // the same image, pixel for pixel
+
+    // Fix it: delete the trailing "+ " and the image shows the new formula.
+    QTest::keyClick(editor, Qt::Key_Backspace);
+    QTest::keyClick(editor, Qt::Key_Backspace);
+    QTRY_COMPARE(compiled.size(), 1);
+    QCOMPARE(compiled.takeFirst().at(0).toBool(), true);
+    QVERIFY(!window.session().stale());
+    QCOMPARE(window.diagnosticList()->count(), 0);
+    QTRY_VERIFY(psnr(view->frame(), good) < 60);
+  }
+
+  void reloadsWhenTheFileChangesOnDisk() {
+    StudioWindow window(options());
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY(window.viewport()->framesDrawn() > 0);
+    QByteArray text = readFile(file_);
+    // As an editor that writes in place.
+    writeFile(file_, text.replace("param c = 32", "param c = 8"));
+    QTRY_VERIFY_WITH_TIMEOUT(window.editor()->toPlainText().contains("param c = 8"), 2000);
+    QTRY_COMPARE_WITH_TIMEOUT(window.session().values()[2][0], 32.0, 2000); // the value the user had persists
+    // As an editor that saves by renaming a new file over the old one.
+    QString temporary = dir_.filePath("next.brdf");
+    writeFile(temporary, text.replace("param ks = 0.5", "param ks = 0.25"));
+    QVERIFY(std::rename(temporary.toLocal8Bit().constData(), file_.toLocal8Bit().constData()) == 0);
+    QTRY_VERIFY_WITH_TIMEOUT(window.editor()->toPlainText().contains("param ks = 0.25"), 2000);
+  }
+
+  void fixItAppliesWithOneActivation() {
+    writeFile(file_, "param ks = 0.5\nks * powr(max(dot(N, H), 0), 8)\n");
+    StudioWindow window(options());
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCOMPARE(window.session().hasBuild(), false);
+    QListWidget *list = window.diagnosticList();
+    QCOMPARE(list->count(), 1);
+    QVERIFY2(list->item(0)->text().contains("unknown function 'powr'") && list->item(0)->text().contains("fix"),
+             qPrintable(list->item(0)->text()));
+    QSignalSpy compiled(&window, &StudioWindow::compiled);
+    auto *fix = window.findChild<QPushButton *>("apply-fix");
+    QVERIFY(fix && fix->isVisible());
+    QCOMPARE(fix->text(), QString("Apply fix-it: pow"));
+    QTest::mouseClick(fix, Qt::LeftButton); // one click
+    QCOMPARE(window.editor()->toPlainText(), QString("param ks = 0.5\nks * pow(max(dot(N, H), 0), 8)\n"));
+    QTRY_COMPARE(compiled.size(), 1);
+    QCOMPARE(compiled.takeFirst().at(0).toBool(), true);
+    QTRY_VERIFY(window.viewport()->framesDrawn() > 0);
+    QTest::qWait(300); // past the debounce: no second compile
+    QCOMPARE(compiled.size(), 0);
+  }
+};
+
+int main(int argc, char **argv) {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  StudioGuiTests tests;
+  return QTest::qExec(&tests, argc, argv);
+}
+
+#include "StudioGuiTests.moc"

@@ -1,0 +1,644 @@
+#include "StudioWindow.h"
+#include "FormulaEditor.h"
+#include "ParameterPanel.h"
+#include "Viewport.h"
+#include "brdf/OutputFile.h"
+#include "brdf/Plot.h"
+#include "brdf/ToolSupport.h"
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
+
+namespace brdf::studio {
+namespace {
+
+// The code view's panes, in tab order (StudioSession::code's names).
+const std::pair<const char *, const char *> kCodePanes[] = {
+    {"GLSL fragment", "glsl.frag"}, {"GLSL vertex", "glsl.vert"}, {"HLSL pixel", "hlsl.ps"},
+    {"HLSL vertex", "hlsl.vs"},     {"C++", "cpp"},               {"IR", "ir"}};
+const std::pair<const char *, PlotKind> kPlots[] = {
+    {"Polar (45\u00b0)", PlotKind::Polar}, {"\u03b8h", PlotKind::ThetaH}, {"Albedo", PlotKind::Albedo}};
+
+QString readText(const QString &path, QString &error) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    error = QString("%1: cannot read it: %2").arg(path, f.errorString());
+    return {};
+  }
+  return QString::fromUtf8(f.readAll());
+}
+
+// The studio's check: brdf-check's stress set and albedo, without the fp16
+// study and with fewer albedo samples, so the verdict arrives while the
+// user is still looking (docs/studio.md).
+CheckReport quickCheck(const std::string &text, const std::string &name, const std::string &level,
+                       const std::vector<Vec3d> &values) {
+  brdfc::Compiler compiler;
+  brdfc::Result<brdfc::Module> module = compiler.compile(text, name);
+  if (!module || compiler.optimize(*module, level).hasErrors())
+    return {};
+  CheckOptions options;
+  options.halfPrecision = false;
+  options.albedoSamples = 1024;
+  return runNumericCheck(module->function(), values, options);
+}
+
+// The viewports side by side, each kept square (the camera's field of view
+// is vertical, as brdf-render's) and centred on the grey they sit on.
+class ViewportRow : public QWidget {
+public:
+  void add(QWidget *view) {
+    view->setParent(this);
+    views_.push_back(view);
+    view->show();
+    layoutViews();
+  }
+
+protected:
+  void resizeEvent(QResizeEvent *) override { layoutViews(); }
+
+private:
+  void layoutViews() {
+    if (views_.empty())
+      return;
+    int n = int(views_.size()), gap = 4;
+    int side = std::max(16, std::min((width() - gap * (n - 1)) / n, height()));
+    int x = (width() - side * n - gap * (n - 1)) / 2, y = (height() - side) / 2;
+    for (QWidget *v : views_) {
+      v->setGeometry(x, y, side, side);
+      x += side + gap;
+    }
+  }
+  std::vector<QWidget *> views_;
+};
+
+} // namespace
+
+StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
+    : QMainWindow(parent), options_(options), session_(options.level.toStdString()), debouncer_(options.debounce) {
+  setWindowTitle("brdf-studio");
+  editor_ = new FormulaEditor;
+  diagnosticList_ = new QListWidget;
+  diagnosticList_->setObjectName("diagnostics");
+  fixButton_ = new QPushButton;
+  fixButton_->setObjectName("apply-fix");
+  fixButton_->hide();
+  auto *problems = new QWidget;
+  auto *problemsLayout = new QVBoxLayout(problems);
+  problemsLayout->setContentsMargins(0, 0, 0, 0);
+  problemsLayout->addWidget(diagnosticList_);
+  problemsLayout->addWidget(fixButton_);
+  auto *left = new QSplitter(Qt::Vertical);
+  left->addWidget(editor_);
+  left->addWidget(problems);
+  left->setStretchFactor(0, 4);
+  left->setStretchFactor(1, 1);
+
+  viewport_ = new Viewport;
+  auto *views = new ViewportRow;
+  views->setAutoFillBackground(true);
+  views->setStyleSheet("background-color: rgb(118, 118, 118);");
+  views->setMinimumSize(240, 240);
+  views->add(viewport_);
+  viewRow_ = views;
+
+  tabs_ = new QTabWidget;
+  parameters_ = new ParameterPanel;
+  tabs_->addTab(parameters_, tr("Parameters"));
+  // Two panes side by side, as Compiler Explorer shows source and output:
+  // each picks any output (GLSL, HLSL, C++ or the IR).
+  auto *codePage = new QWidget;
+  auto *codeLayout = new QVBoxLayout(codePage);
+  codeLayout->addWidget(new QLabel(tr("The code at the optimisation level chosen under View.")));
+  auto *codeSplit = new QSplitter(Qt::Horizontal);
+  for (int column = 0; column < 2; ++column) {
+    auto *pane = new QWidget;
+    auto *paneLayout = new QVBoxLayout(pane);
+    paneLayout->setContentsMargins(0, 0, 0, 0);
+    auto *bar = new QHBoxLayout;
+    auto *choice = new QComboBox;
+    choice->setObjectName(QString("code-choice-%1").arg(column));
+    for (auto [title, name] : kCodePanes)
+      choice->addItem(tr(title), QString(name));
+    choice->setCurrentIndex(column == 0 ? 0 : int(std::size(kCodePanes)) - 1); // GLSL | IR
+    auto *copy = new QPushButton(tr("Copy"));
+    auto *exportButton = new QPushButton(tr("Export\u2026"));
+    bar->addWidget(choice, 1);
+    bar->addWidget(copy);
+    bar->addWidget(exportButton);
+    auto *text = new QPlainTextEdit;
+    text->setReadOnly(true);
+    text->setLineWrapMode(QPlainTextEdit::NoWrap);
+    text->setFont(editor_->font());
+    text->setObjectName(QString("code-%1").arg(column));
+    paneLayout->addLayout(bar);
+    paneLayout->addWidget(text);
+    codeSplit->addWidget(pane);
+    codePanes_.push_back({choice, text});
+    connect(choice, &QComboBox::currentIndexChanged, this, [this] { refreshCode(); });
+    connect(copy, &QPushButton::clicked, this, [text] { QApplication::clipboard()->setText(text->toPlainText()); });
+    connect(exportButton, &QPushButton::clicked, this, [this, text] {
+      QString path = QFileDialog::getSaveFileName(this, tr("Export code"));
+      if (path.isEmpty())
+        return;
+      if (std::string error = writeFileAtomically(path.toStdString(), text->toPlainText().toStdString());
+          !error.empty())
+        QMessageBox::warning(this, tr("Export"), QString::fromStdString(error));
+    });
+  }
+  codeLayout->addWidget(codeSplit, 1);
+  tabs_->addTab(codePage, tr("Code"));
+  plotTabs_ = new QTabWidget;
+  for (auto [title, kind] : kPlots) {
+    auto *label = new QLabel;
+    label->setAlignment(Qt::AlignCenter);
+    label->setMinimumSize(360, 270);
+    plotLabels_.push_back(label);
+    plotTabs_->addTab(label, tr(title));
+  }
+  tabs_->addTab(plotTabs_, tr("Plots"));
+  tabs_->addTab(buildViewTab(), tr("View"));
+
+  auto *split = new QSplitter(Qt::Horizontal);
+  split->addWidget(left);
+  split->addWidget(views);
+  split->addWidget(tabs_);
+  split->setStretchFactor(1, 1); // the viewport takes what the window grows by
+  split_ = split;
+  setCentralWidget(split);
+
+  compileLabel_ = new QLabel;
+  compileLabel_->setObjectName("compile-status");
+  checkLabel_ = new QLabel;
+  checkLabel_->setObjectName("check-status");
+  statusBar()->addWidget(compileLabel_, 1);
+  statusBar()->addPermanentWidget(checkLabel_);
+  buildMenus();
+
+  debounceTimer_.setSingleShot(true);
+  connect(&debounceTimer_, &QTimer::timeout, this, [this] {
+    if (debouncer_.fire(Debouncer::Clock::now()))
+      recompileNow();
+    else if (auto deadline = debouncer_.deadline()) // pushed back meanwhile
+      debounceTimer_.start(std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Debouncer::Clock::now()));
+  });
+  plotTimer_.setSingleShot(true);
+  plotTimer_.setInterval(150);
+  connect(&plotTimer_, &QTimer::timeout, this, &StudioWindow::refreshPlots);
+  connect(editor_, &QPlainTextEdit::textChanged, this, &StudioWindow::textEdited);
+  connect(diagnosticList_, &QListWidget::currentRowChanged, this, [this](int row) {
+    const auto &d = editor_->diagnostics();
+    if (row >= 0 && size_t(row) < d.size())
+      editor_->goTo(d[size_t(row)].range.begin.line, d[size_t(row)].range.begin.column);
+    showFixIt();
+  });
+  connect(diagnosticList_, &QListWidget::itemActivated, this, [this] { applyFixIt(); });
+  connect(fixButton_, &QPushButton::clicked, this, [this] { applyFixIt(); });
+  connect(parameters_, &ParameterPanel::valueChanged, this, [this](unsigned i, Vec3d v) {
+    if (i < session_.values().size()) {
+      session_.values()[i] = v;
+      pushValues();
+    }
+  });
+  connect(parameters_, &ParameterPanel::resetAll, this, [this] {
+    session_.resetValues();
+    pushValues();
+  });
+  connect(viewport_, &Viewport::viewChanged, this, [this] {
+    if (compareViewport_) {
+      RenderSettings &other = compareViewport_->settings();
+      other.light = viewport_->settings().light;
+      other.rotation = viewport_->settings().rotation;
+      other.camera = viewport_->settings().camera;
+      compareViewport_->update();
+    }
+  });
+  connect(&watcher_, &QFileSystemWatcher::fileChanged, this, &StudioWindow::fileChangedOnDisk);
+  connect(&checkWatcher_, &QFutureWatcher<std::pair<unsigned, CheckReport>>::finished, this, [this] {
+    auto [build, report] = checkWatcher_.result();
+    if (checkPending_ || build != session_.buildNumber())
+      return startCheck(); // the state moved on while it ran
+    std::set<unsigned> lines;
+    for (const ProblemOrigin &o : report.stress.origins)
+      lines.insert(o.line);
+    editor_->setFlaggedLines(lines);
+    if (report.hasNonFinite()) {
+      const ProblemOrigin *first = report.stress.origins.empty() ? nullptr : &report.stress.origins.front();
+      checkText_ = QString("check: FAIL: %1 NaN/Inf in %2 evaluations%3")
+                       .arg(report.stress.nan + report.stress.positiveInf + report.stress.negativeInf)
+                       .arg(report.stress.evaluations)
+                       .arg(first ? QString(", line %1: %2").arg(first->line).arg(QString::fromStdString(first->cause))
+                                  : QString());
+    } else {
+      checkText_ = QString("check: no NaN or Inf in %1 evaluations").arg(report.stress.evaluations);
+    }
+    if (report.physics.albedoDefined)
+      checkText_ += QString("; albedo \u2264 %1%2")
+                        .arg(report.physics.maxAlbedo, 0, 'f', 3)
+                        .arg(report.physics.energyGain ? tr(": gains energy") : QString());
+    checkLabel_->setText(checkText_);
+    checkLabel_->setStyleSheet(report.hasNonFinite() || report.physics.energyGain ? "color: #cb2431;" : "");
+  });
+
+  setMesh(options_.mesh);
+  if (!options_.tab.isEmpty())
+    for (int i = 0; i < tabs_->count(); ++i)
+      if (tabs_->tabText(i).compare(options_.tab, Qt::CaseInsensitive) == 0)
+        tabs_->setCurrentIndex(i);
+  if (!options_.file.isEmpty())
+    loadFile(options_.file);
+  if (session_.hasBuild() && !options_.params.isEmpty()) {
+    std::vector<std::string> assignments;
+    for (const QString &p : options_.params)
+      assignments.push_back(p.toStdString());
+    if (std::string error = applyParamOverrides(session_.function(), assignments, session_.values()); !error.empty())
+      startupErrors_ << QString::fromStdString(error);
+    pushValues();
+  }
+  if (!options_.compare.isEmpty())
+    loadCompare(options_.compare);
+  resize(1400, 820);
+}
+
+StudioWindow::~StudioWindow() { checkWatcher_.waitForFinished(); }
+
+void StudioWindow::showEvent(QShowEvent *event) {
+  QMainWindow::showEvent(event);
+  if (!sized_) { // editor, viewports, panels: a quarter, a half, a quarter-odd
+    int w = split_->width();
+    split_->setSizes({w * 26 / 100, w * 46 / 100, w - w * 26 / 100 - w * 46 / 100});
+    sized_ = true;
+  }
+}
+
+QWidget *StudioWindow::buildViewTab() {
+  auto *page = new QWidget;
+  auto *form = new QFormLayout(page);
+  levelBox_ = new QComboBox;
+  levelBox_->setObjectName("level");
+  levelBox_->addItems({"-O0", "-O1", "-O2", "-O3"});
+  levelBox_->setCurrentText(options_.level);
+  connect(levelBox_, &QComboBox::currentTextChanged, this,
+          [this](const QString &level) { applyAttempt(session_.setLevel(level.toStdString())); });
+  form->addRow(tr("Optimisation"), levelBox_);
+  meshBox_ = new QComboBox;
+  meshBox_->setObjectName("mesh");
+  meshBox_->addItems({"sphere", "torus", tr("OBJ file\u2026")});
+  connect(meshBox_, &QComboBox::activated, this, [this](int index) {
+    if (index < 2)
+      return setMesh(meshBox_->itemText(index));
+    QString path = QFileDialog::getOpenFileName(this, tr("Open a mesh"), {}, tr("OBJ meshes (*.obj)"));
+    if (!path.isEmpty())
+      setMesh(path);
+  });
+  form->addRow(tr("Mesh"), meshBox_);
+  auto number = [&](const QString &name, double lo, double hi, double value, double step, auto apply) {
+    auto *box = new QDoubleSpinBox;
+    box->setObjectName(name);
+    box->setRange(lo, hi);
+    box->setDecimals(3);
+    box->setSingleStep(step);
+    box->setValue(value);
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, apply](double v) {
+      for (Viewport *view : {viewport_, compareViewport_})
+        if (view) {
+          apply(view->settings(), float(v));
+          view->update();
+        }
+    });
+    return box;
+  };
+  // Unset (< 0) until a BRDF is loaded: pi for f_r, 1 for @cosine, as brdf-render.
+  form->addRow(tr("Light intensity"), number("light-intensity", 0, 1000, 3.14159265, 0.1,
+                                              [](RenderSettings &s, float v) { s.lightIntensity = v; }));
+  form->addRow(tr("Exposure"), number("exposure", 0, 100, 1, 0.1, [](RenderSettings &s, float v) { s.exposure = v; }));
+  form->addRow(tr("Gamma (0: sRGB)"), number("gamma", 0, 5, 0, 0.1, [](RenderSettings &s, float v) { s.gamma = v; }));
+  form->addRow(tr("Background (linear)"), number("background", 0, 1, kNeutralGreyBackground, 0.02,
+                                                  [](RenderSettings &s, float v) { s.background.fill(v); }));
+  auto *marker = new QPushButton(tr("Hide the light marker"));
+  marker->setCheckable(true);
+  marker->setObjectName("hide-light");
+  connect(marker, &QPushButton::toggled, this, [this](bool hide) {
+    for (Viewport *view : {viewport_, compareViewport_})
+      if (view)
+        view->setShowLight(!hide);
+  });
+  form->addRow(marker);
+  form->addRow(new QLabel(tr("Drag: turn the mesh. Shift-drag or right-drag: move the light. Wheel: zoom.")));
+  return page;
+}
+
+void StudioWindow::buildMenus() {
+  QMenu *file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open\u2026"), QKeySequence::Open, this, [this] {
+    QString path = QFileDialog::getOpenFileName(this, tr("Open a BRDF"), {}, tr("BRDFs (*.brdf *.bir)"));
+    if (!path.isEmpty())
+      loadFile(path);
+  });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
+    if (file_.isEmpty())
+      return;
+    std::string text = editor_->toPlainText().toStdString();
+    if (std::string error = writeFileAtomically(file_.toStdString(), text); !error.empty())
+      QMessageBox::warning(this, tr("Save"), QString::fromStdString(error));
+    else
+      diskText_ = editor_->toPlainText();
+  });
+  file->addAction(tr("Compare &with\u2026"), this, [this] {
+    QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), {}, tr("BRDFs (*.brdf *.bir)"));
+    if (!path.isEmpty())
+      loadCompare(path);
+  });
+  file->addSeparator();
+  file->addAction(tr("Save &image\u2026"), this, [this] {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save image"), {}, tr("PNG (*.png)"));
+    if (!path.isEmpty() && !viewport_->frame().save(path))
+      QMessageBox::warning(this, tr("Save image"), tr("cannot write %1").arg(path));
+  });
+  file->addAction(tr("Copy the brdf-render &command"), this,
+                  [this] { QApplication::clipboard()->setText(renderCommand("out.png")); });
+  file->addAction(tr("Save &preset\u2026"), this, [this] {
+    if (!session_.hasBuild())
+      return;
+    QString path = QFileDialog::getSaveFileName(this, tr("Save preset"), {}, tr("Presets (*.json)"));
+    if (path.isEmpty())
+      return;
+    std::string text = presetJson(session_.function(), session_.values(), file_.toStdString());
+    if (std::string error = writeFileAtomically(path.toStdString(), text); !error.empty())
+      QMessageBox::warning(this, tr("Save preset"), QString::fromStdString(error));
+  });
+  file->addAction(tr("&Load preset\u2026"), this, [this] {
+    if (!session_.hasBuild())
+      return;
+    QString path = QFileDialog::getOpenFileName(this, tr("Load preset"), {}, tr("Presets (*.json)"));
+    QString error;
+    QString text = path.isEmpty() ? QString() : readText(path, error);
+    if (path.isEmpty())
+      return;
+    std::string problem = error.isEmpty() ? applyPreset(session_.function(), text.toStdString(), session_.values())
+                                          : error.toStdString();
+    if (!problem.empty())
+      QMessageBox::warning(this, tr("Load preset"), QString::fromStdString(problem));
+    pushValues();
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void StudioWindow::setMesh(const QString &name) {
+  Mesh mesh;
+  if (name == "sphere")
+    mesh = makeSphere();
+  else if (name == "torus")
+    mesh = makeTorus();
+  else if (std::string error = loadObj(name.toStdString(), mesh); !error.empty()) {
+    startupErrors_ << QString::fromStdString(error);
+    statusBar()->showMessage(QString::fromStdString(error), 8000);
+    return;
+  }
+  for (Viewport *view : {viewport_, compareViewport_})
+    if (view)
+      view->setMesh(mesh);
+  options_.mesh = name;
+}
+
+void StudioWindow::loadFile(const QString &path) {
+  QString error;
+  QString text = readText(path, error);
+  if (!error.isEmpty()) {
+    startupErrors_ << error;
+    statusBar()->showMessage(error, 8000);
+    return;
+  }
+  if (!file_.isEmpty())
+    watcher_.removePath(file_);
+  file_ = path;
+  diskText_ = text;
+  watcher_.addPath(path);
+  setWindowTitle(QString("%1 \u2014 brdf-studio").arg(QFileInfo(path).fileName()));
+  {
+    QSignalBlocker block(editor_);
+    editor_->setPlainText(text);
+  }
+  recompileNow();
+}
+
+void StudioWindow::fileChangedOnDisk(const QString &path) {
+  // An editor that saves by renaming replaces the file: watch the new one.
+  if (!watcher_.files().contains(path) && QFileInfo::exists(path))
+    watcher_.addPath(path);
+  QString error;
+  QString text = readText(path, error);
+  if (!error.isEmpty() || text == diskText_)
+    return;
+  if (editor_->toPlainText() != diskText_) {
+    statusBar()->showMessage(tr("%1 changed on disk; you have unsaved edits, so it was not reloaded").arg(path), 8000);
+    return;
+  }
+  diskText_ = text;
+  {
+    QSignalBlocker block(editor_);
+    editor_->setPlainText(text);
+  }
+  recompileNow();
+  statusBar()->showMessage(tr("reloaded %1 (changed on disk)").arg(QFileInfo(path).fileName()), 4000);
+}
+
+void StudioWindow::textEdited() {
+  // Rehighlighting signals a change too; only an edit of the text counts.
+  if (editor_->toPlainText() == compiledText_)
+    return;
+  debouncer_.poke(Debouncer::Clock::now());
+  debounceTimer_.start(debouncer_.delay());
+}
+
+void StudioWindow::recompileNow() {
+  std::string name = file_.isEmpty() ? "<editor>" : file_.toStdString();
+  compiledText_ = editor_->toPlainText();
+  applyAttempt(session_.compile(editor_->toPlainText().toStdString(), name));
+}
+
+void StudioWindow::applyAttempt(const StudioAttempt &attempt) {
+  editor_->setDiagnostics(attempt.diagnostics.all());
+  diagnosticList_->clear();
+  for (const Diagnostic &d : attempt.diagnostics) {
+    QString where = d.range.begin.valid() ? QString("%1:%2: ").arg(d.range.begin.line).arg(d.range.begin.column) : "";
+    QString text = where + (d.severity == Severity::Error ? "error: " : "warning: ") + QString::fromStdString(d.message);
+    if (!d.fixIts.empty())
+      text += tr("  [fix-it]");
+    auto *item = new QListWidgetItem(text, diagnosticList_);
+    item->setForeground(d.severity == Severity::Error ? QColor("#cb2431") : QColor("#b08800"));
+  }
+  showFixIt();
+  if (attempt.ok) {
+    const Function &f = session_.function();
+    std::vector<std::string> names;
+    for (const Parameter &p : f.params)
+      names.push_back(p.name);
+    editor_->setParameterNames(names);
+    viewport_->setProgram(session_.glsl());
+    auto *intensity = findChild<QDoubleSpinBox *>("light-intensity");
+    if (viewport_->settings().lightIntensity < 0 || session_.buildNumber() == 1)
+      intensity->setValue(f.cosineIncluded ? 1.0 : 3.14159265);
+    viewport_->settings().lightIntensity = float(intensity->value());
+    compileLabel_->setText(QString("compiled %1 at %2 in %3 ms: %4 instructions")
+                               .arg(QString::fromStdString(f.name), session_.level().c_str())
+                               .arg(attempt.milliseconds, 0, 'f', 1)
+                               .arg(session_.module().instructionCount()));
+    compileLabel_->setStyleSheet("");
+    pushValues();
+    refreshCode();
+  } else {
+    compileLabel_->setText(QString("%1 error(s) in %2 ms%3")
+                               .arg(attempt.diagnostics.errorCount())
+                               .arg(attempt.milliseconds, 0, 'f', 1)
+                               .arg(session_.hasBuild() ? tr(": showing the last good shader") : QString()));
+    compileLabel_->setStyleSheet("color: #cb2431;");
+  }
+  Q_EMIT compiled(attempt.ok);
+}
+
+// The diagnostic a fix-it applies to: the selected one, or else the first
+// that has one.
+const Diagnostic *StudioWindow::fixItTarget() const {
+  const auto &d = editor_->diagnostics();
+  int row = diagnosticList_->currentRow();
+  if (row >= 0 && size_t(row) < d.size())
+    return d[size_t(row)].fixIts.empty() ? nullptr : &d[size_t(row)];
+  for (const Diagnostic &x : d)
+    if (!x.fixIts.empty())
+      return &x;
+  return nullptr;
+}
+
+void StudioWindow::showFixIt() {
+  const Diagnostic *d = fixItTarget();
+  fixButton_->setVisible(d != nullptr);
+  if (d)
+    fixButton_->setText(tr("Apply fix-it: %1").arg(QString::fromStdString(d->fixIts.front().replacement)));
+}
+
+void StudioWindow::applyFixIt() {
+  const Diagnostic *d = fixItTarget();
+  if (!d)
+    return;
+  std::vector<FixIt> fixes = d->fixIts; // the edit recompiles and replaces the list
+  for (auto it = fixes.rbegin(); it != fixes.rend(); ++it) // from the end, so earlier ranges stay put
+    editor_->applyFixIt(*it);
+}
+
+void StudioWindow::pushValues() {
+  if (!session_.hasBuild())
+    return;
+  parameters_->show(session_.function(), session_.values());
+  viewport_->setParameterValues(session_.values());
+  plotTimer_.start(); // the plots, then the check
+}
+
+void StudioWindow::refreshCode() {
+  for (auto [choice, text] : codePanes_) {
+    std::string error, code = session_.code(choice->currentData().toString().toStdString(), error);
+    text->setPlainText(QString::fromStdString(error.empty() ? code : error));
+  }
+}
+
+void StudioWindow::refreshPlots() {
+  if (!session_.hasBuild())
+    return;
+  std::vector<PlotInput> inputs = {{&session_.function(), session_.values(), session_.function().name}};
+  if (compareSession_ && compareSession_->hasBuild())
+    inputs.push_back({&compareSession_->function(), compareSession_->values(), compareSession_->function().name});
+  QTemporaryDir dir;
+  for (size_t i = 0; i < plotLabels_.size(); ++i) {
+    PlotSettings settings;
+    settings.kind = kPlots[i].second;
+    settings.samples = 32;
+    settings.width = 480;
+    settings.height = 360;
+    std::string path = dir.filePath(QString("plot%1.png").arg(i)).toStdString();
+    std::string error = drawPlot(samplePlot(inputs, settings), settings, path);
+    if (error.empty())
+      plotLabels_[i]->setPixmap(QPixmap(QString::fromStdString(path)));
+    else
+      plotLabels_[i]->setText(QString::fromStdString(error));
+  }
+  startCheck();
+}
+
+void StudioWindow::startCheck() {
+  if (!session_.hasBuild())
+    return;
+  if (checkWatcher_.isRunning()) { // one at a time: the newest state runs next
+    checkPending_ = true;
+    return;
+  }
+  checkPending_ = false;
+  // The check compiles its own copy off the GUI thread; a result for an
+  // older build is dropped when it arrives.
+  std::string text = session_.buildText(), name = session_.buildName(), level = session_.level();
+  std::vector<Vec3d> values = session_.values();
+  unsigned build = session_.buildNumber();
+  checkLabel_->setText(tr("check: running\u2026"));
+  checkWatcher_.setFuture(QtConcurrent::run([text, name, level, values, build] {
+    return std::pair<unsigned, CheckReport>(build, quickCheck(text, name, level, values));
+  }));
+}
+
+bool StudioWindow::checkRunning() const { return checkWatcher_.isRunning() || checkPending_; }
+QString StudioWindow::checkText() const { return checkText_; }
+QString StudioWindow::statusText() const { return compileLabel_->text(); }
+
+QString StudioWindow::renderCommand(const QString &output) const {
+  return QString::fromStdString(
+      session_.renderCommand(viewport_->settings(), file_.toStdString(), output.toStdString()) +
+      (options_.mesh == "sphere" ? "" : " --mesh=" + options_.mesh.toStdString()));
+}
+
+void StudioWindow::loadCompare(const QString &path) {
+  QString error;
+  QString text = readText(path, error);
+  if (!error.isEmpty()) {
+    startupErrors_ << error;
+    return;
+  }
+  compareSession_ = std::make_unique<StudioSession>(session_.level());
+  StudioAttempt attempt = compareSession_->compile(text.toStdString(), path.toStdString());
+  if (!attempt.ok) {
+    startupErrors_ << QString::fromStdString(attempt.diagnostics.format());
+    compareSession_.reset();
+    return;
+  }
+  if (!compareViewport_) {
+    compareViewport_ = new Viewport;
+    static_cast<ViewportRow *>(viewRow_)->add(compareViewport_);
+    setMesh(options_.mesh);
+  }
+  RenderSettings &s = compareViewport_->settings();
+  s = viewport_->settings();
+  s.lightIntensity = compareSession_->function().cosineIncluded ? 1.0f : 3.14159265f;
+  compareViewport_->setProgram(compareSession_->glsl());
+  compareViewport_->setParameterValues(compareSession_->values());
+  compareViewport_->setCaption(QFileInfo(path).fileName());
+  viewport_->setCaption(QFileInfo(file_).fileName());
+  plotTimer_.start();
+}
+
+} // namespace brdf::studio

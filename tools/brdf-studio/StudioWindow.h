@@ -1,0 +1,116 @@
+// brdf-studio's window: the formula editor with its diagnostics, the
+// viewport (and a second one to compare against), the parameter panel,
+// the generated code at the chosen -O level, the plots and brdf-check's
+// verdict. It compiles in-process through the public API (StudioSession).
+#pragma once
+#include "brdf/Debouncer.h"
+#include "brdf/NumericCheck.h"
+#include "brdf/StudioSession.h"
+#include <QFileSystemWatcher>
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QTimer>
+#include <memory>
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QTabWidget;
+class QPlainTextEdit;
+class QPushButton;
+class QSplitter;
+class QDoubleSpinBox;
+
+namespace brdf::studio {
+
+class FormulaEditor;
+class ParameterPanel;
+class Viewport;
+
+struct StudioOptions {
+  QString file;
+  QString mesh = "sphere"; // sphere, torus or an OBJ path
+  QStringList params;      // NAME=VALUE, as brdf-render's --param
+  QString level = "-O2";
+  QString compare;         // a second BRDF for the split view
+  QString tab;             // parameters, code, plots, view
+  std::chrono::milliseconds debounce{250};
+};
+
+class StudioWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit StudioWindow(const StudioOptions &options, QWidget *parent = nullptr);
+  ~StudioWindow() override;
+
+  // Errors from the command line (an unreadable file, a bad --param), to
+  // print before the window opens.
+  const QStringList &startupErrors() const { return startupErrors_; }
+
+  // For tests and --screenshot.
+  FormulaEditor *editor() const { return editor_; }
+  Viewport *viewport() const { return viewport_; }
+  Viewport *compareViewport() const { return compareViewport_; }
+  QListWidget *diagnosticList() const { return diagnosticList_; }
+  StudioSession &session() { return session_; }
+  const QString &file() const { return file_; }
+  QString statusText() const;
+  QString checkText() const;
+  bool checkRunning() const; // or one is waiting to run
+  bool plotsPending() const { return plotTimer_.isActive(); }
+  // The brdf-render command that gives the viewport's image.
+  QString renderCommand(const QString &output) const;
+  // Recompiles now (what the debouncer does when typing stops).
+  void recompileNow();
+
+Q_SIGNALS:
+  void compiled(bool ok); // after every compile attempt
+
+protected:
+  void showEvent(QShowEvent *event) override;
+
+private:
+  void buildMenus();
+  QWidget *buildViewTab();
+  void loadFile(const QString &path);
+  void textEdited();
+  void applyAttempt(const StudioAttempt &attempt);
+  void pushValues();
+  const Diagnostic *fixItTarget() const;
+  void showFixIt();
+  void applyFixIt();
+  void refreshCode();
+  void refreshPlots();
+  void startCheck();
+  void fileChangedOnDisk(const QString &path);
+  void loadCompare(const QString &path);
+  void setMesh(const QString &name);
+
+  StudioOptions options_;
+  StudioSession session_;
+  std::unique_ptr<StudioSession> compareSession_;
+  Debouncer debouncer_;
+  QTimer debounceTimer_, plotTimer_;
+  QFileSystemWatcher watcher_;
+  QString file_, diskText_, compiledText_;
+  QStringList startupErrors_;
+
+  FormulaEditor *editor_;
+  QListWidget *diagnosticList_;
+  QPushButton *fixButton_;
+  Viewport *viewport_, *compareViewport_ = nullptr;
+  ParameterPanel *parameters_;
+  QTabWidget *tabs_, *plotTabs_;
+  QWidget *viewRow_;
+  QSplitter *split_;
+  bool sized_ = false;
+  QComboBox *levelBox_, *meshBox_;
+  QLabel *compileLabel_, *checkLabel_;
+  std::vector<std::pair<QComboBox *, QPlainTextEdit *>> codePanes_; // the code view's two columns
+  std::vector<QLabel *> plotLabels_;
+  QFutureWatcher<std::pair<unsigned, CheckReport>> checkWatcher_;
+  QString checkText_;
+  bool checkPending_ = false;
+};
+
+} // namespace brdf::studio

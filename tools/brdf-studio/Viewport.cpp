@@ -1,0 +1,148 @@
+#include "Viewport.h"
+#include "brdf/Camera.h"
+#include "brdf/Arcball.h"
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace brdf::studio {
+
+Viewport::Viewport(QWidget *parent) : QOpenGLWidget(parent) {
+  settings_.background.fill(kNeutralGreyBackground);
+  setMinimumSize(160, 160);
+  setFocusPolicy(Qt::StrongFocus);
+}
+
+Viewport::~Viewport() {
+  makeCurrent(); // the scene's GL objects go with its context
+  scene_.reset();
+  doneCurrent();
+}
+
+void Viewport::setProgram(const GlslProgramSources &sources) {
+  pendingProgram_ = sources;
+  update();
+}
+
+void Viewport::setMesh(const Mesh &mesh) {
+  pendingMesh_ = mesh;
+  update();
+}
+
+void Viewport::setParameterValues(const std::vector<Vec3d> &values) {
+  settings_.params = values;
+  update();
+}
+
+void Viewport::setShowLight(bool show) {
+  showLight_ = show;
+  update();
+}
+
+void Viewport::setCaption(const QString &caption) {
+  caption_ = caption;
+  update();
+}
+
+void Viewport::initializeGL() { scene_ = std::make_unique<GlScene>(); }
+
+void Viewport::paintGL() {
+  if (pendingProgram_) {
+    std::string error = scene_->setProgram(*pendingProgram_);
+    glError_ = QString::fromStdString(error);
+    pendingProgram_.reset();
+  }
+  if (pendingMesh_) {
+    scene_->setMesh(*pendingMesh_);
+    pendingMesh_.reset();
+  }
+  const qreal ratio = devicePixelRatioF();
+  settings_.width = unsigned(std::max(1, int(std::lround(width() * ratio))));
+  settings_.height = unsigned(std::max(1, int(std::lround(height() * ratio))));
+  QPainter painter(this);
+  if (scene_->hasProgram()) {
+    painter.beginNativePainting();
+    LinearImage linear;
+    std::string error = scene_->render(settings_, linear);
+    painter.endNativePainting();
+    if (error.empty()) {
+      std::vector<unsigned char> bytes = toneMap(linear, settings_);
+      frame_ = QImage(bytes.data(), int(linear.width), int(linear.height), QImage::Format_RGBA8888).copy();
+      frame_.setDevicePixelRatio(ratio);
+    } else {
+      glError_ = QString::fromStdString(error);
+    }
+  }
+  if (frame_.isNull())
+    painter.fillRect(rect(), QColor(118, 118, 118));
+  else
+    painter.drawImage(QRectF(0, 0, width(), height()), frame_);
+  if (showLight_) {
+    // The marker: the light's projected position and its direction to the
+    // mesh's centre.
+    Matrix4 vp = viewProjection(settings_);
+    auto toWidget = [&](const std::array<float, 3> &p) {
+      std::array<float, 4> c = transformPoint(vp, p);
+      return QPointF((c[0] / c[3] * 0.5 + 0.5) * width(), (1 - (c[1] / c[3] * 0.5 + 0.5)) * height());
+    };
+    std::array<float, 4> clip = transformPoint(vp, settings_.light);
+    if (clip[3] > 0) {
+      QPointF light = toWidget(settings_.light), centre = toWidget({0, 0, 0});
+      painter.setRenderHint(QPainter::Antialiasing);
+      painter.setPen(QPen(QColor(255, 220, 90, 200), 1.5, Qt::DashLine));
+      painter.drawLine(light, centre);
+      painter.setPen(QPen(Qt::black, 1));
+      painter.setBrush(QColor(255, 220, 90));
+      painter.drawEllipse(light, 7, 7);
+    }
+  }
+  if (!caption_.isEmpty()) {
+    painter.setPen(Qt::white);
+    painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, caption_);
+  }
+  painter.end();
+  ++framesDrawn_;
+  Q_EMIT frameDrawn();
+}
+
+QPointF Viewport::normalised(QPointF p) const {
+  return {2 * p.x() / std::max(1, width()) - 1, 1 - 2 * p.y() / std::max(1, height())};
+}
+
+void Viewport::mousePressEvent(QMouseEvent *event) {
+  bool light = event->button() == Qt::RightButton ||
+               (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+  drag_ = light ? Drag::Light : event->button() == Qt::LeftButton ? Drag::Rotate : Drag::None;
+  last_ = event->position();
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent *event) {
+  if (drag_ == Drag::None)
+    return;
+  QPointF a = normalised(last_), b = normalised(event->position());
+  if (drag_ == Drag::Rotate)
+    settings_.rotation =
+        compose(settings_.rotation,
+                arcballRotation(float(a.x()), float(a.y()), float(b.x()), float(b.y()), settings_.camera));
+  else
+    settings_.light = dragLight(settings_.light, float(b.x() - a.x()), float(b.y() - a.y()));
+  last_ = event->position();
+  Q_EMIT viewChanged();
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent *) { drag_ = Drag::None; }
+
+void Viewport::wheelEvent(QWheelEvent *event) {
+  float scale = std::pow(0.999f, float(event->angleDelta().y()));
+  float distance = std::sqrt(settings_.camera[0] * settings_.camera[0] + settings_.camera[1] * settings_.camera[1] +
+                             settings_.camera[2] * settings_.camera[2]);
+  float next = std::clamp(distance * scale, 1.3f, 20.0f);
+  for (float &c : settings_.camera)
+    c *= next / distance;
+  Q_EMIT viewChanged();
+  update();
+}
+
+} // namespace brdf::studio
