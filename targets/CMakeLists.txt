@@ -3,8 +3,11 @@ add_subdirectory(GLSL)
 add_subdirectory(HLSL)
 add_subdirectory(CPP)
 add_subdirectory(BRDFExplorer)
+add_subdirectory(Unity)
+add_subdirectory(Unreal)
 
 # The registry links every target; tools link only this.
 add_library(BRDFTargets STATIC TargetRegistry.cpp)
 target_include_directories(BRDFTargets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(BRDFTargets PUBLIC BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer)
+target_link_libraries(BRDFTargets PUBLIC BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer
+  BRDFTargetUnity BRDFTargetUnreal)

@@ -111,7 +111,8 @@ void CLikeEmitter::configure(const TargetOptions &options) {
 std::string CLikeEmitter::entryName(const Function &f) const { return prefix_ + "brdf_" + snakeCaseIdentifier(f.name); }
 
 std::string CLikeEmitter::parameterName(const std::string &sourceName) const {
-  return (parameterStruct_.empty() ? prefix_ : "") + legalIdentifier(sourceName);
+  bool global = parameterStruct_.empty() && !parameterArguments_;
+  return (global ? prefix_ : "") + legalIdentifier(sourceName);
 }
 
 std::vector<std::string> CLikeEmitter::assignParamNames(const Function &f) {
@@ -150,6 +151,17 @@ std::vector<Builtin> CLikeEmitter::interfaceBuiltins(const Function &f) {
   return {Builtin::I, Builtin::O, Builtin::N};
 }
 
+std::vector<CLikeEmitter::Argument> CLikeEmitter::functionArguments(const Function &f,
+                                                                   const std::vector<std::string> &names) const {
+  std::vector<Argument> out;
+  for (Builtin b : interfaceBuiltins(f))
+    out.push_back({std::string(1, builtinName(b)), Type::Vec3});
+  if (parameterArguments_)
+    for (size_t i = 0; i < f.params.size(); ++i)
+      out.push_back({names.at(i), f.params[i].type()});
+  return out;
+}
+
 std::string CLikeEmitter::builtinArguments(const Function &f, const std::vector<std::string> &names) {
   std::string out;
   for (Builtin b : interfaceBuiltins(f))
@@ -174,14 +186,15 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
       pow[inst->type == Type::Vec3] = pow[0] = true; // the vec3 form calls the float one
   }
   for (int t = 0; t < 2; ++t) {
+    Type type = t ? Type::Vec3 : Type::Float;
     if (fresnel[t])
-      out += fresnelHelper(t ? Type::Vec3 : Type::Float) + "\n";
+      out += helperDefinition(prefix_ + "brdf_fresnel", type, fresnelHelper(type) + "\n");
     if (pow[t])
-      out += powHelper(t ? Type::Vec3 : Type::Float) + "\n";
+      out += helperDefinition(prefix_ + "brdf_pow", type, powHelper(type) + "\n");
   }
   std::string V = typeName(Type::Vec3), params;
-  for (Builtin b : interfaceBuiltins(f))
-    params += (params.empty() ? "" : ", ") + V + " " + builtinName(b);
+  for (const Argument &a : functionArguments(f, paramNames_))
+    params += (params.empty() ? "" : ", ") + typeName(a.type) + " " + a.name;
   if (!parameterStruct_.empty())
     params += ", " + parameterStruct_ + " params";
 

@@ -64,6 +64,19 @@ public:
   // "struct T {\n  TYPE member;\n ...};\n" for the members `names`.
   std::string parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const;
 
+  // Node graphs (Unity's Custom Function, Unreal's Custom node) wire every
+  // parameter into the function: then it takes them as arguments after the
+  // directions, with no prefix, and --params does not apply. Call before
+  // assignParamNames.
+  void passParametersAsArguments() { parameterArguments_ = true; }
+  struct Argument {
+    std::string name;
+    Type type;
+  };
+  // The function's arguments in order: the interface's directions, then
+  // each parameter under `names` when they are arguments.
+  std::vector<Argument> functionArguments(const Function &f, const std::vector<std::string> &names) const;
+
   // The identifier rules of this target: a legal, non-reserved name.
   std::string legalIdentifier(const std::string &hint) const;
 
@@ -98,6 +111,12 @@ protected:
   // The name a parameter gets in this target, before uniqueness: a legal
   // identifier, with the global prefix when parameters are globals.
   virtual std::string parameterName(const std::string &sourceName) const;
+  // A helper's definition as emitted: `name` (with the prefix) and type
+  // say which overload it is, for a target that guards each one.
+  virtual std::string helperDefinition(const std::string &name, Type t, const std::string &text) const {
+    (void)name, (void)t;
+    return text;
+  }
 
 private:
   std::string fresnelHelper(Type t) const;
@@ -110,6 +129,7 @@ private:
 
   TargetSyntax syntax_;
   std::string prefix_, parameterStruct_;
+  bool parameterArguments_ = false;
   std::unordered_map<const Instruction *, bool> signCorrectPow_;
   std::vector<std::string> paramNames_;
   std::set<std::string> taken_;

@@ -1,58 +1,19 @@
 // HLSL backend: a pixel shader with entry point `main` (and --stage=vertex
 // its vertex shader), the parameters in a constant buffer, the bare
 // function, and reflection. What differs from GLSL is in Operations.def
-// (lerp, frac, rsqrt, atan2, saturate) and here (float3, mul, semantics,
-// constant buffers, asfloat for inf and NaN). Interface: docs/targets/hlsl.md.
-#include "CLikeEmitter.h"
+// (lerp, frac, rsqrt, atan2, saturate), in HlslEmitter (float3, splats,
+// asfloat for inf and NaN) and here (mul, semantics, constant buffers).
+// Interface: docs/targets/hlsl.md.
+#include "HlslEmitter.h"
 #include "brdf/JsonText.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <set>
 
 namespace brdf {
 namespace {
-
-class HlslEmitter final : public CLikeEmitter {
-public:
-  HlslEmitter() : CLikeEmitter(TargetSyntax::HLSL) {}
-
-protected:
-  std::string typeName(Type t) const override { return t == Type::Float ? "float" : "float3"; }
-  bool isReserved(const std::string &name) const override {
-    static const std::set<std::string> words = {
-        "asm", "bool", "break", "Buffer", "case", "cbuffer", "centroid", "class", "column_major", "compile",
-        "const", "continue", "default", "discard", "do", "double", "dword", "else", "export", "extern", "false",
-        "float", "float2", "float3", "float4", "float3x3", "float4x4", "for", "groupshared", "half", "if", "in",
-        "inline", "inout", "int", "interface", "line", "lineadj", "linear", "matrix", "min16float", "namespace",
-        "nointerpolation", "noperspective", "NULL", "out", "packoffset", "pass", "point", "precise", "register",
-        "return", "row_major", "sample", "sampler", "SamplerState", "shared", "snorm", "static", "string",
-        "struct", "switch", "tbuffer", "technique", "texture", "Texture2D", "triangle", "triangleadj", "true",
-        "typedef", "uint", "uniform", "unorm", "unsigned", "vector", "void", "volatile", "while", "main",
-        "lerp", "frac", "rsqrt", "saturate", "mul", "asfloat", "fmod", "clip", "ddx", "ddy", "input", "output",
-        "I", "O", "N", "H", "R", "T", "B"};
-    return words.count(name) != 0;
-  }
-  std::string floatLiteral(double value) const override {
-    if (std::isinf(value))
-      return std::string(value < 0 ? "-" : "") + "asfloat(0x7F800000)";
-    if (std::isnan(value))
-      return "asfloat(0x7FC00000)";
-    return CLikeEmitter::floatLiteral(value);
-  }
-  // HLSL has no one-argument float3(x): repeat a simple operand, cast the rest.
-  std::string splat(const std::string &scalar) const override {
-    bool simple = !scalar.empty() && std::all_of(scalar.begin(), scalar.end(), [](char c) {
-      return std::isalnum((unsigned char)c) || c == '_' || c == '.';
-    });
-    return simple ? "float3(" + scalar + ", " + scalar + ", " + scalar + ")" : "((float3)(" + scalar + "))";
-  }
-};
 
 class HlslTarget final : public Target {
 public:

@@ -33,7 +33,9 @@ std::string emitted(const Target &target, const Function &f, EmitKind kind, Targ
 // signature and every parameter declaration (uniforms, constant buffer
 // members, struct members, C++ Params).
 std::string interfaceLines(const std::string &code) {
-  static const std::regex signature(R"(^(vec3|float3) \w+\((vec3|float3) I, .*\) \{$|^uniform .*|^void eval\(.*)");
+  // An Unreal Custom node's Code is its one call: the inputs in order.
+  static const std::regex signature(
+      R"(^(vec3|float3) \w+\((vec3|float3) I, .*\) \{$|^uniform .*|^void eval\(.*|^return \w+\(I, .*\);$)");
   std::string out;
   bool inBlock = false; // a cbuffer or struct: its members are the parameters
   std::istringstream in(code);

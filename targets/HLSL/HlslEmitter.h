@@ -1,0 +1,20 @@
+// HLSL's spelling of the shared C-like printer: types, reserved words,
+// inf/NaN literals and splats. The HLSL target and the engine targets
+// built on HLSL (Unity, Unreal) print with it.
+#pragma once
+#include "CLikeEmitter.h"
+
+namespace brdf {
+
+class HlslEmitter : public CLikeEmitter {
+public:
+  HlslEmitter() : CLikeEmitter(TargetSyntax::HLSL) {}
+
+protected:
+  std::string typeName(Type t) const override { return t == Type::Float ? "float" : "float3"; }
+  bool isReserved(const std::string &name) const override;
+  std::string floatLiteral(double value) const override;
+  std::string splat(const std::string &scalar) const override;
+};
+
+} // namespace brdf

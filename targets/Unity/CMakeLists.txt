@@ -1,0 +1,2 @@
+add_library(BRDFTargetUnity STATIC UnityTarget.cpp)
+target_link_libraries(BRDFTargetUnity PUBLIC BRDFTargetHLSL)

@@ -1,0 +1,2 @@
+add_library(BRDFTargetUnreal STATIC UnrealTarget.cpp)
+target_link_libraries(BRDFTargetUnreal PUBLIC BRDFTargetHLSL)
