@@ -11,7 +11,7 @@
 namespace brdf {
 
 struct TargetOutput {
-  std::string suffix; // ".frag", ".330.frag", ".ps.hlsl", ".h", ...
+  std::string suffix; // ".frag", ".330.frag", ".ps.hlsl", ".h", Unity ".hlsl", Unreal ".ush" and ".custom-node.hlsl"
   TargetOptions options;
 };
 

@@ -129,9 +129,19 @@ TEST_CASE("emit returns the target's text, emitAll names every file, an unknown 
   Result<std::vector<Output>> cpp = compiler.emitAll(*m, "cpp");
   REQUIRE(cpp);
   CHECK((*cpp)[0].name == "Phong.h");
+  // Unreal: the .ush the node includes, then the node's Code.
+  Result<std::vector<Output>> unreal = compiler.emitAll(*m, "unreal");
+  REQUIRE(unreal);
+  REQUIRE(unreal->size() == 2);
+  CHECK((*unreal)[0].name == "Phong.ush");
+  CHECK((*unreal)[1].name == "Phong.custom-node.hlsl");
+  CHECK((*unreal)[1].text.find("return brdf_phong(I, O, N") != std::string::npos);
+  Result<std::vector<Output>> unity = compiler.emitAll(*m, "unity");
+  REQUIRE(unity);
+  CHECK((*unity)[0].name == "Phong.hlsl");
   Result<std::string> unknown = compiler.emit(*m, "wgsl");
   REQUIRE_FALSE(unknown);
-  CHECK(unknown.diagnostics.format() == "error: unknown target 'wgsl'; the targets are: glsl, hlsl, cpp, brdf-explorer\n");
+  CHECK(unknown.diagnostics.format() == "error: unknown target 'wgsl'; the targets are: glsl, hlsl, cpp, brdf-explorer, unity, unreal\n");
 }
 
 TEST_CASE("reflection as data matches the target's JSON") {
@@ -179,7 +189,7 @@ TEST_CASE("evaluate: the reference interpreter on arrays of directions") {
 
 TEST_CASE("the registries are listed") {
   Compiler compiler;
-  CHECK(compiler.targets().size() == 4);
+  CHECK(compiler.targets().size() == 6);
   bool hasCse = false;
   for (const RegistryEntry &p : compiler.passes())
     hasCse |= p.name == "cse";
