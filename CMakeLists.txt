@@ -18,6 +18,16 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # without RTTI: it stays off unless BRDF_SANITIZE_VPTR says otherwise.
 option(BRDF_SANITIZE "Build with ASan and UBSan" OFF)
 option(BRDF_SANITIZE_VPTR "Keep UBSan's vptr check (needs a glslang built with RTTI)" OFF)
+# ThreadSanitizer, for the API's 8-thread test (ctest's tsan-api entry
+# builds such a tree); it cannot be combined with ASan.
+option(BRDF_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+if(BRDF_SANITIZE AND BRDF_SANITIZE_THREAD)
+  message(FATAL_ERROR "BRDF_SANITIZE (ASan) and BRDF_SANITIZE_THREAD cannot be combined")
+endif()
+if(BRDF_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 # libFuzzer harnesses in test/fuzz (clang only); implies coverage
 # instrumentation of every library.
 option(BRDF_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)

@@ -62,7 +62,7 @@ public:
   void resetValues();
 
   // The code view's panes: "glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs",
-  // "cpp", "ir", at the session's level. "" and an error message in
+  // "cpp", "unity", "unreal.ush", "unreal.node", "ir", at the session's level. "" and an error message in
   // `error` for an unknown pane.
   std::string code(const std::string &pane, std::string &error) const;
 

@@ -123,7 +123,10 @@ std::string StudioSession::code(const std::string &pane, std::string &error) con
                                {"glsl.vert", "glsl", EmitKind::Shader, ShaderStage::Vertex},
                                {"hlsl.ps", "hlsl", EmitKind::Shader, ShaderStage::Fragment},
                                {"hlsl.vs", "hlsl", EmitKind::Shader, ShaderStage::Vertex},
-                               {"cpp", "cpp", EmitKind::Shader, ShaderStage::Fragment}};
+                               {"cpp", "cpp", EmitKind::Shader, ShaderStage::Fragment},
+                               {"unity", "unity", EmitKind::Shader, ShaderStage::Fragment},
+                               {"unreal.ush", "unreal", EmitKind::Function, ShaderStage::Fragment},
+                               {"unreal.node", "unreal", EmitKind::Shader, ShaderStage::Fragment}};
   for (const Pane &p : panes)
     if (pane == p.name) {
       brdfc::EmitOptions options;

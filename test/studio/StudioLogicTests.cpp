@@ -106,7 +106,7 @@ TEST_CASE("session: the -O level changes the code, never the interface") {
   CHECK(error.empty());
   CHECK(o0 != o2);
   CHECK(session.function().params.size() == 3);
-  for (const char *pane : {"glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs", "cpp"})
+  for (const char *pane : {"glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs", "cpp", "unity", "unreal.ush", "unreal.node"})
     CHECK_FALSE(session.code(pane, error).empty());
   CHECK(error.empty());
   session.code("wgsl", error);

@@ -33,7 +33,8 @@ namespace {
 // The code view's panes, in tab order (StudioSession::code's names).
 const std::pair<const char *, const char *> kCodePanes[] = {
     {"GLSL fragment", "glsl.frag"}, {"GLSL vertex", "glsl.vert"}, {"HLSL pixel", "hlsl.ps"},
-    {"HLSL vertex", "hlsl.vs"},     {"C++", "cpp"},               {"IR", "ir"}};
+    {"HLSL vertex", "hlsl.vs"},     {"C++", "cpp"},               {"Unity Custom Function", "unity"},
+    {"Unreal .ush", "unreal.ush"},  {"Unreal Custom node", "unreal.node"}, {"IR", "ir"}};
 const std::pair<const char *, PlotKind> kPlots[] = {
     {"Polar (45\u00b0)", PlotKind::Polar}, {"\u03b8h", PlotKind::ThetaH}, {"Albedo", PlotKind::Albedo}};
 
