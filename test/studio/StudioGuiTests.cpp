@@ -67,6 +67,16 @@ class StudioGuiTests : public QObject {
     return o;
   }
 
+  // Opens the window at a size where every panel fits and waits for the
+  // viewport's first frame. QVERIFY returns from here, so the caller
+  // checks QTest::currentTestFailed().
+  static void showAndDraw(StudioWindow &window) {
+    window.resize(1200, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY(window.viewport()->framesDrawn() > 0);
+  }
+
 private Q_SLOTS:
   void init() {
     file_ = dir_.filePath("blinn-phong-params.brdf");
@@ -76,11 +86,9 @@ private Q_SLOTS:
 
   void parameterAndLightMatchBrdfRender() {
     StudioWindow window(options());
-    window.resize(1200, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
     Viewport *view = window.viewport();
-    QTRY_VERIFY(view->framesDrawn() > 0);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
     QVERIFY2(view->glError().isEmpty(), qPrintable(view->glError()));
     window.findChild<QPushButton *>("hide-light")->click();
 
@@ -126,11 +134,9 @@ private Q_SLOTS:
 
   void errorKeepsLastGoodShaderThenFixUpdates() {
     StudioWindow window(options());
-    window.resize(1200, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
     Viewport *view = window.viewport();
-    QTRY_VERIFY(view->framesDrawn() > 0);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
     QImage good = view->frame().copy();
     QSignalSpy compiled(&window, &StudioWindow::compiled);
 
@@ -207,11 +213,7 @@ private Q_SLOTS:
 };
 
 int main(int argc, char **argv) {
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  useStudioSurfaceFormat();
   QApplication app(argc, argv);
   StudioGuiTests tests;
   return QTest::qExec(&tests, argc, argv);

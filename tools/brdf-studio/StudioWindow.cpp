@@ -23,6 +23,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QToolButton>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrent>
@@ -140,23 +141,31 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
     for (auto [title, name] : kCodePanes)
       choice->addItem(tr(title), QString(name));
     choice->setCurrentIndex(column == 0 ? 0 : int(std::size(kCodePanes)) - 1); // GLSL | IR
-    auto *copy = new QPushButton(tr("Copy"));
-    auto *exportButton = new QPushButton(tr("Export\u2026"));
+    // Copy and Export in a small menu, so two panes fit beside the viewport.
+    auto *actions = new QToolButton;
+    actions->setText(tr("Copy / Export"));
+    actions->setPopupMode(QToolButton::InstantPopup);
+    auto *menu = new QMenu(actions);
+    QAction *copy = menu->addAction(tr("Copy"));
+    QAction *exportAction = menu->addAction(tr("Export\u2026"));
+    actions->setMenu(menu);
     bar->addWidget(choice, 1);
-    bar->addWidget(copy);
-    bar->addWidget(exportButton);
+    bar->addWidget(actions);
     auto *text = new QPlainTextEdit;
     text->setReadOnly(true);
     text->setLineWrapMode(QPlainTextEdit::NoWrap);
     text->setFont(editor_->font());
     text->setObjectName(QString("code-%1").arg(column));
+    text->setMinimumWidth(80); // the viewport, not the code, gets the room
+    choice->setMinimumContentsLength(8);
+    choice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     paneLayout->addLayout(bar);
     paneLayout->addWidget(text);
     codeSplit->addWidget(pane);
     codePanes_.push_back({choice, text});
     connect(choice, &QComboBox::currentIndexChanged, this, [this] { refreshCode(); });
-    connect(copy, &QPushButton::clicked, this, [text] { QApplication::clipboard()->setText(text->toPlainText()); });
-    connect(exportButton, &QPushButton::clicked, this, [this, text] {
+    connect(copy, &QAction::triggered, this, [text] { QApplication::clipboard()->setText(text->toPlainText()); });
+    connect(exportAction, &QAction::triggered, this, [this, text] {
       QString path = QFileDialog::getSaveFileName(this, tr("Export code"));
       if (path.isEmpty())
         return;
@@ -171,7 +180,8 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   for (auto [title, kind] : kPlots) {
     auto *label = new QLabel;
     label->setAlignment(Qt::AlignCenter);
-    label->setMinimumSize(360, 270);
+    label->setMinimumSize(240, 180);
+    label->setScaledContents(false);
     plotLabels_.push_back(label);
     plotTabs_->addTab(label, tr(title));
   }
@@ -284,7 +294,7 @@ StudioWindow::~StudioWindow() { checkWatcher_.waitForFinished(); }
 void StudioWindow::showEvent(QShowEvent *event) {
   QMainWindow::showEvent(event);
   if (!sized_) { // editor, viewports, panels: a quarter, a half, a quarter-odd
-    int w = split_->width();
+    int w = width(); // the splitter itself is not laid out yet
     split_->setSizes({w * 26 / 100, w * 46 / 100, w - w * 26 / 100 - w * 46 / 100});
     sized_ = true;
   }

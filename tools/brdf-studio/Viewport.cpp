@@ -3,10 +3,19 @@
 #include "brdf/Arcball.h"
 #include <QMouseEvent>
 #include <QPainter>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <cmath>
 
 namespace brdf::studio {
+
+void useStudioSurfaceFormat() {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+}
 
 Viewport::Viewport(QWidget *parent) : QOpenGLWidget(parent) {
   settings_.background.fill(kNeutralGreyBackground);

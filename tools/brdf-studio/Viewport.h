@@ -12,6 +12,10 @@
 
 namespace brdf::studio {
 
+// The context every viewport needs (OpenGL 3.3 core, a depth buffer), as
+// the default format: call before the QApplication is made.
+void useStudioSurfaceFormat();
+
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 public:

@@ -66,11 +66,7 @@ int main(int argc, char **argv) {
     if (mkdir(runtime.c_str(), 0700) == 0 || errno == EEXIST)
       setenv("XDG_RUNTIME_DIR", runtime.c_str(), 0);
   }
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  brdf::studio::useStudioSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("brdf-studio");
   QApplication::setApplicationVersion(brdf::kVersion);
