@@ -1,4 +1,5 @@
 #include "brdf/Frontend.h"
+#include "brdf/Limits.h"
 #include "ParseContext.h"
 #include "Parser.h"
 #include "Lexer.h"
@@ -66,10 +67,8 @@ void parseSource(ParseContext &ctx) {
 
 std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEngine &diags,
                                         const FrontendOptions &options) {
-  if (source.text().size() > size_t(1) << 30) {
-    diags.error(SourceRange(), "the source is larger than 1 GiB");
+  if (!checkSourceLimits(source, diags))
     return nullptr;
-  }
   // The source is UTF-8 (language.md): a NUL byte says it is a binary
   // file, and any byte that does not decode is one error at that byte,
   // whatever the file's length.
@@ -107,6 +106,18 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
   sema.run(options);
   if (diags.hasErrors())
     return nullptr;
+  if (f->params.size() > kMaxParameters) {
+    diags.error(f->params[kMaxParameters].loc, "this is parameter number " + std::to_string(kMaxParameters + 1) +
+                                                   "; the limit is " + std::to_string(kMaxParameters) +
+                                                   " (docs/reliability.md)");
+    return nullptr;
+  }
+  if (f->body.size() > kMaxInstructions) {
+    diags.error(SourceRange(), "the BRDF lowers to " + std::to_string(f->body.size()) +
+                                   " IR instructions; the limit is " + std::to_string(kMaxInstructions) +
+                                   " (docs/reliability.md)");
+    return nullptr;
+  }
   for (const VerifierError &problem : verifyFunction(*f))
     diags.error(SourceRange(), "internal error: the frontend built invalid IR: " + problem.message);
   if (diags.hasErrors())

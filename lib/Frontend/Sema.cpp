@@ -695,8 +695,23 @@ Instruction *Sema::expandUserFunction(const Node &call, size_t index) {
   builder_.setLocation(saved);
   expansionStack_.pop_back();
   if (diags_.errorCount() > errorsBefore && !diags_.diagnostics().empty()) {
+    // The chain of calls, as clang's template backtrace: the innermost
+    // and outermost five, and a count of those in between.
     Diagnostic &last = const_cast<Diagnostic &>(diags_.diagnostics().back());
-    DiagnosticEngine::addNote(last, call.range, "in this call to '" + call.name + "'");
+    size_t added = 0, outer = expansionStack_.size();
+    for (const Diagnostic &note : last.notes)
+      added += note.message.rfind("in this call to", 0) == 0;
+    if (added == 0)
+      skippedCallNotes_ = 0;
+    if (added < 5 || outer < 5) {
+      if (skippedCallNotes_ > 0)
+        DiagnosticEngine::addNote(last, call.range,
+                                  "(" + std::to_string(skippedCallNotes_) + " more calls in between)");
+      skippedCallNotes_ = 0;
+      DiagnosticEngine::addNote(last, call.range, "in this call to '" + call.name + "'");
+    } else {
+      ++skippedCallNotes_;
+    }
   }
   return result;
 }

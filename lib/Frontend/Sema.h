@@ -73,6 +73,7 @@ private:
   // file with thousands of unknown names gets suggestions for the first
   // ones instead of a search quadratic in the number of names.
   unsigned suggestionsLeft_ = kSuggestionLimit;
+  size_t skippedCallNotes_ = 0; // call-chain notes left out of the current error
   // Operations lowered inside user-function expansions so far, against
   // kMaxExpandedOperations (a chain of functions that each call the
   // previous twice doubles at every step).

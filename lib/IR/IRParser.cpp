@@ -1,5 +1,6 @@
 #include "brdf/IRParser.h"
 #include "brdf/IRVerifier.h"
+#include "brdf/Limits.h"
 #include "brdf/Utf8.h"
 #include <cctype>
 #include <cmath>
@@ -271,6 +272,9 @@ private:
   }
 
   void parseParam() {
+    if (f_->params.size() == kMaxParameters)
+      return error("this is parameter number " + std::to_string(kMaxParameters + 1) + "; the limit is " +
+                   std::to_string(kMaxParameters) + " (docs/reliability.md)");
     advance();
     if (tok_.kind != Tok::Global)
       return error("expected a parameter name '@name'");
@@ -341,6 +345,9 @@ private:
   }
 
   void parseInstruction() {
+    if (f_->body.size() == kMaxInstructions)
+      return error("'%" + tok_.text + "' is instruction number " + std::to_string(kMaxInstructions + 1) +
+                   "; the limit is " + std::to_string(kMaxInstructions) + " (docs/reliability.md)");
     SourceLocation position = tok_.loc;
     std::string name = tok_.text;
     if (name.empty())
@@ -448,6 +455,8 @@ private:
 
 std::unique_ptr<Function> parseIR(const SourceBuffer &source, DiagnosticEngine &diags,
                                   std::vector<SourceLocation> *positions) {
+  if (!checkSourceLimits(source, diags))
+    return nullptr;
   return Parser(source, diags, positions).parse();
 }
 
