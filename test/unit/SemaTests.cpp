@@ -158,13 +158,16 @@ TEST_CASE("sema: a 120 000-line chain compiles without recursion", "[sema][limit
   Compiled c = compile(text);
   REQUIRE(c.function);
   CHECK(c.function->body.size() > 120000);
-  // A 1 000 000-term sum on one line: a left-deep tree, walked iteratively.
-  std::string sum = "x = 1";
-  for (int i = 0; i < 1000000; ++i)
-    sum += "+1";
-  Compiled s = compile(sum + "\n");
+  // A 400 000-term sum, one expression over 400 lines (inside brackets a
+  // newline is a space; a line may not pass 1 MiB and the IR may not pass
+  // a million instructions, include/brdf/Limits.h): a left-deep tree,
+  // walked iteratively.
+  std::string sum = "x = (1";
+  for (int i = 0; i < 400000; ++i)
+    sum += i % 1000 == 999 ? "+1\n" : "+1";
+  Compiled s = compile(sum + ")\n");
   REQUIRE(s.function);
-  CHECK(evaluateAt(*s.function, {0, 0, 1}, {0, 0, 1})[0] == 1000001);
+  CHECK(evaluateAt(*s.function, {0, 0, 1}, {0, 0, 1})[0] == 400001);
 }
 
 TEST_CASE("sema: a parameter or binding named n or h shadows the lowercase builtin", "[sema]") {
