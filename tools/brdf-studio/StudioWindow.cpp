@@ -307,8 +307,11 @@ QWidget *StudioWindow::buildViewTab() {
   levelBox_->setObjectName("level");
   levelBox_->addItems({"-O0", "-O1", "-O2", "-O3"});
   levelBox_->setCurrentText(options_.level);
-  connect(levelBox_, &QComboBox::currentTextChanged, this,
-          [this](const QString &level) { applyAttempt(session_.setLevel(level.toStdString())); });
+  connect(levelBox_, &QComboBox::currentTextChanged, this, [this](const QString &level) {
+    applyAttempt(session_.setLevel(level.toStdString()));
+    if (compareSession_ && compareSession_->setLevel(level.toStdString()).ok)
+      compareViewport_->setProgram(compareSession_->glsl());
+  });
   form->addRow(tr("Optimisation"), levelBox_);
   meshBox_ = new QComboBox;
   meshBox_->setObjectName("mesh");
