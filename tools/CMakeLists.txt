@@ -1,10 +1,12 @@
 foreach(tool brdf-opt brdf-emit brdf-eval)
   add_executable(${tool} ${tool}/${tool}.cpp)
-  target_link_libraries(${tool} PRIVATE BRDFDriver BRDFTargets)
+  target_link_libraries(${tool} PRIVATE BRDFDriver BRDFTargets BRDFImport) # BRDF Explorer files too
 endforeach()
 target_link_libraries(brdf-emit PRIVATE BRDFScene)
 target_link_libraries(brdf-eval PRIVATE BRDFCheck) # directionAt, for --angles
-set(BRDF_TOOLS brdf-opt brdf-emit brdf-eval brdf-check)
+add_executable(brdf-import brdf-import/brdf-import.cpp)
+target_link_libraries(brdf-import PRIVATE BRDFImport)
+set(BRDF_TOOLS brdf-opt brdf-emit brdf-eval brdf-check brdf-import)
 
 if(BRDF_HAVE_RENDER)
   add_executable(brdf-render brdf-render/brdf-render.cpp)

@@ -2,6 +2,7 @@
 // content, so standard input works for both), verified, with diagnostics.
 #pragma once
 #include "brdf/Diagnostic.h"
+#include "brdf/Frontend.h"
 #include "brdf/Function.h"
 #include <iosfwd>
 #include <memory>
@@ -27,6 +28,18 @@ LoadedModule loadModule(const std::string &path, std::ostream &errors);
 // The same for text already read from `path` (which names it in
 // diagnostics and gives the default function name).
 LoadedModule loadModuleFromText(const std::string &path, std::string text, std::ostream &errors);
+
+// Whether `text` is a Disney BRDF Explorer file rather than this language:
+// its first line that is neither blank nor a '#' comment is `analytic`, and
+// a `::begin` line follows.
+bool looksLikeBrdfExplorer(std::string_view text);
+
+// What the loader does with a BRDF Explorer file: import it with this
+// (brdf/BrdfExplorerImport.h's enableBrdfExplorerImport installs one) and
+// say so in a note; with none installed, an error that names brdf-import.
+using BrdfExplorerImporter = std::unique_ptr<Function> (*)(const SourceBuffer &, DiagnosticEngine &,
+                                                           const FrontendOptions &);
+void setBrdfExplorerImporter(BrdfExplorerImporter importer);
 
 // "materials/blinn-phong.brdf" -> "blinn-phong"; "-" -> "stdin".
 std::string fileStem(const std::string &path);

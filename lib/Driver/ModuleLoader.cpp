@@ -3,11 +3,50 @@
 #include "brdf/IRParser.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/OutputFile.h"
+#include <optional>
 #include <ostream>
 
 namespace brdf {
 
 static const char *kStdinName = "<stdin>";
+static BrdfExplorerImporter brdfExplorerImporter = nullptr;
+
+void setBrdfExplorerImporter(BrdfExplorerImporter importer) { brdfExplorerImporter = importer; }
+
+bool looksLikeBrdfExplorer(std::string_view text) {
+  bool header = false;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    std::string_view line = text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+    start = end == std::string_view::npos ? text.size() : end + 1;
+    size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#')
+      continue;
+    size_t last = line.find_last_not_of(" \t\r");
+    std::string_view word = line.substr(first, last + 1 - first);
+    if (!header) {
+      if (word != "analytic")
+        return false;
+      header = true;
+    } else if (word.rfind("::begin", 0) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The `analytic` line, for the note or the error about the format.
+static SourceRange brdfExplorerHeader(const SourceBuffer &source) {
+  for (uint32_t n = 1; n <= source.lineCount(); ++n) {
+    std::string_view line = source.lineText(n);
+    size_t at = line.find("analytic");
+    size_t first = line.find_first_not_of(" \t");
+    if (at != std::string_view::npos && at == first)
+      return SourceRange({n, uint32_t(at + 1)}, {n, uint32_t(at + 9)});
+  }
+  return SourceRange({1, 1});
+}
 
 std::string fileStem(const std::string &path) {
   if (path == "-" || path == kStdinName)
@@ -20,6 +59,7 @@ std::string fileStem(const std::string &path) {
 
 LoadedModule loadModuleFromText(const std::string &displayName, std::string text) {
   LoadedModule m;
+  std::optional<Diagnostic> importNote;
   auto source = std::make_shared<SourceBuffer>(displayName, std::move(text));
   m.source = source;
   DiagnosticEngine diags(source.get());
@@ -33,6 +73,24 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
           where = positions[size_t(problem.instruction)];
         diags.error(where, "invalid IR: " + problem.message);
       }
+  } else if (looksLikeBrdfExplorer(source->text())) {
+    SourceRange header = brdfExplorerHeader(*source);
+    if (!brdfExplorerImporter) {
+      Diagnostic &d = diags.error(header, "this is a Disney BRDF Explorer file, not the BRDF language");
+      DiagnosticEngine::addNote(d, header, "translate it with 'brdf-import " + displayName + " -o OUT.brdf'");
+    } else {
+      FrontendOptions options;
+      options.defaultName = fileStem(displayName);
+      m.function = brdfExplorerImporter(*source, diags, options);
+      if (m.function) {
+        Diagnostic note;
+        note.severity = Severity::Note;
+        note.range = header;
+        note.file = displayName;
+        note.message = "a BRDF Explorer file: imported as 'brdf-import' translates it (docs/tools/brdf-import.md)";
+        importNote = note;
+      }
+    }
   } else {
     FrontendOptions options;
     options.defaultName = fileStem(displayName);
@@ -45,6 +103,8 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
   if (diags.hasErrors())
     m.function.reset();
   m.diagnostics = diags.diagnostics();
+  if (importNote)
+    m.diagnostics.insert(m.diagnostics.begin(), *importNote);
   return m;
 }
 

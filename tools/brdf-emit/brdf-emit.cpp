@@ -1,5 +1,6 @@
 // brdf-emit: reads a BRDF (.brdf or .bir) and writes code for one target.
 // The `llc` of this compiler; see docs/tools/brdf-emit.md.
+#include "brdf/BrdfExplorerImport.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
 #include "brdf/Scene.h"
@@ -78,6 +79,7 @@ static bool isIdentifierPrefix(const std::string &s) {
 }
 
 static int toolMain(int argc, char **argv) {
+  enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--prefix", "--params", "--scene", "--out-dir"})
     specs.push_back({name, true});

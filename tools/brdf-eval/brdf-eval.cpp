@@ -3,6 +3,7 @@
 // four angles, and prints "r g b" for each, with 17 significant digits. See
 // docs/tools/brdf-eval.md.
 #include "brdf/Interpreter.h"
+#include "brdf/BrdfExplorerImport.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/OutputFile.h"
@@ -102,6 +103,7 @@ static bool checkDirection(const char *name, Vec3d &v, bool normalizeIt, std::st
 }
 
 static int toolMain(int argc, char **argv) {
+  enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"--dirs", true});
   specs.push_back({"--normalize", false});

@@ -1,6 +1,7 @@
 // brdf-opt: reads a BRDF (.brdf or .bir), runs passes, writes textual IR.
 // The `opt` of this compiler; see docs/tools/brdf-opt.md.
 #include "brdf/IRPrinter.h"
+#include "brdf/BrdfExplorerImport.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/Pass.h"
 #include "brdf/OutputFile.h"
@@ -20,6 +21,7 @@ static const char *kUsage =
     "                        only when the whole run succeeds\n";
 
 static int toolMain(int argc, char **argv) {
+  enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   specs.push_back({"-o", true});
   specs.push_back({"--list-passes", false});
