@@ -279,7 +279,7 @@ std::unique_ptr<Function> importBrdfExplorer(const SourceBuffer &file, Diagnosti
   for (Parameter &p : function->params)
     p.loc = origin(p.loc);
   function->resultLoc = origin(function->resultLoc);
-  function->sourceFile.clear(); // the loader names it after the file
+  function->sourceFile = file.name().substr(file.name().find_last_of('/') + 1);
   return function;
 }
 

@@ -155,7 +155,7 @@ private:
   }
   void statements(TIntermNode *node);
   void ifStatement(TIntermSelection *node);
-  void assign(TIntermTyped *target, const Value &value, const TSourceLoc &loc);
+  bool assign(TIntermTyped *target, const Value &value, const TSourceLoc &loc);
   std::optional<Value> current(TIntermTyped *target);
   Value builtin(TOperator op, const std::vector<Value> &args, TIntermOperator *node);
   Value call(TIntermAggregate *node);
@@ -168,6 +168,7 @@ private:
   std::map<std::string, TIntermAggregate *> functions_; // by mangled name
   std::vector<std::string> callStack_;
   std::map<long long, Value> env_; // GLSL variable id -> its value now
+  std::map<long long, std::string> names_; // GLSL variable id -> its name
   std::set<std::string> used_;
   std::vector<Value> stack_;
   Frame frame_;
@@ -372,14 +373,15 @@ std::optional<Value> Translator::current(TIntermTyped *target) {
   return evaluate(target);
 }
 
-void Translator::assign(TIntermTyped *target, const Value &value, const TSourceLoc &loc) {
+bool Translator::assign(TIntermTyped *target, const Value &value, const TSourceLoc &loc) {
   if (TIntermSymbol *symbol = target->getAsSymbolNode()) {
     if (symbol->getQualifier().storage == EvqUniform) {
       unsupported(target->getLoc(), "a parameter cannot be assigned");
-      return;
+      return false;
     }
+    names_[symbol->getId()] = symbol->getName().c_str();
     env_[symbol->getId()] = bind(value, symbol->getName().c_str(), loc);
-    return;
+    return true;
   }
   // Components of a vec3 variable: the whole vector again, with those
   // components replaced.
@@ -391,9 +393,13 @@ void Translator::assign(TIntermTyped *target, const Value &value, const TSourceL
   else if (access && access->getOp() == EOpVectorSwizzle && access->getRight()->getAsAggregate())
     for (TIntermNode *index : access->getRight()->getAsAggregate()->getSequence())
       components.push_back(index->getAsConstantUnion()->getConstArray()[0].getIConst());
+  if (access && access->getLeft()->getType().isArray()) {
+    unsupported(access->getLeft()->getLoc(), "arrays are not supported: the language has float and vec3 values only");
+    return false;
+  }
   if (!base || components.empty() || base->getType().getVectorSize() != 3) {
     unsupported(target->getLoc(), "this assignment is not supported: assign to a variable or to components of a vec3");
-    return;
+    return false;
   }
   Value old = bind(evaluate(base), base->getName().c_str(), loc);
   Value rhs = components.size() > 1 ? bind(value, "v", loc) : value;
@@ -402,7 +408,7 @@ void Translator::assign(TIntermTyped *target, const Value &value, const TSourceL
     parts[k] = old.text + "[" + std::to_string(k) + "]";
   for (size_t j = 0; j < components.size() && components[j] >= 0 && components[j] < 3; ++j)
     parts[components[j]] = components.size() == 1 ? rhs.text : rhs.text + "[" + std::to_string(j) + "]";
-  assign(base, expression("rgb(" + parts[0] + ", " + parts[1] + ", " + parts[2] + ")", Kind::Vec3), loc);
+  return assign(base, expression("rgb(" + parts[0] + ", " + parts[1] + ", " + parts[2] + ")", Kind::Vec3), loc);
 }
 
 bool Translator::visitBinary(TVisit visit, TIntermBinary *node) {
@@ -427,8 +433,8 @@ bool Translator::visitBinary(TVisit visit, TIntermBinary *node) {
         std::optional<Value> old = current(node->getLeft());
         rhs = expression(operand(*old) + " " + compound.at(op) + " " + operand(rhs), *kind);
       }
-      assign(node->getLeft(), rhs, node->getLoc());
-      stack_.push_back(current(node->getLeft()).value_or(Value()));
+      bool assigned = assign(node->getLeft(), rhs, node->getLoc());
+      stack_.push_back(assigned ? current(node->getLeft()).value_or(Value()) : Value());
       return false;
     }
     if (op == EOpIndexDirect || op == EOpVectorSwizzle) {
@@ -511,9 +517,10 @@ bool Translator::visitUnary(TVisit visit, TIntermUnary *node) {
     bool increment = op == EOpPostIncrement || op == EOpPreIncrement;
     if (increment || op == EOpPostDecrement || op == EOpPreDecrement) {
       Value old = bind(current(node->getOperand()).value_or(Value()), "v", node->getLoc());
-      assign(node->getOperand(), expression(old.text + (increment ? " + 1" : " - 1"), *kind), node->getLoc());
+      bool assigned =
+          assign(node->getOperand(), expression(old.text + (increment ? " + 1" : " - 1"), *kind), node->getLoc());
       bool post = op == EOpPostIncrement || op == EOpPostDecrement;
-      stack_.push_back(post ? old : current(node->getOperand()).value_or(Value()));
+      stack_.push_back(post || !assigned ? old : current(node->getOperand()).value_or(Value()));
       return false;
     }
     return true;
@@ -596,12 +603,7 @@ Value Translator::builtin(TOperator op, const std::vector<Value> &args, TIntermO
     Value x = bind(args[0], "v", node->getLoc()), y = bind(args[1], "v", node->getLoc());
     return expression(x.text + " - " + y.text + " * floor(" + x.text + " / " + y.text + ")", kind);
   }
-  if (node->getAsOperator()->isTexture() || node->getAsOperator()->isImage())
-    unsupported(node->getLoc(), "texture lookups (" + constructName(node->getLoc(), "this call") +
-                                    ") are not supported: the language has no textures");
-  else
-    unsupported(node->getLoc(),
-                "the GLSL built-in " + constructName(node->getLoc(), "called here") + " is not supported");
+  unsupported(node->getLoc(), "the GLSL built-in " + constructName(node->getLoc(), "called here") + " is not supported");
   return Value();
 }
 
@@ -650,7 +652,7 @@ void Translator::ifStatement(TIntermSelection *node) {
     env_ = before;
     for (auto &[id, value] : thenEnv) {
       auto other = elseEnv.find(id);
-      std::string base = value.isName ? value.text : "v";
+      std::string base = names_.count(id) ? names_[id] : "v";
       env_[id] = other == elseEnv.end() ? value : select(c, value, other->second, base, node->getLoc());
     }
     for (auto &[id, value] : elseEnv)
@@ -745,6 +747,12 @@ bool Translator::visitAggregate(TVisit visit, TIntermAggregate *node) {
     std::optional<Kind> kind;
     if (op == EOpSequence) {
       statements(node);
+      return false;
+    }
+    if (node->isTexture() || node->isImage()) {
+      unsupported(node->getLoc(), "texture lookups (" + constructName(node->getLoc(), "this call") +
+                                      ") are not supported: the language has no textures");
+      stack_.push_back(Value());
       return false;
     }
     if (!checkType(node, kind)) {
@@ -898,18 +906,23 @@ void initializeGlslangOnce() {
 
 // glslang's messages: "ERROR: 1:12: 'foo' : undeclared identifier".
 void reportGlslangLog(const std::string &log, const SourceBuffer &file, const ShaderSection &shader,
-                      const std::vector<ExplorerParameter> &parameters, const std::vector<SourceLocation> &hostLines,
-                      DiagnosticEngine &diags) {
+                      const std::vector<SourceLocation> &hostLines, DiagnosticEngine &diags) {
   static const std::regex line(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
   std::istringstream in(log);
   std::string text;
   bool reported = false;
   while (std::getline(in, text)) {
     std::smatch m;
-    if (!std::regex_match(text, m, line) || m[1] != "ERROR")
+    if (!std::regex_match(text, m, line) || m[1] != "ERROR" || text.find("compilation terminated") != std::string::npos)
       continue;
     int string = std::stoi(m[2]), number = std::stoi(m[3]);
     std::string message = m[4];
+    if (message.rfind("'' : ", 0) == 0) // glslang's empty token
+      message = message.substr(5);
+    while (!message.empty() && message.back() == ' ')
+      message.pop_back();
+    while (!message.empty() && message.front() == ' ')
+      message.erase(0, 1);
     SourceLocation at = shader.begin;
     if (string == 1) {
       at = {shader.firstLine + uint32_t(number) - 1, 1};
@@ -924,14 +937,19 @@ void reportGlslangLog(const std::string &log, const SourceBuffer &file, const Sh
     std::regex token(R"(^'([^']+)')");
     std::string_view source = file.lineText(at.line);
     SourceRange range(at);
-    if (std::regex_search(message, quoted, token)) {
-      size_t found = source.find(quoted[1].str());
-      if (found != std::string_view::npos && at.column == 1)
-        range = SourceRange({at.line, uint32_t(found + 1)}, {at.line, uint32_t(found + 1 + quoted[1].length())});
-    }
+    // ... or under the keyword of "unexpected RETURN".
+    std::smatch unexpected;
+    std::string word;
+    if (std::regex_search(message, quoted, token))
+      word = quoted[1].str();
+    else if (std::regex_search(message, unexpected, std::regex(R"(unexpected ([A-Z_]+))")))
+      for (char c : unexpected[1].str())
+        word += char(std::tolower((unsigned char)c));
+    size_t found = word.empty() ? std::string_view::npos : source.find(word);
+    if (found != std::string_view::npos && at.column == 1)
+      range = SourceRange({at.line, uint32_t(found + 1)}, {at.line, uint32_t(found + 1 + word.size())});
     diags.error(range, "GLSL: " + message);
     reported = true;
-    (void)parameters;
   }
   if (!reported)
     diags.error(shader.begin, "glslang rejects the shader: " + log);
@@ -966,7 +984,7 @@ bool translateShader(const SourceBuffer &file, const ShaderSection &shader,
   glslang::TShader glsl(EShLangFragment);
   glsl.setStrings(strings, 3);
   if (!glsl.parse(GetDefaultResources(), 410, false, EShMsgDefault)) {
-    reportGlslangLog(glsl.getInfoLog(), file, shader, parameters, hostLines, diags);
+    reportGlslangLog(glsl.getInfoLog(), file, shader, hostLines, diags);
     return false;
   }
   Translator translator(file, shader, parameters, reserved, diags, out);
