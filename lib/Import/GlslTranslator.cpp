@@ -74,6 +74,19 @@ Value number(double x) {
 
 Value expression(std::string text, Kind kind) { return {std::move(text), kind, false, false}; }
 
+// The components `v[1]` or `v.zyx` selects (constants after glslang), or
+// none for anything else.
+std::vector<int> accessedComponents(TIntermBinary *access) {
+  std::vector<int> components;
+  if (access && access->getOp() == EOpIndexDirect && access->getRight()->getAsConstantUnion())
+    components.push_back(access->getRight()->getAsConstantUnion()->getConstArray()[0].getIConst());
+  else if (access && access->getOp() == EOpVectorSwizzle && access->getRight()->getAsAggregate())
+    for (TIntermNode *index : access->getRight()->getAsAggregate()->getSequence())
+      if (index->getAsConstantUnion())
+        components.push_back(index->getAsConstantUnion()->getConstArray()[0].getIConst());
+  return components;
+}
+
 std::string operand(const Value &v) { return v.atomic ? v.text : "(" + v.text + ")"; }
 
 // What the function being walked has returned so far: `flag` is "" (on no
@@ -146,6 +159,11 @@ private:
   Value select(const Value &condition, const Value &a, const Value &b, const std::string &base,
                const TSourceLoc &loc);
   Value component(const Value &v, int index, const TSourceLoc &loc);
+  // int(x): toward zero, as GLSL converts.
+  Value truncated(const Value &v, const TSourceLoc &loc) {
+    Value named = bind(v, "v", loc);
+    return expression("sign(" + named.text + ") * floor(abs(" + named.text + "))", Kind::Float);
+  }
   Value evaluate(TIntermNode *node) {
     size_t depth = stack_.size();
     node->traverse(this);
@@ -387,12 +405,7 @@ bool Translator::assign(TIntermTyped *target, const Value &value, const TSourceL
   // components replaced.
   TIntermBinary *access = target->getAsBinaryNode();
   TIntermSymbol *base = access ? access->getLeft()->getAsSymbolNode() : nullptr;
-  std::vector<int> components;
-  if (access && access->getOp() == EOpIndexDirect && access->getRight()->getAsConstantUnion())
-    components.push_back(access->getRight()->getAsConstantUnion()->getConstArray()[0].getIConst());
-  else if (access && access->getOp() == EOpVectorSwizzle && access->getRight()->getAsAggregate())
-    for (TIntermNode *index : access->getRight()->getAsAggregate()->getSequence())
-      components.push_back(index->getAsConstantUnion()->getConstArray()[0].getIConst());
+  std::vector<int> components = accessedComponents(access);
   if (access && access->getLeft()->getType().isArray()) {
     unsupported(access->getLeft()->getLoc(), "arrays are not supported: the language has float and vec3 values only");
     return false;
@@ -439,15 +452,10 @@ bool Translator::visitBinary(TVisit visit, TIntermBinary *node) {
     }
     if (op == EOpIndexDirect || op == EOpVectorSwizzle) {
       Value v = evaluate(node->getLeft());
-      std::vector<int> components;
-      if (op == EOpIndexDirect && node->getRight()->getAsConstantUnion())
-        components.push_back(node->getRight()->getAsConstantUnion()->getConstArray()[0].getIConst());
-      else if (op == EOpVectorSwizzle)
-        for (TIntermNode *index : node->getRight()->getAsAggregate()->getSequence())
-          components.push_back(index->getAsConstantUnion()->getConstArray()[0].getIConst());
+      std::vector<int> components = accessedComponents(node);
       if (components.size() == 1) {
         stack_.push_back(component(v, components[0], node->getLoc()));
-      } else if (components == std::vector<int>{0, 1, 2}) {
+      } else if (components == std::vector<int>{0, 1, 2} || components.size() != 3) {
         stack_.push_back(v);
       } else {
         Value named = bind(v, "v", node->getLoc());
@@ -548,11 +556,7 @@ bool Translator::visitUnary(TVisit visit, TIntermUnary *node) {
     return true;
   case EOpConvFloatToBool: stack_.push_back(expression(operand(a) + " != 0", Kind::Float)); return true;
   case EOpConvFloatToInt:
-  case EOpConvFloatToUint: {
-    Value named = bind(a, "v", node->getLoc());
-    stack_.push_back(expression("sign(" + named.text + ") * floor(abs(" + named.text + "))", Kind::Float));
-    return true;
-  }
+  case EOpConvFloatToUint: stack_.push_back(truncated(a, node->getLoc())); return true;
   default: break;
   }
   stack_.push_back(builtin(op, {a}, node));
@@ -789,10 +793,8 @@ bool Translator::visitAggregate(TVisit visit, TIntermAggregate *node) {
     Value v = component(args[0], 0, node->getLoc());
     if (op == EOpConstructBool)
       v = expression(operand(v) + " != 0", Kind::Float);
-    else if (op == EOpConstructInt || op == EOpConstructUint) {
-      Value named = bind(v, "v", node->getLoc());
-      v = expression("sign(" + named.text + ") * floor(abs(" + named.text + "))", Kind::Float);
-    }
+    else if (op == EOpConstructInt || op == EOpConstructUint)
+      v = truncated(v, node->getLoc());
     stack_.push_back(v);
     return true;
   }
