@@ -9,5 +9,5 @@ target_include_directories(BRDFStudioGui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(BRDFStudioGui PUBLIC BRDFStudio BRDFPlot BRDFCheck Qt6::Widgets Qt6::OpenGL
                       Qt6::OpenGLWidgets Qt6::Concurrent OpenGL::GL)
 add_executable(brdf-studio main.cpp)
-target_link_libraries(brdf-studio PRIVATE BRDFStudioGui)
+target_link_libraries(brdf-studio PRIVATE BRDFStudioGui BRDFImport)
 target_compile_definitions(BRDFStudioGui PUBLIC QT_NO_KEYWORDS) # Qt's emit macro would eat brdfc::Compiler::emit

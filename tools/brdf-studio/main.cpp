@@ -3,6 +3,7 @@
 // for every parameter. See docs/studio.md.
 #include "StudioWindow.h"
 #include "Viewport.h"
+#include "brdf/BrdfExplorerImport.h"
 #include "brdf/Version.h"
 #include <QApplication>
 #include <QCommandLineParser>
@@ -66,6 +67,7 @@ int main(int argc, char **argv) {
     if (mkdir(runtime.c_str(), 0700) == 0 || errno == EEXIST)
       setenv("XDG_RUNTIME_DIR", runtime.c_str(), 0);
   }
+  brdf::enableBrdfExplorerImport(); // opens BRDF Explorer files too (docs/tools/brdf-import.md)
   brdf::studio::useStudioSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("brdf-studio");
