@@ -4,13 +4,10 @@
 // 100 to 1000). Both ends map exactly: position 0 is the range's low end
 // and the last position its high end, bit for bit.
 #pragma once
+#include "brdf/ParameterHints.h" // spansTwoDecades: the rule the reflection's scale hint shares
 #include <utility>
 
 namespace brdf {
-
-// The rule brdf-studio and the reflection's scale hint share: a positive
-// range whose high end is at least 100 times its low end.
-bool spansTwoDecades(double lo, double hi);
 
 // A float parameter with no declared range gets one around its default:
 // [0, 1] for a default in [0, 1], otherwise [0, 2|d|] or [-2|d|, 2|d|].

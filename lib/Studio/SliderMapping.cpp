@@ -4,8 +4,6 @@
 
 namespace brdf {
 
-bool spansTwoDecades(double lo, double hi) { return lo > 0 && hi >= 100 * lo; }
-
 std::pair<double, double> sliderRangeFor(double d, const std::pair<double, double> *declared) {
   if (declared && declared->first < declared->second)
     return *declared;

@@ -4,6 +4,7 @@ add_library(BRDFSupport STATIC
   Remark.cpp
   NumberFormat.cpp
   OutputFile.cpp
+  ParameterHints.cpp
   SourceBuffer.cpp
   Spelling.cpp
   Utf8.cpp)
