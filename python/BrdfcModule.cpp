@@ -44,10 +44,10 @@ EmitOptions emitOptions(const std::string &emit, const std::string &stage, const
                         const std::string &prefix = "", const std::string &params = "uniforms") {
   EmitOptions o;
   o.prefix = prefix;
-  if (params == "struct")
-    o.parameters = brdf::ParameterPassing::Struct;
-  else if (params != "uniforms")
-    throw py::value_error("unknown params '" + params + "'; use uniforms or struct");
+  if (auto passing = brdf::parameterPassingNamed(params))
+    o.parameters = *passing;
+  else
+    throw py::value_error("unknown params '" + params + "'; use uniforms, struct or ubo");
   if (emit == "function")
     o.emit = EmitKind::Function;
   else if (emit == "reflection")
@@ -136,7 +136,27 @@ PYBIND11_MODULE(brdfc, m) {
                                return py::float_(p.defaultValue[0]);
                              })
       .def_readonly("range", &ParameterReflection::range)
-      .def_readonly("implicit", &ParameterReflection::implicit);
+      .def_readonly("implicit", &ParameterReflection::implicit)
+      .def_readonly("doc", &ParameterReflection::doc)
+      .def_readonly("widget", &ParameterReflection::widget)
+      .def_property_readonly("scale",
+                             [](const ParameterReflection &p) -> py::object {
+                               if (p.kind != ParamKind::Float)
+                                 return py::none();
+                               return py::str(p.logScale ? "log" : "linear");
+                             })
+      .def_readonly("offset", &ParameterReflection::offset);
+
+  py::class_<ParameterBufferReflection>(m, "ParameterBuffer")
+      .def_readonly("name", &ParameterBufferReflection::name)
+      .def_readonly("layout", &ParameterBufferReflection::layout)
+      .def_property_readonly("binding",
+                             [](const ParameterBufferReflection &b) -> py::object {
+                               if (b.binding.empty())
+                                 return py::none();
+                               return py::str(b.binding);
+                             })
+      .def_readonly("size", &ParameterBufferReflection::size);
 
   py::class_<Reflection>(m, "Reflection")
       .def_readonly("name", &Reflection::name)
@@ -144,6 +164,7 @@ PYBIND11_MODULE(brdfc, m) {
       .def_readonly("function", &Reflection::function)
       .def_readonly("cosine_included", &Reflection::cosineIncluded)
       .def_readonly("parameters", &Reflection::parameters)
+      .def_readonly("buffer", &Reflection::buffer)
       .def_readonly("builtins", &Reflection::builtins)
       .def_readonly("json", &Reflection::json);
 
@@ -219,10 +240,12 @@ PYBIND11_MODULE(brdfc, m) {
           "Every file the target writes for the module: {file name: text}.")
       .def(
           "reflect",
-          [](const Compiler &c, const PyModule &p, const std::string &target) {
-            return valueOrRaise(c.reflect(p.module, target));
+          [](const Compiler &c, const PyModule &p, const std::string &target, const std::string &prefix,
+             const std::string &params) {
+            return valueOrRaise(c.reflect(p.module, target, emitOptions("reflection", "fragment", "", prefix, params)));
           },
-          py::arg("module"), py::arg("target") = "glsl")
+          py::arg("module"), py::arg("target") = "glsl", py::arg("prefix") = "", py::arg("params") = "uniforms",
+          "The target's reflection: parameters with names, doc, widget, scale and buffer offsets.")
       .def(
           "evaluate",
           [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 3>> &wi,

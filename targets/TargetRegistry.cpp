@@ -20,6 +20,16 @@ std::unique_ptr<Target> createTarget(std::string_view name) {
   return nullptr;
 }
 
+std::optional<ParameterPassing> parameterPassingNamed(std::string_view name) {
+  if (name == "uniforms")
+    return ParameterPassing::Uniforms;
+  if (name == "struct")
+    return ParameterPassing::Struct;
+  if (name == "ubo")
+    return ParameterPassing::UniformBlock;
+  return std::nullopt;
+}
+
 std::string knownTargetList() {
   std::string list;
   for (const TargetInfo &info : registeredTargets())

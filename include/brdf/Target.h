@@ -2,6 +2,7 @@
 #pragma once
 #include "brdf/Function.h"
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,7 +15,13 @@ enum class ShaderStage { Fragment, Vertex };
 enum class ParameterPassing {
   Uniforms, // globals: uniforms, a constant buffer (the default)
   Struct,   // one struct argument, for engines that own their uniform layout
+  // GLSL: the uniforms as members of one std140 uniform block, whose
+  // offsets the reflection gives (HLSL's constant buffer already is one).
+  UniformBlock,
 };
+
+// "uniforms", "struct", "ubo": the --params spellings; nullopt for another.
+std::optional<ParameterPassing> parameterPassingNamed(std::string_view name);
 
 struct TargetOptions {
   EmitKind emit = EmitKind::Shader;

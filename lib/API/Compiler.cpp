@@ -139,7 +139,18 @@ static Reflection reflectionFromJson(std::string text) {
     if (!p.at("range").is_null())
       q.range = std::make_pair(p["range"].at(0).get<double>(), p["range"].at(1).get<double>());
     q.implicit = p.at("implicit").get<bool>();
+    q.doc = p.value("doc", "");
+    q.widget = p.at("widget").get<std::string>();
+    q.logScale = p.value("scale", "") == "log";
+    if (p.contains("offset"))
+      q.offset = p["offset"].get<unsigned>();
     r.parameters.push_back(std::move(q));
+  }
+  if (j.contains("parameter_buffer")) {
+    const nlohmann::json &b = j["parameter_buffer"];
+    r.buffer = ParameterBufferReflection{b.at("name").get<std::string>(), b.at("layout").get<std::string>(),
+                                         b.at("binding").is_null() ? "" : b["binding"].get<std::string>(),
+                                         b.at("size").get<unsigned>()};
   }
   for (const nlohmann::json &b : j.at("builtins"))
     r.builtins.push_back(b.get<std::string>());

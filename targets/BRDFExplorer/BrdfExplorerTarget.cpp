@@ -30,7 +30,7 @@ public:
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||
         !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms) {
       error = "the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
-              "--emit=function, --prefix or --params=struct";
+              "--emit=function, --prefix or --params=struct|ubo";
       return "";
     }
     GlslEmitter emitter;

@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(BRDFTargetCommon STATIC
   CLikeEmitter.cpp
   OperationTable.cpp
+  ParameterLayout.cpp
   Reflection.cpp
   ShaderInterface.cpp
   TargetSupport.cpp)

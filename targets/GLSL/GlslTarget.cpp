@@ -38,24 +38,32 @@ public:
     }
     GlslEmitter emitter;
     emitter.configure(options);
+    // Under --params=ubo the parameters keep their global names, as members
+    // of one block without an instance name, so the function is unchanged.
+    bool inBlock = options.parameters == ParameterPassing::UniformBlock && !f.params.empty();
+    std::string block = options.prefix + "BrdfParameters";
+    emitter.reserveName(block);
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = emitter.entryName(f);
     bool inStruct = emitter.parametersInStruct();
+    ParameterBuffer buffer{block, BufferLayout::Std140, "", layoutParameters(f, BufferLayout::Std140)};
     // Under --params=struct a whole shader holds the struct in one uniform.
     std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
-                                    : parameterUniforms(f, names, profile.es);
+                           : inBlock ? uniformBlock(f, names, buffer)
+                                     : parameterUniforms(f, names, profile.es);
     std::string function = emitter.emitFunction(f, entry, error);
     if (!error.empty())
       return "";
     switch (options.emit) {
     case EmitKind::Reflection: {
-      auto j = reflect(f, "glsl", entry, names, emitter.parameterStructType());
+      auto j = reflect(f, "glsl", entry, names, emitter.parameterStructType(), inBlock ? &buffer : nullptr);
       j["interface"] = interfaceJson(f);
       return jsonText(j);
     }
     case EmitKind::Function:
-      return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
-                                         : "the BRDF function and its parameter uniforms, to embed in a shader") +
+      return generatedHeader(f, inStruct  ? "the BRDF function and its parameter struct, to embed in a shader"
+                                : inBlock ? "the BRDF function and its parameter uniform block, to embed in a shader"
+                                          : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
     case EmitKind::Shader:
       break;
@@ -81,11 +89,7 @@ private:
     std::string out;
     for (size_t i = 0; i < f.params.size(); ++i) {
       const Parameter &p = f.params[i];
-      std::string value = p.kind == ParamKind::Color
-                              ? "vec3(" + formatFloatLiteral(p.defaultValue[0]) + ", " +
-                                    formatFloatLiteral(p.defaultValue[1]) + ", " +
-                                    formatFloatLiteral(p.defaultValue[2]) + ")"
-                              : formatFloatLiteral(p.defaultValue[0]);
+      std::string value = defaultValue(p);
       std::string comment = describeParameter(p, names[i]);
       if (es)
         comment = "default " + value + (comment.empty() ? "" : ", ") + comment;
@@ -93,6 +97,31 @@ private:
              (es ? "" : " = " + value) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
     }
     return out;
+  }
+
+  static std::string defaultValue(const Parameter &p) {
+    return p.kind == ParamKind::Color ? "vec3(" + formatFloatLiteral(p.defaultValue[0]) + ", " +
+                                            formatFloatLiteral(p.defaultValue[1]) + ", " +
+                                            formatFloatLiteral(p.defaultValue[2]) + ")"
+                                      : formatFloatLiteral(p.defaultValue[0]);
+  }
+
+  // --params=ubo: one std140 block (330 core, 450 core and ES 3.00 all
+  // have it); its members have no initialisers, so each comment gives the
+  // default, and its byte offset as the reflection does. No binding
+  // qualifier (330 and ES 3.00 have none): the block binds to point 0
+  // unless the engine calls glUniformBlockBinding.
+  static std::string uniformBlock(const Function &f, const std::vector<std::string> &names,
+                                  const ParameterBuffer &buffer) {
+    std::string out = "layout(std140) uniform " + buffer.name + " {\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      std::string detail = describeParameter(p, names[i]);
+      out += "  " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] + ";  // offset " +
+             std::to_string(buffer.placement.offsets[i]) + ", default " + defaultValue(p) +
+             (detail.empty() ? "" : ", " + detail) + "\n";
+    }
+    return out + "};\n";
   }
 
   static nlohmann::ordered_json interfaceJson(const Function &f) {

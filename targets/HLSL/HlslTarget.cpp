@@ -24,6 +24,11 @@ public:
       error = "the HLSL target has no profiles (its output is Shader Model 4+ HLSL)";
       return "";
     }
+    if (options.parameters == ParameterPassing::UniformBlock) {
+      error = "--params=ubo is GLSL's uniform block; HLSL's parameters already are a constant buffer, "
+              "with its offsets in the reflection";
+      return "";
+    }
     HlslEmitter emitter;
     emitter.configure(options);
     std::vector<std::string> names = emitter.assignParamNames(f);
@@ -35,8 +40,17 @@ public:
     std::string parameters = inStruct ? "\n" + emitter.parameterStructDeclaration(f, names) + "\n"
                                       : parameterBuffer(f, names, emitter.globalPrefix());
     switch (options.emit) {
-    case EmitKind::Reflection:
-      return jsonText(reflect(f, "hlsl", entry, names, emitter.parameterStructType()));
+    case EmitKind::Reflection: {
+      // The buffer a whole pixel shader declares: BrdfParameters, or under
+      // --params=struct the buffer that holds the struct (which starts a
+      // register, so its members' offsets are the same).
+      std::string prefix = emitter.globalPrefix();
+      ParameterBuffer buffer{prefix + (inStruct ? "BrdfParameterBuffer" : "BrdfParameters"),
+                             BufferLayout::HlslConstantBuffer, inStruct || !prefix.empty() ? "" : "b0",
+                             layoutParameters(f, BufferLayout::HlslConstantBuffer)};
+      return jsonText(reflect(f, "hlsl", entry, names, emitter.parameterStructType(),
+                              f.params.empty() ? nullptr : &buffer));
+    }
     case EmitKind::Function:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +

@@ -47,8 +47,9 @@ std::optional<NodeFunction> emitNodeFunction(const Function &f, const TargetOpti
     error = "the " + targetName + " target has no profiles";
   else if (options.stage == ShaderStage::Vertex)
     error = "the " + targetName + " target has no vertex stage: the engine's own shader calls the function";
-  else if (options.parameters == ParameterPassing::Struct)
-    error = "the " + targetName + " target passes every parameter as an argument; --params=struct does not apply";
+  else if (options.parameters != ParameterPassing::Uniforms)
+    error = "the " + targetName + " target passes every parameter as an argument; --params=" +
+            (options.parameters == ParameterPassing::Struct ? "struct" : "ubo") + " does not apply";
   if (!error.empty())
     return std::nullopt;
   NodeFunctionEmitter emitter;

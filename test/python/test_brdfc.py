@@ -139,6 +139,28 @@ class Api(unittest.TestCase):
         self.compiler.optimize(module, '-O2', bind={'ks': 0})
         self.assertEqual([p.name for p in self.compiler.reflect(module).parameters], ['kd'])
 
+    def test_reflection_for_a_material_ui(self):
+        # The JSON's doc, widget, scale and offsets, as attributes.
+        module = self.compiler.compile(
+            'param on: bool = true  # lit\nparam a = 0.5 in [0, 1]\nparam kd: color = 0.5\n'
+            'param n = 10 in [1, 1000]\n(on * a * kd) * max(0, dot(N, H))^n\n', 'ui.brdf')
+        r = self.compiler.reflect(module, 'hlsl')
+        self.assertEqual([p.doc for p in r.parameters], ['lit', '', '', ''])
+        self.assertEqual([p.widget for p in r.parameters], ['checkbox', 'slider', 'color', 'slider'])
+        self.assertEqual([p.scale for p in r.parameters], [None, 'linear', None, 'log'])
+        self.assertEqual([p.offset for p in r.parameters], [0, 4, 16, 28])  # HLSL packing
+        self.assertEqual((r.buffer.name, r.buffer.layout, r.buffer.binding, r.buffer.size),
+                         ('BrdfParameters', 'hlsl-cbuffer', 'b0', 32))
+        ubo = self.compiler.reflect(module, 'glsl', params='ubo')
+        self.assertEqual([p.offset for p in ubo.parameters], [0, 4, 16, 28])
+        self.assertEqual((ubo.buffer.layout, ubo.buffer.binding, ubo.buffer.size), ('std140', None, 32))
+        self.assertIn('layout(std140) uniform BrdfParameters', self.compiler.emit(module, 'glsl', params='ubo'))
+        plain = self.compiler.reflect(module, 'glsl')
+        self.assertIsNone(plain.buffer)
+        self.assertEqual([p.offset for p in plain.parameters], [None] * 4)
+        with self.assertRaisesRegex(ValueError, 'uniforms, struct or ubo'):
+            self.compiler.reflect(module, 'glsl', params='block')
+
 
 if __name__ == '__main__':
     unittest.main(verbosity=1)

@@ -2,6 +2,7 @@
 // front end for GLSL (and, through its HLSL front end, for HLSL).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace brdf::test {
 
@@ -22,8 +23,32 @@ ValidationResult validateProgram(const std::string &vertex, const std::string &f
 
 // Compiles on to SPIR-V (desktop GLSL under OpenGL rules with locations and
 // bindings assigned automatically; HLSL under Vulkan rules) and runs the
-// SPIR-V validator of spirv-tools on the module.
+// SPIR-V validator of spirv-tools on the module (HLSL with relaxed block
+// layout: its constant-buffer packing needs it).
 ValidationResult validateSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
                                const std::string &entryPoint = "main");
+
+// A shader's uniform blocks (HLSL: constant buffers) and their members'
+// byte offsets as glslang lays them out: GLSL's from its reflection API
+// (each block's layout, std140), HLSL's from the Offset decorations of the
+// SPIR-V it compiles to (HLSL's packing). Every member is listed, read or
+// not.
+struct BlockReflection {
+  bool ok = false;
+  std::string log; // glslang's log when !ok
+  struct Block {
+    std::string name;
+    int size; // bytes to the last member's end (not rounded up to 16)
+  };
+  struct Member {
+    std::string name;  // "kd", or "brdf_parameters.kd" inside a struct
+    std::string block; // the block's name
+    int offset;        // bytes from the block's start
+  };
+  std::vector<Block> blocks;
+  std::vector<Member> members;
+};
+BlockReflection reflectBlocks(const std::string &source, ShaderLanguage language, ShaderKind kind,
+                              const std::string &entryPoint = "main");
 
 } // namespace brdf::test

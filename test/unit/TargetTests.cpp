@@ -3,6 +3,7 @@
 // the SPIR-V), the reflection agrees across targets, and the output is
 // deterministic. The C++ target's numbers are checked in CppAgreementTests.
 #include "OperationTable.h"
+#include "ParameterLayout.h"
 #include "ShaderValidation.h"
 #include "TestHelpers.h"
 #include "brdf/PassManager.h"
@@ -156,8 +157,10 @@ TEST_CASE("targets: reflection has the same content in every target", "[targets]
     for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer"}) {
       auto j = nlohmann::json::parse(emitWith(*f, target, EmitKind::Reflection, ShaderStage::Fragment));
       CHECK(j["target"] == target);
-      for (auto &p : j["parameters"])
+      for (auto &p : j["parameters"]) {
         p.erase("uniform"); // each target's own name for it
+        p.erase("offset");  // only where the target declares a buffer (HLSL)
+      }
       nlohmann::json content = {{"name", j["name"]}, {"parameters", j["parameters"]}, {"builtins", j["builtins"]},
                                 {"cosine_included", j["cosine_included"]}};
       if (reference.is_null())
@@ -165,6 +168,102 @@ TEST_CASE("targets: reflection has the same content in every target", "[targets]
       CHECK(content == reference);
     }
   }
+}
+
+// test/render/Inputs/mixed-parameters.brdf declares a float, a colour, a
+// bool, a float, a colour, a float, a bool and a colour: std140 moves each
+// colour to a 16-byte boundary, HLSL only a colour that would straddle one.
+TEST_CASE("targets: std140 and HLSL packing of floats, colours and bools", "[targets][reflection]") {
+  auto f = compiled(BRDF_SOURCE_DIR "/test/render/Inputs/mixed-parameters.brdf", 0);
+  ParameterBufferLayout std140 = layoutParameters(*f, BufferLayout::Std140);
+  CHECK(std140.offsets == std::vector<unsigned>{0, 16, 28, 32, 48, 60, 64, 80});
+  CHECK(std140.size == 96);
+  ParameterBufferLayout hlsl = layoutParameters(*f, BufferLayout::HlslConstantBuffer);
+  CHECK(hlsl.offsets == std::vector<unsigned>{0, 4, 16, 20, 32, 44, 48, 52});
+  CHECK(hlsl.size == 64);
+}
+
+// The reflection's offsets against glslang's layout of the shader we emit:
+// HLSL's constant buffer as glslang's HLSL front end decorates it in
+// SPIR-V (the parameters as members, and as one struct), and GLSL's
+// --params=ubo block (std140) as glslang's reflection reports it, in every
+// profile.
+TEST_CASE("targets: the reflection's buffer offsets are glslang's for every example",
+          "[targets][reflection][glslang]") {
+  std::vector<std::string> files = corpus();
+  files.push_back(BRDF_SOURCE_DIR "/test/render/Inputs/mixed-parameters.brdf");
+  struct Case {
+    const char *target;
+    ParameterPassing passing;
+    const char *profile;
+  };
+  const Case cases[] = {{"hlsl", ParameterPassing::Uniforms, ""},
+                        {"hlsl", ParameterPassing::Struct, ""},
+                        {"glsl", ParameterPassing::UniformBlock, "330"},
+                        {"glsl", ParameterPassing::UniformBlock, "450"},
+                        {"glsl", ParameterPassing::UniformBlock, "es300"}};
+  unsigned compiledFiles = 0, withParameters = 0, hlslMatched = 0, structMatched = 0, glslMatched = 0;
+  for (const std::string &path : files)
+    for (unsigned level : {0u, 2u}) {
+      auto f = compiled(path, level);
+      ++compiledFiles;
+      if (!f->params.empty())
+        ++withParameters;
+      bool hlslAgrees = true, structAgrees = true, glslAgrees = true;
+      for (const Case &c : cases) {
+        INFO(path << " -O" << level << " --target=" << c.target << " --profile=" << c.profile);
+        TargetOptions options;
+        options.profile = c.profile;
+        options.parameters = c.passing;
+        std::string error;
+        std::string shader = createTarget(c.target)->emit(*f, options, error);
+        options.emit = EmitKind::Reflection;
+        auto j = nlohmann::json::parse(createTarget(c.target)->emit(*f, options, error));
+        REQUIRE(error.empty());
+        if (f->params.empty()) {
+          CHECK(!j.contains("parameter_buffer"));
+          continue;
+        }
+        bool hlsl = std::string(c.target) == "hlsl";
+        BlockReflection r = reflectBlocks(shader, hlsl ? ShaderLanguage::HLSL : ShaderLanguage::GLSL,
+                                          ShaderKind::Fragment);
+        INFO(shader << r.log);
+        REQUIRE(r.ok);
+        const auto &buffer = j.at("parameter_buffer");
+        CHECK(buffer["layout"] == (hlsl ? "hlsl-cbuffer" : "std140"));
+        bool agrees = false;
+        for (const BlockReflection::Block &b : r.blocks)
+          if (b.name == buffer["name"]) {
+            agrees = (b.size + 15) / 16 * 16 == buffer["size"].get<int>();
+            CHECK(agrees);
+          }
+        bool inStruct = c.passing == ParameterPassing::Struct;
+        for (const auto &p : j["parameters"]) {
+          std::string name = (inStruct ? "brdf_parameters." : "") + p["uniform"].get<std::string>();
+          auto it = std::find_if(r.members.begin(), r.members.end(), [&](const BlockReflection::Member &m) {
+            return m.name == name && m.block == buffer["name"];
+          });
+          INFO(name);
+          REQUIRE(it != r.members.end());
+          CHECK(it->offset == p["offset"].get<int>());
+          agrees &= it->offset == p["offset"].get<int>();
+        }
+        (!hlsl ? glslAgrees : inStruct ? structAgrees : hlslAgrees) &= agrees;
+      }
+      if (!f->params.empty()) {
+        hlslMatched += hlslAgrees;
+        structMatched += structAgrees;
+        glslMatched += glslAgrees;
+      }
+    }
+  CHECK(hlslMatched == withParameters);
+  CHECK(structMatched == withParameters);
+  CHECK(glslMatched == withParameters);
+  WARN("buffer offsets that glslang's layout gives too, of " << withParameters << " file/-O pairs with parameters ("
+                                                                 << compiledFiles << " in all, -O0 and -O2): HLSL "
+                                                                 << hlslMatched << ", HLSL --params=struct "
+                                                                 << structMatched << ", GLSL --params=ubo (3 profiles) "
+                                                                 << glslMatched);
 }
 
 TEST_CASE("targets: the same input gives byte-identical output", "[targets]") {

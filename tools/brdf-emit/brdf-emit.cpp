@@ -13,7 +13,7 @@ using namespace brdf;
 
 static const char *kUsage =
     "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection]\n"
-    "                 [--profile=P] [--prefix=NAME] [--params=uniforms|struct] [-O...] [-passes=LIST]\n"
+    "                 [--profile=P] [--prefix=NAME] [--params=uniforms|struct|ubo] [-O...] [-passes=LIST]\n"
     "                 [-o FILE] INPUT\n"
     "\n"
     "Reads a BRDF source (.brdf) or textual IR (.bir); INPUT '-' is standard input.\n"
@@ -28,7 +28,8 @@ static const char *kUsage =
     "  --prefix=NAME         start every global name (function, helpers, uniforms,\n"
     "                        constant buffer) with NAME, so several BRDFs share a shader\n"
     "  --params=MODE         uniforms (default): parameters are globals; struct: one\n"
-    "                        struct argument, for engines that own their uniform layout\n"
+    "                        struct argument, for engines that own their uniform layout;\n"
+    "                        ubo (GLSL): one std140 uniform block, offsets in the reflection\n"
     "  -o FILE               write to FILE (default: standard output); written only\n"
     "                        when the whole run succeeds\n"
     "  --scene=FILE --out-dir=DIR [--report]\n"
@@ -120,10 +121,10 @@ static int toolMain(int argc, char **argv) {
     return fail("brdf-emit", "--prefix '" + options.prefix + "' cannot start an identifier: use letters, digits and "
                                                              "'_', not starting with a digit (such as --prefix=ggx_)");
   std::string parameters = cl.value("--params").value_or("uniforms");
-  if (parameters == "struct")
-    options.parameters = ParameterPassing::Struct;
-  else if (parameters != "uniforms")
-    return fail("brdf-emit", "unknown --params '" + parameters + "'; use uniforms or struct");
+  if (auto passing = parameterPassingNamed(parameters))
+    options.parameters = *passing;
+  else
+    return fail("brdf-emit", "unknown --params '" + parameters + "'; use uniforms, struct or ubo");
   if (cl.positional().size() != 1)
     return fail("brdf-emit", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
   if (std::string error = refuseOutputOverInput(cl.value("-o").value_or("-"), cl.positional()[0]); !error.empty())
