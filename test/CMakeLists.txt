@@ -100,8 +100,9 @@ target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransfor
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
 if(BRDF_HAVE_RENDER)
-  # The renderer's agreement and golden-image tests (OSMesa, no GPU needed).
-  add_executable(brdf-render-tests render/RenderTests.cpp unit/main.cpp)
+  # The renderer's agreement and golden-image tests (OSMesa, no GPU needed),
+  # and --params=ubo's buffer filled from the reflection's offsets.
+  add_executable(brdf-render-tests render/RenderTests.cpp render/UniformBlockTests.cpp unit/main.cpp)
   target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms Catch2::Catch2)
   target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
