@@ -134,6 +134,24 @@ add_test(NAME cmake-doc-example
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py same
           ${PROJECT_SOURCE_DIR}/docs/cmake.md cmake 0 ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)
 
+# ThreadSanitizer over the public API (docs/reliability.md): the API tests
+# built in their own -fsanitize=thread tree (build/tsan-tree, about 85
+# files), then the two 8-thread tests. On by default in CI (CI=true), where
+# it adds a few minutes; -DBRDF_TSAN_IN_CTEST=ON adds it anywhere.
+if(DEFINED ENV{CI} AND NOT "$ENV{CI}" STREQUAL "false")
+  set(BRDF_TSAN_DEFAULT ON)
+else()
+  set(BRDF_TSAN_DEFAULT OFF)
+endif()
+option(BRDF_TSAN_IN_CTEST "add the tsan-api test (a ThreadSanitizer build of the API tests) to ctest" ${BRDF_TSAN_DEFAULT})
+if(BRDF_TSAN_IN_CTEST AND NOT BRDF_SANITIZE AND NOT BRDF_SANITIZE_THREAD)
+  add_test(NAME tsan-api COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/api/run-tsan.sh ${PROJECT_SOURCE_DIR}
+                                    ${PROJECT_BINARY_DIR}/tsan-tree)
+  set_tests_properties(tsan-api PROPERTIES TIMEOUT 2400)
+else()
+  message(STATUS "brdfc: tsan-api not in ctest (CI=true or -DBRDF_TSAN_IN_CTEST=ON adds it)")
+endif()
+
 # The fuzz harnesses (test/fuzz, docs/reliability.md): their own clang tree
 # with ASan + UBSan + libFuzzer, the regression inputs, a short slice of
 # fuzzing per harness, and the g++ / clang++ comparison of the -O2 IR. Not
