@@ -101,9 +101,12 @@ catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
 if(BRDF_HAVE_RENDER)
   # The renderer's agreement and golden-image tests (OSMesa, no GPU needed),
-  # and --params=ubo's buffer filled from the reflection's offsets.
-  add_executable(brdf-render-tests render/RenderTests.cpp render/UniformBlockTests.cpp unit/main.cpp)
-  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms Catch2::Catch2)
+  # --params=ubo's buffer filled from the reflection's offsets, and the
+  # Unity and Unreal HLSL's values on Mesa through spirv-cross.
+  add_executable(brdf-render-tests render/RenderTests.cpp render/UniformBlockTests.cpp render/EngineValueTests.cpp
+                 unit/main.cpp)
+  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms BRDFTestSupport fmt::fmt
+                        Catch2::Catch2)
   target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")
   catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")

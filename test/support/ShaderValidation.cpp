@@ -65,10 +65,8 @@ ValidationResult validateProgram(const std::string &vertex, const std::string &f
   return result;
 }
 
-namespace {
-// Compiles to SPIR-V: desktop GLSL under OpenGL rules, HLSL under Vulkan's.
-ValidationResult compileSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
-                              const std::string &entryPoint, std::vector<unsigned> &spirv) {
+ValidationResult compileToSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
+                                const std::string &entryPoint, std::vector<unsigned> &spirv) {
   initializeOnce();
   ValidationResult result;
   EShLanguage stage = kind == ShaderKind::Vertex ? EShLangVertex : EShLangFragment;
@@ -104,12 +102,11 @@ ValidationResult compileSpirv(const std::string &source, ShaderLanguage language
   result.ok = true;
   return result;
 }
-} // namespace
 
 ValidationResult validateSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
                                const std::string &entryPoint) {
   std::vector<unsigned> spirv;
-  ValidationResult result = compileSpirv(source, language, kind, entryPoint, spirv);
+  ValidationResult result = compileToSpirv(source, language, kind, entryPoint, spirv);
   if (!result.ok)
     return result;
   bool hlsl = language == ShaderLanguage::HLSL;
@@ -214,7 +211,7 @@ BlockReflection reflectBlocks(const std::string &source, ShaderLanguage language
   // those.
   if (language == ShaderLanguage::HLSL) {
     std::vector<unsigned> spirv;
-    ValidationResult compiled = compileSpirv(source, language, kind, entryPoint, spirv);
+    ValidationResult compiled = compileToSpirv(source, language, kind, entryPoint, spirv);
     if (!compiled.ok) {
       out.log = compiled.log;
       return out;

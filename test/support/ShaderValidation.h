@@ -28,6 +28,11 @@ ValidationResult validateProgram(const std::string &vertex, const std::string &f
 ValidationResult validateSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
                                const std::string &entryPoint = "main");
 
+// The SPIR-V of validateSpirv's compile, for tools that read it on
+// (spirv-cross, to run an HLSL shader on OpenGL).
+ValidationResult compileToSpirv(const std::string &source, ShaderLanguage language, ShaderKind kind,
+                                const std::string &entryPoint, std::vector<unsigned> &spirv);
+
 // A shader's uniform blocks (HLSL: constant buffers) and their members'
 // byte offsets as glslang lays them out: GLSL's from its reflection API
 // (each block's layout, std140), HLSL's from the Offset decorations of the
