@@ -43,22 +43,8 @@ void raiseOnError(Diagnostics d) {
 EmitOptions emitOptions(const std::string &emit, const std::string &stage, const std::string &profile,
                         const std::string &prefix = "", const std::string &params = "uniforms") {
   EmitOptions o;
-  o.prefix = prefix;
-  if (auto passing = brdf::parameterPassingNamed(params))
-    o.parameters = *passing;
-  else
-    throw py::value_error("unknown params '" + params + "'; use uniforms, struct or ubo");
-  if (emit == "function")
-    o.emit = EmitKind::Function;
-  else if (emit == "reflection")
-    o.emit = EmitKind::Reflection;
-  else if (emit != "shader")
-    throw py::value_error("unknown emit kind '" + emit + "'; use shader, function or reflection");
-  if (stage == "vertex")
-    o.stage = ShaderStage::Vertex;
-  else if (stage != "fragment")
-    throw py::value_error("unknown stage '" + stage + "'; use fragment or vertex");
-  o.profile = profile;
+  if (std::string error = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !error.empty())
+    throw py::value_error(error);
   return o;
 }
 

@@ -1,4 +1,5 @@
 #include "brdf/Target.h"
+#include <cctype>
 
 namespace brdf {
 
@@ -28,6 +29,39 @@ std::optional<ParameterPassing> parameterPassingNamed(std::string_view name) {
   if (name == "ubo")
     return ParameterPassing::UniformBlock;
   return std::nullopt;
+}
+
+std::string targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
+                               std::string_view prefix, std::string_view parameters, TargetOptions &options) {
+  auto quoted = [](std::string_view s) { return "'" + std::string(s) + "'"; };
+  if (stage == "vertex")
+    options.stage = ShaderStage::Vertex;
+  else if (stage == "fragment")
+    options.stage = ShaderStage::Fragment;
+  else
+    return "unknown stage " + quoted(stage) + "; use fragment or vertex";
+  if (emit == "function")
+    options.emit = EmitKind::Function;
+  else if (emit == "reflection")
+    options.emit = EmitKind::Reflection;
+  else if (emit == "shader")
+    options.emit = EmitKind::Shader;
+  else
+    return "unknown --emit kind " + quoted(emit) + "; use shader, function or reflection";
+  bool identifier = prefix.empty() || !std::isdigit((unsigned char)prefix[0]);
+  for (char c : prefix)
+    identifier &= std::isalnum((unsigned char)c) || c == '_';
+  if (!identifier)
+    return "--prefix " + quoted(prefix) +
+           " cannot start an identifier: use letters, digits and '_', not starting with a digit (such as "
+           "--prefix=ggx_)";
+  if (auto passing = parameterPassingNamed(parameters))
+    options.parameters = *passing;
+  else
+    return "unknown --params " + quoted(parameters) + "; use uniforms, struct or ubo";
+  options.profile = profile;
+  options.prefix = prefix;
+  return "";
 }
 
 std::string knownTargetList() {

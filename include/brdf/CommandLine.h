@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace brdf {
@@ -33,5 +34,10 @@ private:
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;
 };
+
+// A finite number that is the whole of `text` ("0.5", "1e-3").
+bool parseNumber(std::string_view text, double &out);
+// Finite numbers separated by commas ("2.5,3,4"); false on any other text.
+bool parseNumberList(std::string_view text, std::vector<double> &out);
 
 } // namespace brdf

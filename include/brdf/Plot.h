@@ -2,6 +2,7 @@
 // plane of incidence (polar), against the half-angle theta_h, and the
 // directional albedo against the incident angle; several BRDFs overlaid.
 #pragma once
+#include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
 #include <string>
@@ -28,6 +29,10 @@ struct PlotSettings {
   unsigned samples = 64;            // albedo: samples per axis of the stratified grid
   unsigned width = 720, height = 540;
 };
+
+// --kind, --theta-i, --samples and --size as brdf-plot spells them; "" or
+// the error.
+std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings);
 
 // Samples each BRDF (its luminance, Rec. 709; f_r, the cosine divided out
 // of an @cosine file). Albedo is the cosine-weighted stratified estimate of

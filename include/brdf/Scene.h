@@ -24,4 +24,10 @@ struct SceneBuildResult {
 // Reads and builds `scenePath`; diagnostics of the .brdf files go to `diagnostics`.
 SceneBuildResult buildScene(const std::string &scenePath, const SceneBuildOptions &options, std::ostream &diagnostics);
 
+// buildScene, then every file into `outDir` at once, the manifest last:
+// nothing is written unless everything was generated. Returns the number
+// of files written; on failure, 0 and the errors in `result.errors`.
+size_t writeScene(const std::string &scenePath, const std::string &outDir, const SceneBuildOptions &options,
+                  std::ostream &diagnostics, SceneBuildResult &result);
+
 } // namespace brdf

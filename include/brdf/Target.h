@@ -23,6 +23,14 @@ enum class ParameterPassing {
 // "uniforms", "struct", "ubo": the --params spellings; nullopt for another.
 std::optional<ParameterPassing> parameterPassingNamed(std::string_view name);
 
+struct TargetOptions;
+
+// The spellings the tools (--emit, --stage, --params, --prefix) and the
+// Python module share: fills `options`; "" or the error, naming the option
+// as `--emit`, `--stage`, ... .
+std::string targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
+                               std::string_view prefix, std::string_view parameters, TargetOptions &options);
+
 struct TargetOptions {
   EmitKind emit = EmitKind::Shader;
   ShaderStage stage = ShaderStage::Fragment;

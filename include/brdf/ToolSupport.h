@@ -7,6 +7,8 @@
 #include "brdf/Pass.h"
 #include "brdf/Pipeline.h"
 #include "brdf/Version.h"
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,9 @@ namespace brdf {
 std::vector<OptionSpec> pipelineOptionSpecs();
 // Text for --help describing them.
 const char *pipelineOptionHelp();
+
+// -O's level, when given; "" or the error.
+std::string optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level);
 
 // Reads the pipeline options of a command line into `pipeline`. Returns
 // "" or an error.
@@ -43,6 +48,19 @@ void addInfoOptionSpecs(std::vector<OptionSpec> &specs);
 // Prints the help or the version line when the command line asks for one:
 // returns true when the tool should then exit 0.
 bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::string &help);
+
+// The start of every tool's main: parses argv against `specs` (the info
+// options added) and answers --help and --version. Returns nullopt when
+// the tool should exit with `status`: 0 after the help, 1 after an error
+// it printed.
+std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char **argv, std::vector<OptionSpec> specs,
+                                                const std::string &help, int &status);
+
+// The one INPUT of a tool that takes exactly one; "" or the error.
+std::string singleInput(const CommandLine &cl, std::string &input);
+
+// A progress bar on stderr, "TOOL: [=====     ] 40% STAGE", redrawn in place.
+std::function<void(double, const char *)> progressBar(const char *tool);
 
 // Prints "TOOL: error: MESSAGE" to stderr and returns 1, for `return fail(...)`.
 int fail(const char *tool, const std::string &message);

@@ -1,4 +1,6 @@
 #include "brdf/CommandLine.h"
+#include <charconv>
+#include <cmath>
 
 namespace brdf {
 
@@ -55,6 +57,27 @@ std::string CommandLine::parse(int argc, char **argv) {
     slot.push_back(value);
   }
   return "";
+}
+
+bool parseNumber(std::string_view text, double &out) {
+  if (!text.empty() && text[0] == '+')
+    text.remove_prefix(1); // from_chars does not take a leading '+'
+  auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out);
+}
+
+bool parseNumberList(std::string_view text, std::vector<double> &out) {
+  out.clear();
+  while (true) {
+    size_t comma = text.find(',');
+    double v;
+    if (!parseNumber(text.substr(0, comma), v))
+      return false;
+    out.push_back(v);
+    if (comma == std::string_view::npos)
+      return true;
+    text.remove_prefix(comma + 1);
+  }
 }
 
 } // namespace brdf

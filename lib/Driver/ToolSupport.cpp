@@ -85,14 +85,20 @@ std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passO
   return "";
 }
 
+std::string optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level) {
+  if (auto text = cl.value("-O")) {
+    if (text->size() != 1 || (*text)[0] < '0' || (*text)[0] > '3')
+      return "unknown optimisation level '-O" + *text + "'; use -O0, -O1, -O2 or -O3";
+    level = unsigned((*text)[0] - '0');
+  }
+  return "";
+}
+
 std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   if (std::string error = passOptionsFromCommandLine(cl, pipeline.passOptions); !error.empty())
     return error;
-  if (auto level = cl.value("-O")) {
-    if (level->size() != 1 || (*level)[0] < '0' || (*level)[0] > '3')
-      return "unknown optimisation level '-O" + *level + "'; use -O0, -O1, -O2 or -O3";
-    pipeline.level = unsigned((*level)[0] - '0');
-  }
+  if (std::string error = optimizationLevelFromCommandLine(cl, pipeline.level); !error.empty())
+    return error;
   for (const char *name : {"-passes", "--passes"})
     for (const std::string &passes : cl.values(name))
       pipeline.passes.push_back(passes);
@@ -186,6 +192,35 @@ std::string refuseOutputOverInput(const std::string &output, const std::string &
   if (isSameRegularFile(output, input))
     return "the output file '" + output + "' is the input file: it would be overwritten";
   return "";
+}
+
+std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char **argv, std::vector<OptionSpec> specs,
+                                                const std::string &help, int &status) {
+  addInfoOptionSpecs(specs);
+  CommandLine cl(std::move(specs));
+  status = 0;
+  if (std::string error = cl.parse(argc, argv); !error.empty()) {
+    status = fail(tool, error);
+    return std::nullopt;
+  }
+  if (handleInfoOptions(cl, tool, help))
+    return std::nullopt;
+  return cl;
+}
+
+std::string singleInput(const CommandLine &cl, std::string &input) {
+  if (cl.positional().size() != 1)
+    return cl.positional().empty() ? "no input file (see --help)" : "more than one input file";
+  input = cl.positional()[0];
+  return "";
+}
+
+std::function<void(double, const char *)> progressBar(const char *tool) {
+  return [tool](double done, const char *stage) {
+    int width = 30, filled = int(done * width);
+    std::cerr << "\r" << tool << ": [" << std::string(size_t(filled), '=') << std::string(size_t(width - filled), ' ')
+              << "] " << int(done * 100) << "% " << stage << "   " << (done >= 1 ? "\n" : "") << std::flush;
+  };
 }
 
 } // namespace brdf

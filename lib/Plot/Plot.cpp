@@ -226,4 +226,33 @@ std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s
   return drawToFile(path, s.width, s.height, [&](cairo_t *cr) { draw(cr, curves, s); });
 }
 
+std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings) {
+  std::string kind = cl.value("--kind").value_or("polar");
+  if (kind == "theta-h")
+    settings.kind = PlotKind::ThetaH;
+  else if (kind == "albedo")
+    settings.kind = PlotKind::Albedo;
+  else if (kind != "polar")
+    return "unknown --kind '" + kind + "'; use polar, theta-h or albedo";
+  double &theta = settings.thetaIncidentDegrees;
+  if (auto t = cl.value("--theta-i"); t && !(parseNumber(*t, theta) && theta >= 0 && theta < 90))
+    return "--theta-i is an angle in degrees, 0 to 89.99";
+  if (auto t = cl.value("--samples")) {
+    double n;
+    if (!parseNumber(*t, n) || n < 2 || n > 4096 || n != std::floor(n))
+      return "--samples is a whole number from 2 to 4096";
+    settings.samples = unsigned(n);
+  }
+  if (auto t = cl.value("--size")) {
+    size_t x = t->find('x');
+    double w, h;
+    if (x == std::string::npos || !parseNumber(t->substr(0, x), w) || !parseNumber(t->substr(x + 1), h) || w < 200 ||
+        h < 150 || w > 8192 || h > 8192)
+      return "--size is WxH, from 200x150 to 8192x8192";
+    settings.width = unsigned(w);
+    settings.height = unsigned(h);
+  }
+  return "";
+}
+
 } // namespace brdf

@@ -3,8 +3,9 @@
 # whatever OpenGL context is current and leaves the gl* symbols to the
 # program: OSMesa's for brdf-render (BRDFRender), the system libGL for
 # brdf-studio, which cannot have both in one process.
-add_library(BRDFRenderCore STATIC Camera.cpp CpuRenderer.cpp GlScene.cpp GlslProgram.cpp Image.cpp Mesh.cpp)
-target_link_libraries(BRDFRenderCore PUBLIC BRDFEval BRDFTargets BRDFSupport ${TINYOBJLOADER_LIBRARY}
+add_library(BRDFRenderCore STATIC Camera.cpp CpuRenderer.cpp GlScene.cpp GlslProgram.cpp Image.cpp Mesh.cpp
+  RenderCommandLine.cpp)
+target_link_libraries(BRDFRenderCore PUBLIC BRDFEval BRDFDriver BRDFTargets BRDFSupport ${TINYOBJLOADER_LIBRARY}
                       nlohmann_json::nlohmann_json)
 add_library(BRDFRender STATIC GlRenderer.cpp)
 target_link_libraries(BRDFRender PUBLIC BRDFRenderCore ${OSMESA_LIBRARY})

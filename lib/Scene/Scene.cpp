@@ -416,4 +416,22 @@ SceneBuildResult buildScene(const std::string &scenePath, const SceneBuildOption
   return SceneBuilder(scenePath, options, diagnostics).run();
 }
 
+size_t writeScene(const std::string &scenePath, const std::string &outDir, const SceneBuildOptions &options,
+                  std::ostream &diagnostics, SceneBuildResult &result) {
+  result = buildScene(scenePath, options, diagnostics);
+  if (!result.errors.empty())
+    return 0;
+  // The files land all at once, the manifest last.
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto &[name, text] : result.files)
+    if (name != "manifest.json")
+      files.emplace_back(name, text);
+  files.emplace_back("manifest.json", result.files.at("manifest.json"));
+  if (std::string e = writeFilesAtomically(outDir, files); !e.empty()) {
+    result.errors.push_back(e);
+    return 0;
+  }
+  return files.size();
+}
+
 } // namespace brdf

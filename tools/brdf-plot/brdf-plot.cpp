@@ -5,8 +5,6 @@
 #include "brdf/OutputFile.h"
 #include "brdf/Plot.h"
 #include "brdf/ToolSupport.h"
-#include <charconv>
-#include <cmath>
 #include <iostream>
 
 using namespace brdf;
@@ -28,73 +26,43 @@ static int toolMain(int argc, char **argv) {
   for (const char *name : {"-o", "--kind", "--theta-i", "--samples", "--size", "--data"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
-  addInfoOptionSpecs(specs);
-  CommandLine cl(specs);
-  if (std::string error = cl.parse(argc, argv); !error.empty())
-    return fail("brdf-plot", error);
-  if (handleInfoOptions(cl, "brdf-plot", std::string(kUsage) + pipelineOptionHelp()))
-    return 0;
-  if (cl.positional().empty())
-    return fail("brdf-plot", "no input file (see --help)");
-  auto output = cl.value("-o");
-  if (!output)
-    return fail("brdf-plot", "give the plot's file with -o OUT.svg or -o OUT.png");
+  int status;
+  auto cl = parseToolCommandLine("brdf-plot", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
+  if (!cl)
+    return status;
+  auto output = cl->value("-o");
   PlotSettings settings;
-  std::string kind = cl.value("--kind").value_or("polar");
-  if (kind == "theta-h")
-    settings.kind = PlotKind::ThetaH;
-  else if (kind == "albedo")
-    settings.kind = PlotKind::Albedo;
-  else if (kind != "polar")
-    return fail("brdf-plot", "unknown --kind '" + kind + "'; use polar, theta-h or albedo");
-  auto number = [](const std::string &text, double &out) {
-    auto r = std::from_chars(text.data(), text.data() + text.size(), out);
-    return r.ec == std::errc() && r.ptr == text.data() + text.size();
-  };
-  if (auto t = cl.value("--theta-i"); t && !(number(*t, settings.thetaIncidentDegrees) &&
-                                             settings.thetaIncidentDegrees >= 0 && settings.thetaIncidentDegrees < 90))
-    return fail("brdf-plot", "--theta-i is an angle in degrees, 0 to 89.99");
-  if (auto t = cl.value("--samples")) {
-    double n;
-    if (!number(*t, n) || n < 2 || n > 4096 || n != std::floor(n))
-      return fail("brdf-plot", "--samples is a whole number from 2 to 4096");
-    settings.samples = unsigned(n);
-  }
-  if (auto t = cl.value("--size")) {
-    size_t x = t->find('x');
-    double w, h;
-    if (x == std::string::npos || !number(t->substr(0, x), w) || !number(t->substr(x + 1), h) || w < 200 || h < 150 ||
-        w > 8192 || h > 8192)
-      return fail("brdf-plot", "--size is WxH, from 200x150 to 8192x8192");
-    settings.width = unsigned(w);
-    settings.height = unsigned(h);
-  }
+  std::string error = cl->positional().empty() ? "no input file (see --help)"
+                      : !output                ? "give the plot's file with -o OUT.svg or -o OUT.png"
+                                               : plotSettingsFromCommandLine(*cl, settings);
+  if (!error.empty())
+    return fail("brdf-plot", error);
   std::vector<LoadedModule> modules;
-  std::vector<PlotInput> inputs;
-  for (const std::string &path : cl.positional()) {
+  for (const std::string &path : cl->positional()) {
     modules.push_back(loadModule(path, std::cerr));
     if (!modules.back().function)
       return 1;
   }
+  std::vector<PlotInput> inputs;
   for (LoadedModule &m : modules) {
-    if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
+    if (error = runPipelineFromCommandLine(*cl, *m.function); !error.empty())
       return fail("brdf-plot", error);
+    // --param applies to the inputs that have the parameter.
     std::vector<Vec3d> params = defaultParamValues(*m.function);
     std::vector<std::string> mine;
-    for (const std::string &a : cl.values("--param"))
+    for (const std::string &a : cl->values("--param"))
       if (m.function->findParam(a.substr(0, a.find('='))) >= 0)
         mine.push_back(a);
-    if (std::string error = applyParamOverrides(*m.function, mine, params); !error.empty())
+    if (error = applyParamOverrides(*m.function, mine, params); !error.empty())
       return fail("brdf-plot", error);
     inputs.push_back({m.function.get(), params, m.function->name});
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, settings);
-  if (auto data = cl.value("--data"))
-    if (std::string e = writeFileAtomically(*data, plotCsv(curves)); !e.empty())
-      return fail("brdf-plot", e);
-  if (std::string e = drawPlot(curves, settings, *output); !e.empty())
-    return fail("brdf-plot", e);
-  return 0;
+  if (auto data = cl->value("--data"))
+    error = writeFileAtomically(*data, plotCsv(curves));
+  if (error.empty())
+    error = drawPlot(curves, settings, *output);
+  return error.empty() ? 0 : fail("brdf-plot", error);
 }
 
 int main(int argc, char **argv) { return runTool("brdf-plot", argc, argv, toolMain); }

@@ -2,9 +2,8 @@
 // on OpenGL (the generated GLSL, run as brdf-emit writes it) or on the CPU
 // (the interpreter). The seed paper's Figure 2. See docs/tools/brdf-render.md.
 #include "brdf/ModuleLoader.h"
-#include "brdf/Render.h"
+#include "brdf/RenderCommandLine.h"
 #include "brdf/ToolSupport.h"
-#include <charconv>
 #include <iostream>
 
 using namespace brdf;
@@ -36,136 +35,56 @@ static const char *kUsage =
     "  -o OUT.png|OUT.pfm    the image (required): 8-bit sRGB PNG, or linear float PFM;\n"
     "                        written only when the run succeeds\n";
 
-static bool parseFloats(const std::string &text, std::vector<float> &out) {
-  out.clear();
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t comma = text.find(',', start);
-    std::string piece = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    float v;
-    auto r = std::from_chars(piece.data(), piece.data() + piece.size(), v);
-    if (r.ec != std::errc() || r.ptr != piece.data() + piece.size())
-      return false;
-    out.push_back(v);
-    if (comma == std::string::npos)
-      break;
-    start = comma + 1;
-  }
-  return true;
-}
-
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--backend", "--mesh", "--size", "--light", "--light-intensity", "--camera",
-                           "--exposure", "--gamma", "--rotation", "--background"})
+  for (const OptionSpec &spec : renderOptionSpecs())
+    specs.push_back(spec);
+  for (const char *name : {"-o", "--backend", "--mesh"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
-  addInfoOptionSpecs(specs);
-  CommandLine cl(specs);
-  if (std::string error = cl.parse(argc, argv); !error.empty())
-    return fail("brdf-render", error);
-  if (handleInfoOptions(cl, "brdf-render", std::string(kUsage) + pipelineOptionHelp()))
-    return 0;
-  if (cl.positional().size() != 1)
-    return fail("brdf-render", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
-  auto output = cl.value("-o");
-  if (!output)
-    return fail("brdf-render", "give the image's file with -o OUT.png");
-
+  int status;
+  auto cl = parseToolCommandLine("brdf-render", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
+  if (!cl)
+    return status;
+  std::string input, error = singleInput(*cl, input);
+  auto output = cl->value("-o");
+  if (error.empty() && !output)
+    error = "give the image's file with -o OUT.png";
   RenderSettings settings;
-  std::vector<float> v;
-  if (auto size = cl.value("--size")) {
-    size_t x = size->find('x');
-    if (!parseFloats(x == std::string::npos ? *size : size->substr(0, x), v) || v.size() != 1 || v[0] < 1 ||
-        v[0] > 8192)
-      return fail("brdf-render", "--size is W or WxH, each 1 to 8192");
-    settings.width = settings.height = unsigned(v[0]);
-    if (x != std::string::npos) {
-      if (!parseFloats(size->substr(x + 1), v) || v.size() != 1 || v[0] < 1 || v[0] > 8192)
-        return fail("brdf-render", "--size is W or WxH, each 1 to 8192");
-      settings.height = unsigned(v[0]);
-    }
-  }
-  for (auto [name, target] : {std::pair{"--light", &settings.light}, std::pair{"--camera", &settings.camera}})
-    if (auto text = cl.value(name)) {
-      if (!parseFloats(*text, v) || v.size() != 3)
-        return fail("brdf-render", std::string(name) + " takes x,y,z");
-      *target = {v[0], v[1], v[2]};
-    }
-  for (auto [name, target] : {std::pair{"--light-intensity", &settings.lightIntensity},
-                              std::pair{"--exposure", &settings.exposure}})
-    if (auto text = cl.value(name)) {
-      if (!parseFloats(*text, v) || v.size() != 1)
-        return fail("brdf-render", std::string(name) + " takes a number");
-      *target = v[0];
-    }
-  if (auto gamma = cl.value("--gamma")) {
-    if (*gamma == "srgb")
-      settings.gamma = 0;
-    else if (!parseFloats(*gamma, v) || v.size() != 1 || !(v[0] > 0))
-      return fail("brdf-render", "--gamma takes a positive number or srgb");
-    else
-      settings.gamma = v[0];
-  }
-  if (auto text = cl.value("--rotation")) {
-    if (!parseFloats(*text, v) || v.size() != 4 || !(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0))
-      return fail("brdf-render", "--rotation takes a quaternion w,x,y,z, not all zero");
-    settings.rotation = {v[0], v[1], v[2], v[3]};
-  }
-  if (auto text = cl.value("--background")) {
-    if (*text == "black")
-      settings.background = {0, 0, 0};
-    else if (*text == "grey" || *text == "gray")
-      settings.background.fill(kNeutralGreyBackground);
-    else if (!parseFloats(*text, v) || v.size() != 3)
-      return fail("brdf-render", "--background takes black, grey or a linear r,g,b");
-    else
-      settings.background = {v[0], v[1], v[2]};
-  }
-  if (settings.camera[0] == 0 && settings.camera[1] == 0 && settings.camera[2] == 0)
-    return fail("brdf-render", "the camera cannot sit at the origin, where it looks");
-
   Mesh mesh;
-  std::string meshName = cl.value("--mesh").value_or("sphere");
-  if (meshName == "sphere")
-    mesh = makeSphere();
-  else if (meshName == "torus")
-    mesh = makeTorus();
-  else if (std::string error = loadObj(meshName, mesh); !error.empty())
+  if (error.empty())
+    error = renderSettingsFromCommandLine(*cl, settings);
+  if (error.empty())
+    error = meshNamed(cl->value("--mesh").value_or("sphere"), mesh);
+  if (!error.empty())
     return fail("brdf-render", error);
 
-  LoadedModule m = loadModule(cl.positional()[0], std::cerr);
+  LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
+  if (error = runPipelineFromCommandLine(*cl, *m.function); error.empty()) {
+    settings.params = defaultParamValues(*m.function); // after --bind, which removes some
+    error = applyParamOverrides(*m.function, cl->values("--param"), settings.params);
+  }
+  if (!error.empty())
     return fail("brdf-render", error);
-  settings.params = defaultParamValues(*m.function);
   if (settings.lightIntensity < 0)
     settings.lightIntensity = m.function->cosineIncluded ? 1.0f : 3.14159265f;
-  if (std::string error = applyParamOverrides(*m.function, cl.values("--param"), settings.params); !error.empty())
-    return fail("brdf-render", error);
-
-  std::string backend = cl.value("--backend").value_or("gl");
+  std::string backend = cl->value("--backend").value_or("gl");
   LinearImage image;
-  std::string error;
   if (backend == "gl")
     error = renderWithGl(*m.function, mesh, settings, image);
   else if (backend == "cpu") {
     if (settings.width * settings.height > 512 * 512)
-      settings.progress = [](double done) {
-        std::cerr << "\rbrdf-render: " << int(done * 100) << "%" << (done >= 1 ? "\n" : "") << std::flush;
-      };
+      settings.progress = [](double done) { progressBar("brdf-render")(done, "shaded"); };
     error = renderWithCpu(*m.function, mesh, settings, image);
   } else
-    return fail("brdf-render", "unknown backend '" + backend + "'; use gl or cpu");
-  if (!error.empty())
-    return fail("brdf-render", error);
+    error = "unknown backend '" + backend + "'; use gl or cpu";
   bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
-  std::string e = pfm ? writePfm(*output, image, settings)
-                      : writePng(*output, image.width, image.height, toneMap(image, settings));
-  if (!e.empty())
-    return fail("brdf-render", e);
-  return 0;
+  if (error.empty())
+    error = pfm ? writePfm(*output, image, settings)
+                : writePng(*output, image.width, image.height, toneMap(image, settings));
+  return error.empty() ? 0 : fail("brdf-render", error);
 }
 
 int main(int argc, char **argv) { return runTool("brdf-render", argc, argv, toolMain); }

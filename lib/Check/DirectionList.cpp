@@ -1,0 +1,116 @@
+#include "brdf/DirectionList.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/StressSet.h"
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+
+namespace brdf {
+
+namespace {
+
+// How far from 1 a direction's length may be: a unit vector typed with
+// 16 digits or computed in double is within 1e-15; 0.866 for cos 30 is not.
+constexpr double kUnitTolerance = 1e-6;
+
+// The numbers of one line, separated by blanks or commas: exactly `want`,
+// `what` naming them in the messages.
+bool parseLine(std::string_view line, unsigned want, const char *what, double *out, std::string &why) {
+  static const char *const kCountWords[] = {"zero", "one", "two", "three", "four", "five", "six"};
+  unsigned count = 0;
+  size_t i = 0;
+  while (true) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ','))
+      ++i;
+    if (i >= line.size())
+      break;
+    if (count == want) {
+      why = std::string("more than ") + kCountWords[want] + " numbers";
+      return false;
+    }
+    size_t start = i;
+    if (line[i] == '+')
+      ++i; // from_chars does not take a leading '+'
+    auto result = std::from_chars(line.data() + i, line.data() + line.size(), out[count]);
+    if (result.ec != std::errc() || !std::isfinite(out[count]) ||
+        (result.ptr != line.data() + line.size() && *result.ptr != ' ' && *result.ptr != '\t' &&
+         *result.ptr != '\r' && *result.ptr != ',')) {
+      size_t end = line.find_first_of(" \t,", start);
+      why = "'" + std::string(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)) +
+            "' is not a " + (result.ec == std::errc() ? "finite number" : "number");
+      return false;
+    }
+    i = size_t(result.ptr - line.data());
+    ++count;
+  }
+  if (count != want) {
+    why = std::string("expected ") + kCountWords[want] + " numbers (" + what + "), found " + std::to_string(count);
+    return false;
+  }
+  return true;
+}
+
+std::string nineDigits(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", x);
+  return buffer;
+}
+
+// A direction as the line gives it: unit length within kUnitTolerance, or
+// normalised under --normalize.
+bool checkDirection(const char *name, Vec3d &v, bool normalizeIt, std::string &why) {
+  double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (std::fabs(length - 1) <= kUnitTolerance)
+    return true;
+  std::string shown = std::string(name) + " = (" + formatShortest(v[0]) + ", " + formatShortest(v[1]) + ", " +
+                      formatShortest(v[2]) + ")";
+  if (!normalizeIt) {
+    why = shown + " is not a unit vector (length " + nineDigits(length) +
+          "); give unit vectors, or use --normalize or --angles";
+    return false;
+  }
+  if (!(length > 0) || !std::isfinite(length)) {
+    why = shown + " has no direction to normalise";
+    return false;
+  }
+  for (double &x : v)
+    x /= length;
+  return true;
+}
+
+} // namespace
+
+std::string parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
+                               std::vector<DirectionPair> &out) {
+  size_t start = 0;
+  for (unsigned number = 1; start < text.size(); ++number) {
+    size_t end = text.find('\n', start);
+    std::string_view line = text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+    start = end == std::string_view::npos ? text.size() : end + 1;
+    size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#')
+      continue;
+    double v[6] = {};
+    std::string why;
+    DirectionPair pair;
+    bool ok;
+    if (options.angles) {
+      ok = parseLine(line, 4, "theta_i phi_i theta_o phi_o, in degrees", v, why);
+      pair.wi = directionAt(v[0], v[1]);
+      pair.wo = directionAt(v[2], v[3]);
+    } else {
+      ok = parseLine(line, 6, "wi.x wi.y wi.z wo.x wo.y wo.z", v, why);
+      pair.wi = {v[0], v[1], v[2]};
+      pair.wo = {v[3], v[4], v[5]};
+      ok = ok && checkDirection("wi", pair.wi, options.normalize, why) &&
+           checkDirection("wo", pair.wo, options.normalize, why);
+    }
+    if (!ok)
+      return fmt::format("{}:{}: {}", name, number, why);
+    out.push_back(pair);
+  }
+  return "";
+}
+
+} // namespace brdf
