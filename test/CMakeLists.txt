@@ -109,6 +109,7 @@ if(BRDF_HAVE_RENDER)
   catch_discover_tests(brdf-render-tests TEST_PREFIX "render: ")
 endif()
 add_subdirectory(api)
+add_subdirectory(web) # the three.js target and the web viewer in headless Chromium
 if(BRDF_HAVE_RENDER)
   add_subdirectory(studio) # brdf-studio: its logic always, its window where Qt is
 endif()

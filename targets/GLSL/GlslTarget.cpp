@@ -8,7 +8,6 @@
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
-#include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
 #include <algorithm>
 
@@ -50,7 +49,7 @@ public:
     // Under --params=struct a whole shader holds the struct in one uniform.
     std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
                            : inBlock ? uniformBlock(f, names, buffer)
-                                     : parameterUniforms(f, names, profile.es);
+                                     : glslParameterUniforms(f, names, profile.es);
     std::string function = emitter.emitFunction(f, entry, error);
     if (!error.empty())
       return "";
@@ -83,29 +82,6 @@ private:
     return profile.es ? "precision highp float;\n" : "";
   }
 
-  // ES has no uniform initialisers: the default is in the comment and the
-  // reflection, and the engine sets it.
-  static std::string parameterUniforms(const Function &f, const std::vector<std::string> &names, bool es) {
-    std::string out;
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Parameter &p = f.params[i];
-      std::string value = defaultValue(p);
-      std::string comment = describeParameter(p, names[i]);
-      if (es)
-        comment = "default " + value + (comment.empty() ? "" : ", ") + comment;
-      out += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] +
-             (es ? "" : " = " + value) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
-    }
-    return out;
-  }
-
-  static std::string defaultValue(const Parameter &p) {
-    return p.kind == ParamKind::Color ? "vec3(" + formatFloatLiteral(p.defaultValue[0]) + ", " +
-                                            formatFloatLiteral(p.defaultValue[1]) + ", " +
-                                            formatFloatLiteral(p.defaultValue[2]) + ")"
-                                      : formatFloatLiteral(p.defaultValue[0]);
-  }
-
   // --params=ubo: one std140 block (330 core, 450 core and ES 3.00 all
   // have it); its members have no initialisers, so each comment gives the
   // default, and its byte offset as the reflection does. No binding
@@ -118,7 +94,7 @@ private:
       const Parameter &p = f.params[i];
       std::string detail = describeParameter(p, names[i]);
       out += "  " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] + ";  // offset " +
-             std::to_string(buffer.placement.offsets[i]) + ", default " + defaultValue(p) +
+             std::to_string(buffer.placement.offsets[i]) + ", default " + glslDefaultValue(p) +
              (detail.empty() ? "" : ", " + detail) + "\n";
     }
     return out + "};\n";

@@ -5,7 +5,8 @@
 // Pages must be loaded from file:// or http://localhost (navigator.gpu
 // needs a secure context).
 import fs from 'node:fs';
-import puppeteer from 'puppeteer-core';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 export const chromiumPath = process.env.BRDF_CHROMIUM || '/usr/bin/chromium';
 
@@ -18,8 +19,21 @@ export function requireChromium() {
   }
 }
 
+// The same for web/node_modules (`cd web && npm ci`): three, lil-gui and
+// puppeteer-core, which launchBrowser imports only once they are there.
+export const webDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+export function requireNodeModules() {
+  for (const name of ['three', 'lil-gui', 'puppeteer-core'])
+    if (!fs.existsSync(path.join(webDir, 'node_modules', name, 'package.json'))) {
+      console.log(`SKIP: ${path.join(webDir, 'node_modules', name)} is missing (cd web && npm ci)`);
+      process.exit(77);
+    }
+}
+
 export async function launchBrowser() {
   requireChromium();
+  requireNodeModules();
+  const { default: puppeteer } = await import('puppeteer-core');
   return puppeteer.launch({
     executablePath: chromiumPath,
     headless: false,

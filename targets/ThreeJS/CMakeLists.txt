@@ -1,0 +1,2 @@
+add_library(BRDFTargetThreeJS STATIC ThreeJsTarget.cpp)
+target_link_libraries(BRDFTargetThreeJS PUBLIC BRDFTargetGLSL)

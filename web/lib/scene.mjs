@@ -1,0 +1,97 @@
+// brdf-render's scene in three.js (include/brdf/Render.h, lib/Render/Mesh.cpp,
+// lib/Render/Camera.cpp): the same UV sphere and torus, vertex for vertex
+// with the same tangents (the same triangles too, wound counter-clockwise
+// seen from outside, as three.js's front faces are: brdf-render draws both
+// sides, three.js's default material only the front), the camera looking at the origin from (0, 0, 3.2)
+// with a 45° field of view, and the light at (2.5, 3, 4). The viewer starts
+// from it and the browser tests compare its pictures with brdf-render's.
+import * as THREE from 'three';
+
+export const renderDefaults = Object.freeze({
+  size: 256, camera: [0, 0, 3.2], fovDegrees: 45, near: 0.1, far: 100, light: [2.5, 3.0, 4.0],
+});
+
+function geometry(positions, normals, tangents, indices) {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+  g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
+  g.setAttribute('tangent', new THREE.Float32BufferAttribute(tangents, 4));
+  g.setIndex(indices);
+  return g;
+}
+
+// makeSphere(64, 32): radius 1, T along +phi (d/dphi of the position).
+export function makeSphere(slices = 64, stacks = 32) {
+  const p = [], n = [], t = [], index = [];
+  for (let j = 0; j <= stacks; ++j) {
+    const theta = Math.PI * j / stacks;
+    for (let i = 0; i <= slices; ++i) {
+      const phi = 2 * Math.PI * i / slices;
+      const x = Math.sin(theta) * Math.cos(phi), y = Math.cos(theta), z = Math.sin(theta) * Math.sin(phi);
+      p.push(x, y, z);
+      n.push(x, y, z);
+      t.push(-Math.sin(phi), 0, Math.cos(phi), 1);
+    }
+  }
+  for (let j = 0; j < stacks; ++j)
+    for (let i = 0; i < slices; ++i) {
+      const a = j * (slices + 1) + i, b = a + slices + 1;
+      index.push(a, a + 1, b, a + 1, b + 1, b);
+    }
+  return geometry(p, n, t, index);
+}
+
+// makeTorus(96, 48): about +y, radii 0.7 and 0.3, T along the big circle.
+export function makeTorus(rings = 96, sides = 48) {
+  const p = [], n = [], t = [], index = [];
+  for (let j = 0; j <= sides; ++j) {
+    const v = 2 * Math.PI * j / sides;
+    for (let i = 0; i <= rings; ++i) {
+      const u = 2 * Math.PI * i / rings;
+      const nx = Math.cos(v) * Math.cos(u), ny = Math.sin(v), nz = Math.cos(v) * Math.sin(u);
+      p.push(0.7 * Math.cos(u) + 0.3 * nx, 0.3 * ny, 0.7 * Math.sin(u) + 0.3 * nz);
+      n.push(nx, ny, nz);
+      t.push(-Math.sin(u), 0, Math.cos(u), 1);
+    }
+  }
+  for (let j = 0; j < sides; ++j)
+    for (let i = 0; i < rings; ++i) {
+      const a = j * (rings + 1) + i, b = a + rings + 1;
+      index.push(a, b, a + 1, a + 1, b, b + 1);
+    }
+  return geometry(p, n, t, index);
+}
+
+// brdf-render's camera: a GL perspective projection and a look-at view
+// with +y up.
+export function makeCamera(width, height, eye = renderDefaults.camera) {
+  const camera = new THREE.PerspectiveCamera(renderDefaults.fovDegrees, width / height, renderDefaults.near,
+                                             renderDefaults.far);
+  camera.position.set(...eye);
+  camera.lookAt(0, 0, 0);
+  return camera;
+}
+
+// A renderer as brdf-render draws: no antialiasing, one sample per pixel,
+// no tone mapping, sRGB output; the drawing buffer kept so that tests can
+// read it back.
+export function makeRenderer(canvas, width, height) {
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height, false);
+  renderer.toneMapping = THREE.NoToneMapping;
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  renderer.setClearColor(0x000000, 1);
+  return renderer;
+}
+
+// The drawing buffer as RGBA bytes, row 0 at the top (as a PNG).
+export function readPixels(renderer) {
+  const gl = renderer.getContext();
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const bottomUp = new Uint8Array(w * h * 4), out = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+  for (let y = 0; y < h; ++y)
+    out.set(bottomUp.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+  return { width: w, height: h, rgba: out };
+}
