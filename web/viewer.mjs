@@ -11,7 +11,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import GUI from 'lil-gui';
-import { makeCamera, makeRenderer, makeSphere, makeTorus, readPixels, renderDefaults } from './lib/scene.mjs';
+import { makeCamera, makeRenderer, makeSphere, makeTorus, readPixelsBase64, renderDefaults } from './lib/scene.mjs';
 
 const query = new URLSearchParams(location.search);
 const fixedSize = query.get('size')?.split('x').map(Number);
@@ -54,11 +54,7 @@ fileInput.addEventListener('change', () => {
 // The canvas as RGBA bytes, row 0 at the top, in base64.
 function pixels() {
   render();
-  const image = readPixels(renderer);
-  let binary = '';
-  for (let i = 0; i < image.rgba.length; i += 0x8000)
-    binary += String.fromCharCode(...image.rgba.subarray(i, i + 0x8000));
-  return { width: image.width, height: image.height, rgba: btoa(binary) };
+  return readPixelsBase64(renderer);
 }
 
 export const viewer = { module: null, material: null, gui, render, load, pixels, ready: null };

@@ -95,3 +95,12 @@ export function readPixels(renderer) {
     out.set(bottomUp.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
   return { width: w, height: h, rgba: out };
 }
+
+// The same as base64, to hand from the page to a test through puppeteer.
+export function readPixelsBase64(renderer) {
+  const image = readPixels(renderer);
+  let binary = '';
+  for (let i = 0; i < image.rgba.length; i += 0x8000)
+    binary += String.fromCharCode(...image.rgba.subarray(i, i + 0x8000));
+  return { width: image.width, height: image.height, rgba: btoa(binary) };
+}

@@ -4,7 +4,7 @@
 // base64 RGBA (row 0 at the top) with any shader error three.js reported,
 // and the sources three.js compiled (its prefix included).
 import * as THREE from 'three';
-import { makeCamera, makeRenderer, makeSphere, readPixels, renderDefaults } from '../lib/scene.mjs';
+import { makeCamera, makeRenderer, makeSphere, readPixelsBase64, renderDefaults } from '../lib/scene.mjs';
 
 const canvas = document.getElementById('canvas');
 let renderer = null;
@@ -27,13 +27,10 @@ window.renderModule = async (url, options = {}) => {
   const mesh = new THREE.Mesh(sphere, material);
   scene.add(mesh);
   renderer.render(scene, makeCamera(size, size));
-  const image = readPixels(renderer);
+  const image = readPixelsBase64(renderer);
   gl.shaderSource = shaderSource;
   material.dispose();
-  let binary = '';
-  for (let i = 0; i < image.rgba.length; i += 0x8000)
-    binary += String.fromCharCode(...image.rgba.subarray(i, i + 0x8000));
-  return { width: image.width, height: image.height, rgba: btoa(binary), errors, sources,
+  return { ...image, errors, sources,
            shaders: [module.vertexShader, module.fragmentShader] };
 };
 window.renderPageReady = true;
