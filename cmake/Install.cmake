@@ -10,7 +10,7 @@ set(BRDF_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
 
 # The internal archives libbrdfc.a links (libbrdfc.so holds them already).
 set(BRDF_INTERNAL_LIBRARIES BRDFSupport BRDFIR BRDFAnalysis BRDFFrontend BRDFTransforms BRDFEval BRDFDriver
-    BRDFTargetCommon BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer BRDFTargetUnity BRDFTargetUnreal
+    BRDFTargetCommon BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer BRDFTargetUnity BRDFTargetUnreal BRDFTargetWGSL
     BRDFTargets)
 
 install(TARGETS ${BRDF_TOOLS} EXPORT brdfcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)

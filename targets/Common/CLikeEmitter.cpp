@@ -136,6 +136,20 @@ std::vector<std::string> CLikeEmitter::assignParamNames(const Function &f) {
   return names;
 }
 
+std::string CLikeEmitter::functionHeader(Type result, const std::string &name, const std::vector<Argument> &args) const {
+  std::string list;
+  for (const Argument &a : args)
+    list += (list.empty() ? "" : ", ") + (a.typeSpelling.empty() ? typeName(a.type) : a.typeSpelling) + " " + a.name;
+  return typeName(result) + " " + name + "(" + list + ")";
+}
+
+std::string CLikeEmitter::selectText(const std::string &condition, const std::string &ifTrue,
+                                     const std::string &ifFalse) const {
+  if (!hasConditionalOperator())
+    return "select(" + ifFalse + ", " + ifTrue + ", " + condition + ")";
+  return condition + " ? " + ifTrue + " : " + ifFalse;
+}
+
 std::string CLikeEmitter::parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const {
   std::string out = "struct " + parameterStruct_ + " {\n";
   for (size_t i = 0; i < f.params.size(); ++i)
@@ -188,36 +202,44 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
   for (int t = 0; t < 2; ++t) {
     Type type = t ? Type::Vec3 : Type::Float;
     if (fresnel[t])
-      out += helperDefinition(prefix_ + "brdf_fresnel", type, fresnelHelper(type) + "\n");
+      out += helperDefinition(helperName("brdf_fresnel", type), type, fresnelHelper(type) + "\n");
     if (pow[t])
-      out += helperDefinition(prefix_ + "brdf_pow", type, powHelper(type) + "\n");
+      out += helperDefinition(helperName("brdf_pow", type), type, powHelper(type) + "\n");
   }
-  std::string V = typeName(Type::Vec3), params;
-  for (const Argument &a : functionArguments(f, paramNames_))
-    params += (params.empty() ? "" : ", ") + typeName(a.type) + " " + a.name;
+  // A language whose arguments are constants takes the directions under
+  // other names when the prologue below rewrites them.
+  bool renamed = localFrame && !argumentsAreMutable();
+  auto argumentName = [&](const char *v) { return renamed ? std::string(v) + "_world" : std::string(v); };
+  std::vector<Argument> args = functionArguments(f, paramNames_);
+  for (size_t k = 0; k < interfaceBuiltins(f).size(); ++k)
+    args[k].name = argumentName(args[k].name.c_str());
   if (!parameterStruct_.empty())
-    params += ", " + parameterStruct_ + " params";
+    args.push_back({"params", Type::Float, parameterStruct_});
 
   std::string prologue;
-  auto call = [&](Opcode op, std::vector<std::string> args) { return spellOperation(op, syntax_, args); };
+  auto call = [&](Opcode op, std::vector<std::string> a) { return spellOperation(op, syntax_, a); };
+  auto assign = [&](const char *v, const std::string &value) {
+    return "  " + (renamed ? declareLocal(Type::Vec3, v, value) : std::string(v) + " = " + value + ";") + "\n";
+  };
   if (localFrame) {
     prologue += "  // Components are local-frame coordinates (v[0] = dot(v, T)): express the\n"
                 "  // directions in the frame T, B, N, where N = +z.\n";
-    for (const char *v : {"I", "O"})
-      prologue += std::string("  ") + v + " = " + makeVector(call(Opcode::Dot, {v, "T"}), call(Opcode::Dot, {v, "B"}),
-                                                            call(Opcode::Dot, {v, "N"})) + ";\n";
-    prologue += "  N = " + vectorLiteral(0, 0, 1) + ";\n  T = " + vectorLiteral(1, 0, 0) + ";\n  B = " +
-                vectorLiteral(0, 1, 0) + ";\n";
+    std::string T = argumentName("T"), B = argumentName("B"), N = argumentName("N");
+    for (const char *v : {"I", "O"}) {
+      std::string w = argumentName(v);
+      prologue += assign(v, makeVector(call(Opcode::Dot, {w, T}), call(Opcode::Dot, {w, B}), call(Opcode::Dot, {w, N})));
+    }
+    prologue += assign("N", vectorLiteral(0, 0, 1)) + assign("T", vectorLiteral(1, 0, 0)) +
+                assign("B", vectorLiteral(0, 1, 0));
   }
   std::vector<Builtin> used = f.usedBuiltins();
   auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
   if (uses(Builtin::H))
-    prologue += "  " + V + " H = " + call(Opcode::Normalize, {"I + O"}) + ";\n";
+    prologue += "  " + declareLocal(Type::Vec3, "H", call(Opcode::Normalize, {"I + O"})) + "\n";
   if (uses(Builtin::R))
-    prologue += "  " + V + " R = " + call(Opcode::Reflect, {"-I", "N"}) + ";  // 2 dot(N, I) N - I\n";
-  return out + V + " " + entry + "(" + params + ") {\n" + prologue + body + "}\n";
+    prologue += "  " + declareLocal(Type::Vec3, "R", call(Opcode::Reflect, {"-I", "N"})) + "  // 2 dot(N, I) N - I\n";
+  return out + functionHeader(Type::Vec3, entry, args) + " {\n" + prologue + body + "}\n";
 }
-
 std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
   return typeName(t) + " " + name + " = " + value + ";";
 }
@@ -225,29 +247,28 @@ std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const st
 std::string CLikeEmitter::fresnelHelper(Type t) const {
   std::string T = typeName(t), F = typeName(Type::Float), one = floatLiteral(1);
   // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
-  return T + " " + prefix_ + "brdf_fresnel(" + T + " f0, " + F + " c) {\n" +
-         "  " + F + " m = " + one + " - c;\n" +
-         "  " + F + " m2 = m * m;\n" +
+  return functionHeader(t, helperName("brdf_fresnel", t), {{"f0", t}, {"c", Type::Float}}) + " {\n" +
+         "  " + declareLocal(Type::Float, "m", one + " - c") + "\n" +
+         "  " + declareLocal(Type::Float, "m2", "m * m") + "\n" +
          "  return f0 + (" + one + " - f0) * (m2 * m2 * m);\n}\n";
 }
 
 std::string CLikeEmitter::powHelper(Type t) const {
-  std::string F = typeName(Type::Float), name = prefix_ + "brdf_pow";
-  if (t == Type::Vec3) {
-    std::string V = typeName(Type::Vec3);
-    return V + " " + name + "(" + V + " x, " + V + " y) {\n  return " +
+  std::string name = helperName("brdf_pow", Type::Float);
+  if (t == Type::Vec3)
+    return functionHeader(t, helperName("brdf_pow", t), {{"x", t}, {"y", t}}) + " {\n  return " +
            makeVector(name + "(x.x, y.x)", name + "(x.y, y.y)", name + "(x.z, y.z)") + ";\n}\n";
-  }
   // The language's pow: a negative base to a whole power keeps its sign
   // (pow(-2, 3) = -8) and pow(0, 0) = 1, where this language's own pow is
   // undefined. At a negative base and a fractional power the reference is
   // NaN and any value will do.
   std::string zero = floatLiteral(0), one = floatLiteral(1);
-  return F + " " + name + "(" + F + " x, " + F + " y) {\n" +
-         "  " + F + " m = y == " + zero + " ? " + one + " : " +
-         spellOperation(Opcode::Pow, syntax_, {spellOperation(Opcode::Abs, syntax_, {"x"}), "y"}) + ";\n" +
-         "  return x < " + zero + " && " + spellOperation(Opcode::Fract, syntax_, {"y * " + floatLiteral(0.5)}) +
-         " != " + zero + " ? -m : m;\n}\n";
+  std::string magnitude = spellOperation(Opcode::Pow, syntax_, {spellOperation(Opcode::Abs, syntax_, {"x"}), "y"});
+  std::string oddWhole = "x < " + zero + " && " + spellOperation(Opcode::Fract, syntax_, {"y * " + floatLiteral(0.5)}) +
+                         " != " + zero;
+  return functionHeader(Type::Float, name, {{"x", Type::Float}, {"y", Type::Float}}) + " {\n" +
+         "  " + declareLocal(Type::Float, "m", selectText("y == " + zero, one, magnitude)) + "\n" +
+         "  return " + selectText(oddWhole, "-m", "m") + ";\n}\n";
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
@@ -302,6 +323,8 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   case Opcode::MakeVec3:
     return {makeVector(arg(0), arg(1), arg(2)), Primary};
   case Opcode::Select:
+    if (!hasConditionalOperator()) // a call: its arguments need no parentheses
+      return {selectText(condition(inst->operands[0]).text, arg(1), arg(2)), Primary};
     return {conditionOperand(inst->operands[0], LogicalOr) + " ? " + operand(inst->operands[1], Conditional + 1) + " : " +
                 operand(inst->operands[2], Conditional),
             Conditional};
@@ -312,9 +335,18 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   int precedence = binaryPrecedence(inst->op, spelling);
   if (precedence) {
     const Instruction *a = inst->operands[0], *b = inst->operands[1];
-    if (inst->op == Opcode::And || inst->op == Opcode::Or)
-      return {conditionOperand(a, precedence) + " " + spelling + " " + conditionOperand(b, precedence + 1),
-              precedence};
+    if (inst->op == Opcode::And || inst->op == Opcode::Or) {
+      // Where && and || may not mix, an operand is a comparison or tighter,
+      // or (on the left) the same operator.
+      auto logicOperand = [&](const Instruction *x, bool left) {
+        if (!logicalOperatorsNeedParentheses())
+          return conditionOperand(x, left ? precedence : precedence + 1);
+        Expr e = condition(x);
+        bool fits = e.precedence >= Relational || (left && e.precedence == precedence);
+        return fits ? e.text : "(" + e.text + ")";
+      };
+      return {logicOperand(a, true) + " " + spelling + " " + logicOperand(b, false), precedence};
+    }
     // float op vec3 broadcasts in C-like shading languages: a splat, or a
     // vector constant with equal lanes, may print as its scalar, as long as
     // the other operand stays a vec3 so the result is still one.
@@ -358,11 +390,12 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
         return {magnitude, Primary};
       return {spellOperation(Opcode::Sign, syntax_, {args[0]}) + " * " + magnitude, Multiplicative};
     }
-    return {prefix_ + "brdf_pow(" + args[0] + ", " + args[1] + ")", Primary};
+    return {helperName("brdf_pow", inst->type) + "(" + args[0] + ", " + args[1] + ")", Primary};
   }
   std::string text = spellOperation(inst->op, syntax_, args, inst->index);
-  if (inst->op == Opcode::Fresnel && text.rfind("brdf_", 0) == 0) // the helper above, a global name
-    text = prefix_ + text;
+  const std::string fresnelCall = "brdf_fresnel(";
+  if (inst->op == Opcode::Fresnel && text.rfind(fresnelCall, 0) == 0) // the helper above, a global name
+    text = helperName("brdf_fresnel", inst->type) + text.substr(fresnelCall.size() - 1);
   return {text, Primary};
 }
 

@@ -1,4 +1,4 @@
-// The expression printer every C-like target shares (GLSL, HLSL, C++).
+// The expression printer every C-like target shares (GLSL, HLSL, C++, WGSL).
 // It folds single-use values back into nested expressions, so generated
 // code reads like hand-written code, and names a local only for a value
 // that is reused, that the source named, or that would nest too deeply.
@@ -62,7 +62,7 @@ public:
   const std::string &parameterStructType() const { return parameterStruct_; }
   std::string parameterStructInstance() const { return prefix_ + "brdf_parameters"; }
   // "struct T {\n  TYPE member;\n ...};\n" for the members `names`.
-  std::string parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const;
+  virtual std::string parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const;
 
   // Node graphs (Unity's Custom Function, Unreal's Custom node) wire every
   // parameter into the function: then it takes them as arguments after the
@@ -72,6 +72,7 @@ public:
   struct Argument {
     std::string name;
     Type type;
+    std::string typeSpelling = ""; // a struct's name, where the type is not a Type
   };
   // The function's arguments in order: the interface's directions, then
   // each parameter under `names` when they are arguments.
@@ -102,6 +103,26 @@ protected:
   // Whether `float op vec3` works as is for + - * / (so splats vanish).
   virtual bool scalarsBroadcastInArithmetic() const { return true; }
   virtual std::string declareLocal(Type t, const std::string &name, const std::string &value) const;
+  // "VEC3 name(VEC3 I, FLOAT c)": a function definition's first line,
+  // without the brace.
+  virtual std::string functionHeader(Type result, const std::string &name, const std::vector<Argument> &args) const;
+  // Whether the language has `c ? t : f`; otherwise a select prints as
+  // WGSL's select(f, t, c) (both sides are evaluated either way: the IR's
+  // values have no side effects).
+  virtual bool hasConditionalOperator() const { return true; }
+  // Whether `a || b && c` needs parentheses around `b && c` (WGSL forbids
+  // mixing the two without them).
+  virtual bool logicalOperatorsNeedParentheses() const { return false; }
+  // Whether a function may assign to its arguments. Where it may not
+  // (WGSL), the function that moves its directions into the local frame
+  // takes them as I_world, ... and declares I, ... as locals.
+  virtual bool argumentsAreMutable() const { return true; }
+  // A helper's name: the prefix and `base`; a language without overloading
+  // (WGSL) tells the vec3 form apart.
+  virtual std::string helperName(const std::string &base, Type t) const {
+    (void)t;
+    return prefix_ + base;
+  }
   // Appended to a local's declaration: where in the source it comes from.
   virtual std::string lineComment(SourceLocation loc) const;
   // Whether the language's pow(x, y) is undefined for x < 0 (GLSL, HLSL):
@@ -117,6 +138,9 @@ protected:
     (void)name, (void)t;
     return text;
   }
+
+  // `c ? t : f`, or select(f, t, c) where the language has no `?:`.
+  std::string selectText(const std::string &condition, const std::string &ifTrue, const std::string &ifFalse) const;
 
 private:
   std::string fresnelHelper(Type t) const;

@@ -5,10 +5,10 @@ namespace brdf {
 namespace {
 struct Row {
   Opcode op;
-  std::string_view forms[3];
+  std::string_view forms[4];
 };
 constexpr Row kRows[] = {
-#define BRDF_OPERATION(Op, Glsl, Hlsl, Cpp) {Opcode::Op, {Glsl, Hlsl, Cpp}},
+#define BRDF_OPERATION(Op, Glsl, Hlsl, Cpp, Wgsl) {Opcode::Op, {Glsl, Hlsl, Cpp, Wgsl}},
 #include "Operations.def"
 };
 } // namespace

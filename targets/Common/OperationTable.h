@@ -8,7 +8,7 @@
 
 namespace brdf {
 
-enum class TargetSyntax { GLSL, HLSL, CPP };
+enum class TargetSyntax { GLSL, HLSL, CPP, WGSL };
 
 // The form with $0 $1 $2 for the operands, or "" when the opcode is not a
 // call-like operation (the printer handles it).

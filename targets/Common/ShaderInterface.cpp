@@ -6,15 +6,15 @@ namespace brdf {
 ShaderBody shaderBody(const Function &f, const ShaderInputNames &n, const std::string &entry,
                       const std::string &parameters) {
   ShaderInterface s = ShaderInterface::forFunction(f);
-  const std::string &v = n.vec3Type;
+  const std::string &v = n.declaration;
   ShaderBody body;
   std::string &out = body.statements;
   if (s.normal)
     out += "  " + v + " N = normalize(" + n.normal + ");\n";
   if (s.usesLightDirection)
-    out += "  " + v + " I = normalize(brdf_LightPosition - " + n.position + ");\n";
+    out += "  " + v + " I = normalize(" + n.lightPosition + " - " + n.position + ");\n";
   if (s.usesViewDirection)
-    out += "  " + v + " O = normalize(brdf_CameraPosition - " + n.position + ");\n";
+    out += "  " + v + " O = normalize(" + n.cameraPosition + " - " + n.position + ");\n";
   if (s.tangentFrame) {
     out += "  " + v + " T = normalize(" + n.tangent + ");\n";
     out += "  " + v + " B = normalize(" + n.bitangent + ");\n";
@@ -23,9 +23,9 @@ ShaderBody shaderBody(const Function &f, const ShaderInputNames &n, const std::s
          (parameters.empty() ? "" : ", " + parameters) + ");\n";
   if (f.cosineIncluded) {
     out += "  // @cosine: the formula already holds the cosine factor.\n";
-    body.radiance = "value * brdf_LightIntensity";
+    body.radiance = "value * " + n.lightIntensity;
   } else {
-    body.radiance = "value * max(dot(N, I), 0.0) * brdf_LightIntensity";
+    body.radiance = "value * max(dot(N, I), 0.0) * " + n.lightIntensity;
   }
   return body;
 }

@@ -19,9 +19,12 @@ struct ShaderInterface {
 
 // Where a fragment (pixel) shader finds its inputs, in the target's spelling.
 struct ShaderInputNames {
-  std::string vec3Type;   // "vec3", "float3"
+  std::string declaration; // how a vec3 local is declared: "vec3", "float3", WGSL's "let"
   std::string position;   // the interpolated world position
   std::string normal, tangent, bitangent;
+  // The light and camera uniforms (WGSL's are members of its scene buffer).
+  std::string lightPosition = "brdf_LightPosition", cameraPosition = "brdf_CameraPosition",
+              lightIntensity = "brdf_LightIntensity";
 };
 
 // The fragment shader's lines that compute the builtins the BRDF reads

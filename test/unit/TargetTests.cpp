@@ -60,7 +60,7 @@ TEST_CASE("targets: every call-like operation has a spelling in every target", "
     INFO(opcodeName(op));
     if (isStructuralOpcode(op))
       continue;
-    for (TargetSyntax syntax : {TargetSyntax::GLSL, TargetSyntax::HLSL, TargetSyntax::CPP})
+    for (TargetSyntax syntax : {TargetSyntax::GLSL, TargetSyntax::HLSL, TargetSyntax::CPP, TargetSyntax::WGSL})
       CHECK(!operationForm(op, syntax).empty());
   }
 }
