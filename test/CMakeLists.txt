@@ -168,3 +168,27 @@ if(BRDF_FUZZ_IN_CTEST AND CLANGXX_FOR_FUZZING AND NOT BRDF_BUILD_FUZZERS)
 elseif(NOT BRDF_FUZZ_IN_CTEST)
   message(STATUS "brdfc: fuzz-short-run not in ctest (-DBRDF_FUZZ_IN_CTEST=ON adds it)")
 endif()
+
+# The WGSL target in a real WebGPU implementation, Chromium's, headless
+# (web/test/wgsl-*.mjs, docs/targets/wgsl.md): every example's module at
+# -O0 and -O2 compiles with no message and its pipeline builds; the sphere
+# it renders matches brdf-render (PSNR >= 35 dB); the parameter buffer
+# filled from the reflection's offsets reads right. Each skips (77) with
+# its reason where node, Chromium or web/node_modules is missing.
+find_program(NODE_EXECUTABLE node)
+set(WGSL_BROWSER_CHECKS "compile\;wgsl-check.mjs --compile")
+if(BRDF_HAVE_RENDER) # brdf-render draws the reference images
+  list(APPEND WGSL_BROWSER_CHECKS "render\;wgsl-check.mjs --render" "uniforms\;wgsl-uniforms.mjs")
+endif()
+foreach(check ${WGSL_BROWSER_CHECKS})
+  list(GET check 0 name)
+  list(GET check 1 script)
+  separate_arguments(script UNIX_COMMAND "${script}")
+  if(NODE_EXECUTABLE)
+    add_test(NAME wgsl-browser-${name}
+      COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/web/test/${script} --build ${PROJECT_BINARY_DIR})
+  else()
+    add_test(NAME wgsl-browser-${name} COMMAND sh -c "echo 'SKIP: node is not installed (apt-get install nodejs)'; exit 77")
+  endif()
+  set_tests_properties(wgsl-browser-${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK chromium)
+endforeach()

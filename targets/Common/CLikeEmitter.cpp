@@ -190,6 +190,13 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
     error = "internal error: the optimised BRDF depends on the shading frame but its interface has no tangent frame";
     return "";
   }
+  // A language whose arguments are constants takes the directions under
+  // other names when the prologue below rewrites them.
+  bool renamed = localFrame && !argumentsAreMutable();
+  auto argumentName = [&](const char *v) { return renamed ? std::string(v) + "_world" : std::string(v); };
+  if (renamed)
+    for (Builtin b : interfaceBuiltins(f))
+      reserveName(argumentName(std::string(1, builtinName(b)).c_str()));
   std::string body = emitBody(f, "  ");
   std::string out;
   bool fresnel[2] = {false, false}, pow[2] = {false, false};
@@ -206,10 +213,6 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
     if (pow[t])
       out += helperDefinition(helperName("brdf_pow", type), type, powHelper(type) + "\n");
   }
-  // A language whose arguments are constants takes the directions under
-  // other names when the prologue below rewrites them.
-  bool renamed = localFrame && !argumentsAreMutable();
-  auto argumentName = [&](const char *v) { return renamed ? std::string(v) + "_world" : std::string(v); };
   std::vector<Argument> args = functionArguments(f, paramNames_);
   for (size_t k = 0; k < interfaceBuiltins(f).size(); ++k)
     args[k].name = argumentName(args[k].name.c_str());

@@ -89,8 +89,8 @@ public:
     if (f.params.empty()) // the struct's one `unused` member
       buffer.placement.size = 4;
     // The function kind under --params=struct declares no buffer: the
-    // engine binds the struct.
-    bool declaresBuffer = hasBuffer && !(inStruct && options.emit != EmitKind::Shader);
+    // engine binds the struct. The reflection describes the module.
+    bool declaresBuffer = hasBuffer && !(inStruct && options.emit == EmitKind::Function);
     if (!declaresBuffer)
       buffer.binding.clear();
     std::string parameters = hasBuffer ? parameterDeclarations(f, emitter, structType, names, buffer, declaresBuffer)

@@ -145,9 +145,9 @@ TEST_CASE("emit returns the target's text, emitAll names every file, an unknown 
   Result<std::vector<Output>> unity = compiler.emitAll(*m, "unity");
   REQUIRE(unity);
   CHECK((*unity)[0].name == "Phong.hlsl");
-  Result<std::string> unknown = compiler.emit(*m, "wgsl");
+  Result<std::string> unknown = compiler.emit(*m, "metal");
   REQUIRE_FALSE(unknown);
-  CHECK(unknown.diagnostics.format() == "error: unknown target 'wgsl'; the targets are: glsl, hlsl, cpp, brdf-explorer, unity, unreal\n");
+  CHECK(unknown.diagnostics.format() == "error: unknown target 'metal'; the targets are: glsl, hlsl, cpp, brdf-explorer, unity, unreal, wgsl\n");
 }
 
 TEST_CASE("reflection as data matches the target's JSON") {
@@ -195,7 +195,7 @@ TEST_CASE("evaluate: the reference interpreter on arrays of directions") {
 
 TEST_CASE("the registries are listed") {
   Compiler compiler;
-  CHECK(compiler.targets().size() == 6);
+  CHECK(compiler.targets().size() == 7);
   bool hasCse = false;
   for (const RegistryEntry &p : compiler.passes())
     hasCse |= p.name == "cse";

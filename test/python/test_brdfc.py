@@ -120,8 +120,8 @@ class Api(unittest.TestCase):
 
     def test_wrong_target_pass_and_binding_raise(self):
         module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'phong.brdf'))
-        with self.assertRaisesRegex(brdfc.Error, "unknown target 'wgsl'"):
-            self.compiler.emit(module, 'wgsl')
+        with self.assertRaisesRegex(brdfc.Error, "unknown target 'metal'"):
+            self.compiler.emit(module, 'metal')
         with self.assertRaisesRegex(brdfc.Error, 'nosuchpass'):
             self.compiler.optimize(module, 'cse,nosuchpass')
         with self.assertRaisesRegex(brdfc.Error, 'did you mean'):

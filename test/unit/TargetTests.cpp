@@ -65,8 +65,8 @@ TEST_CASE("targets: every call-like operation has a spelling in every target", "
   }
 }
 
-TEST_CASE("targets: the four targets are registered", "[targets]") {
-  for (const char *name : {"glsl", "hlsl", "cpp", "brdf-explorer"})
+TEST_CASE("targets: the targets are registered", "[targets]") {
+  for (const char *name : {"glsl", "hlsl", "cpp", "brdf-explorer", "unity", "unreal", "wgsl"})
     CHECK(createTarget(name));
 }
 
@@ -154,7 +154,7 @@ TEST_CASE("targets: reflection has the same content in every target", "[targets]
     INFO(path);
     auto f = compiled(path, 2);
     nlohmann::json reference;
-    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer"}) {
+    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer", "wgsl"}) {
       auto j = nlohmann::json::parse(emitWith(*f, target, EmitKind::Reflection, ShaderStage::Fragment));
       CHECK(j["target"] == target);
       for (auto &p : j["parameters"]) {
@@ -181,6 +181,22 @@ TEST_CASE("targets: std140 and HLSL packing of floats, colours and bools", "[tar
   ParameterBufferLayout hlsl = layoutParameters(*f, BufferLayout::HlslConstantBuffer);
   CHECK(hlsl.offsets == std::vector<unsigned>{0, 4, 16, 20, 32, 44, 48, 52});
   CHECK(hlsl.size == 64);
+}
+
+// WGSL's uniform layout places these members as std140 does; its struct
+// size rounds up to the largest member alignment: 16 with a colour, 4
+// with floats only (std140 always rounds to 16). Chromium's WebGPU checks
+// the sizes of every example (ctest wgsl-browser-compile).
+TEST_CASE("targets: WGSL's uniform layout", "[targets][reflection][wgsl]") {
+  auto f = compiled(BRDF_SOURCE_DIR "/test/render/Inputs/mixed-parameters.brdf", 0);
+  ParameterBufferLayout wgsl = layoutParameters(*f, BufferLayout::WgslUniform);
+  CHECK(wgsl.offsets == std::vector<unsigned>{0, 16, 28, 32, 48, 60, 64, 80});
+  CHECK(wgsl.size == 96);
+  auto floats = compiled(BRDF_SOURCE_DIR "/test/Targets/WGSL/Inputs/floats.brdf", 0);
+  ParameterBufferLayout three = layoutParameters(*floats, BufferLayout::WgslUniform);
+  CHECK(three.offsets == std::vector<unsigned>{0, 4, 8});
+  CHECK(three.size == 12);
+  CHECK(layoutParameters(*floats, BufferLayout::Std140).size == 16);
 }
 
 // The reflection's offsets against glslang's layout of the shader we emit:
@@ -268,7 +284,7 @@ TEST_CASE("targets: the reflection's buffer offsets are glslang's for every exam
 
 TEST_CASE("targets: the same input gives byte-identical output", "[targets]") {
   for (const std::string &path : corpus())
-    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer"}) {
+    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer", "wgsl"}) {
       INFO(path << " " << target);
       std::string a = emitWith(*compiled(path, 2), target, EmitKind::Shader, ShaderStage::Fragment);
       std::string b = emitWith(*compiled(path, 2), target, EmitKind::Shader, ShaderStage::Fragment);

@@ -6,6 +6,7 @@
 // camera and light (--render: PSNR against `brdf-render` at -O0, the
 // formula as written, for both levels; the bar is 35 dB).
 // usage: node web/test/wgsl-check.mjs --build BUILD (--compile | --render) [EXAMPLE...]
+import fs from 'node:fs';
 import path from 'node:path';
 import { buildDir, defaultSettings, examples, openGpuPage, parameterBytes, psnr, readPng, runModule,
          sceneBytes, sourceDir, sphere, tempDir, toneMap, tool } from './wgsl-gpu.mjs';
@@ -14,7 +15,14 @@ const PSNR_BAR = 35;
 const build = buildDir();
 const mode = process.argv.includes('--render') ? 'render' : 'compile';
 const named = process.argv.slice(2).filter((a) => a.endsWith('.brdf')).map((a) => path.resolve(a));
-const files = named.length ? named : examples();
+// Without names: every example, and for --compile the WGSL target's own
+// test inputs too (test/Targets/WGSL) and every operation of the language
+// (test/Targets/GLSL/Inputs/every-operation.brdf).
+const targetTests = path.join(sourceDir, 'test', 'Targets', 'WGSL');
+const ownInputs = [targetTests, path.join(targetTests, 'Inputs')].flatMap((d) =>
+  fs.readdirSync(d).filter((n) => n.endsWith('.brdf') && n !== 'infinity.brdf').sort().map((n) => path.join(d, n)));
+ownInputs.push(path.join(sourceDir, 'test', 'Targets', 'GLSL', 'Inputs', 'every-operation.brdf'));
+const files = named.length ? named : examples().concat(mode === 'compile' ? ownInputs : []);
 const { browser, page } = await openGpuPage();
 // The validator must be able to fail: a malformed module reports an error.
 const control = await runModule(page, 'fn broken( -> f32 { return 1.0; }',
@@ -27,7 +35,7 @@ const work = tempDir();
 const mesh = sphere();
 let failures = 0, passed = 0;
 for (const file of files) {
-  const name = path.relative(path.join(sourceDir, 'examples'), file);
+  const name = path.relative(sourceDir, file);
   let reference = null;
   for (const level of ['-O0', '-O2']) {
     const code = tool(build, 'brdf-emit', [level, '--target=wgsl', file]);
