@@ -31,16 +31,20 @@ std::string emitted(const Target &target, const Function &f, EmitKind kind, Targ
 
 // What a caller depends on in a shader or header: the function's
 // signature and every parameter declaration (uniforms, constant buffer
-// members, struct members, C++ Params).
+// members, struct members, C++ Params; WGSL's buffers, bindings, entry
+// points and their structs).
 std::string interfaceLines(const std::string &code) {
   // An Unreal Custom node's Code is its one call: the inputs in order.
   static const std::regex signature(
-      R"(^(vec3|float3) \w+\((vec3|float3) I, .*\) \{$|^uniform .*|^void eval\(.*|^return \w+\(I, .*\);$)");
+      R"(^(vec3|float3) \w+\((vec3|float3) I, .*\) \{$|^uniform .*|^void eval\(.*|^return \w+\(I, .*\);$)"
+      // WGSL: the function, its entry points, the bindings.
+      R"(|^fn \w+\(I(_world)?: vec3<f32>, .*\) -> vec3<f32> \{$|^fn brdf_(vertex|fragment)\(.*|^@group.*)");
   std::string out;
   bool inBlock = false; // a cbuffer or struct: its members are the parameters
   std::istringstream in(code);
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("cbuffer Brdf", 0) == 0 || line.rfind("struct Params", 0) == 0)
+    bool wgslStruct = line.rfind("struct Brdf", 0) == 0 && line.back() == '{'; // parameters, scene, stage IO
+    if (line.rfind("cbuffer Brdf", 0) == 0 || line.rfind("struct Params", 0) == 0 || wgslStruct)
       inBlock = true;
     if (inBlock || std::regex_match(line, signature))
       out += line + "\n";
