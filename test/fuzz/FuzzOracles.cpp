@@ -60,9 +60,17 @@ void checkAgreement(const Function &o0, const Function &o2) {
     return;
   Interpreter<double> a(o0), b(o2);
   std::vector<Vec3d> pa = defaultParamValues(o0), pb = defaultParamValues(o2);
-  const Vec3d directions[][2] = {{{0.3, 0.2, 0.93}, {-0.4, 0.1, 0.91}},
-                                 {{0.0, 0.0, 1.0}, {0.6, 0.0, 0.8}},
-                                 {{-0.5, 0.5, 0.707}, {0.1, -0.7, 0.7}}};
+  // Unit vectors, as the language defines I and O: the passes may use it
+  // (instsimplify folds dot(I, I) to 1).
+  Vec3d directions[][2] = {{{0.3, 0.2, 0.93}, {-0.4, 0.1, 0.91}},
+                           {{0.0, 0.0, 1.0}, {0.6, 0.0, 0.8}},
+                           {{-0.5, 0.5, 0.707}, {0.1, -0.7, 0.7}}};
+  for (auto &d : directions)
+    for (Vec3d &v : d) {
+      double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      for (double &x : v)
+        x /= length;
+    }
   for (const auto &d : directions) {
     Vec3d va = a.evaluate(d[0], d[1], pa), vb = b.evaluate(d[0], d[1], pb);
     for (int k = 0; k < 3; ++k) {

@@ -2,7 +2,7 @@
 # Qt-free session in lib/Studio. The window's classes are a library so the
 # GUI tests (test/studio) drive the same code the tool runs.
 set(CMAKE_AUTOMOC ON)
-add_library(BRDFStudioGui STATIC FormulaEditor.cpp ParameterPanel.cpp StudioWindow.cpp Viewport.cpp)
+add_library(BRDFStudioGui STATIC FormulaEditor.cpp ParameterPanel.cpp StudioLaunch.cpp StudioWindow.cpp Viewport.cpp)
 target_include_directories(BRDFStudioGui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The system libGL provides the gl* entry points GlScene calls (never
 # OSMesa's: the two cannot share a process).
