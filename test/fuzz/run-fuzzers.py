@@ -36,10 +36,14 @@ if p.returncode:
 bin_dir = os.path.join(build, 'bin')
 
 # 2. Seeds.
-work = tempfile.mkdtemp(prefix='brdf-fuzz-')
+# BRDF_FUZZ_WORK keeps the corpora between runs (they grow), else a
+# temporary folder.
+kept_work = os.environ.get('BRDF_FUZZ_WORK')
+work = kept_work or tempfile.mkdtemp(prefix='brdf-fuzz-')
+os.makedirs(work, exist_ok=True)
 def seed_dir(name, files):
     d = os.path.join(work, name)
-    os.makedirs(d)
+    os.makedirs(d, exist_ok=True)
     for i, f in enumerate(files):
         shutil.copy(f, os.path.join(d, '%04d-%s' % (i, os.path.basename(f))))
     return d
@@ -47,11 +51,12 @@ def seed_dir(name, files):
 brdf_sources = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True) +
                       glob.glob(os.path.join(source, 'test', '**', '*.brdf'), recursive=True))
 generated = os.path.join(work, 'generated')
+shutil.rmtree(generated, ignore_errors=True)
 run([sys.executable, os.path.join(here, 'generate-programs.py'), '2026', '200', generated])
 brdf_sources += sorted(glob.glob(os.path.join(generated, '*.brdf')))
 bir_sources = sorted(glob.glob(os.path.join(source, 'test', '**', '*.bir'), recursive=True))
 printed = os.path.join(work, 'printed')
-os.makedirs(printed)
+os.makedirs(printed, exist_ok=True)
 for i, f in enumerate(brdf_sources[:120]):
     for level in ('0', '2'):
         out = os.path.join(printed, '%04d-O%s.bir' % (i, level))
@@ -71,7 +76,7 @@ for harness in ('frontend', 'ir', 'scene'):
             failures.append('%s: a regression input fails again\n%s' % (harness, p.stderr[-3000:]))
     corpus = seed_dir(harness, seeds[harness])
     artifacts = os.path.join(work, harness + '-artifacts') + '/'
-    os.makedirs(artifacts)
+    os.makedirs(artifacts, exist_ok=True)
     p = run([exe, corpus, '-max_total_time=%d' % seconds, '-timeout=20', '-rss_limit_mb=2560',
              '-dict=' + os.path.join(here, dicts[harness]), '-artifact_prefix=' + artifacts, '-print_final_stats=1'],
             env=env, timeout=seconds + 600)
@@ -94,7 +99,8 @@ for f in examples:
             failures.append('g++ and clang++ builds differ: brdf-opt %s %s' % (' '.join(flags), f))
 print('%d examples compared between the g++ and clang++ builds' % len(examples))
 
-shutil.rmtree(work, ignore_errors=True)
+if not kept_work:
+    shutil.rmtree(work, ignore_errors=True)
 for f in failures:
     print('FAIL', f)
 print('fuzzing: %d failed' % len(failures))
