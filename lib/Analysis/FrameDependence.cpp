@@ -77,6 +77,7 @@ namespace {
 // change the interface.
 std::unordered_set<const Instruction *> liveInstructions(const Function &f) {
   std::unordered_set<const Instruction *> live;
+  live.reserve(f.body.size()); // no rehash on a large program
   if (f.result)
     live.insert(f.result);
   for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
@@ -90,6 +91,7 @@ std::unordered_set<const Instruction *> liveInstructions(const Function &f) {
 bool dependsOnFrame(const Function &f) {
   std::unordered_set<const Instruction *> live = liveInstructions(f);
   std::unordered_map<const Instruction *, FrameKind> kinds;
+  kinds.reserve(live.size());
   for (const auto &inst : f.body) {
     if (!live.count(inst.get()))
       continue;

@@ -304,6 +304,7 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
 
 std::unordered_map<const Instruction *, ValueRange> computeRanges(const Function &f) {
   std::unordered_map<const Instruction *, ValueRange> ranges;
+  ranges.reserve(f.body.size()); // no rehash on a large program
   for (const auto &inst : f.body) {
     ValueRange operands[3];
     for (unsigned k = 0; k < inst->numOperands; ++k)

@@ -1,4 +1,6 @@
 #include "CLikeEmitter.h"
+#include <fmt/compile.h>
+#include <fmt/format.h>
 #include "brdf/FrameDependence.h"
 #include "brdf/Identifier.h"
 #include "brdf/NumberFormat.h"
@@ -82,23 +84,25 @@ std::string CLikeEmitter::vectorLiteral(double x, double y, double z) const {
 }
 
 std::string CLikeEmitter::makeVector(const std::string &x, const std::string &y, const std::string &z) const {
-  return typeName(Type::Vec3) + "(" + x + ", " + y + ", " + z + ")";
+  return fmt::format(FMT_COMPILE("{}({}, {}, {})"), typeName(Type::Vec3), x, y, z);
 }
 
-std::string CLikeEmitter::splat(const std::string &scalar) const { return typeName(Type::Vec3) + "(" + scalar + ")"; }
+std::string CLikeEmitter::splat(const std::string &scalar) const {
+  return fmt::format(FMT_COMPILE("{}({})"), typeName(Type::Vec3), scalar);
+}
 
 std::string CLikeEmitter::component(const std::string &vector, unsigned k) const {
-  return vector + "." + "xyz"[k];
+  return fmt::format(FMT_COMPILE("{}.{}"), vector, "xyz"[k]);
 }
 
 std::string CLikeEmitter::boolToFloat(const std::string &condition) const {
-  return typeName(Type::Float) + "(" + condition + ")";
+  return fmt::format(FMT_COMPILE("{}({})"), typeName(Type::Float), condition);
 }
 
 std::string CLikeEmitter::builtinReference(Builtin b) const { return std::string(1, builtinName(b)); }
 
 std::string CLikeEmitter::lineComment(SourceLocation loc) const {
-  return loc.valid() ? "  // line " + std::to_string(loc.line) : "";
+  return loc.valid() ? fmt::format(FMT_COMPILE("  // line {}"), loc.line) : std::string();
 }
 
 void CLikeEmitter::configure(const TargetOptions &options) {
@@ -137,25 +141,26 @@ std::vector<std::string> CLikeEmitter::assignParamNames(const Function &f) {
 }
 
 std::string CLikeEmitter::functionHeader(Type result, const std::string &name, const std::vector<Argument> &args) const {
-  std::string list;
-  for (const Argument &a : args)
-    list += (list.empty() ? "" : ", ") + (a.typeSpelling.empty() ? typeName(a.type) : a.typeSpelling) + " " + a.name;
-  return typeName(result) + " " + name + "(" + list + ")";
+  std::string out = fmt::format(FMT_COMPILE("{} {}("), typeName(result), name);
+  for (size_t i = 0; i < args.size(); ++i)
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}{} {}"), i ? ", " : "",
+                   args[i].typeSpelling.empty() ? typeName(args[i].type) : args[i].typeSpelling, args[i].name);
+  return out + ")";
 }
 
 std::string CLikeEmitter::selectText(const std::string &condition, const std::string &ifTrue,
                                      const std::string &ifFalse) const {
   if (!hasConditionalOperator())
-    return "select(" + ifFalse + ", " + ifTrue + ", " + condition + ")";
-  return condition + " ? " + ifTrue + " : " + ifFalse;
+    return fmt::format(FMT_COMPILE("select({}, {}, {})"), ifFalse, ifTrue, condition);
+  return fmt::format(FMT_COMPILE("{} ? {} : {}"), condition, ifTrue, ifFalse);
 }
 
 std::string CLikeEmitter::parameterStructDeclaration(const Function &f, const std::vector<std::string> &names) const {
-  std::string out = "struct " + parameterStruct_ + " {\n";
+  std::string out = fmt::format(FMT_COMPILE("struct {} {{\n"), parameterStruct_);
   for (size_t i = 0; i < f.params.size(); ++i)
-    out += "  " + typeName(f.params[i].type()) + " " + names.at(i) + ";\n";
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("  {} {};\n"), typeName(f.params[i].type()), names.at(i));
   if (f.params.empty()) // an empty struct is an error in GLSL and HLSL
-    out += "  " + typeName(Type::Float) + " unused;\n";
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("  {} unused;\n"), typeName(Type::Float));
   return out + "};\n";
 }
 
@@ -244,7 +249,7 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
   return out + functionHeader(Type::Vec3, entry, args) + " {\n" + prologue + body + "}\n";
 }
 std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
-  return typeName(t) + " " + name + " = " + value + ";";
+  return fmt::format(FMT_COMPILE("{} {} = {};"), typeName(t), name, value);
 }
 
 std::string CLikeEmitter::fresnelHelper(Type t) const {
@@ -276,7 +281,7 @@ std::string CLikeEmitter::powHelper(Type t) const {
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
   Expr e = print(inst);
-  return e.precedence >= minimumPrecedence ? e.text : "(" + e.text + ")";
+  return e.precedence >= minimumPrecedence ? e.text : fmt::format(FMT_COMPILE("({})"), e.text);
 }
 
 CLikeEmitter::Expr CLikeEmitter::condition(const Instruction *inst) const {
@@ -288,7 +293,7 @@ CLikeEmitter::Expr CLikeEmitter::condition(const Instruction *inst) const {
 
 std::string CLikeEmitter::conditionOperand(const Instruction *inst, int minimumPrecedence) const {
   Expr e = condition(inst);
-  return e.precedence >= minimumPrecedence ? e.text : "(" + e.text + ")";
+  return e.precedence >= minimumPrecedence ? e.text : fmt::format(FMT_COMPILE("({})"), e.text);
 }
 
 CLikeEmitter::Expr CLikeEmitter::print(const Instruction *inst) const {
@@ -370,13 +375,14 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
         return operand(x, minimum);
       if (scalar->op == Opcode::Const && scalar->type == Type::Vec3) {
         std::string text = floatLiteral(scalar->constant[0]);
-        return text[0] == '-' && minimum > Unary ? "(" + text + ")" : text;
+        return text[0] == '-' && minimum > Unary ? fmt::format(FMT_COMPILE("({})"), text) : text;
       }
       return operand(scalar, minimum);
     };
     // Left-associative: a right operand of equal precedence keeps its
     // parentheses, so evaluation order (and rounding) is the IR's.
-    return {side(a, scalarA, precedence) + " " + spelling + " " + side(b, scalarB, precedence + 1), precedence};
+    return {fmt::format(FMT_COMPILE("{} {} {}"), side(a, scalarA, precedence), spelling, side(b, scalarB, precedence + 1)),
+            precedence};
   }
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)
@@ -404,6 +410,8 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
   std::unordered_map<const Instruction *, unsigned> uses, depth;
+  uses.reserve(f.body.size()); // no rehash on a large program
+  depth.reserve(f.body.size());
   for (const auto &inst : f.body)
     for (unsigned k = 0; k < inst->numOperands; ++k)
       ++uses[inst->operands[k]];
@@ -435,6 +443,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   std::string out;
   unsigned counter = 0;
   locals_.clear();
+  locals_.reserve(f.body.size());
   for (const auto &instPtr : f.body) {
     const Instruction *inst = instPtr.get();
     unsigned n = uses[inst];
@@ -457,21 +466,22 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
       std::string base = legalIdentifier(inst->name);
       name = base;
       for (unsigned k = 1; taken_.count(name) || localNames.count(name); ++k)
-        name = base + "_" + std::to_string(k);
+        name = fmt::format(FMT_COMPILE("{}_{}"), base, k);
     } else {
       do
-        name = "v" + std::to_string(counter++);
+        name = fmt::format(FMT_COMPILE("v{}"), counter++);
       while (taken_.count(name) || localNames.count(name) || sourceNames.count(name));
     }
     localNames.insert(name);
     locals_[inst] = name;
-    out += indent + declareLocal(inst->type, name, value) + lineComment(inst->loc) + "\n";
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}{}{}\n"), indent, declareLocal(inst->type, name, value),
+                   lineComment(inst->loc));
   }
   if (f.result) {
     std::string value = print(f.result).text;
     if (f.result->type == Type::Float)
       value = splat(value);
-    out += indent + "return " + value + ";\n";
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}return {};\n"), indent, value);
   }
   return out;
 }
