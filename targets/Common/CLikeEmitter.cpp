@@ -412,11 +412,15 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   std::unordered_map<const Instruction *, unsigned> uses, depth;
   uses.reserve(f.body.size()); // no rehash on a large program
   depth.reserve(f.body.size());
-  for (const auto &inst : f.body)
-    for (unsigned k = 0; k < inst->numOperands; ++k)
-      ++uses[inst->operands[k]];
+  // Uses by live instructions only: a value only dead code reads is dead
+  // too, and must not be printed (it may read T or B, which a function
+  // whose result does not need the frame does not take as arguments).
   if (f.result)
     ++uses[f.result];
+  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
+    if (uses.count(it->get()))
+      for (unsigned k = 0; k < (*it)->numOperands; ++k)
+        ++uses[(*it)->operands[k]];
   // Generated names (v0, v1, ...) keep clear of every name the source used.
   std::set<std::string> sourceNames, localNames;
   for (const auto &inst : f.body)
