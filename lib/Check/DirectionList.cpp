@@ -1,6 +1,7 @@
 #include "brdf/DirectionList.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/StressSet.h"
+#include "brdf/TextLines.h"
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -83,14 +84,8 @@ bool checkDirection(const char *name, Vec3d &v, bool normalizeIt, std::string &w
 
 std::string parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
                                std::vector<DirectionPair> &out) {
-  size_t start = 0;
-  for (unsigned number = 1; start < text.size(); ++number) {
-    size_t end = text.find('\n', start);
-    std::string_view line = text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
-    start = end == std::string_view::npos ? text.size() : end + 1;
-    size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || line[first] == '#')
-      continue;
+  std::string error;
+  forEachContentLine(text, [&](unsigned number, std::string_view line) {
     double v[6] = {};
     std::string why;
     DirectionPair pair;
@@ -107,10 +102,12 @@ std::string parseDirectionList(std::string_view text, std::string_view name, con
            checkDirection("wo", pair.wo, options.normalize, why);
     }
     if (!ok)
-      return fmt::format("{}:{}: {}", name, number, why);
-    out.push_back(pair);
-  }
-  return "";
+      error = fmt::format("{}:{}: {}", name, number, why);
+    else
+      out.push_back(pair);
+    return ok;
+  });
+  return error;
 }
 
 } // namespace brdf

@@ -1,4 +1,5 @@
 #include "brdf/ModuleLoader.h"
+#include "brdf/TextLines.h"
 #include "brdf/Frontend.h"
 #include "brdf/IRParser.h"
 #include "brdf/IRVerifier.h"
@@ -14,26 +15,16 @@ static BrdfExplorerImporter brdfExplorerImporter = nullptr;
 void setBrdfExplorerImporter(BrdfExplorerImporter importer) { brdfExplorerImporter = importer; }
 
 bool looksLikeBrdfExplorer(std::string_view text) {
-  bool header = false;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    std::string_view line = text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
-    start = end == std::string_view::npos ? text.size() : end + 1;
-    size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || line[first] == '#')
-      continue;
-    size_t last = line.find_last_not_of(" \t\r");
+  bool header = false, parameters = false;
+  forEachContentLine(text, [&](unsigned, std::string_view line) {
+    size_t first = line.find_first_not_of(" \t\r"), last = line.find_last_not_of(" \t\r");
     std::string_view word = line.substr(first, last + 1 - first);
-    if (!header) {
-      if (word != "analytic")
-        return false;
-      header = true;
-    } else if (word.rfind("::begin", 0) == 0) {
-      return true;
-    }
-  }
-  return false;
+    if (!header)
+      return header = word == "analytic";
+    parameters = word.rfind("::begin", 0) == 0;
+    return !parameters;
+  });
+  return parameters;
 }
 
 // The `analytic` line, for the note or the error about the format.

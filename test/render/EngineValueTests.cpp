@@ -9,6 +9,7 @@
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h> // before osmesa.h: the core profile's prototypes
 #include <GL/osmesa.h>
+#include "../unit/TestHelpers.h"
 #include "ShaderValidation.h"
 #include "brdf/Frontend.h"
 #include "brdf/Interpreter.h"
@@ -284,15 +285,6 @@ struct Engine {
   bool returnsValue;
 };
 
-std::vector<std::string> corpus() {
-  std::vector<std::string> files;
-  for (const auto &e : std::filesystem::recursive_directory_iterator(BRDF_SOURCE_DIR "/examples"))
-    if (e.path().extension() == ".brdf")
-      files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 } // namespace
 
 TEST_CASE("render: the Unity and Unreal HLSL, run through glslang, spirv-cross and Mesa, gives the interpreter's values",
@@ -310,11 +302,8 @@ TEST_CASE("render: the Unity and Unreal HLSL, run through glslang, spirv-cross a
   unsigned programs = 0;
   for (const Engine &engine : engines)
     for (unsigned level : {0u, 2u})
-      for (const std::string &path : corpus()) {
-        std::ifstream in(path);
-        std::stringstream text;
-        text << in.rdbuf();
-        SourceBuffer buffer(path, text.str());
+      for (const std::string &path : test::exampleFiles()) {
+        SourceBuffer buffer(path, test::readFile(path));
         DiagnosticEngine diags(&buffer);
         auto f = compileSource(buffer, diags, {"x"});
         REQUIRE(f);

@@ -4,6 +4,7 @@
 // and a PSNR of at least 45 dB over the whole image. Also the edge cases:
 // a light behind the surface, at a grazing angle, parameters at their
 // range ends. And the golden images of the paper's two models.
+#include "../unit/TestHelpers.h"
 #include "brdf/Frontend.h"
 #include "brdf/PassManager.h"
 #include "brdf/Render.h"
@@ -76,14 +77,6 @@ Comparison compare(const std::vector<unsigned char> &a, const std::vector<unsign
   return c;
 }
 
-std::vector<std::string> examples() {
-  std::vector<std::string> files;
-  for (const auto &e : std::filesystem::recursive_directory_iterator(BRDF_SOURCE_DIR "/examples"))
-    if (e.path().extension() == ".brdf")
-      files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 Comparison renderBoth(const Function &f, RenderSettings s, bool &finite) {
   if (s.lightIntensity < 0)
@@ -103,7 +96,7 @@ Comparison renderBoth(const Function &f, RenderSettings s, bool &finite) {
 } // namespace
 
 TEST_CASE("render: GL and CPU draw the same picture of every example", "[render]") {
-  for (const std::string &path : examples()) {
+  for (const std::string &path : test::exampleFiles()) {
     std::unique_ptr<SourceBuffer> buffer;
     auto f = load(path, buffer);
     RenderSettings s;
