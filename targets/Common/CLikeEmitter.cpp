@@ -188,6 +188,19 @@ std::string CLikeEmitter::builtinArguments(const Function &f, const std::vector<
   return out;
 }
 
+namespace {
+// A sign-correct pow whose exponent is a constant whole number prints
+// inline (|x|^y, with x's sign for an odd y); any other needs the helper.
+// One predicate for both, so a helper is defined wherever one is called
+// (an exponent of inf or 2^60 is constant but not printed inline).
+std::optional<double> inlineWholeExponent(const Instruction *pow) {
+  auto y = uniformConstantValue(pow->operands[1]);
+  if (y && std::floor(*y) == *y && std::abs(*y) < 0x1p52)
+    return y;
+  return std::nullopt;
+}
+} // namespace
+
 std::string CLikeEmitter::emitFunction(const Function &f, const std::string &entry, std::string &error) {
   reserveName(entry);
   bool localFrame = dependsOnFrame(f);
@@ -208,7 +221,7 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
   for (const auto &inst : f.body) {
     if (inst->op == Opcode::Fresnel)
       fresnel[inst->type == Type::Vec3] = true;
-    if (signCorrectPow_.count(inst.get()) && !uniformConstantValue(inst->operands[1]))
+    if (signCorrectPow_.count(inst.get()) && !inlineWholeExponent(inst.get()))
       pow[inst->type == Type::Vec3] = pow[0] = true; // the vec3 form calls the float one
   }
   for (int t = 0; t < 2; ++t) {
@@ -390,7 +403,7 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   if (signCorrectPow_.count(inst)) {
     // A constant whole exponent needs no helper: |x|^y, with x's sign for
     // an odd y; y = 0 is 1.
-    if (auto y = uniformConstantValue(inst->operands[1]); y && std::floor(*y) == *y && std::abs(*y) < 0x1p52) {
+    if (auto y = inlineWholeExponent(inst)) {
       if (*y == 0)
         return {inst->type == Type::Float ? floatLiteral(1) : splat(floatLiteral(1)), Primary};
       std::string magnitude = spellOperation(Opcode::Pow, syntax_,
