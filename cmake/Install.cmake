@@ -10,9 +10,7 @@ set(BRDF_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
 
 # The internal archives libbrdfc.a links (libbrdfc.so holds them already).
 set(BRDF_INTERNAL_LIBRARIES BRDFSupport BRDFIR BRDFAnalysis BRDFFrontend BRDFTransforms BRDFEval BRDFDriver
-    BRDFTargetCommon BRDFTargetGLSL BRDFTargetHLSL BRDFTargetCPP BRDFTargetBRDFExplorer BRDFTargetUnity BRDFTargetUnreal
-    BRDFTargetThreeJS BRDFTargetWGSL
-    BRDFTargets)
+    ${BRDF_TARGET_LIBRARIES} BRDFTargets) # the targets' libraries: targets/CMakeLists.txt finds them
 
 install(TARGETS ${BRDF_TOOLS} EXPORT brdfcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 install(TARGETS brdfc_shared EXPORT brdfcTargets
