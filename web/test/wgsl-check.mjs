@@ -5,15 +5,20 @@
 // (--compile); the sphere it draws matches brdf-render's PNG for the same
 // camera and light (--render: PSNR against `brdf-render` at -O0, the
 // formula as written, for both levels; the bar is 35 dB).
-// usage: node web/test/wgsl-check.mjs --build BUILD (--compile | --render) [EXAMPLE...]
+// --images DIR (with --render) also writes each example's -O2 frame, as the
+// browser drew it, to DIR/wgsl-NAME.png (docs/engines.md's pictures).
+// usage: node web/test/wgsl-check.mjs --build BUILD (--compile | --render [--images DIR]) [EXAMPLE...]
 import fs from 'node:fs';
 import path from 'node:path';
+import { encodePng } from './png.mjs';
 import { buildDir, defaultSettings, examples, openGpuPage, parameterBytes, psnr, readPng, runModule,
          sceneBytes, sourceDir, sphere, tempDir, toneMap, tool } from './wgsl-gpu.mjs';
 
 const PSNR_BAR = 35;
 const build = buildDir();
 const mode = process.argv.includes('--render') ? 'render' : 'compile';
+const imagesAt = process.argv.indexOf('--images');
+const imageDir = imagesAt > 0 ? path.resolve(process.argv[imagesAt + 1]) : null;
 const named = process.argv.slice(2).filter((a) => a.endsWith('.brdf')).map((a) => path.resolve(a));
 // Without names: every example, and for --compile the WGSL target's own
 // test inputs too (test/Targets/WGSL) and every operation of the language
@@ -59,7 +64,18 @@ for (const file of files) {
         const black = psnr(new Uint8Array(reference.rgb.length), reference.rgb);
         if (black >= PSNR_BAR - 10) problems.push(`brdf-render's image is nearly black (${black.toFixed(1)} dB from black)`);
       }
-      const db = psnr(toneMap(r.pixels, settings.width, settings.height), reference.rgb);
+      const frame = toneMap(r.pixels, settings.width, settings.height);
+      const db = psnr(frame, reference.rgb);
+      if (imageDir && level === '-O2') {
+        const rgba = new Uint8Array(settings.width * settings.height * 4);
+        for (let i = 0; i < settings.width * settings.height; ++i) {
+          rgba.set(frame.subarray(i * 3, i * 3 + 3), i * 4);
+          rgba[i * 4 + 3] = 255;
+        }
+        fs.mkdirSync(imageDir, { recursive: true });
+        fs.writeFileSync(path.join(imageDir, `wgsl-${path.basename(file, '.brdf')}.png`),
+                         encodePng({ width: settings.width, height: settings.height, rgba }));
+      }
       figure = ` PSNR ${db.toFixed(2)} dB`;
       if (!(db >= PSNR_BAR)) problems.push(`PSNR ${db.toFixed(2)} dB is under ${PSNR_BAR} dB`);
     }
