@@ -151,9 +151,23 @@ option(BRDF_TSAN_IN_CTEST "add the tsan-api test (a ThreadSanitizer build of the
 if(BRDF_TSAN_IN_CTEST AND NOT BRDF_SANITIZE AND NOT BRDF_SANITIZE_THREAD)
   add_test(NAME tsan-api COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/api/run-tsan.sh ${PROJECT_SOURCE_DIR}
                                     ${PROJECT_BINARY_DIR}/tsan-tree)
-  set_tests_properties(tsan-api PROPERTIES TIMEOUT 2400)
+  set_tests_properties(tsan-api PROPERTIES TIMEOUT 2400 RESOURCE_LOCK sanitizer-tree)
 else()
   message(STATUS "brdfc: tsan-api not in ctest (CI=true or -DBRDF_TSAN_IN_CTEST=ON adds it)")
+endif()
+
+# ASan + UBSan over the core of the suite (docs/reliability.md): the tools
+# and the unit and API tests in their own tree (build/asan-tree), then the
+# unit tests, the API tests and the core lit suites against it. On in CI
+# like tsan-api, and never at the same time as it (each builds with -j2).
+option(BRDF_ASAN_IN_CTEST "add the asan-suite test (an ASan + UBSan build of the tools and tests) to ctest"
+       ${BRDF_TSAN_DEFAULT})
+if(BRDF_ASAN_IN_CTEST AND NOT BRDF_SANITIZE AND NOT BRDF_SANITIZE_THREAD)
+  add_test(NAME asan-suite COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run-asan-suite.sh ${PROJECT_SOURCE_DIR}
+                                      ${PROJECT_BINARY_DIR}/asan-tree)
+  set_tests_properties(asan-suite PROPERTIES TIMEOUT 3000 RESOURCE_LOCK sanitizer-tree)
+else()
+  message(STATUS "brdfc: asan-suite not in ctest (CI=true or -DBRDF_ASAN_IN_CTEST=ON adds it)")
 endif()
 
 # The fuzz harnesses (test/fuzz, docs/reliability.md): their own clang tree

@@ -1,0 +1,29 @@
+#!/bin/sh
+# AddressSanitizer + UndefinedBehaviorSanitizer over the core of the suite:
+# builds the tools and the unit and API tests in their own tree with
+# -DBRDF_SANITIZE=ON (g++; render, plot, Python and the studio off, to
+# bound the time), then runs the unit tests, the API tests and the lit
+# suites of the frontend, the IR, the passes, the targets, the tools, the
+# hostile inputs and the scenes against that tree. Any sanitizer report
+# fails the run (halt_on_error; LeakSanitizer on).
+# usage: run-asan-suite.sh SOURCE_DIR ASAN_BUILD_DIR
+set -eu
+source="$1" build="$2"
+launcher=""
+command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$source" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRDF_SANITIZE=ON \
+        -DBRDF_WITH_RENDER=OFF -DBRDF_WITH_PLOT=OFF -DBRDF_WITH_PYTHON=OFF -DBRDF_WITH_STUDIO=OFF $launcher \
+        > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+fi
+cmake --build "$build" -j2 --target brdf-unit-tests brdfc-api-tests brdf-opt brdf-emit brdf-eval brdf-check \
+      brdf-import brdf-validate-shader > "$build.build.log" 2>&1 || { tail -50 "$build.build.log"; exit 1; }
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$source/test/fuzz/lsan.supp"
+"$build/bin/brdf-unit-tests"
+"$build/bin/brdfc-api-tests"
+cd "$source"
+python3 /usr/lib/llvm-14/build/utils/lit/lit.py -q --param build_dir="$build" \
+  test/Frontend test/IR test/Transforms test/Targets test/tools test/bad test/Scene test/Import test/Eval test/Check
+echo "asan-suite: no sanitizer report in the unit tests, the API tests and the lit suites"
