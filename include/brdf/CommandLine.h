@@ -37,6 +37,8 @@ private:
 
 // A finite number that is the whole of `text` ("0.5", "1e-3").
 bool parseNumber(std::string_view text, double &out);
+// A whole number from `min` to `max` that is the whole of `text`.
+bool parseWholeNumber(std::string_view text, unsigned min, unsigned max, unsigned &out);
 // Finite numbers separated by commas ("2.5,3,4"); false on any other text.
 bool parseNumberList(std::string_view text, std::vector<double> &out);
 

@@ -108,13 +108,8 @@ std::string benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &opt
   options.compiler = cl.value("--cxx").value_or(cxx && *cxx ? cxx : "c++");
   options.baselineDir = cl.value("--baselines").value_or("bench/baselines");
   options.workDir = cl.value("--work-dir").value_or("");
-  if (auto r = cl.value("--repetitions")) {
-    unsigned n = 0;
-    auto [ptr, ec] = std::from_chars(r->data(), r->data() + r->size(), n);
-    if (ec != std::errc() || ptr != r->data() + r->size() || n < 1 || n > 10000)
-      return "--repetitions wants 1 to 10000, not '" + *r + "'";
-    options.repetitions = n;
-  }
+  if (auto r = cl.value("--repetitions"); r && !parseWholeNumber(*r, 1, 10000, options.repetitions))
+    return "--repetitions wants 1 to 10000, not '" + *r + "'";
   return "";
 }
 

@@ -5,13 +5,8 @@
 namespace brdf {
 
 std::string checkOptionsFromCommandLine(const CommandLine &cl, CheckOptions &options, PassOptions &passOptions) {
-  if (auto samples = cl.value("--samples")) {
-    unsigned n = 0;
-    auto [ptr, ec] = std::from_chars(samples->data(), samples->data() + samples->size(), n);
-    if (ec != std::errc() || ptr != samples->data() + samples->size() || n < 4 || n > 100000000)
-      return "--samples wants a whole number from 4 to 100000000, not '" + *samples + "'";
-    options.albedoSamples = n;
-  }
+  if (auto samples = cl.value("--samples"); samples && !parseWholeNumber(*samples, 4, 100000000, options.albedoSamples))
+    return "--samples wants a whole number from 4 to 100000000, not '" + *samples + "'";
   options.halfPrecision = !cl.has("--no-fp16");
   if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
     return error;

@@ -66,6 +66,15 @@ bool parseNumber(std::string_view text, double &out) {
   return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out);
 }
 
+bool parseWholeNumber(std::string_view text, unsigned min, unsigned max, unsigned &out) {
+  unsigned n = 0;
+  auto r = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || n < min || n > max)
+    return false;
+  out = n;
+  return true;
+}
+
 bool parseNumberList(std::string_view text, std::vector<double> &out) {
   out.clear();
   while (true) {
