@@ -210,3 +210,16 @@ foreach(check ${WGSL_BROWSER_CHECKS})
   endif()
   set_tests_properties(wgsl-browser-${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK chromium)
 endforeach()
+# The C++ target's own vector math against long double libm, in ulps: a
+# strided subset of all floats and a grid of pairs here, at the lane width
+# of the default flags (SSE on x86-64), of -march=native and of the
+# portable scalar path. The exhaustive run (--stride 1) is a tool run by
+# hand; docs/targets/cpp.md holds its result.
+foreach(variant default native scalar)
+  add_executable(brdf-cpp-math-accuracy-${variant} cpp/CppMathAccuracy.cpp)
+  target_include_directories(brdf-cpp-math-accuracy-${variant} PRIVATE ${CMAKE_SOURCE_DIR}/targets/CPP)
+  target_compile_options(brdf-cpp-math-accuracy-${variant} PRIVATE -Werror)
+  add_test(NAME cpp-math-accuracy-${variant} COMMAND brdf-cpp-math-accuracy-${variant} --stride 262147 --grid 160 --bound 0.5001)
+endforeach()
+target_compile_options(brdf-cpp-math-accuracy-native PRIVATE -march=native)
+target_compile_definitions(brdf-cpp-math-accuracy-scalar PRIVATE BRDF_SCALAR_BATCH)

@@ -1,6 +1,8 @@
 // The support code every generated C++ header carries (standard library
 // only): a small vec3 and the language's functions with the interpreter's
-// exact definitions, so eval<double> reproduces brdf-eval.
+// exact definitions, so eval<double> reproduces brdf-eval. It opens
+// namespace detail; the vector runtime (CppBatchRuntime.inc) follows and
+// closes it.
 #pragma once
 
 namespace brdf {
@@ -29,6 +31,7 @@ template <class R> constexpr Vec3<R> operator-(Vec3<R> a) { return {-a.x, -a.y, 
 
 // Scalar definitions as the reference interpreter has them (GLSL's),
 // then each lifted component-wise to Vec3.
+template <class R> R select(bool c, R a, R b) { return c ? a : b; }
 template <class R> R min(R a, R b) { return b < a ? b : a; }
 template <class R> R max(R a, R b) { return a < b ? b : a; }
 template <class R> R clamp(R x, R lo, R hi) { R t = x < lo ? lo : x; return hi < t ? hi : t; }
@@ -72,21 +75,19 @@ BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 #undef BRDF_DETAIL_LIFT3
 
 template <class R> R dot(Vec3<R> a, Vec3<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class R> R length(Vec3<R> a) { return std::sqrt(dot(a, a)); }
+template <class R> R length(Vec3<R> a) { return sqrt(dot(a, a)); }
 template <class R> Vec3<R> normalize(Vec3<R> a) { R l = length(a); return {a.x / l, a.y / l, a.z / l}; }
 template <class R> Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class R> Vec3<R> reflect(Vec3<R> v, Vec3<R> n) { R d = R(2) * dot(n, v); return {v.x - d * n.x, v.y - d * n.y, v.z - d * n.z}; }
 // Schlick's approximation, the language's meaning of fresnel(f0, c).
-template <class R> R fresnel(R f0, R c) { return f0 + (R(1) - f0) * std::pow(R(1) - c, R(5)); }
+template <class R> R fresnel(R f0, R c) { return f0 + (R(1) - f0) * pow(R(1) - c, R(5)); }
 template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
-  R m = std::pow(R(1) - c, R(5));
+  R m = pow(R(1) - c, R(5));
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
 template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
-
-} // namespace detail
 )PRELUDE";
 
 } // namespace brdf

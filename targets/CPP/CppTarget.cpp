@@ -5,6 +5,7 @@
 // docs/targets/cpp.md.
 #include "CLikeEmitter.h"
 #include "brdf/JsonText.h"
+#include "CppBatchEmission.h"
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -35,9 +36,9 @@ protected:
   }
   std::string floatLiteral(double value) const override {
     if (std::isinf(value))
-      return std::string(value < 0 ? "-" : "") + "std::numeric_limits<Real>::infinity()";
+      return std::string(value < 0 ? "-" : "") + "Real(std::numeric_limits<float>::infinity())";
     if (std::isnan(value))
-      return "std::numeric_limits<Real>::quiet_NaN()";
+      return "Real(std::numeric_limits<float>::quiet_NaN())";
     // A double literal, converted: exact for Real = double.
     return "Real(" + formatShortest(value) + ")";
   }
@@ -58,6 +59,14 @@ protected:
     if (isKeyword(s) || macros.count(s))
       s += "_";
     return s;
+  }
+
+  // One body serves eval<Real> and the vector lanes: a select is a call
+  // of detail::select(c, t, f) (both sides are values without effects).
+  bool hasConditionalOperator() const override { return false; }
+  std::string selectText(const std::string &condition, const std::string &ifTrue,
+                         const std::string &ifFalse) const override {
+    return "detail::select(" + condition + ", " + ifTrue + ", " + ifFalse + ")";
   }
 
 private:
@@ -129,11 +138,11 @@ std::string approximationHelpers(const Function &f) {
     std::string degreeText = " (degree " + std::to_string(degree) + ").\n";
     if (isExp)
       out += "// 2^x within " + formatShortest(a->maxError) + " relative" + degreeText + "template <class R> R " +
-             name + "(R x) {\n  x = x < R(-126) ? R(-126) : x > R(127) ? R(127) : x;\n" +
-             "  R n = std::floor(x), t = x - n;\n  return (" + horner + ") * pow2i(n);\n}\n";
+             name + "(R x) {\n  x = clamp(x, R(-126), R(127));\n" +
+             "  R n = floor(x), t = x - n;\n  return (" + horner + ") * pow2i(n);\n}\n";
     else
       out += "// log2 x within " + formatShortest(a->maxError) + " absolute" + degreeText + "template <class R> R " +
-             name + "(R x) {\n  x = x < R(0x1p-126) ? R(0x1p-126) : x;\n" +
+             name + "(R x) {\n  x = max(x, R(0x1p-126));\n" +
              "  R m, e = split_exponent(x, m), t = m - R(1);\n  return e + (" + horner + ");\n}\n";
     out += "template <class R> Vec3<R> " + name + "(Vec3<R> v) { return {" + name + "(v.x), " + name + "(v.y), " +
            name + "(v.z)}; }\n";
@@ -176,11 +185,7 @@ public:
     if (options.emit == EmitKind::Reflection)
       return jsonText(reflect(f, "cpp", "brdf::" + ns + "::eval", members));
 
-    std::string body = emitter.emitBody(f, "    ");
-    std::vector<Builtin> used = f.usedBuiltins();
-    auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
-    bool usesWi = uses(Builtin::I) || uses(Builtin::H) || uses(Builtin::R);
-    bool usesWo = uses(Builtin::O) || uses(Builtin::H);
+    std::string body = emitter.emitBody(f, "  ");
 
     std::string out = generatedHeader(f, options.emit == EmitKind::Function ? "Params and eval, to embed"
                                                                              : "a self-contained C++ header");
@@ -189,7 +194,8 @@ public:
     out += f.cosineIncluded ? "// the shading value (the formula holds the cosine: @cosine).\n"
                             : "// f_r (the renderer multiplies by max(0, N.I)).\n";
     if (options.emit == EmitKind::Shader)
-      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n\n";
+      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n";
+    out += std::string(cppBatchIncludes()) + "\n";
     out += "namespace brdf::" + ns + " {\n\n";
     out += "struct Params {\n";
     for (size_t i = 0; i < f.params.size(); ++i) {
@@ -204,36 +210,9 @@ public:
       else
         out += "  float " + members[i] + " = " + floatInitializer(p.defaultValue[0]) + ";" + comment + "\n";
     }
-    out += "};\n\n" + std::string(kCppPrelude) + "\n" + approximationHelpers(f);
-    out += "template <class Real>\nvoid eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n";
-    out += "  using V3 = detail::Vec3<Real>;\n";
-    if (!usesWi)
-      out += "  (void)wi;\n";
-    if (!usesWo)
-      out += "  (void)wo;\n";
-    if (f.params.empty())
-      out += "  (void)p;\n";
-    if (uses(Builtin::I) || uses(Builtin::H))
-      out += "  const V3 I(wi[0], wi[1], wi[2]);\n";
-    if (uses(Builtin::O) || uses(Builtin::H))
-      out += "  const V3 O(wo[0], wo[1], wo[2]);\n";
-    if (uses(Builtin::N))
-      out += "  const V3 N(Real(0), Real(0), Real(1));\n";
-    if (uses(Builtin::H))
-      out += "  const V3 H = detail::normalize(I + O);\n";
-    if (uses(Builtin::R))
-      out += "  const V3 R(-wi[0], -wi[1], Real(2) * wi[2] - wi[2]); // 2 (N.I) N - I\n";
-    if (uses(Builtin::T))
-      out += "  const V3 T(Real(1), Real(0), Real(0));\n";
-    if (uses(Builtin::B))
-      out += "  const V3 B(Real(0), Real(1), Real(0));\n";
-    out += "  const V3 value = [&]() -> V3 {\n" + body + "  }();\n";
-    out += "  rgb[0] = value.x;\n  rgb[1] = value.y;\n  rgb[2] = value.z;\n}\n\n";
-    // A plain counted loop over the inlined eval<float>: the form that
-    // compilers vectorise (docs/targets/cpp.md says what was measured).
-    out += "inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Params &p, float *rgb) {\n"
-           "  for (std::size_t k = 0; k < n; ++k)\n"
-           "    eval<float>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);\n}\n\n";
+    out += "};\n\n" + std::string(kCppPrelude) + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n" +
+           approximationHelpers(f);
+    out += cppEntryPoints(f, body);
     out += "// Sets a parameter by its source name; a colour reads three floats.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";

@@ -139,8 +139,9 @@ protected:
     return text;
   }
 
-  // `c ? t : f`, or select(f, t, c) where the language has no `?:`.
-  std::string selectText(const std::string &condition, const std::string &ifTrue, const std::string &ifFalse) const;
+  // `c ? t : f`, or select(f, t, c) where the language has no `?:` (a target
+  // without `?:` may print its own call instead).
+  virtual std::string selectText(const std::string &condition, const std::string &ifTrue, const std::string &ifFalse) const;
 
 private:
   std::string fresnelHelper(Type t) const;

@@ -179,23 +179,77 @@ TEST_CASE("cpp: at the default parameters eval<float> is within 1e-5 of the doub
   }
 }
 
-TEST_CASE("cpp: eval_batch evaluates many directions at once", "[cpp]") {
+// eval_batch runs the same body as eval<float> on vector lanes; sqrt,
+// division and the arithmetic are IEEE in both, so a program without
+// transcendental functions agrees bit for bit. pow, exp, sin and the rest
+// are the header's own in eval_batch (within 0.5 ulp) and libm's in
+// eval<float> (glibc: within 1 ulp): there the two are held to the bound
+// that eval<float> meets against the float interpreter, 1e-5 relative.
+// 61 pairs: a short last block exercises the padded tail.
+TEST_CASE("cpp: eval_batch and eval_batch_soa agree with eval<float>", "[cpp]") {
   for (const test::CppModel &model : test::cppModels()) {
-    std::mt19937_64 rng(99);
-    std::vector<float> wi, wo;
-    for (int i = 0; i < 64; ++i) {
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = reference(model.source, buffer, model.level);
+    bool transcendental = false;
+    for (const auto &inst : f->body)
+      switch (inst->op) {
+      case Opcode::Pow: case Opcode::Exp: case Opcode::Exp2: case Opcode::Log: case Opcode::Log2: case Opcode::Sin:
+      case Opcode::Cos: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Atan:
+      case Opcode::Atan2: case Opcode::Fresnel:
+        transcendental = true;
+        break;
+      default:
+        break;
+      }
+    std::mt19937_64 rng(99 + model.level);
+    const std::size_t n = 61;
+    std::vector<Vec3d> ignored;
+    test::ParamValues values = randomParams(*f, rng, ignored);
+    std::vector<float> wi, wo, soa[2][3], soaOut[3];
+    for (std::size_t i = 0; i < n; ++i) {
       auto a = randomDirection(rng), b = randomDirection(rng);
       wi.insert(wi.end(), a.begin(), a.end());
       wo.insert(wo.end(), b.begin(), b.end());
+      for (int c = 0; c < 3; ++c) {
+        soa[0][c].push_back(a[size_t(c)]);
+        soa[1][c].push_back(b[size_t(c)]);
+      }
     }
-    std::vector<float> batch(wi.size()), single(3);
-    model.evalBatch({}, 64, wi.data(), wo.data(), batch.data());
-    for (int i = 0; i < 64; ++i) {
-      model.evalFloat({}, &wi[size_t(3 * i)], &wo[size_t(3 * i)], single.data());
-      for (int k = 0; k < 3; ++k)
-        CHECK((batch[size_t(3 * i + k)] == single[size_t(k)] ||
-               (std::isnan(batch[size_t(3 * i + k)]) && std::isnan(single[size_t(k)]))));
+    std::vector<float> batch(wi.size());
+    model.evalBatch(values, n, wi.data(), wo.data(), batch.data());
+    for (auto &channel : soaOut)
+      channel.assign(n, 0.0f);
+    const float *soaIn[2][3] = {{soa[0][0].data(), soa[0][1].data(), soa[0][2].data()},
+                                {soa[1][0].data(), soa[1][1].data(), soa[1][2].data()}};
+    float *soaResult[3] = {soaOut[0].data(), soaOut[1].data(), soaOut[2].data()};
+    model.evalBatchSoa(values, n, soaIn[0], soaIn[1], soaResult);
+    unsigned differentBits = 0, beyondBound = 0, soaDifferent = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      float single[3];
+      model.evalFloat(values, &wi[3 * i], &wo[3 * i], single);
+      for (int k = 0; k < 3; ++k) {
+        float b = batch[3 * i + size_t(k)], e = single[k];
+        bool same = b == e || (std::isnan(b) && std::isnan(e));
+        differentBits += !same;
+        soaDifferent += !(soaOut[size_t(k)][i] == b || (std::isnan(b) && std::isnan(soaOut[size_t(k)][i])));
+        if (!same && std::isfinite(e) && std::fabs(e) > 1e-4) {
+          double r = std::fabs(double(b) - e) / std::fabs(e);
+          worst = std::max(worst, r);
+          beyondBound += !(r <= 1e-5);
+        } else if (!same && !(std::fabs(e) <= 1e-4)) {
+          ++beyondBound; // a non-finite value on one side only
+        }
+      }
     }
+    INFO(model.source << " -O" << model.level << ": " << differentBits << " of " << 3 * n
+                      << " values differ from eval<float>, worst " << worst);
+    CHECK(soaDifferent == 0);
+    CHECK(beyondBound == 0);
+    if (!transcendental)
+      CHECK(differentBits == 0);
+    WARN(model.source << " -O" << model.level << ": eval_batch vs eval<float>: " << differentBits << "/" << 3 * n
+                      << " differ, worst relative " << worst << (transcendental ? "" : " (bit-for-bit asserted)"));
   }
 }
 

@@ -19,6 +19,9 @@ struct CppModel {
   std::function<void(const ParamValues &, const double *, const double *, double *)> evalDouble;
   std::function<void(const ParamValues &, const float *, const float *, float *)> evalFloat;
   std::function<void(const ParamValues &, std::size_t, const float *, const float *, float *)> evalBatch;
+  // eval_batch_soa: one array per component.
+  std::function<void(const ParamValues &, std::size_t, const float *const[3], const float *const[3], float *const[3])>
+      evalBatchSoa;
 };
 
 inline std::vector<CppModel> &cppModels() {

@@ -39,6 +39,9 @@ Params makeParams(const ParamValues &values) {
      [](const ParamValues &v, const float *wi, const float *wo, float *rgb) { eval<float>(wi, wo, makeParams(v), rgb); },
      [](const ParamValues &v, std::size_t n, const float *wi, const float *wo, float *rgb) {
        eval_batch(n, wi, wo, makeParams(v), rgb);
+     },
+     [](const ParamValues &v, std::size_t n, const float *const wi[3], const float *const wo[3], float *const rgb[3]) {
+       eval_batch_soa(n, wi, wo, makeParams(v), rgb);
      }});
 } // namespace
 ''' % {'header': os.path.abspath(header), 'renamed': os.path.abspath(renamed), 'ns': ns, 'source': source, 'level': level})

@@ -8,6 +8,26 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+// eval_batch's lane count, from the compiler's target macros: 16 floats
+// with AVX-512, 8 with AVX, 4 otherwise (SSE, NEON); 1, a plain float,
+// without GCC/Clang vector extensions or with BRDF_SCALAR_BATCH defined.
+#ifndef BRDF_DETAIL_LANES
+#if defined(BRDF_SCALAR_BATCH) || !(defined(__GNUC__) || defined(__clang__))
+#define BRDF_DETAIL_LANES 1
+#elif defined(__AVX512F__)
+#define BRDF_DETAIL_LANES 16
+#elif defined(__AVX__)
+#define BRDF_DETAIL_LANES 8
+#else
+#define BRDF_DETAIL_LANES 4
+#endif
+#endif
+#include <utility>
+#if BRDF_DETAIL_LANES > 1 && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#elif BRDF_DETAIL_LANES > 1 && defined(__aarch64__)
+#include <arm_neon.h>
+#endif
 
 namespace brdf::principled_lite {
 
@@ -43,6 +63,7 @@ template <class R> constexpr Vec3<R> operator-(Vec3<R> a) { return {-a.x, -a.y, 
 
 // Scalar definitions as the reference interpreter has them (GLSL's),
 // then each lifted component-wise to Vec3.
+template <class R> R select(bool c, R a, R b) { return c ? a : b; }
 template <class R> R min(R a, R b) { return b < a ? b : a; }
 template <class R> R max(R a, R b) { return a < b ? b : a; }
 template <class R> R clamp(R x, R lo, R hi) { R t = x < lo ? lo : x; return hi < t ? hi : t; }
@@ -86,77 +107,907 @@ BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 #undef BRDF_DETAIL_LIFT3
 
 template <class R> R dot(Vec3<R> a, Vec3<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class R> R length(Vec3<R> a) { return std::sqrt(dot(a, a)); }
+template <class R> R length(Vec3<R> a) { return sqrt(dot(a, a)); }
 template <class R> Vec3<R> normalize(Vec3<R> a) { R l = length(a); return {a.x / l, a.y / l, a.z / l}; }
 template <class R> Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class R> Vec3<R> reflect(Vec3<R> v, Vec3<R> n) { R d = R(2) * dot(n, v); return {v.x - d * n.x, v.y - d * n.y, v.z - d * n.z}; }
 // Schlick's approximation, the language's meaning of fresnel(f0, c).
-template <class R> R fresnel(R f0, R c) { return f0 + (R(1) - f0) * std::pow(R(1) - c, R(5)); }
+template <class R> R fresnel(R f0, R c) { return f0 + (R(1) - f0) * pow(R(1) - c, R(5)); }
 template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
-  R m = std::pow(R(1) - c, R(5));
+  R m = pow(R(1) - c, R(5));
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
 template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
+
+// The vector half of the support code: a float type of BRDF_DETAIL_LANES
+// lanes (vfloat) with its mask (vmask), the language's functions on it,
+// and the drivers of eval_batch and eval_batch_soa. GCC and Clang vector
+// extensions carry the arithmetic; the square root is the hardware's, and
+// pow, exp, exp2, log, log2, sin, cos, tan, asin, acos, atan and atan2 are
+// this file's own: branch-free, computed in double and rounded once, so
+// each is within 0.5 ulp plus the double interior's 2^-35 (measured bounds:
+// docs/targets/cpp.md). The double interiors run on half of the float
+// lanes at a time, so that a double vector is one register of the ISA:
+// GCC lowers the comparisons and selects of a vector wider than that to
+// scalar code, lane by lane (16 doubles under AVX-512 made eval_batch
+// eight times slower than the scalar loop). Where the compiler has no vector extensions, or
+// BRDF_SCALAR_BATCH is defined, a lane is a plain float and the same code
+// runs one evaluation at a time. Valid without -ffast-math only: the
+// rounding and the argument reductions count on IEEE evaluation order.
+#if BRDF_DETAIL_LANES > 1
+typedef float vf_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
+typedef std::int32_t vi_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
+typedef float hf_t __attribute__((vector_size(2 * BRDF_DETAIL_LANES)));
+typedef double vd_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
+typedef std::int64_t vl_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
+#define BRDF_DETAIL_CONVERT(x, T) __builtin_convertvector(x, T)
+#else
+typedef float vf_t;
+typedef std::int32_t vi_t;
+typedef double vd_t;
+typedef std::int64_t vl_t;
+#define BRDF_DETAIL_CONVERT(x, T) T(x)
+#endif
+#if defined(__GNUC__)
+#define BRDF_DETAIL_INLINE inline __attribute__((always_inline))
+#else
+#define BRDF_DETAIL_INLINE inline
+#endif
+inline constexpr std::size_t kLanes = BRDF_DETAIL_LANES;
+inline constexpr std::size_t kDoubleLanes = BRDF_DETAIL_LANES > 1 ? BRDF_DETAIL_LANES / 2 : 1;
+
+// A comparison's lanes as all-ones or zero: vector comparisons give that
+// already, a scalar one gives a bool.
+#if BRDF_DETAIL_LANES > 1
+#define BRDF_DETAIL_MASK(T, e) (e)
+#else
+#define BRDF_DETAIL_MASK(T, e) T(-T(e))
+#endif
+
+// Every lane type is a struct: a vector wider than the ISA's registers
+// then crosses no function boundary by value (GCC and Clang warn, -Wpsabi).
+// The integer lanes double as the masks of comparisons (all ones or zero).
+#define BRDF_DETAIL_INTEGER_LANES(NAME, STORAGE, SCALAR)                                                    \
+  struct NAME {                                                                                           \
+    STORAGE v;                                                                                            \
+    NAME() = default;                                                                                     \
+    BRDF_DETAIL_INLINE NAME(STORAGE s, int) : v(s) {}                                                     \
+    BRDF_DETAIL_INLINE NAME(SCALAR s) : v(s - STORAGE{}) {}                                               \
+  };                                                                                                      \
+  BRDF_DETAIL_INLINE NAME operator+(NAME a, NAME b) { return {STORAGE(a.v + b.v), 0}; }                  \
+  BRDF_DETAIL_INLINE NAME operator-(NAME a, NAME b) { return {STORAGE(a.v - b.v), 0}; }                  \
+  BRDF_DETAIL_INLINE NAME operator&(NAME a, NAME b) { return {STORAGE(a.v & b.v), 0}; }                  \
+  BRDF_DETAIL_INLINE NAME operator|(NAME a, NAME b) { return {STORAGE(a.v | b.v), 0}; }                  \
+  BRDF_DETAIL_INLINE NAME operator<<(NAME a, int s) { return {STORAGE(a.v << s), 0}; }                   \
+  BRDF_DETAIL_INLINE NAME operator>>(NAME a, int s) { return {STORAGE(a.v >> s), 0}; }                   \
+  BRDF_DETAIL_INLINE NAME operator<(NAME a, NAME b) { return {BRDF_DETAIL_MASK(STORAGE, a.v < b.v), 0}; } \
+  BRDF_DETAIL_INLINE NAME operator>(NAME a, NAME b) { return {BRDF_DETAIL_MASK(STORAGE, a.v > b.v), 0}; } \
+  BRDF_DETAIL_INLINE NAME operator!=(NAME a, NAME b) { return {BRDF_DETAIL_MASK(STORAGE, a.v != b.v), 0}; } \
+  BRDF_DETAIL_INLINE NAME operator&&(NAME a, NAME b) { return a & b; }                                   \
+  BRDF_DETAIL_INLINE NAME operator||(NAME a, NAME b) { return a | b; }                                   \
+  BRDF_DETAIL_INLINE NAME operator!(NAME a) { return {STORAGE(a.v ^ (STORAGE{} - 1)), 0}; }              \
+  BRDF_DETAIL_INLINE NAME select(NAME m, NAME a, NAME b) { return {m.v ? a.v : b.v, 0}; }
+BRDF_DETAIL_INTEGER_LANES(vmask, vi_t, std::int32_t)
+BRDF_DETAIL_INTEGER_LANES(vlong, vl_t, std::int64_t)
+#undef BRDF_DETAIL_INTEGER_LANES
+using vdmask = vlong;
+#define BRDF_DETAIL_FLOAT_LANES(NAME, MASK, STORAGE, SCALAR)                                                \
+  struct NAME {                                                                                           \
+    STORAGE v;                                                                                            \
+    NAME() = default;                                                                                     \
+    BRDF_DETAIL_INLINE NAME(STORAGE s, int) : v(s) {}                                                     \
+    BRDF_DETAIL_INLINE NAME(SCALAR s) : v(s - STORAGE{}) {}                                               \
+    BRDF_DETAIL_INLINE explicit NAME(MASK m) : v(m.v ? SCALAR(1) - STORAGE{} : STORAGE{}) {}              \
+  };                                                                                                      \
+  BRDF_DETAIL_INLINE NAME operator+(NAME a, NAME b) { return {a.v + b.v, 0}; }                           \
+  BRDF_DETAIL_INLINE NAME operator-(NAME a, NAME b) { return {a.v - b.v, 0}; }                           \
+  BRDF_DETAIL_INLINE NAME operator*(NAME a, NAME b) { return {a.v * b.v, 0}; }                           \
+  BRDF_DETAIL_INLINE NAME operator/(NAME a, NAME b) { return {a.v / b.v, 0}; }                           \
+  BRDF_DETAIL_INLINE NAME operator-(NAME a) { return {-a.v, 0}; }                                        \
+  BRDF_DETAIL_INLINE MASK operator<(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v < b.v), 0}; }   \
+  BRDF_DETAIL_INLINE MASK operator<=(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v <= b.v), 0}; } \
+  BRDF_DETAIL_INLINE MASK operator>(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v > b.v), 0}; }   \
+  BRDF_DETAIL_INLINE MASK operator>=(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v >= b.v), 0}; } \
+  BRDF_DETAIL_INLINE MASK operator==(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v == b.v), 0}; } \
+  BRDF_DETAIL_INLINE MASK operator!=(NAME a, NAME b) { return {BRDF_DETAIL_MASK(decltype(MASK::v), a.v != b.v), 0}; } \
+  BRDF_DETAIL_INLINE NAME select(MASK m, NAME a, NAME b) { return {m.v ? a.v : b.v, 0}; }
+BRDF_DETAIL_FLOAT_LANES(vfloat, vmask, vf_t, float)
+BRDF_DETAIL_FLOAT_LANES(vdouble, vdmask, vd_t, double)
+#undef BRDF_DETAIL_FLOAT_LANES
+
+// f(x) in double, rounded to float once: f runs on each half of the
+// lanes (the whole of the one lane of the scalar path), the two calls
+// written out so that the compiler interleaves the two dependency chains.
+#if BRDF_DETAIL_LANES > 1
+BRDF_DETAIL_INLINE vdouble low_half(vfloat x) {
+  hf_t h;
+  std::memcpy(&h, &x.v, sizeof h);
+  return {__builtin_convertvector(h, vd_t), 0};
+}
+BRDF_DETAIL_INLINE vdouble high_half(vfloat x) {
+  hf_t h;
+  std::memcpy(&h, reinterpret_cast<const char *>(&x.v) + sizeof h, sizeof h);
+  return {__builtin_convertvector(h, vd_t), 0};
+}
+BRDF_DETAIL_INLINE vfloat join(vdouble low, vdouble high) {
+  hf_t h[2] = {__builtin_convertvector(low.v, hf_t), __builtin_convertvector(high.v, hf_t)};
+  vfloat r;
+  std::memcpy(&r.v, h, sizeof r.v);
+  return r;
+}
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) { return join(f(low_half(x)), f(high_half(x))); }
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
+  return join(f(low_half(x), low_half(y)), f(high_half(x), high_half(y)));
+}
+#else
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) { return {float(f(vdouble(double(x.v))).v), 0}; }
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
+  return {float(f(vdouble(double(x.v)), vdouble(double(y.v))).v), 0};
+}
+#endif
+#define BRDF_DETAIL_BIT_CAST(NAME, FROM, TO)                                                                \
+  BRDF_DETAIL_INLINE TO NAME(FROM x) {                                                                    \
+    TO r;                                                                                                 \
+    std::memcpy(&r.v, &x.v, sizeof r.v);                                                                  \
+    return r;                                                                                             \
+  }
+BRDF_DETAIL_BIT_CAST(bits, vdouble, vlong)
+BRDF_DETAIL_BIT_CAST(from_bits, vlong, vdouble)
+BRDF_DETAIL_BIT_CAST(bits, vfloat, vmask)
+BRDF_DETAIL_BIT_CAST(from_bits, vmask, vfloat)
+#undef BRDF_DETAIL_BIT_CAST
+BRDF_DETAIL_INLINE vdmask sign_bit_set(vdouble x) { return bits(x) < std::int64_t(0); }
+BRDF_DETAIL_INLINE vdouble abs(vdouble x) { return from_bits(bits(x) & std::int64_t(0x7fffffffffffffffLL)); }
+BRDF_DETAIL_INLINE vdouble copysign(vdouble magnitude, vdouble sign) {
+  return from_bits(bits(abs(magnitude)) | (bits(sign) & std::int64_t(-0x7fffffffffffffffLL - 1)));
+}
+BRDF_DETAIL_INLINE vdmask is_nan(vdouble x) { return x != x; }
+// Round to nearest for |x| < 2^51 by the 1.5 * 2^52 shift; `integer`
+// receives the same value as an integer.
+BRDF_DETAIL_INLINE vdouble round_to_integer(vdouble x, vlong &integer) {
+  vdouble shifted = x + 0x1.8p52;
+  integer = bits(shifted) - bits(vdouble(0x1.8p52));
+  return shifted - 0x1.8p52;
+}
+// a b + c, fused where the ISA has it: Clang contracts a * b + c only
+// within one expression, not across these inline operators.
+BRDF_DETAIL_INLINE vdouble mul_add(vdouble a, vdouble b, vdouble c) {
+#if BRDF_DETAIL_LANES == 16
+  return {(vd_t)_mm512_fmadd_pd((__m512d)a.v, (__m512d)b.v, (__m512d)c.v), 0};
+#elif BRDF_DETAIL_LANES == 8 && defined(__FMA__)
+  return {(vd_t)_mm256_fmadd_pd((__m256d)a.v, (__m256d)b.v, (__m256d)c.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__FMA__)
+  return {(vd_t)_mm_fmadd_pd((__m128d)a.v, (__m128d)b.v, (__m128d)c.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__aarch64__)
+  return {(vd_t)vfmaq_f64((float64x2_t)c.v, (float64x2_t)a.v, (float64x2_t)b.v), 0};
+#else
+  return a * b + c;
+#endif
+}
+// c[0] + c[1] x + ... + c[n-1] x^(n-1) by Estrin's scheme: pairs c[k] +
+// c[k+1] x, then pairs of those with x^2, x^4, ...; a dependency chain of
+// log2 n steps rather than Horner's n (the interiors are latency-bound).
+BRDF_DETAIL_INLINE vdouble polynomial(vdouble x, const double *c, int n) {
+  vdouble t[16];
+  int m = 0;
+  for (int k = 0; k < n; k += 2)
+    t[m++] = k + 1 < n ? mul_add(vdouble(c[k + 1]), x, vdouble(c[k])) : vdouble(c[k]);
+  for (vdouble power = x * x; m > 1; power = power * power) {
+    int j = 0;
+    for (int k = 0; k < m; k += 2)
+      t[j++] = k + 1 < m ? mul_add(t[k + 1], power, t[k]) : t[k];
+    m = j;
+  }
+  return t[0];
+}
+
+// The hardware square root, through the intrinsic of the lane width.
+BRDF_DETAIL_INLINE vfloat sqrt(vfloat x) {
+#if BRDF_DETAIL_LANES == 16
+  __m512 r = (__m512)x.v;
+  return {(vf_t)_mm512_mask_sqrt_ps(r, 0xffff, r), 0}; // the unmasked form trips GCC 12's -Wuninitialized
+#elif BRDF_DETAIL_LANES == 8
+  return {(vf_t)_mm256_sqrt_ps((__m256)x.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__SSE__)
+  return {(vf_t)_mm_sqrt_ps((__m128)x.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__aarch64__)
+  return {(vf_t)vsqrtq_f32((float32x4_t)x.v), 0};
+#elif BRDF_DETAIL_LANES == 1
+  return {std::sqrt(x.v), 0};
+#else
+  for (std::size_t i = 0; i < kLanes; ++i)
+    x.v[i] = __builtin_sqrtf(x.v[i]);
+  return x;
+#endif
+}
+BRDF_DETAIL_INLINE vdouble sqrt(vdouble x) {
+#if BRDF_DETAIL_LANES == 16
+  __m512d r = (__m512d)x.v;
+  return {(vd_t)_mm512_mask_sqrt_pd(r, 0xff, r), 0};
+#elif BRDF_DETAIL_LANES == 8
+  return {(vd_t)_mm256_sqrt_pd((__m256d)x.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__SSE2__)
+  return {(vd_t)_mm_sqrt_pd((__m128d)x.v), 0};
+#elif BRDF_DETAIL_LANES == 4 && defined(__aarch64__)
+  return {(vd_t)vsqrtq_f64((float64x2_t)x.v), 0};
+#elif BRDF_DETAIL_LANES == 1
+  return {std::sqrt(x.v), 0};
+#else
+  for (std::size_t i = 0; i < kDoubleLanes; ++i)
+    x.v[i] = __builtin_sqrt(x.v[i]);
+  return x;
+#endif
+}
+
+// ---- The language's other functions on lanes, with the scalar
+// definitions of the prelude above (min by comparison, and so on).
+BRDF_DETAIL_INLINE vfloat abs(vfloat x) { return from_bits(bits(x) & 0x7fffffff); }
+// For |x| < 2^23 through the integers (the sign of zero kept); above it x
+// is whole already.
+BRDF_DETAIL_INLINE vfloat floor(vfloat x) {
+  vmask small = abs(x) < vfloat(0x1p23f);
+  vfloat t = {BRDF_DETAIL_CONVERT(BRDF_DETAIL_CONVERT(select(small, x, vfloat(0.0f)).v, vi_t), vf_t), 0};
+  t = select(t > x, t - 1.0f, t);
+  t = from_bits(bits(t) | (bits(x) & std::int32_t(-0x7fffffff - 1)));
+  return select(small, t, x);
+}
+BRDF_DETAIL_INLINE vfloat ceil(vfloat x) { return -floor(-x); }
+BRDF_DETAIL_INLINE vfloat fract(vfloat x) { return x - floor(x); }
+BRDF_DETAIL_INLINE vfloat inversesqrt(vfloat x) { return vfloat(1.0f) / sqrt(x); }
+BRDF_DETAIL_INLINE vfloat min(vfloat a, vfloat b) { return select(b < a, b, a); }
+BRDF_DETAIL_INLINE vfloat max(vfloat a, vfloat b) { return select(a < b, b, a); }
+BRDF_DETAIL_INLINE vfloat clamp(vfloat x, vfloat lo, vfloat hi) {
+  vfloat t = select(x < lo, lo, x);
+  return select(hi < t, hi, t);
+}
+BRDF_DETAIL_INLINE vfloat saturate(vfloat x) { return select(x < 0.0f, vfloat(0.0f), select(x > 1.0f, vfloat(1.0f), x)); }
+BRDF_DETAIL_INLINE vfloat mix(vfloat a, vfloat b, vfloat t) { return a * (1.0f - t) + b * t; }
+BRDF_DETAIL_INLINE vfloat step(vfloat edge, vfloat x) { return select(x < edge, vfloat(0.0f), vfloat(1.0f)); }
+BRDF_DETAIL_INLINE vfloat smoothstep(vfloat e0, vfloat e1, vfloat x) {
+  vfloat t = saturate((x - e0) / (e1 - e0));
+  return t * t * (3.0f - 2.0f * t);
+}
+BRDF_DETAIL_INLINE vfloat sign(vfloat x) {
+  return select(x > 0.0f, vfloat(1.0f), select(x < 0.0f, vfloat(-1.0f), vfloat(0.0f)));
+}
+template <class R> BRDF_DETAIL_INLINE Vec3<R> select(vmask m, Vec3<R> a, Vec3<R> b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+// The approximation helpers' bit operations (approx_exp2_N, approx_log2_N).
+BRDF_DETAIL_INLINE vfloat pow2i(vfloat n) { return from_bits((vmask{BRDF_DETAIL_CONVERT(n.v, vi_t), 0} + 127) << 23); }
+BRDF_DETAIL_INLINE vfloat split_exponent(vfloat x, vfloat &m) {
+  vmask b = bits(x);
+  m = from_bits((b & 0x7fffff) | 0x3f800000);
+  return {BRDF_DETAIL_CONVERT(((b >> 23) - 127).v, vf_t), 0};
+}
+
+// ---- pow, exp, exp2, log, log2: double interiors, one rounding at the end.
+inline constexpr double kLn2Hi = 0x1.62e42fefa39efp-1, kLn2Lo = 0x1.abc9e3b39803fp-56, kLog2e = 0x1.71547652b82fep+0;
+inline constexpr double kInfinity = __builtin_huge_val(), kNaN = __builtin_nan("");
+// 2^x for any double x (NaN passes): x = n + r, |r| <= 1/2, 2^r by its
+// Taylor series to degree 11 (truncation 2e-16), 2^n through the bits.
+BRDF_DETAIL_INLINE vdouble exp2_interior(vdouble x) {
+  static constexpr double c[] = {0x1.0000000000000p+0, 0x1.62e42fefa39efp-1, 0x1.ebfbdff82c58fp-3, 0x1.c6b08d704a0c0p-5,
+                                 0x1.3b2ab6fba4e77p-7, 0x1.5d87fe78a6731p-10, 0x1.430912f86c787p-13, 0x1.ffcbfc588b0c7p-17,
+                                 0x1.62c0223a5c824p-20, 0x1.b5253d395e7c4p-24, 0x1.e4cf5158b8ecap-28, 0x1.e8cac7351bb25p-32};
+  x = select(x < -200.0, vdouble(-200.0), select(x > 200.0, vdouble(200.0), x)); // beyond float's range either way
+  vlong n;
+  vdouble r = x - round_to_integer(x, n);
+  return polynomial(r, c, 12) * from_bits((n + 1023) << 52);
+}
+// ln x for a positive finite x (every float is a normal double): x = m 2^e,
+// m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| <= 0.172,
+// by its series to s^17 (truncation 1e-15).
+BRDF_DETAIL_INLINE vdouble log_interior(vdouble x) {
+  static constexpr double c[] = {0x1.0000000000000p+1, 0x1.5555555555555p-1, 0x1.999999999999ap-2,
+                                 0x1.2492492492492p-2, 0x1.c71c71c71c71cp-3, 0x1.745d1745d1746p-3,
+                                 0x1.3b13b13b13b14p-3, 0x1.1111111111111p-3, 0x1.e1e1e1e1e1e1ep-4};
+  vlong b = bits(x);
+  vlong e = (b >> 52) - 1023;
+  vdouble m = from_bits((b & std::int64_t(0xfffffffffffffLL)) | std::int64_t(0x3ff0000000000000LL));
+  vdmask high = m > 0x1.6a09e667f3bcdp+0;
+  m = select(high, m * 0.5, m);
+  e = e + (high & 1);
+  vdouble ed = from_bits(e + bits(vdouble(0x1.8p52))) - 0x1.8p52; // exact: |e| < 2^51
+  vdouble s = (m - 1.0) / (m + 1.0);
+  return ed * kLn2Hi + (s * polynomial(s * s, c, 9) + ed * kLn2Lo);
+}
+// ln x with C's special values: ln 0 = -inf, ln of a negative = NaN, ln inf = inf.
+BRDF_DETAIL_INLINE vdouble log_special(vdouble x, vdouble lnx) {
+  lnx = select(x == 0.0, vdouble(-kInfinity), lnx);
+  lnx = select(x < 0.0, vdouble(kNaN), lnx);
+  return select(x == kInfinity || is_nan(x), x, lnx);
+}
+BRDF_DETAIL_INLINE vdouble log_any(vdouble x) {
+  return log_special(x, log_interior(select(x > 0.0 && x < kInfinity, x, vdouble(1.0))));
+}
+BRDF_DETAIL_INLINE vfloat exp2(vfloat x) { return by_halves([](vdouble d) { return exp2_interior(d); }, x); }
+BRDF_DETAIL_INLINE vfloat exp(vfloat x) { return by_halves([](vdouble d) { return exp2_interior(d * kLog2e); }, x); }
+BRDF_DETAIL_INLINE vfloat log(vfloat x) { return by_halves([](vdouble d) { return log_any(d); }, x); }
+BRDF_DETAIL_INLINE vfloat log2(vfloat x) { return by_halves([](vdouble d) { return log_any(d) * kLog2e; }, x); }
+// std::pow's values (C99 Annex F): 2^(y log2|x|), the sign of x for an odd
+// integer y, NaN for a negative finite x and a non-integer y, pow(x, 0) =
+// pow(1, y) = pow(-1, +-inf) = 1.
+BRDF_DETAIL_INLINE vdouble pow_interior(vdouble x, vdouble y) {
+  vdouble ax = abs(x), ay = abs(y);
+  vdouble magnitude = exp2_interior(y * (log_any(ax) * kLog2e));
+  vlong yInteger;
+  vdouble yRounded = round_to_integer(select(ay < 0x1p24, y, vdouble(0.0)), yInteger);
+  vdmask integral = ay >= 0x1p24 || yRounded == y; // floats from 2^24 on are even integers
+  vdmask odd = ay < 0x1p24 && integral && ((yInteger & 1) != 0);
+  magnitude = select(sign_bit_set(x) && odd, -magnitude, magnitude);
+  magnitude = select(x < 0.0 && x > -kInfinity && !integral, vdouble(kNaN), magnitude);
+  return select((ax == 1.0 && (x == 1.0 || ay == kInfinity)) || y == 0.0, vdouble(1.0), magnitude);
+}
+BRDF_DETAIL_INLINE vfloat pow(vfloat x, vfloat y) {
+  return by_halves([](vdouble a, vdouble b) { return pow_interior(a, b); }, x, y);
+}
+
+// ---- sin, cos, tan: Payne-Hanek reduction by a table, double interiors.
+// Row E - 1 holds (2^(E-150) 2/pi) mod 4 as hi + mid + lo, hi and mid of 29
+// bits so that their products with a 24-bit mantissa are exact
+// (utils/make-trig-reduction-table.py prints it).
+inline constexpr double kTwoOverPiByExponent[254][3] = {
+{0x1.45f306d000000p-150, 0x1.9391054000000p-179, 0x1.4fe13abe8fa9ap-208},
+{0x1.45f306d000000p-149, 0x1.9391054000000p-178, 0x1.4fe13abe8fa9ap-207},
+{0x1.45f306d000000p-148, 0x1.9391054000000p-177, 0x1.4fe13abe8fa9ap-206},
+{0x1.45f306d000000p-147, 0x1.9391054000000p-176, 0x1.4fe13abe8fa9ap-205},
+{0x1.45f306d000000p-146, 0x1.9391054000000p-175, 0x1.4fe13abe8fa9ap-204},
+{0x1.45f306d000000p-145, 0x1.9391054000000p-174, 0x1.4fe13abe8fa9ap-203},
+{0x1.45f306d000000p-144, 0x1.9391054000000p-173, 0x1.4fe13abe8fa9ap-202},
+{0x1.45f306d000000p-143, 0x1.9391054000000p-172, 0x1.4fe13abe8fa9ap-201},
+{0x1.45f306d000000p-142, 0x1.9391054000000p-171, 0x1.4fe13abe8fa9ap-200},
+{0x1.45f306d000000p-141, 0x1.9391054000000p-170, 0x1.4fe13abe8fa9ap-199},
+{0x1.45f306d000000p-140, 0x1.9391054000000p-169, 0x1.4fe13abe8fa9ap-198},
+{0x1.45f306d000000p-139, 0x1.9391054000000p-168, 0x1.4fe13abe8fa9ap-197},
+{0x1.45f306d000000p-138, 0x1.9391054000000p-167, 0x1.4fe13abe8fa9ap-196},
+{0x1.45f306d000000p-137, 0x1.9391054000000p-166, 0x1.4fe13abe8fa9ap-195},
+{0x1.45f306d000000p-136, 0x1.9391054000000p-165, 0x1.4fe13abe8fa9ap-194},
+{0x1.45f306d000000p-135, 0x1.9391054000000p-164, 0x1.4fe13abe8fa9ap-193},
+{0x1.45f306d000000p-134, 0x1.9391054000000p-163, 0x1.4fe13abe8fa9ap-192},
+{0x1.45f306d000000p-133, 0x1.9391054000000p-162, 0x1.4fe13abe8fa9ap-191},
+{0x1.45f306d000000p-132, 0x1.9391054000000p-161, 0x1.4fe13abe8fa9ap-190},
+{0x1.45f306d000000p-131, 0x1.9391054000000p-160, 0x1.4fe13abe8fa9ap-189},
+{0x1.45f306d000000p-130, 0x1.9391054000000p-159, 0x1.4fe13abe8fa9ap-188},
+{0x1.45f306d000000p-129, 0x1.9391054000000p-158, 0x1.4fe13abe8fa9ap-187},
+{0x1.45f306d000000p-128, 0x1.9391054000000p-157, 0x1.4fe13abe8fa9ap-186},
+{0x1.45f306d000000p-127, 0x1.9391054000000p-156, 0x1.4fe13abe8fa9ap-185},
+{0x1.45f306d000000p-126, 0x1.9391054000000p-155, 0x1.4fe13abe8fa9ap-184},
+{0x1.45f306d000000p-125, 0x1.9391054000000p-154, 0x1.4fe13abe8fa9ap-183},
+{0x1.45f306d000000p-124, 0x1.9391054000000p-153, 0x1.4fe13abe8fa9ap-182},
+{0x1.45f306d000000p-123, 0x1.9391054000000p-152, 0x1.4fe13abe8fa9ap-181},
+{0x1.45f306d000000p-122, 0x1.9391054000000p-151, 0x1.4fe13abe8fa9ap-180},
+{0x1.45f306d000000p-121, 0x1.9391054000000p-150, 0x1.4fe13abe8fa9ap-179},
+{0x1.45f306d000000p-120, 0x1.9391054000000p-149, 0x1.4fe13abe8fa9ap-178},
+{0x1.45f306d000000p-119, 0x1.9391054000000p-148, 0x1.4fe13abe8fa9ap-177},
+{0x1.45f306d000000p-118, 0x1.9391054000000p-147, 0x1.4fe13abe8fa9ap-176},
+{0x1.45f306d000000p-117, 0x1.9391054000000p-146, 0x1.4fe13abe8fa9ap-175},
+{0x1.45f306d000000p-116, 0x1.9391054000000p-145, 0x1.4fe13abe8fa9ap-174},
+{0x1.45f306d000000p-115, 0x1.9391054000000p-144, 0x1.4fe13abe8fa9ap-173},
+{0x1.45f306d000000p-114, 0x1.9391054000000p-143, 0x1.4fe13abe8fa9ap-172},
+{0x1.45f306d000000p-113, 0x1.9391054000000p-142, 0x1.4fe13abe8fa9ap-171},
+{0x1.45f306d000000p-112, 0x1.9391054000000p-141, 0x1.4fe13abe8fa9ap-170},
+{0x1.45f306d000000p-111, 0x1.9391054000000p-140, 0x1.4fe13abe8fa9ap-169},
+{0x1.45f306d000000p-110, 0x1.9391054000000p-139, 0x1.4fe13abe8fa9ap-168},
+{0x1.45f306d000000p-109, 0x1.9391054000000p-138, 0x1.4fe13abe8fa9ap-167},
+{0x1.45f306d000000p-108, 0x1.9391054000000p-137, 0x1.4fe13abe8fa9ap-166},
+{0x1.45f306d000000p-107, 0x1.9391054000000p-136, 0x1.4fe13abe8fa9ap-165},
+{0x1.45f306d000000p-106, 0x1.9391054000000p-135, 0x1.4fe13abe8fa9ap-164},
+{0x1.45f306d000000p-105, 0x1.9391054000000p-134, 0x1.4fe13abe8fa9ap-163},
+{0x1.45f306d000000p-104, 0x1.9391054000000p-133, 0x1.4fe13abe8fa9ap-162},
+{0x1.45f306d000000p-103, 0x1.9391054000000p-132, 0x1.4fe13abe8fa9ap-161},
+{0x1.45f306d000000p-102, 0x1.9391054000000p-131, 0x1.4fe13abe8fa9ap-160},
+{0x1.45f306d000000p-101, 0x1.9391054000000p-130, 0x1.4fe13abe8fa9ap-159},
+{0x1.45f306d000000p-100, 0x1.9391054000000p-129, 0x1.4fe13abe8fa9ap-158},
+{0x1.45f306d000000p-99, 0x1.9391054000000p-128, 0x1.4fe13abe8fa9ap-157},
+{0x1.45f306d000000p-98, 0x1.9391054000000p-127, 0x1.4fe13abe8fa9ap-156},
+{0x1.45f306d000000p-97, 0x1.9391054000000p-126, 0x1.4fe13abe8fa9ap-155},
+{0x1.45f306d000000p-96, 0x1.9391054000000p-125, 0x1.4fe13abe8fa9ap-154},
+{0x1.45f306d000000p-95, 0x1.9391054000000p-124, 0x1.4fe13abe8fa9ap-153},
+{0x1.45f306d000000p-94, 0x1.9391054000000p-123, 0x1.4fe13abe8fa9ap-152},
+{0x1.45f306d000000p-93, 0x1.9391054000000p-122, 0x1.4fe13abe8fa9ap-151},
+{0x1.45f306d000000p-92, 0x1.9391054000000p-121, 0x1.4fe13abe8fa9ap-150},
+{0x1.45f306d000000p-91, 0x1.9391054000000p-120, 0x1.4fe13abe8fa9ap-149},
+{0x1.45f306d000000p-90, 0x1.9391054000000p-119, 0x1.4fe13abe8fa9ap-148},
+{0x1.45f306d000000p-89, 0x1.9391054000000p-118, 0x1.4fe13abe8fa9ap-147},
+{0x1.45f306d000000p-88, 0x1.9391054000000p-117, 0x1.4fe13abe8fa9ap-146},
+{0x1.45f306d000000p-87, 0x1.9391054000000p-116, 0x1.4fe13abe8fa9ap-145},
+{0x1.45f306d000000p-86, 0x1.9391054000000p-115, 0x1.4fe13abe8fa9ap-144},
+{0x1.45f306d000000p-85, 0x1.9391054000000p-114, 0x1.4fe13abe8fa9ap-143},
+{0x1.45f306d000000p-84, 0x1.9391054000000p-113, 0x1.4fe13abe8fa9ap-142},
+{0x1.45f306d000000p-83, 0x1.9391054000000p-112, 0x1.4fe13abe8fa9ap-141},
+{0x1.45f306d000000p-82, 0x1.9391054000000p-111, 0x1.4fe13abe8fa9ap-140},
+{0x1.45f306d000000p-81, 0x1.9391054000000p-110, 0x1.4fe13abe8fa9ap-139},
+{0x1.45f306d000000p-80, 0x1.9391054000000p-109, 0x1.4fe13abe8fa9ap-138},
+{0x1.45f306d000000p-79, 0x1.9391054000000p-108, 0x1.4fe13abe8fa9ap-137},
+{0x1.45f306d000000p-78, 0x1.9391054000000p-107, 0x1.4fe13abe8fa9ap-136},
+{0x1.45f306d000000p-77, 0x1.9391054000000p-106, 0x1.4fe13abe8fa9ap-135},
+{0x1.45f306d000000p-76, 0x1.9391054000000p-105, 0x1.4fe13abe8fa9ap-134},
+{0x1.45f306d000000p-75, 0x1.9391054000000p-104, 0x1.4fe13abe8fa9ap-133},
+{0x1.45f306d000000p-74, 0x1.9391054000000p-103, 0x1.4fe13abe8fa9ap-132},
+{0x1.45f306d000000p-73, 0x1.9391054000000p-102, 0x1.4fe13abe8fa9ap-131},
+{0x1.45f306d000000p-72, 0x1.9391054000000p-101, 0x1.4fe13abe8fa9ap-130},
+{0x1.45f306d000000p-71, 0x1.9391054000000p-100, 0x1.4fe13abe8fa9ap-129},
+{0x1.45f306d000000p-70, 0x1.9391054000000p-99, 0x1.4fe13abe8fa9ap-128},
+{0x1.45f306d000000p-69, 0x1.9391054000000p-98, 0x1.4fe13abe8fa9ap-127},
+{0x1.45f306d000000p-68, 0x1.9391054000000p-97, 0x1.4fe13abe8fa9ap-126},
+{0x1.45f306d000000p-67, 0x1.9391054000000p-96, 0x1.4fe13abe8fa9ap-125},
+{0x1.45f306d000000p-66, 0x1.9391054000000p-95, 0x1.4fe13abe8fa9ap-124},
+{0x1.45f306d000000p-65, 0x1.9391054000000p-94, 0x1.4fe13abe8fa9ap-123},
+{0x1.45f306d000000p-64, 0x1.9391054000000p-93, 0x1.4fe13abe8fa9ap-122},
+{0x1.45f306d000000p-63, 0x1.9391054000000p-92, 0x1.4fe13abe8fa9ap-121},
+{0x1.45f306d000000p-62, 0x1.9391054000000p-91, 0x1.4fe13abe8fa9ap-120},
+{0x1.45f306d000000p-61, 0x1.9391054000000p-90, 0x1.4fe13abe8fa9ap-119},
+{0x1.45f306d000000p-60, 0x1.9391054000000p-89, 0x1.4fe13abe8fa9ap-118},
+{0x1.45f306d000000p-59, 0x1.9391054000000p-88, 0x1.4fe13abe8fa9ap-117},
+{0x1.45f306d000000p-58, 0x1.9391054000000p-87, 0x1.4fe13abe8fa9ap-116},
+{0x1.45f306d000000p-57, 0x1.9391054000000p-86, 0x1.4fe13abe8fa9ap-115},
+{0x1.45f306d000000p-56, 0x1.9391054000000p-85, 0x1.4fe13abe8fa9ap-114},
+{0x1.45f306d000000p-55, 0x1.9391054000000p-84, 0x1.4fe13abe8fa9ap-113},
+{0x1.45f306d000000p-54, 0x1.9391054000000p-83, 0x1.4fe13abe8fa9ap-112},
+{0x1.45f306d000000p-53, 0x1.9391054000000p-82, 0x1.4fe13abe8fa9ap-111},
+{0x1.45f306d000000p-52, 0x1.9391054000000p-81, 0x1.4fe13abe8fa9ap-110},
+{0x1.45f306d000000p-51, 0x1.9391054000000p-80, 0x1.4fe13abe8fa9ap-109},
+{0x1.45f306d000000p-50, 0x1.9391054000000p-79, 0x1.4fe13abe8fa9ap-108},
+{0x1.45f306d000000p-49, 0x1.9391054000000p-78, 0x1.4fe13abe8fa9ap-107},
+{0x1.45f306d000000p-48, 0x1.9391054000000p-77, 0x1.4fe13abe8fa9ap-106},
+{0x1.45f306d000000p-47, 0x1.9391054000000p-76, 0x1.4fe13abe8fa9ap-105},
+{0x1.45f306d000000p-46, 0x1.9391054000000p-75, 0x1.4fe13abe8fa9ap-104},
+{0x1.45f306d000000p-45, 0x1.9391054000000p-74, 0x1.4fe13abe8fa9ap-103},
+{0x1.45f306d000000p-44, 0x1.9391054000000p-73, 0x1.4fe13abe8fa9ap-102},
+{0x1.45f306d000000p-43, 0x1.9391054000000p-72, 0x1.4fe13abe8fa9ap-101},
+{0x1.45f306d000000p-42, 0x1.9391054000000p-71, 0x1.4fe13abe8fa9ap-100},
+{0x1.45f306d000000p-41, 0x1.9391054000000p-70, 0x1.4fe13abe8fa9ap-99},
+{0x1.45f306d000000p-40, 0x1.9391054000000p-69, 0x1.4fe13abe8fa9ap-98},
+{0x1.45f306d000000p-39, 0x1.9391054000000p-68, 0x1.4fe13abe8fa9ap-97},
+{0x1.45f306d000000p-38, 0x1.9391054000000p-67, 0x1.4fe13abe8fa9ap-96},
+{0x1.45f306d000000p-37, 0x1.9391054000000p-66, 0x1.4fe13abe8fa9ap-95},
+{0x1.45f306d000000p-36, 0x1.9391054000000p-65, 0x1.4fe13abe8fa9ap-94},
+{0x1.45f306d000000p-35, 0x1.9391054000000p-64, 0x1.4fe13abe8fa9ap-93},
+{0x1.45f306d000000p-34, 0x1.9391054000000p-63, 0x1.4fe13abe8fa9ap-92},
+{0x1.45f306d000000p-33, 0x1.9391054000000p-62, 0x1.4fe13abe8fa9ap-91},
+{0x1.45f306d000000p-32, 0x1.9391054000000p-61, 0x1.4fe13abe8fa9ap-90},
+{0x1.45f306d000000p-31, 0x1.9391054000000p-60, 0x1.4fe13abe8fa9ap-89},
+{0x1.45f306d000000p-30, 0x1.9391054000000p-59, 0x1.4fe13abe8fa9ap-88},
+{0x1.45f306d000000p-29, 0x1.9391054000000p-58, 0x1.4fe13abe8fa9ap-87},
+{0x1.45f306d000000p-28, 0x1.9391054000000p-57, 0x1.4fe13abe8fa9ap-86},
+{0x1.45f306d000000p-27, 0x1.9391054000000p-56, 0x1.4fe13abe8fa9ap-85},
+{0x1.45f306d000000p-26, 0x1.9391054000000p-55, 0x1.4fe13abe8fa9ap-84},
+{0x1.45f306d000000p-25, 0x1.9391054000000p-54, 0x1.4fe13abe8fa9ap-83},
+{0x1.45f306d000000p-24, 0x1.9391054000000p-53, 0x1.4fe13abe8fa9ap-82},
+{0x1.45f306d000000p-23, 0x1.9391054000000p-52, 0x1.4fe13abe8fa9ap-81},
+{0x1.45f306d000000p-22, 0x1.9391054000000p-51, 0x1.4fe13abe8fa9ap-80},
+{0x1.45f306d000000p-21, 0x1.9391054000000p-50, 0x1.4fe13abe8fa9ap-79},
+{0x1.45f306d000000p-20, 0x1.9391054000000p-49, 0x1.4fe13abe8fa9ap-78},
+{0x1.45f306d000000p-19, 0x1.9391054000000p-48, 0x1.4fe13abe8fa9ap-77},
+{0x1.45f306d000000p-18, 0x1.9391054000000p-47, 0x1.4fe13abe8fa9ap-76},
+{0x1.45f306d000000p-17, 0x1.9391054000000p-46, 0x1.4fe13abe8fa9ap-75},
+{0x1.45f306d000000p-16, 0x1.9391054000000p-45, 0x1.4fe13abe8fa9ap-74},
+{0x1.45f306d000000p-15, 0x1.9391054000000p-44, 0x1.4fe13abe8fa9ap-73},
+{0x1.45f306d000000p-14, 0x1.9391054000000p-43, 0x1.4fe13abe8fa9ap-72},
+{0x1.45f306d000000p-13, 0x1.9391054000000p-42, 0x1.4fe13abe8fa9ap-71},
+{0x1.45f306d000000p-12, 0x1.9391054000000p-41, 0x1.4fe13abe8fa9ap-70},
+{0x1.45f306d000000p-11, 0x1.9391054000000p-40, 0x1.4fe13abe8fa9ap-69},
+{0x1.45f306d000000p-10, 0x1.9391054000000p-39, 0x1.4fe13abe8fa9ap-68},
+{0x1.45f306d000000p-9, 0x1.9391054000000p-38, 0x1.4fe13abe8fa9ap-67},
+{0x1.45f306d000000p-8, 0x1.9391054000000p-37, 0x1.4fe13abe8fa9ap-66},
+{0x1.45f306d000000p-7, 0x1.9391054000000p-36, 0x1.4fe13abe8fa9ap-65},
+{0x1.45f306d000000p-6, 0x1.9391054000000p-35, 0x1.4fe13abe8fa9ap-64},
+{0x1.45f306d000000p-5, 0x1.9391054000000p-34, 0x1.4fe13abe8fa9ap-63},
+{0x1.45f306d000000p-4, 0x1.9391054000000p-33, 0x1.4fe13abe8fa9ap-62},
+{0x1.45f306d000000p-3, 0x1.9391054000000p-32, 0x1.4fe13abe8fa9ap-61},
+{0x1.45f306d000000p-2, 0x1.9391054000000p-31, 0x1.4fe13abe8fa9ap-60},
+{0x1.45f306d000000p-1, 0x1.9391054000000p-30, 0x1.4fe13abe8fa9ap-59},
+{0x1.45f306d000000p+0, 0x1.9391054000000p-29, 0x1.4fe13abe8fa9ap-58},
+{0x1.45f306d000000p+1, 0x1.9391054000000p-28, 0x1.4fe13abe8fa9ap-57},
+{0x1.17cc1b7000000p+0, 0x1.391054a000000p-31, 0x1.fc2757d1f534ep-61},
+{0x1.17cc1b7000000p+1, 0x1.391054a000000p-30, 0x1.fc2757d1f534ep-60},
+{0x1.7cc1b72000000p-2, 0x1.c882a53000000p-32, 0x1.f09d5f47d4d37p-61},
+{0x1.7cc1b72000000p-1, 0x1.c882a53000000p-31, 0x1.f09d5f47d4d37p-60},
+{0x1.7cc1b72000000p+0, 0x1.c882a53000000p-30, 0x1.f09d5f47d4d37p-59},
+{0x1.7cc1b72000000p+1, 0x1.c882a53000000p-29, 0x1.f09d5f47d4d37p-58},
+{0x1.f306dc9000000p+0, 0x1.91054a7000000p-29, 0x1.e13abe8fa9a6fp-58},
+{0x1.f306dc9000000p+1, 0x1.91054a7000000p-28, 0x1.e13abe8fa9a6fp-57},
+{0x1.e60db93000000p+1, 0x1.220a94f000000p-28, 0x1.c2757d1f534dep-57},
+{0x1.cc1b727000000p+1, 0x1.1054a7f000000p-30, 0x1.3abe8fa9a6ee0p-63},
+{0x1.9836e4e000000p+1, 0x1.1054a7f000000p-29, 0x1.3abe8fa9a6ee0p-62},
+{0x1.306dc9c000000p+1, 0x1.1054a7f000000p-28, 0x1.3abe8fa9a6ee0p-61},
+{0x1.836e4e4000000p-1, 0x1.054a7f0000000p-31, 0x1.3abe8fa9a6ee0p-60},
+{0x1.836e4e4000000p+0, 0x1.054a7f0000000p-30, 0x1.3abe8fa9a6ee0p-59},
+{0x1.836e4e4000000p+1, 0x1.054a7f0000000p-29, 0x1.3abe8fa9a6ee0p-58},
+{0x1.06dc9c8000000p+1, 0x1.054a7f0000000p-28, 0x1.3abe8fa9a6ee0p-57},
+{0x1.b727220000000p-4, 0x1.529fc27000000p-33, 0x1.5f47d4d377037p-63},
+{0x1.b727220000000p-3, 0x1.529fc27000000p-32, 0x1.5f47d4d377037p-62},
+{0x1.b727220000000p-2, 0x1.529fc27000000p-31, 0x1.5f47d4d377037p-61},
+{0x1.b727220000000p-1, 0x1.529fc27000000p-30, 0x1.5f47d4d377037p-60},
+{0x1.b727220000000p+0, 0x1.529fc27000000p-29, 0x1.5f47d4d377037p-59},
+{0x1.b727220000000p+1, 0x1.529fc27000000p-28, 0x1.5f47d4d377037p-58},
+{0x1.6e4e441000000p+1, 0x1.4a7f09d000000p-29, 0x1.7d1f534ddc0dbp-59},
+{0x1.b939105000000p+0, 0x1.29fc275000000p-30, 0x1.f47d4d377036ep-60},
+{0x1.b939105000000p+1, 0x1.29fc275000000p-29, 0x1.f47d4d377036ep-59},
+{0x1.727220a000000p+1, 0x1.29fc275000000p-28, 0x1.f47d4d377036ep-58},
+{0x1.c9c882a000000p+0, 0x1.4fe13ab000000p-30, 0x1.d1f534ddc0db6p-59},
+{0x1.c9c882a000000p+1, 0x1.4fe13ab000000p-29, 0x1.d1f534ddc0db6p-58},
+{0x1.9391054000000p+1, 0x1.4fe13ab000000p-28, 0x1.d1f534ddc0db6p-57},
+{0x1.27220a9000000p+1, 0x1.3f84eaf000000p-29, 0x1.47d4d377036d9p-58},
+{0x1.391054a000000p-1, 0x1.fc2757d000000p-31, 0x1.f534ddc0db629p-63},
+{0x1.391054a000000p+0, 0x1.fc2757d000000p-30, 0x1.f534ddc0db629p-62},
+{0x1.391054a000000p+1, 0x1.fc2757d000000p-29, 0x1.f534ddc0db629p-61},
+{0x1.c882a53000000p-1, 0x1.f09d5f4000000p-30, 0x1.f534ddc0db629p-60},
+{0x1.c882a53000000p+0, 0x1.f09d5f4000000p-29, 0x1.f534ddc0db629p-59},
+{0x1.c882a53000000p+1, 0x1.f09d5f4000000p-28, 0x1.f534ddc0db629p-58},
+{0x1.91054a7000000p+1, 0x1.e13abe8000000p-28, 0x1.f534ddc0db629p-57},
+{0x1.220a94f000000p+1, 0x1.c2757d1000000p-28, 0x1.ea69bb81b6c53p-57},
+{0x1.1054a7f000000p-1, 0x1.3abe8fa000000p-34, 0x1.34ddc0db6295ap-63},
+{0x1.1054a7f000000p+0, 0x1.3abe8fa000000p-33, 0x1.34ddc0db6295ap-62},
+{0x1.1054a7f000000p+1, 0x1.3abe8fa000000p-32, 0x1.34ddc0db6295ap-61},
+{0x1.054a7f0000000p-2, 0x1.3abe8fa000000p-31, 0x1.34ddc0db6295ap-60},
+{0x1.054a7f0000000p-1, 0x1.3abe8fa000000p-30, 0x1.34ddc0db6295ap-59},
+{0x1.054a7f0000000p+0, 0x1.3abe8fa000000p-29, 0x1.34ddc0db6295ap-58},
+{0x1.054a7f0000000p+1, 0x1.3abe8fa000000p-28, 0x1.34ddc0db6295ap-57},
+{0x1.529fc27000000p-4, 0x1.5f47d4d000000p-34, 0x1.bb81b6c52b328p-65},
+{0x1.529fc27000000p-3, 0x1.5f47d4d000000p-33, 0x1.bb81b6c52b328p-64},
+{0x1.529fc27000000p-2, 0x1.5f47d4d000000p-32, 0x1.bb81b6c52b328p-63},
+{0x1.529fc27000000p-1, 0x1.5f47d4d000000p-31, 0x1.bb81b6c52b328p-62},
+{0x1.529fc27000000p+0, 0x1.5f47d4d000000p-30, 0x1.bb81b6c52b328p-61},
+{0x1.529fc27000000p+1, 0x1.5f47d4d000000p-29, 0x1.bb81b6c52b328p-60},
+{0x1.4a7f09d000000p+0, 0x1.7d1f534000000p-30, 0x1.bb81b6c52b328p-59},
+{0x1.4a7f09d000000p+1, 0x1.7d1f534000000p-29, 0x1.bb81b6c52b328p-58},
+{0x1.29fc275000000p+0, 0x1.f47d4d3000000p-30, 0x1.dc0db6295993cp-60},
+{0x1.29fc275000000p+1, 0x1.f47d4d3000000p-29, 0x1.dc0db6295993cp-59},
+{0x1.4fe13ab000000p-1, 0x1.d1f534d000000p-30, 0x1.b81b6c52b3279p-59},
+{0x1.4fe13ab000000p+0, 0x1.d1f534d000000p-29, 0x1.b81b6c52b3279p-58},
+{0x1.4fe13ab000000p+1, 0x1.d1f534d000000p-28, 0x1.b81b6c52b3279p-57},
+{0x1.3f84eaf000000p+0, 0x1.47d4d37000000p-29, 0x1.c0db6295993c4p-59},
+{0x1.3f84eaf000000p+1, 0x1.47d4d37000000p-28, 0x1.c0db6295993c4p-58},
+{0x1.fc2757d000000p-1, 0x1.f534ddc000000p-33, 0x1.b6c52b3278872p-66},
+{0x1.fc2757d000000p+0, 0x1.f534ddc000000p-32, 0x1.b6c52b3278872p-65},
+{0x1.fc2757d000000p+1, 0x1.f534ddc000000p-31, 0x1.b6c52b3278872p-64},
+{0x1.f84eafa000000p+1, 0x1.f534ddc000000p-30, 0x1.b6c52b3278872p-63},
+{0x1.f09d5f4000000p+1, 0x1.f534ddc000000p-29, 0x1.b6c52b3278872p-62},
+{0x1.e13abe8000000p+1, 0x1.f534ddc000000p-28, 0x1.b6c52b3278872p-61},
+{0x1.c2757d1000000p+1, 0x1.ea69bb8000000p-28, 0x1.b6c52b3278872p-60},
+{0x1.84eafa3000000p+1, 0x1.d4d3770000000p-28, 0x1.b6c52b3278872p-59},
+{0x1.09d5f47000000p+1, 0x1.a9a6ee0000000p-28, 0x1.b6c52b3278872p-58},
+{0x1.3abe8fa000000p-3, 0x1.34ddc0d000000p-32, 0x1.6c52b32788721p-61},
+{0x1.3abe8fa000000p-2, 0x1.34ddc0d000000p-31, 0x1.6c52b32788721p-60},
+{0x1.3abe8fa000000p-1, 0x1.34ddc0d000000p-30, 0x1.6c52b32788721p-59},
+{0x1.3abe8fa000000p+0, 0x1.34ddc0d000000p-29, 0x1.6c52b32788721p-58},
+{0x1.3abe8fa000000p+1, 0x1.34ddc0d000000p-28, 0x1.6c52b32788721p-57},
+{0x1.d5f47d4000000p-1, 0x1.a6ee06d000000p-30, 0x1.6295993c43904p-59},
+{0x1.d5f47d4000000p+0, 0x1.a6ee06d000000p-29, 0x1.6295993c43904p-58},
+{0x1.d5f47d4000000p+1, 0x1.a6ee06d000000p-28, 0x1.6295993c43904p-57},
+{0x1.abe8fa9000000p+1, 0x1.4ddc0db000000p-28, 0x1.8a5664f10e410p-58},
+{0x1.57d1f53000000p+1, 0x1.377036d000000p-29, 0x1.14acc9e21c821p-58},
+{0x1.5f47d4d000000p+0, 0x1.bb81b6c000000p-31, 0x1.4acc9e21c8210p-61},
+{0x1.5f47d4d000000p+1, 0x1.bb81b6c000000p-30, 0x1.4acc9e21c8210p-60},
+{0x1.7d1f534000000p+0, 0x1.bb81b6c000000p-29, 0x1.4acc9e21c8210p-59},
+{0x1.7d1f534000000p+1, 0x1.bb81b6c000000p-28, 0x1.4acc9e21c8210p-58},
+{0x1.f47d4d3000000p+0, 0x1.dc0db62000000p-30, 0x1.2b32788720840p-59},
+{0x1.f47d4d3000000p+1, 0x1.dc0db62000000p-29, 0x1.2b32788720840p-58},
+{0x1.e8fa9a6000000p+1, 0x1.dc0db62000000p-28, 0x1.2b32788720840p-57},
+{0x1.d1f534d000000p+1, 0x1.b81b6c5000000p-28, 0x1.5993c439041fep-59},
+{0x1.a3ea69b000000p+1, 0x1.7036d8a000000p-28, 0x1.5993c439041fep-58},
+{0x1.47d4d37000000p+1, 0x1.c0db629000000p-29, 0x1.664f10e4107f9p-59},
+{0x1.1f534dd000000p+0, 0x1.81b6c52000000p-29, 0x1.664f10e4107f9p-58},
+{0x1.1f534dd000000p+1, 0x1.81b6c52000000p-28, 0x1.664f10e4107f9p-57},
+{0x1.f534ddc000000p-2, 0x1.b6c52b3000000p-35, 0x1.3c439041fe516p-66},
+{0x1.f534ddc000000p-1, 0x1.b6c52b3000000p-34, 0x1.3c439041fe516p-65},
+{0x1.f534ddc000000p+0, 0x1.b6c52b3000000p-33, 0x1.3c439041fe516p-64},
+{0x1.f534ddc000000p+1, 0x1.b6c52b3000000p-32, 0x1.3c439041fe516p-63},
+{0x1.ea69bb8000000p+1, 0x1.b6c52b3000000p-31, 0x1.3c439041fe516p-62},
+{0x1.d4d3770000000p+1, 0x1.b6c52b3000000p-30, 0x1.3c439041fe516p-61},
+{0x1.a9a6ee0000000p+1, 0x1.b6c52b3000000p-29, 0x1.3c439041fe516p-60},
+{0x1.534ddc0000000p+1, 0x1.b6c52b3000000p-28, 0x1.3c439041fe516p-59},
+{0x1.4d37703000000p+0, 0x1.b629599000000p-30, 0x1.e21c820ff28b2p-61},
+{0x1.4d37703000000p+1, 0x1.b629599000000p-29, 0x1.e21c820ff28b2p-60},
+{0x1.34ddc0d000000p+0, 0x1.6c52b32000000p-29, 0x1.e21c820ff28b2p-59}
+};
+// |x| = (quadrant + r 2/pi) pi/2 modulo 2 pi, |r| <= pi/4 (a little more
+// at worst), r with a relative error near 2^-53 even beside a multiple of pi/2.
+// x is a float widened: |x| = m 2^(E-150) with m a whole number below 2^24
+// and E its float exponent field (1 for a subnormal; an infinity or NaN
+// gives garbage that the caller replaces).
+BRDF_DETAIL_INLINE vdouble reduce_quadrant(vdouble x, vlong &quadrant) {
+  vdouble ax = abs(x);
+  vlong exponent = (bits(ax) >> 52) - 896; // 1023 - 127
+  exponent = select(exponent < std::int64_t(1), vlong(1), exponent);
+  vdouble m = ax * from_bits((vlong(150 + 1023) - exponent) << 52); // exact: a power of two
+  vlong row = exponent - 1;
+  row = select(row > std::int64_t(253), vlong(253), row);
+  vdouble hi, mid, lo;
+#if BRDF_DETAIL_LANES > 1
+  hi = mid = lo = vdouble(0.0);
+  for (std::size_t i = 0; i < kDoubleLanes; ++i) {
+    hi.v[i] = kTwoOverPiByExponent[row.v[i]][0];
+    mid.v[i] = kTwoOverPiByExponent[row.v[i]][1];
+    lo.v[i] = kTwoOverPiByExponent[row.v[i]][2];
+  }
+#else
+  hi = kTwoOverPiByExponent[row.v][0];
+  mid = kTwoOverPiByExponent[row.v][1];
+  lo = kTwoOverPiByExponent[row.v][2];
+#endif
+  vlong ignored;
+  vdouble a = m * hi;                              // exact
+  a = a - 4.0 * round_to_integer(a * 0.25, ignored); // exact, in [-2, 2]
+  vdouble c = m * mid;                             // exact
+  vdouble s = a + c, t = s - a, error = (a - (s - t)) + (c - t); // Knuth's two-sum
+  vlong k;
+  s = s - round_to_integer(s, k);                  // exact
+  quadrant = k & 3;
+  vdouble y = s + (error + m * lo);
+  return y * 0x1.921fb54442d18p+0 + y * 0x1.1a62633145c07p-54; // y pi/2
+}
+BRDF_DETAIL_INLINE void sin_cos_interior(vdouble r, vdouble &s, vdouble &c) { // Taylor, |r| <= 0.8: 1e-17
+  static constexpr double sc[] = {0x1.0000000000000p+0, -0x1.5555555555555p-3, 0x1.1111111111111p-7,
+                                  -0x1.a01a01a01a01ap-13, 0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26,
+                                  0x1.6124613a86d09p-33, -0x1.ae7f3e733b81fp-41};
+  static constexpr double cc[] = {0x1.0000000000000p+0, -0x1.0000000000000p-1, 0x1.5555555555555p-5,
+                                  -0x1.6c16c16c16c17p-10, 0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22,
+                                  0x1.1eed8eff8d898p-29, -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45};
+  vdouble z = r * r;
+  s = r * polynomial(z, sc, 8);
+  c = polynomial(z, cc, 9);
+}
+// NaN where x is infinite or NaN, else value.
+BRDF_DETAIL_INLINE vdouble finite_or_nan(vdouble x, vdouble value) {
+  return select(abs(x) == kInfinity || is_nan(x), vdouble(kNaN), value);
+}
+// Of quadrant q, sin(|x|) = (q odd ? cos r : sin r), negated for q in {2, 3}.
+BRDF_DETAIL_INLINE vdouble sin_interior(vdouble x) {
+  vlong q;
+  vdouble s, c;
+  sin_cos_interior(reduce_quadrant(x, q), s, c);
+  vdouble v = select((q & 1) != 0, c, s);
+  v = select((q & 2) != 0, -v, v);
+  return finite_or_nan(x, select(sign_bit_set(x), -v, v)); // sin is odd
+}
+BRDF_DETAIL_INLINE vdouble cos_interior(vdouble x) { // cos(|x|) of quadrant q: q odd ? -+sin r : cos r
+  vlong q;
+  vdouble s, c;
+  sin_cos_interior(reduce_quadrant(x, q), s, c);
+  vdouble v = select((q & 1) != 0, s, c);
+  return finite_or_nan(x, select(((q + 1) & 2) != 0, -v, v));
+}
+BRDF_DETAIL_INLINE vdouble tan_interior(vdouble x) {
+  vlong q;
+  vdouble s, c;
+  sin_cos_interior(reduce_quadrant(x, q), s, c);
+  vdouble v = select((q & 1) != 0, -c / s, s / c);
+  return finite_or_nan(x, select(sign_bit_set(x), -v, v)); // tan is odd
+}
+BRDF_DETAIL_INLINE vfloat sin(vfloat x) { return by_halves([](vdouble d) { return sin_interior(d); }, x); }
+BRDF_DETAIL_INLINE vfloat cos(vfloat x) { return by_halves([](vdouble d) { return cos_interior(d); }, x); }
+BRDF_DETAIL_INLINE vfloat tan(vfloat x) { return by_halves([](vdouble d) { return tan_interior(d); }, x); }
+
+// ---- atan, atan2, asin, acos: one double interior.
+inline constexpr double kPi = 0x1.921fb54442d18p+1, kHalfPi = 0x1.921fb54442d18p+0;
+// atan t for t in [0, inf] (NaN passes): t > 1 by pi/2 - atan(1/t), then
+// u > tan(pi/12) by pi/6 + atan((u sqrt3 - 1)/(u + sqrt3)), then the Taylor
+// series to w^23 on |w| <= 0.268 (truncation 2e-15).
+BRDF_DETAIL_INLINE vdouble atan_interior(vdouble t) {
+  static constexpr double c[] = {0x1.0000000000000p+0, -0x1.5555555555555p-2, 0x1.999999999999ap-3,
+                                 -0x1.2492492492492p-3, 0x1.c71c71c71c71cp-4, -0x1.745d1745d1746p-4,
+                                 0x1.3b13b13b13b14p-4, -0x1.1111111111111p-4, 0x1.e1e1e1e1e1e1ep-5,
+                                 -0x1.af286bca1af28p-5, 0x1.8618618618618p-5, -0x1.642c8590b2164p-5};
+  constexpr double sqrt3 = 0x1.bb67ae8584caap+0;
+  vdmask inverted = t > 1.0;
+  vdouble u = select(inverted, 1.0 / t, t);
+  vdmask shifted = u > 0x1.126145e9ecd56p-2;
+  vdouble w = select(shifted, (u * sqrt3 - 1.0) / (u + sqrt3), u);
+  vdouble a = w * polynomial(w * w, c, 12);
+  a = select(shifted, a + 0x1.0c152382d7366p-1, a);
+  return select(inverted, kHalfPi - a, a);
+}
+// atan2 with C's special values (signed zeros, infinities): the angle of
+// (x, y) from atan(min/max) and the octant.
+BRDF_DETAIL_INLINE vdouble atan2_interior(vdouble y, vdouble x) {
+  vdouble ax = abs(x), ay = abs(y);
+  vdmask steep = ay > ax;
+  vdouble low = select(steep, ax, ay), high = select(steep, ay, ax);
+  vdouble t = select(high == 0.0, vdouble(0.0), select(low == kInfinity, vdouble(1.0), low / high));
+  vdouble a = atan_interior(t);
+  a = select(steep, kHalfPi - a, a);
+  a = select(sign_bit_set(x), kPi - a, a);
+  return select(is_nan(x) || is_nan(y), x + y, copysign(a, y));
+}
+BRDF_DETAIL_INLINE vfloat atan(vfloat x) {
+  return by_halves([](vdouble d) { return copysign(atan_interior(abs(d)), d); }, x);
+}
+BRDF_DETAIL_INLINE vfloat atan2(vfloat y, vfloat x) {
+  return by_halves([](vdouble a, vdouble b) { return atan2_interior(a, b); }, y, x);
+}
+// asin x = atan2(x, sqrt(1 - x^2)), acos x = atan2(sqrt(1 - x^2), x); 1 - x^2
+// as (1 - x)(1 + x), exact to a rounding, and NaN beyond [-1, 1].
+BRDF_DETAIL_INLINE vdouble cosine_of_arcsine(vdouble x) { return sqrt((1.0 - x) * (1.0 + x)); }
+BRDF_DETAIL_INLINE vfloat asin(vfloat x) {
+  return by_halves([](vdouble d) { return atan2_interior(d, cosine_of_arcsine(d)); }, x);
+}
+BRDF_DETAIL_INLINE vfloat acos(vfloat x) {
+  return by_halves([](vdouble d) { return atan2_interior(cosine_of_arcsine(d), d); }, x);
+}
+
+// ---- The drivers of eval_batch (xyz triples) and eval_batch_soa (one
+// array per component). Full blocks of kLanes evaluations load and store
+// whole vectors; xyz triples are taken apart and put back together by
+// shuffles (two per vector), not lane by lane. The short last block is
+// copied into triples padded with the normal direction (0, 0, 1) and runs
+// as a full vector, so no lane is ever uninitialised and there is no
+// scalar path.
+#if BRDF_DETAIL_LANES > 1
+// Lane i of the result takes element Index::at(i) of a (below kLanes) or
+// b (from kLanes on).
+template <class Index, std::size_t... I>
+BRDF_DETAIL_INLINE vf_t shuffle(vf_t a, vf_t b, std::index_sequence<I...>) {
+  return __builtin_shufflevector(a, b, Index::at(I)...);
+}
+// Component C of the triples in a, b, c: element 3i + C of the three,
+// first from a and b, then from c where 3i + C reaches 2 kLanes.
+template <int C> struct FromAB {
+  static constexpr int at(std::size_t i) { return 3 * i + C < 2 * kLanes ? int(3 * i + C) : 0; }
+};
+template <int C> struct FromC {
+  static constexpr int at(std::size_t i) { return 3 * i + C < 2 * kLanes ? int(i) : int(kLanes + 3 * i + C - 2 * kLanes); }
+};
+// Vector V of the triples (x, y, z): element j is component g % 3 of lane
+// g / 3, g = V kLanes + j; x and y first, then z.
+template <int V> struct FromXY {
+  static constexpr int at(std::size_t j) {
+    std::size_t g = V * kLanes + j;
+    return g % 3 == 0 ? int(g / 3) : g % 3 == 1 ? int(kLanes + g / 3) : 0;
+  }
+};
+template <int V> struct FromZ {
+  static constexpr int at(std::size_t j) {
+    std::size_t g = V * kLanes + j;
+    return g % 3 == 2 ? int(kLanes + g / 3) : int(j);
+  }
+};
+#endif
+BRDF_DETAIL_INLINE vfloat load_lanes(const float *v) {
+  vfloat r;
+  std::memcpy(&r.v, v, sizeof r.v);
+  return r;
+}
+BRDF_DETAIL_INLINE void store_lanes(vfloat x, float *v) { std::memcpy(v, &x.v, sizeof x.v); }
+// kLanes xyz triples from 3 kLanes consecutive floats, and back.
+BRDF_DETAIL_INLINE Vec3<vfloat> load_triples(const float *v) {
+#if BRDF_DETAIL_LANES > 1
+  vf_t a = load_lanes(v).v, b = load_lanes(v + kLanes).v, c = load_lanes(v + 2 * kLanes).v;
+  constexpr auto lanes = std::make_index_sequence<kLanes>();
+  return {{shuffle<FromC<0>>(shuffle<FromAB<0>>(a, b, lanes), c, lanes), 0},
+          {shuffle<FromC<1>>(shuffle<FromAB<1>>(a, b, lanes), c, lanes), 0},
+          {shuffle<FromC<2>>(shuffle<FromAB<2>>(a, b, lanes), c, lanes), 0}};
+#else
+  return {v[0], v[1], v[2]};
+#endif
+}
+BRDF_DETAIL_INLINE void store_triples(const Vec3<vfloat> &t, float *v) {
+#if BRDF_DETAIL_LANES > 1
+  constexpr auto lanes = std::make_index_sequence<kLanes>();
+  store_lanes({shuffle<FromZ<0>>(shuffle<FromXY<0>>(t.x.v, t.y.v, lanes), t.z.v, lanes), 0}, v);
+  store_lanes({shuffle<FromZ<1>>(shuffle<FromXY<1>>(t.x.v, t.y.v, lanes), t.z.v, lanes), 0}, v + kLanes);
+  store_lanes({shuffle<FromZ<2>>(shuffle<FromXY<2>>(t.x.v, t.y.v, lanes), t.z.v, lanes), 0}, v + 2 * kLanes);
+#else
+  v[0] = t.x.v;
+  v[1] = t.y.v;
+  v[2] = t.z.v;
+#endif
+}
+// Triples is true for eval_batch: wi[0], wo[0] and rgb[0] point at xyz
+// triples (wi[1], wi[2] are unused); false for eval_batch_soa.
+template <auto Shade, bool Triples, class P>
+BRDF_DETAIL_INLINE void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
+                              float *const rgb[3]) {
+  auto load = [](const float *const v[3], std::size_t k) -> Vec3<vfloat> {
+    if constexpr (Triples)
+      return load_triples(v[0] + 3 * k);
+    else
+      return {load_lanes(v[0] + k), load_lanes(v[1] + k), load_lanes(v[2] + k)};
+  };
+  std::size_t k = 0;
+  for (; n - k >= kLanes; k += kLanes) {
+    Vec3<vfloat> value = Shade(load(wi, k), load(wo, k), p);
+    if constexpr (Triples) {
+      store_triples(value, rgb[0] + 3 * k);
+    } else {
+      store_lanes(value.x, rgb[0] + k);
+      store_lanes(value.y, rgb[1] + k);
+      store_lanes(value.z, rgb[2] + k);
+    }
+  }
+  if (k == n)
+    return;
+  float in[2][3 * kLanes], out[3 * kLanes];
+  for (std::size_t i = 0; i < 3 * kLanes; ++i)
+    in[0][i] = in[1][i] = i % 3 == 2 ? 1.0f : 0.0f;
+  for (std::size_t i = 0; k + i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      in[0][3 * i + c] = Triples ? wi[0][3 * (k + i) + c] : wi[c][k + i];
+      in[1][3 * i + c] = Triples ? wo[0][3 * (k + i) + c] : wo[c][k + i];
+    }
+  store_triples(Shade(load_triples(in[0]), load_triples(in[1]), p), out);
+  for (std::size_t i = 0; k + i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      (Triples ? rgb[0][3 * (k + i) + c] : rgb[c][k + i]) = out[3 * i + c];
+}
+
+} // namespace detail
+
+namespace detail {
+
+// The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  const V3 N(Real(0), Real(0), Real(1));
+  Real nl = detail::dot(N, I);  // line 16
+  Real nv = detail::dot(N, O);  // line 17
+  V3 v0 = I + O;  // line 18
+  V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 18
+  Real nh = detail::dot(N, H_);  // line 18
+  Real lh = detail::dot(I, H_);  // line 19
+  V3 v1 = detail::cross(N, H_);  // line 20
+  Real s2 = detail::dot(v1, v1);  // line 20
+  Real fd90 = Real(0.5) + Real(2) * lh * lh * Real(p.roughness);  // line 22
+  Real v2 = fd90 - Real(1);  // line 23
+  Real v3 = Real(1) - nl;  // line 21
+  Real v4 = v3 * v3;  // line 21
+  Real v5 = Real(1) - nv;  // line 21
+  Real v6 = v5 * v5;  // line 21
+  V3 diffuse = detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v2 * (v4 * v4 * v3)) * (Real(1) + v2 * (v6 * v6 * v5)) * (Real(1) - Real(p.metallic));  // line 23
+  Real a = Real(p.roughness) * Real(p.roughness);  // line 24
+  Real a2 = a * a;  // line 25
+  Real v7 = a2 * nh * nh + s2;  // line 26
+  Real Ds = a2 / detail::max(Real(3.141592653589793) * (v7 * v7), Real(1e-20));  // line 26
+  V3 f0 = detail::mix(V3(Real(0.04)), detail::load<Real>(p.base_color), V3(Real(p.metallic)));  // line 28
+  Real v8 = Real(1) - lh;  // line 29
+  Real v9 = v8 * v8;  // line 29
+  Real v10 = v9 * v9 * v8;  // line 29
+  Real v11 = Real(2) * nl;  // line 27
+  Real v12 = Real(1) - a2;  // line 27
+  Real v13 = nl + detail::sqrt(detail::max(a2 + v12 * nl * nl, Real(0)));  // line 27
+  Real v14 = Real(2) * nv;  // line 27
+  Real v15 = nv + detail::sqrt(detail::max(a2 + v12 * nv * nv, Real(0)));  // line 27
+  Real v16 = Real(4) * nl * nv;  // line 29
+  Real v17 = detail::select(detail::abs(v16) < Real(1e-20), Real(1e-20), v16);  // line 29
+  V3 specular = (f0 + (Real(1) - f0) * v10) * Ds * (v11 / detail::select(detail::abs(v13) < Real(1e-20), Real(1e-20), v13)) * (v14 / detail::select(detail::abs(v15) < Real(1e-20), Real(1e-20), v15)) / v17;  // line 29
+  Real ac = detail::mix(Real(0.1), Real(0.001), Real(p.clearcoat_gloss));  // line 30
+  Real ac2 = ac * ac;  // line 31
+  Real v18 = Real(3.141592653589793) * detail::log(detail::max(ac2, Real(1e-30))) * (ac2 * nh * nh + s2);  // line 32
+  Real Dc = (ac2 - Real(1)) / detail::select(detail::abs(v18) < Real(1e-20), Real(1e-20), v18);  // line 32
+  Real v19 = nl + detail::sqrt(detail::max(Real(0.0625) + Real(0.9375) * nl * nl, Real(0)));  // line 27
+  Real v20 = nv + detail::sqrt(detail::max(Real(0.0625) + Real(0.9375) * nv * nv, Real(0)));  // line 27
+  Real coat = Real(p.clearcoat) * Real(0.25) * (Real(0.04) + Real(0.96) * v10) * Dc * (v11 / detail::select(detail::abs(v19) < Real(1e-20), Real(1e-20), v19)) * (v14 / detail::select(detail::abs(v20) < Real(1e-20), Real(1e-20), v20)) / v17;  // line 33
+  return diffuse + specular + coat;
+}
 
 } // namespace detail
 
 template <class Real>
 void eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {
-  using V3 = detail::Vec3<Real>;
-  const V3 I(wi[0], wi[1], wi[2]);
-  const V3 O(wo[0], wo[1], wo[2]);
-  const V3 N(Real(0), Real(0), Real(1));
-  const V3 value = [&]() -> V3 {
-    Real nl = detail::dot(N, I);  // line 16
-    Real nv = detail::dot(N, O);  // line 17
-    V3 v0 = I + O;  // line 18
-    V3 H_ = detail::dot(v0, v0) > Real(1e-30) ? detail::normalize(v0) : N;  // line 18
-    Real nh = detail::dot(N, H_);  // line 18
-    Real lh = detail::dot(I, H_);  // line 19
-    V3 v1 = detail::cross(N, H_);  // line 20
-    Real s2 = detail::dot(v1, v1);  // line 20
-    Real fd90 = Real(0.5) + Real(2) * lh * lh * Real(p.roughness);  // line 22
-    Real v2 = fd90 - Real(1);  // line 23
-    Real v3 = Real(1) - nl;  // line 21
-    Real v4 = v3 * v3;  // line 21
-    Real v5 = Real(1) - nv;  // line 21
-    Real v6 = v5 * v5;  // line 21
-    V3 diffuse = detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v2 * (v4 * v4 * v3)) * (Real(1) + v2 * (v6 * v6 * v5)) * (Real(1) - Real(p.metallic));  // line 23
-    Real a = Real(p.roughness) * Real(p.roughness);  // line 24
-    Real a2 = a * a;  // line 25
-    Real v7 = a2 * nh * nh + s2;  // line 26
-    Real Ds = a2 / detail::max(Real(3.141592653589793) * (v7 * v7), Real(1e-20));  // line 26
-    V3 f0 = detail::mix(V3(Real(0.04)), detail::load<Real>(p.base_color), V3(Real(p.metallic)));  // line 28
-    Real v8 = Real(1) - lh;  // line 29
-    Real v9 = v8 * v8;  // line 29
-    Real v10 = v9 * v9 * v8;  // line 29
-    Real v11 = Real(2) * nl;  // line 27
-    Real v12 = Real(1) - a2;  // line 27
-    Real v13 = nl + detail::sqrt(detail::max(a2 + v12 * nl * nl, Real(0)));  // line 27
-    Real v14 = Real(2) * nv;  // line 27
-    Real v15 = nv + detail::sqrt(detail::max(a2 + v12 * nv * nv, Real(0)));  // line 27
-    Real v16 = Real(4) * nl * nv;  // line 29
-    Real v17 = detail::abs(v16) < Real(1e-20) ? Real(1e-20) : v16;  // line 29
-    V3 specular = (f0 + (Real(1) - f0) * v10) * Ds * (v11 / (detail::abs(v13) < Real(1e-20) ? Real(1e-20) : v13)) * (v14 / (detail::abs(v15) < Real(1e-20) ? Real(1e-20) : v15)) / v17;  // line 29
-    Real ac = detail::mix(Real(0.1), Real(0.001), Real(p.clearcoat_gloss));  // line 30
-    Real ac2 = ac * ac;  // line 31
-    Real v18 = Real(3.141592653589793) * detail::log(detail::max(ac2, Real(1e-30))) * (ac2 * nh * nh + s2);  // line 32
-    Real Dc = (ac2 - Real(1)) / (detail::abs(v18) < Real(1e-20) ? Real(1e-20) : v18);  // line 32
-    Real v19 = nl + detail::sqrt(detail::max(Real(0.0625) + Real(0.9375) * nl * nl, Real(0)));  // line 27
-    Real v20 = nv + detail::sqrt(detail::max(Real(0.0625) + Real(0.9375) * nv * nv, Real(0)));  // line 27
-    Real coat = Real(p.clearcoat) * Real(0.25) * (Real(0.04) + Real(0.96) * v10) * Dc * (v11 / (detail::abs(v19) < Real(1e-20) ? Real(1e-20) : v19)) * (v14 / (detail::abs(v20) < Real(1e-20) ? Real(1e-20) : v20)) / v17;  // line 33
-    return diffuse + specular + coat;
-  }();
+  const detail::Vec3<Real> value =
+      detail::shade<Real>({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, p);
   rgb[0] = value.x;
   rgb[1] = value.y;
   rgb[2] = value.z;
 }
 
+// n evaluations, BRDF_DETAIL_LANES at a time: arrays of xyz triples.
 inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Params &p, float *rgb) {
-  for (std::size_t k = 0; k < n; ++k)
-    eval<float>(wi + 3 * k, wo + 3 * k, p, rgb + 3 * k);
+  const float *const wiXyz[3] = {wi, nullptr, nullptr}, *const woXyz[3] = {wo, nullptr, nullptr};
+  float *const rgbXyz[3] = {rgb, nullptr, nullptr};
+  detail::batch<detail::shade<detail::vfloat>, true>(n, wiXyz, woXyz, p, rgbXyz);
+}
+
+// The same on structure-of-arrays: wi[0][k], wi[1][k], wi[2][k] are the x, y, z
+// of direction k, and rgb[c][k] receives channel c.
+inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float *const wo[3], const Params &p,
+                           float *const rgb[3]) {
+  detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
 }
 
 // Sets a parameter by its source name; a colour reads three floats.

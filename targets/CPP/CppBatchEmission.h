@@ -1,0 +1,19 @@
+// The entry points of a generated C++ header: the shading body once, as
+// detail::shade<Real>, instantiated by eval<Real> for one direction pair
+// and by eval_batch / eval_batch_soa for BRDF_DETAIL_LANES pairs at a time
+// (CppBatchRuntime.inc holds the lane types and their math).
+#pragma once
+#include "brdf/Function.h"
+#include <string>
+
+namespace brdf {
+
+// The lane selection and the intrinsic headers, for the header's #includes.
+const char *cppBatchIncludes();
+// The lane types, their math and the batch drivers, inside namespace brdf::<name>.
+const char *cppBatchRuntime();
+// detail::shade, eval, eval_batch and eval_batch_soa around `body` (the
+// emitter's statements of f, indented four spaces).
+std::string cppEntryPoints(const Function &f, const std::string &body);
+
+} // namespace brdf
