@@ -1,7 +1,7 @@
 // brdf-bench: run time against error. Each variant of a BRDF (a pipeline,
 // an error budget, or a hand-written baseline) becomes a C++ header; one
 // generated harness per BRDF and compiler flag set times every variant
-// with warm-up and repetitions (median and median absolute deviation, TSC
+// with warm-up and repetitions (median and median absolute deviation, core
 // cycles) and prints its values at the stress set's non-degenerate points,
 // which are compared with the long double interpreter on the source.
 // docs/tools/brdf-bench.md.

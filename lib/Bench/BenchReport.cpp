@@ -21,21 +21,23 @@ std::string headlines(const std::vector<BenchRow> &rows, const std::string &flag
         return &r;
     return nullptr;
   };
-  // Generated -O2 against the baseline, as a geometric mean per kind.
-  for (const char *kind : {"float", "batch"}) {
+  // Generated -O2 against the baselines, as a geometric mean per kind:
+  // the scalar ones (float, batch) and the SIMD kernels (batch).
+  for (auto [variant, kind] : {std::pair{"baseline", "float"}, {"baseline", "batch"}, {"simd", "batch"}}) {
     double logSum = 0;
     unsigned n = 0;
     std::string detail;
     for (const BenchRow &r : rows)
-      if (r.flags == flags && r.variant == "baseline" && r.kind == kind)
+      if (r.flags == flags && r.variant == variant && r.kind == kind)
         if (const BenchRow *g = find(r.brdf, "O2", kind)) {
           logSum += std::log(g->nanoseconds / r.nanoseconds);
           ++n;
           detail += fmt::format(" {} {:.2f}", r.brdf, g->nanoseconds / r.nanoseconds);
         }
     if (n)
-      summary += fmt::format("generated -O2 / hand-written, {} (`{}`): geometric mean {:.2f}x over {} BRDFs ({})\n",
-                             kind, flags, std::exp(logSum / n), n, detail.substr(1));
+      summary += fmt::format("generated -O2 / hand-written{}, {} (`{}`): geometric mean {:.2f}x over {} BRDFs ({})\n",
+                             std::string(variant) == "simd" ? " SIMD" : "", kind, flags, std::exp(logSum / n), n,
+                             detail.substr(1));
   }
   for (const BenchRow &r : rows)
     if (r.flags == flags && r.variant == "O2" && r.kind == "batch")

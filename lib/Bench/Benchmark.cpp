@@ -23,8 +23,8 @@ std::string parseBenchVariants(const std::string &list, std::vector<BenchVariant
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
-    if (item == "baseline") {
-      out.push_back({"baseline", 0, 0, true});
+    if (item == "baseline" || item == "simd") { // simd: bench/baselines/simd, hand-written vector kernels
+      out.push_back({item, 0, 0, true});
     } else if (item.size() == 2 && item[0] == 'O' && item[1] >= '0' && item[1] <= '3') {
       out.push_back({item, unsigned(item[1] - '0'), 0, false});
     } else if (item.size() > 1 && item[0] == 'E') {
@@ -34,7 +34,7 @@ std::string parseBenchVariants(const std::string &list, std::vector<BenchVariant
         return "variant '" + item + "': E wants an error budget between 0 and 1, such as E1e-3";
       out.push_back({"approx " + item.substr(1), 2, e, false});
     } else {
-      return "unknown variant '" + item + "'; use O0..O3, E<budget> (E1e-3) or baseline";
+      return "unknown variant '" + item + "'; use O0..O3, E<budget> (E1e-3), baseline or simd";
     }
   }
   if (out.empty())
@@ -59,8 +59,18 @@ std::string harnessSource(const std::vector<std::pair<std::string, std::string>>
 #if defined(__x86_64__) || defined(__i386__)
 #include <x86intrin.h>
 static inline std::uint64_t ticks() { return __rdtsc(); }
+// TSC ticks per core cycle: a chain of dependent adds retires one add per
+// core cycle, whatever the clock (turbo, a loaded machine's lower clock).
+static double ticksPerCycle() {
+  std::uint64_t x = 0, t0 = ticks();
+  for (unsigned i = 0; i < (1u << 20); ++i)
+    asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"
+                 "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0" : "+r"(x));
+  return double(ticks() - t0) / (8.0 * (1u << 20));
+}
 #else
 static inline std::uint64_t ticks() { return 0; }
+static double ticksPerCycle() { return 1; }
 #endif
 )";
   for (const std::string &h : headers)
@@ -86,13 +96,14 @@ template <class Body> Stats measure(Body body, std::size_t evaluations) {
     for (unsigned i = 0; i < inner; ++i) body();
   std::vector<double> ns, cycles;
   for (unsigned r = 0; r < repetitions; ++r) {
+    double tpc = ticksPerCycle(); // beside each repetition: the clock drifts
     auto t0 = clock::now();
     std::uint64_t c0 = ticks();
     for (unsigned i = 0; i < inner; ++i) body();
     std::uint64_t c1 = ticks();
     double s = std::chrono::duration<double>(clock::now() - t0).count();
     ns.push_back(s * 1e9 / (double(inner) * double(evaluations)));
-    cycles.push_back(double(c1 - c0) / (double(inner) * double(evaluations)));
+    cycles.push_back(double(c1 - c0) / tpc / (double(inner) * double(evaluations)));
   }
   auto median = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
   double m = median(ns);
@@ -256,7 +267,8 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
     for (size_t v = 0; v < options.variants.size(); ++v) {
       const BenchVariant &variant = options.variants[v];
       if (variant.baseline) {
-        fs::path baseline = fs::path(options.baselineDir) / (stem + ".h");
+        bool simd = variant.label == "simd";
+        fs::path baseline = fs::path(options.baselineDir) / (simd ? "simd" : "") / (stem + ".h");
         if (!fs::exists(baseline))
           continue;
         headers.push_back(fs::absolute(baseline).string());
@@ -264,7 +276,7 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
         for (char &c : ns)
           if (c == '-')
             c = '_';
-        entries.push_back({variant.label, "brdf::baseline::" + ns});
+        entries.push_back({variant.label, (simd ? "brdf::baseline_simd::" : "brdf::baseline::") + ns});
         info[variant.label] = {0, 0};
         continue;
       }

@@ -1,0 +1,31 @@
+// The hand-written SIMD kernel of bench/baselines/simd/ggx.h against its
+// scalar baseline: 61 random direction pairs (three full 16-lane blocks and
+// a masked tail of 13), within 1e-5 relative: the kernel fuses into FMAs
+// where clang++ leaves the scalar code unfused (measured up to 4e-6, GGX's
+// G1 and D amplify the rounding); and nothing is written past the end.
+#include "simd/ggx.h"
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+int main() {
+  const std::size_t n = 61;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<float> wi, wo;
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    float v[3] = {u(rng), u(rng), std::fabs(u(rng))}, l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (float x : v)
+      (i < n ? wi : wo).push_back(x / l);
+  }
+  brdf::baseline::ggx::Params p;
+  std::vector<float> scalar(3 * n), simd(3 * n + 3, -7.0f);
+  brdf::baseline::ggx::eval_batch(n, wi.data(), wo.data(), p, scalar.data());
+  brdf::baseline_simd::ggx::eval_batch(n, wi.data(), wo.data(), p, simd.data());
+  unsigned bad = 0;
+  for (std::size_t k = 0; k < 3 * n; ++k)
+    bad += !(std::fabs(simd[k] - scalar[k]) <= 1e-5f * std::fabs(scalar[k]));
+  bad += simd[3 * n] != -7.0f; // nothing written past the end
+  std::printf("%s: %u of %zu values differ\n", bad ? "FAIL" : "ok", bad, 3 * n);
+  return bad != 0;
+}
