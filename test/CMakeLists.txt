@@ -222,4 +222,8 @@ foreach(variant default native scalar)
   add_test(NAME cpp-math-accuracy-${variant} COMMAND brdf-cpp-math-accuracy-${variant} --stride 262147 --grid 160 --bound 0.5001)
 endforeach()
 target_compile_options(brdf-cpp-math-accuracy-native PRIVATE -march=native)
+# --only, which splits the exhaustive run across processes (docs/targets/cpp.md).
+add_test(NAME cpp-math-accuracy-only COMMAND brdf-cpp-math-accuracy-native --stride 4294967295 --grid 8 --bound 1.0
+                                             --only atan,pow)
+set_tests_properties(cpp-math-accuracy-only PROPERTIES PASS_REGULAR_EXPRESSION "atan .*\npow " FAIL_REGULAR_EXPRESSION "exp|atan2|FAIL")
 target_compile_definitions(brdf-cpp-math-accuracy-scalar PRIVATE BRDF_SCALAR_BATCH)

@@ -5,7 +5,9 @@
 // pow and atan2 over a grid of --grid^2 pairs, log-spaced in magnitude, both
 // signs, plus the special pairs. Exits 1 when a function exceeds its bound or
 // gets a special value wrong (C99 Annex F: what std:: returns).
-//   brdf-cpp-math-accuracy [--stride N] [--grid N] [--bound ULP]
+//   brdf-cpp-math-accuracy [--stride N] [--grid N] [--bound ULP] [--only NAME,...]
+// (--only: those functions alone, so that an exhaustive run can be split
+// across processes.)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -116,6 +118,7 @@ int main(int argc, char **argv) {
   std::uint64_t stride = 4099;
   unsigned grid = 700;
   double bound = 1.0;
+  std::string only; // comma-separated names; empty: every function
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string option = argv[i];
     if (option == "--stride")
@@ -124,8 +127,10 @@ int main(int argc, char **argv) {
       grid = unsigned(std::strtoul(argv[i + 1], nullptr, 10));
     else if (option == "--bound")
       bound = std::strtod(argv[i + 1], nullptr);
+    else if (option == "--only")
+      only = "," + std::string(argv[i + 1]) + ",";
     else {
-      std::fprintf(stderr, "usage: %s [--stride N] [--grid N] [--bound ULP]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--stride N] [--grid N] [--bound ULP] [--only NAME,...]\n", argv[0]);
       return 1;
     }
   }
@@ -136,7 +141,10 @@ int main(int argc, char **argv) {
   bool ok = true;
   std::printf("%-6s %14s %12s  %s (%zu lanes)\n", "name", "arguments", "max ulp", "worst at", kLanes);
   std::vector<float> special = specialValues();
+  auto selected = [&](const char *name) { return only.empty() || only.find("," + std::string(name) + ",") != only.npos; };
   for (const Unary &f : kUnary) {
+    if (!selected(f.name))
+      continue;
     Tally t;
     std::vector<float> inputs;
     auto flush = [&]() {
@@ -166,6 +174,8 @@ int main(int argc, char **argv) {
   // Grids: magnitudes 2^-150 .. 2^128 (pow's exponent within +-2^8, beyond
   // it the result is 0, 1 or inf), both signs, plus the special pairs.
   for (const Binary &f : kBinary) {
+    if (!selected(f.name))
+      continue;
     Tally t;
     bool isPow = std::string(f.name) == "pow";
     std::vector<float> xs, ys;

@@ -124,16 +124,17 @@ template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]),
 // and the drivers of eval_batch and eval_batch_soa. GCC and Clang vector
 // extensions carry the arithmetic; the square root is the hardware's, and
 // pow, exp, exp2, log, log2, sin, cos, tan, asin, acos, atan and atan2 are
-// this file's own: branch-free, computed in double and rounded once, so
-// each is within 0.5 ulp plus the double interior's 2^-35 (measured bounds:
+// this file's own: branch-free, computed in double and rounded once, each
+// within 1 ulp (0.5 ulp plus the double interior's error; measured bounds:
 // docs/targets/cpp.md). The double interiors run on half of the float
 // lanes at a time, so that a double vector is one register of the ISA:
 // GCC lowers the comparisons and selects of a vector wider than that to
-// scalar code, lane by lane (16 doubles under AVX-512 made eval_batch
-// eight times slower than the scalar loop). Where the compiler has no vector extensions, or
-// BRDF_SCALAR_BATCH is defined, a lane is a plain float and the same code
-// runs one evaluation at a time. Valid without -ffast-math only: the
-// rounding and the argument reductions count on IEEE evaluation order.
+// scalar code, lane by lane (16-lane doubles under AVX-512 made eval_batch
+// many times slower than the scalar loop). Where the compiler has no
+// vector extensions, or BRDF_SCALAR_BATCH is defined, a lane is a plain
+// float and the same code runs one evaluation at a time. Valid without
+// -ffast-math only: the rounding and the argument reductions count on
+// IEEE evaluation order.
 #if BRDF_DETAIL_LANES > 1
 typedef float vf_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
 typedef std::int32_t vi_t __attribute__((vector_size(4 * BRDF_DETAIL_LANES)));
