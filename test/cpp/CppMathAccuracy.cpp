@@ -62,6 +62,7 @@ struct Unary {
   const char *name;
   vfloat (*vector)(vfloat);
   long double (*reference)(long double);
+  double (*quick)(double); // libm's double function: a screen, see screenedError
 };
 struct Binary {
   const char *name;
@@ -69,16 +70,26 @@ struct Binary {
   long double (*reference)(long double, long double);
 };
 const Unary kUnary[] = {
-    {"exp", [](vfloat x) { return runtime::detail::exp(x); }, [](long double x) { return expl(x); }},
-    {"exp2", [](vfloat x) { return runtime::detail::exp2(x); }, [](long double x) { return exp2l(x); }},
-    {"log", [](vfloat x) { return runtime::detail::log(x); }, [](long double x) { return logl(x); }},
-    {"log2", [](vfloat x) { return runtime::detail::log2(x); }, [](long double x) { return log2l(x); }},
-    {"sin", [](vfloat x) { return runtime::detail::sin(x); }, [](long double x) { return sinl(x); }},
-    {"cos", [](vfloat x) { return runtime::detail::cos(x); }, [](long double x) { return cosl(x); }},
-    {"tan", [](vfloat x) { return runtime::detail::tan(x); }, [](long double x) { return tanl(x); }},
-    {"asin", [](vfloat x) { return runtime::detail::asin(x); }, [](long double x) { return asinl(x); }},
-    {"acos", [](vfloat x) { return runtime::detail::acos(x); }, [](long double x) { return acosl(x); }},
-    {"atan", [](vfloat x) { return runtime::detail::atan(x); }, [](long double x) { return atanl(x); }},
+    {"exp", [](vfloat x) { return runtime::detail::exp(x); }, [](long double x) { return expl(x); },
+     [](double x) { return std::exp(x); }},
+    {"exp2", [](vfloat x) { return runtime::detail::exp2(x); }, [](long double x) { return exp2l(x); },
+     [](double x) { return std::exp2(x); }},
+    {"log", [](vfloat x) { return runtime::detail::log(x); }, [](long double x) { return logl(x); },
+     [](double x) { return std::log(x); }},
+    {"log2", [](vfloat x) { return runtime::detail::log2(x); }, [](long double x) { return log2l(x); },
+     [](double x) { return std::log2(x); }},
+    {"sin", [](vfloat x) { return runtime::detail::sin(x); }, [](long double x) { return sinl(x); },
+     [](double x) { return std::sin(x); }},
+    {"cos", [](vfloat x) { return runtime::detail::cos(x); }, [](long double x) { return cosl(x); },
+     [](double x) { return std::cos(x); }},
+    {"tan", [](vfloat x) { return runtime::detail::tan(x); }, [](long double x) { return tanl(x); },
+     [](double x) { return std::tan(x); }},
+    {"asin", [](vfloat x) { return runtime::detail::asin(x); }, [](long double x) { return asinl(x); },
+     [](double x) { return std::asin(x); }},
+    {"acos", [](vfloat x) { return runtime::detail::acos(x); }, [](long double x) { return acosl(x); },
+     [](double x) { return std::acos(x); }},
+    {"atan", [](vfloat x) { return runtime::detail::atan(x); }, [](long double x) { return atanl(x); },
+     [](double x) { return std::atan(x); }},
 };
 const Binary kBinary[] = {
     {"pow", [](vfloat x, vfloat y) { return runtime::detail::pow(x, y); },
@@ -95,6 +106,32 @@ std::vector<float> specialValues() {
                           -1.5707964f, 16777216.0f, 16777217.0f, 1e30f, -1e30f, std::numeric_limits<float>::max(),
                           -std::numeric_limits<float>::max(), inf, -inf, nan};
   return v;
+}
+
+// The error against long double, computed only where it can matter: glibc's
+// double functions are within a few double ulps (2^-50 relative), which
+// moves an error in float ulps by less than 2^-26, so a value that the
+// double reference puts below 0.49 ulp is below 0.5 against long double
+// too and cannot raise a maximum of 0.5 or more; everything else (and every
+// non-finite or out-of-range case) is measured against long double. The
+// maximum reported is then the long double one whenever it reaches 0.49.
+double screenedError(const Unary &f, float got, float x) {
+  double quick = f.quick(x);
+  if ((std::isnan(quick) && std::isnan(got)) || (std::isinf(quick) && quick == double(got)))
+    return 0; // libm's double and long double agree on NaN and on overflow to inf
+  if (std::isfinite(quick) && std::isfinite(got) && std::fabs(quick) <= double(std::numeric_limits<float>::max())) {
+    // ulpError in double: the float spacing at quick from its exponent bits.
+    std::uint64_t b;
+    std::memcpy(&b, &quick, 8);
+    int e = int((b >> 52) & 0x7ff) - 1023; // quick = 1.f 2^e (0 and subnormal doubles: far below 2^-126)
+    std::uint64_t spacingBits = std::uint64_t(std::max(e, -126) - 23 + 1023) << 52;
+    double spacing;
+    std::memcpy(&spacing, &spacingBits, 8);
+    double error = std::fabs(double(got) - quick) / spacing;
+    if (error < 0.49)
+      return error;
+  }
+  return ulpError(got, f.reference(x));
 }
 
 struct Tally {
@@ -128,7 +165,7 @@ int main(int argc, char **argv) {
     else if (option == "--bound")
       bound = std::strtod(argv[i + 1], nullptr);
     else if (option == "--only")
-      only = "," + std::string(argv[i + 1]) + ",";
+      only = std::string(",").append(argv[i + 1]).append(",");
     else {
       std::fprintf(stderr, "usage: %s [--stride N] [--grid N] [--bound ULP] [--only NAME,...]\n", argv[0]);
       return 1;
@@ -141,7 +178,9 @@ int main(int argc, char **argv) {
   bool ok = true;
   std::printf("%-6s %14s %12s  %s (%zu lanes)\n", "name", "arguments", "max ulp", "worst at", kLanes);
   std::vector<float> special = specialValues();
-  auto selected = [&](const char *name) { return only.empty() || only.find("," + std::string(name) + ",") != only.npos; };
+  auto selected = [&](const char *name) {
+    return only.empty() || only.find(std::string(",").append(name).append(",")) != only.npos;
+  };
   for (const Unary &f : kUnary) {
     if (!selected(f.name))
       continue;
@@ -157,7 +196,7 @@ int main(int argc, char **argv) {
         vfloat r = f.vector(v);
         std::memcpy(out, &r.v, sizeof out);
         for (std::size_t i = 0; i < kLanes && start + i < inputs.size(); ++i)
-          note(t, ulpError(out[i], f.reference(lanes[i])), lanes[i]);
+          note(t, screenedError(f, out[i], lanes[i]), lanes[i]);
       }
       inputs.clear();
     };
