@@ -1,14 +1,17 @@
-// The hand-written SIMD kernel of bench/baselines/simd/ggx.h against its
-// scalar baseline: 61 random direction pairs (three full 16-lane blocks and
-// a masked tail of 13), within 1e-5 relative: the kernel fuses into FMAs
+// The hand-written SIMD kernels of bench/baselines/simd/ against their
+// scalar baselines: 61 random direction pairs (three full 16-lane blocks
+// and a masked tail of 13), within 1e-5 relative: a kernel fuses into FMAs
 // where clang++ leaves the scalar code unfused (measured up to 4e-6, GGX's
 // G1 and D amplify the rounding); and nothing is written past the end.
 #include "simd/ggx.h"
+#include "simd/oren-nayar.h"
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
-int main() {
+
+template <class Params, class Scalar, class Simd>
+bool agree(const char *name, Scalar scalarBatch, Simd simdBatch) {
   const std::size_t n = 61;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -18,14 +21,22 @@ int main() {
     for (float x : v)
       (i < n ? wi : wo).push_back(x / l);
   }
-  brdf::baseline::ggx::Params p;
+  Params p;
   std::vector<float> scalar(3 * n), simd(3 * n + 3, -7.0f);
-  brdf::baseline::ggx::eval_batch(n, wi.data(), wo.data(), p, scalar.data());
-  brdf::baseline_simd::ggx::eval_batch(n, wi.data(), wo.data(), p, simd.data());
+  scalarBatch(n, wi.data(), wo.data(), p, scalar.data());
+  simdBatch(n, wi.data(), wo.data(), p, simd.data());
   unsigned bad = 0;
   for (std::size_t k = 0; k < 3 * n; ++k)
     bad += !(std::fabs(simd[k] - scalar[k]) <= 1e-5f * std::fabs(scalar[k]));
   bad += simd[3 * n] != -7.0f; // nothing written past the end
-  std::printf("%s: %u of %zu values differ\n", bad ? "FAIL" : "ok", bad, 3 * n);
-  return bad != 0;
+  std::printf("%s %s: %u of %zu values differ\n", bad ? "FAIL" : "ok", name, bad, 3 * n);
+  return bad == 0;
+}
+
+int main() {
+  bool ok = agree<brdf::baseline::ggx::Params>("ggx", brdf::baseline::ggx::eval_batch,
+                                                brdf::baseline_simd::ggx::eval_batch);
+  ok &= agree<brdf::baseline::oren_nayar::Params>("oren-nayar", brdf::baseline::oren_nayar::eval_batch,
+                                                   brdf::baseline_simd::oren_nayar::eval_batch);
+  return ok ? 0 : 1;
 }
