@@ -55,6 +55,31 @@ find_package(FLEX REQUIRED)
 find_package(BISON 3.6 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED) # {fmt}: emitted text and tool output (docs/dependencies.md)
+# Header-only, so nothing of the compiler needs libfmt.so at run time and
+# the compiler tools can link statically (below).
+set(BRDF_FMT fmt::fmt-header-only)
+
+# The compiler tools (brdf-opt, brdf-emit, brdf-eval, brdf-check,
+# brdf-import) start in half the time as static executables: the dynamic
+# loader's relocations were most of a small compile (docs/performance.md).
+# Sanitizer and fuzzer builds need the shared runtime, so they stay dynamic.
+option(BRDF_STATIC_TOOLS "Link the compiler tools statically" ON)
+if(BRDF_STATIC_TOOLS AND (BRDF_SANITIZE OR BRDF_SANITIZE_THREAD OR BRDF_BUILD_FUZZERS))
+  message(STATUS "brdfc: compiler tools link dynamically (sanitizers need the shared runtime)")
+  set(BRDF_STATIC_TOOLS OFF)
+elseif(BRDF_STATIC_TOOLS)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  check_cxx_source_compiles("#include <string>\nint main(int c, char **) { return int(std::string(c, 'x').size()); }"
+                            BRDF_CAN_LINK_STATIC)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(BRDF_CAN_LINK_STATIC)
+    message(STATUS "brdfc: compiler tools link statically: yes")
+  else()
+    message(STATUS "brdfc: compiler tools link dynamically (no static libc/libstdc++: install libc6-dev, libstdc++-12-dev)")
+    set(BRDF_STATIC_TOOLS OFF)
+  endif()
+endif()
 
 include_directories(${PROJECT_SOURCE_DIR}/include)
 

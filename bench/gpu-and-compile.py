@@ -8,10 +8,12 @@ usage: bench/gpu-and-compile.py [--build DIR] [--quick]
    bench/baselines/glsl/ where there is one, inside the same minimal
    fragment shader, through glslangValidator -G and spirv-opt -O; the count
    is of the instructions inside functions after optimisation.
-2. Compile time of brdf-opt -O2 | brdf-emit per example against
+2. Compile time per example: the one-process form brdf-emit -O2
+   --target=glsl, and the pipe brdf-opt -O2 | brdf-emit, against
    glslangValidator's time on the emitted shader.
-3. Scaling: generated formulas of 10^3, 10^4 and 10^5 IR nodes (a chain of
-   terms), timed the same way, with the growth exponent between sizes.
+3. Scaling: generated formulas of about 10^3 to 10^6 IR nodes (a chain of
+   terms), in the one-process form, with the passes' share and the growth
+   exponent between sizes.
 Prints Markdown. --quick: one example and sizes up to 10^4 (the smoke test).
 """
 import argparse, glob, math, os, re, subprocess, sys, tempfile, time
@@ -20,6 +22,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 
 def run(cmd, **kw):
     return subprocess.run(cmd, capture_output=True, text=True, check=True, **kw)
+
+COMPILE_REPEATS = 9
 
 def best_time(cmd, repeats=3, stdin=None):
     best = math.inf
@@ -86,18 +90,28 @@ def main():
         else:
             counts.append('-')
         print('| `%s` | %s | %s | %s |' % (os.path.relpath(f, ROOT), *counts))
-    print('\n## Compile time per example (best of 3)\n')
-    print('| example | brdf-opt -O2 + brdf-emit | glslangValidator on the output | ratio |')
-    print('|---|---:|---:|---:|')
+    print('\n## Compile time per example (best of %d)\n' % COMPILE_REPEATS)
+    print('| example | brdf-emit -O2 (one process) | brdf-opt -O2 \\| brdf-emit | glslangValidator on the output | one process / glslang |')
+    print('|---|---:|---:|---:|---:|')
+    frag = os.path.join(tmp, 'x.frag')
+    worst = 0
     for f in files:
-        ours = best_time(['sh', '-c', '"$0" -O2 "$2" | "$1" -o "$3" -', opt, emit, f, os.path.join(tmp, 'x.frag')])
-        theirs = best_time(['glslangValidator', '-S', 'frag', os.path.join(tmp, 'x.frag')])
-        print('| `%s` | %.1f ms | %.1f ms | %.0f%% |' % (os.path.relpath(f, ROOT), ours * 1e3, theirs * 1e3, 100 * ours / theirs))
+        one = best_time([emit, '-O2', '--target=glsl', f, '-o', frag], COMPILE_REPEATS)
+        pipe = best_time(['sh', '-c', '"$0" -O2 "$2" | "$1" -o "$3" -', opt, emit, f, frag], COMPILE_REPEATS)
+        theirs = best_time(['glslangValidator', '-S', 'frag', frag], COMPILE_REPEATS)
+        worst = max(worst, one / theirs)
+        print('| `%s` | %.2f ms | %.2f ms | %.1f ms | %.1f%% |' % (os.path.relpath(f, ROOT), one * 1e3, pipe * 1e3,
+                                                                theirs * 1e3, 100 * one / theirs))
+    print('\nWorst ratio, one process against glslang: %.1f%%' % (100 * worst))
     print('\n## Scaling with formula size\n')
-    print('| IR nodes (-O0) | brdf-opt -O2 | brdf-emit (GLSL) | glslangValidator | exponent (ours) |')
+    print('One process, `brdf-emit -O2 --target=glsl`; the growth exponent is '
+          'log(time ratio) / log(node ratio) against the previous row.\n')
+    print('| IR nodes (-O0) | brdf-emit -O2 (one process) | of which passes | glslangValidator | exponent (ours) |')
     print('|---:|---:|---:|---:|---:|')
     previous = None
-    for n in ([1000, 10000] if args.quick else [1000, 10000, 100000]):
+    # 700 000 source terms lower to about 9.6 * 10^5 IR nodes, under the
+    # frontend's limit of 10^6 (docs/reliability.md).
+    for n in ([1000, 10000] if args.quick else [1000, 10000, 100000, 700000]):
         lines = ['param k = 0.5 in [0, 1]', 't0 = N.I']
         for i in range(1, n // 8):
             lines.append('t%d = t%d * 0.999 + sqrt(abs(N.H * k + %g)) * O.H' % (i, i - 1, i * 1e-4))
@@ -105,14 +119,16 @@ def main():
         src = os.path.join(tmp, 'big.brdf')
         open(src, 'w').write('\n'.join(lines) + '\n')
         nodes = sum(1 for l in run([opt, '-O0', src]).stdout.splitlines() if l.startswith('  %'))
-        bir = os.path.join(tmp, 'big.bir')
-        t_opt = best_time([opt, '-O2', src, '-o', bir], 1 if n > 10000 else 3)
-        frag = os.path.join(tmp, 'big.frag')
-        t_emit = best_time([emit, bir, '-o', frag], 1 if n > 10000 else 3)
-        t_glslang = best_time(['glslangValidator', '-S', 'frag', frag], 1)
-        exponent = '-' if previous is None else '%.2f' % (math.log((t_opt + t_emit) / previous[1]) / math.log(nodes / previous[0]))
-        previous = (nodes, t_opt + t_emit)
-        print('| %d | %.0f ms | %.0f ms | %.0f ms | %s |' % (nodes, t_opt * 1e3, t_emit * 1e3, t_glslang * 1e3, exponent))
+        big = os.path.join(tmp, 'big.frag')
+        repeats = 1 if n > 100000 else 3
+        t_ours = best_time([emit, '-O2', '--target=glsl', src, '-o', big], repeats)
+        passes = run([opt, '-O2', '--time-passes', src, '-o', os.devnull]).stderr
+        t_passes = float(re.search(r'time-passes: total ([0-9.]+) ms', passes).group(1)) / 1e3
+        t_glslang = best_time(['glslangValidator', '-S', 'frag', big], 1) if n <= 100000 else None
+        exponent = '-' if previous is None else '%.2f' % (math.log(t_ours / previous[1]) / math.log(nodes / previous[0]))
+        previous = (nodes, t_ours)
+        print('| %d | %.0f ms | %.0f ms | %s | %s |' % (nodes, t_ours * 1e3, t_passes * 1e3,
+                                                   '-' if t_glslang is None else '%.0f ms' % (t_glslang * 1e3), exponent))
 
 if __name__ == '__main__':
     sys.exit(main())

@@ -31,6 +31,9 @@ foreach(component RENDER PLOT PYTHON STUDIO)
     list(APPEND LIT_FEATURES ${feature})
   endif()
 endforeach()
+if(BRDF_STATIC_TOOLS)
+  list(APPEND LIT_FEATURES static-tools)
+endif()
 # A virtual X server for the tests that open a window (REQUIRES: xvfb).
 find_program(XVFB_RUN_EXECUTABLE xvfb-run)
 if(XVFB_RUN_EXECUTABLE)
@@ -105,7 +108,7 @@ if(BRDF_HAVE_RENDER)
   # Unity and Unreal HLSL's values on Mesa through spirv-cross.
   add_executable(brdf-render-tests render/RenderTests.cpp render/UniformBlockTests.cpp render/EngineValueTests.cpp
                  unit/main.cpp)
-  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms BRDFTestSupport fmt::fmt
+  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms BRDFTestSupport ${BRDF_FMT}
                         Catch2::Catch2)
   target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")

@@ -30,4 +30,12 @@ endif()
 add_executable(brdf-check brdf-check/brdf-check.cpp)
 target_link_libraries(brdf-check PRIVATE BRDFDriver BRDFCheck nlohmann_json::nlohmann_json)
 
+# The compiler's own tools, static where the platform allows (top-level
+# CMakeLists.txt); the ones that load OpenGL, cairo or Qt stay dynamic.
+if(BRDF_STATIC_TOOLS)
+  foreach(tool brdf-opt brdf-emit brdf-eval brdf-check brdf-import)
+    target_link_options(${tool} PRIVATE -static)
+  endforeach()
+endif()
+
 set(BRDF_TOOLS ${BRDF_TOOLS} PARENT_SCOPE)

@@ -6,6 +6,7 @@
 #include "brdf/SourceBuffer.h"
 #include "brdf/Type.h"
 #include <array>
+#include <deque>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -41,6 +42,10 @@ public:
   unsigned index = 0;
   std::string name; // a hint for the printer: the source variable's name
   SourceLocation loc;
+  // A number unique in the function, given when the function creates the
+  // instruction and never reused: the index of side tables
+  // (brdf/InstructionMap.h), so an analysis costs a vector, not a hash map.
+  unsigned id = 0;
 
   Instruction(Opcode op, Type type) : op(op), type(type) {}
   Instruction *operand(unsigned i) const { return operands[i]; }
@@ -51,12 +56,15 @@ public:
 // for anything else or a vec3 constant with unequal lanes.
 std::optional<double> uniformConstantValue(const Instruction *x);
 
-// A new instruction with these operands, not yet in any function.
-std::unique_ptr<Instruction> makeInstruction(Opcode op, Type type, std::initializer_list<Instruction *> operands,
-                                             SourceLocation loc);
-
 class Function {
 public:
+  Function() = default;
+  // Moving keeps every instruction's address; a copy would share them.
+  Function(Function &&) = default;
+  Function &operator=(Function &&) = default;
+  Function(const Function &) = delete;
+  Function &operator=(const Function &) = delete;
+
   std::string name;        // from @name or the file stem
   std::string sourceFile;  // the source's file name (no directory), for generated headers
   bool cosineIncluded = false; // @cosine: the formula already holds max(0, N.I)
@@ -65,22 +73,32 @@ public:
   // target's signature is the same at every -O level.
   bool tangentFrame = false;
   std::vector<Parameter> params;
-  // In definition order: every operand appears before its users.
-  std::vector<std::unique_ptr<Instruction>> body;
+  // In definition order: every operand appears before its users. The
+  // instructions themselves live in the function's arena.
+  std::vector<Instruction *> body;
   Instruction *result = nullptr;
   SourceLocation resultLoc;
 
-  Instruction *append(std::unique_ptr<Instruction> inst) {
-    body.push_back(std::move(inst));
-    return body.back().get();
+  // A new instruction with these operands, owned by this function and not
+  // yet placed in `body`; it lives as long as the function does.
+  Instruction *create(Opcode op, Type type, std::initializer_list<Instruction *> operands, SourceLocation loc);
+  Instruction *append(Instruction *inst) {
+    body.push_back(inst);
+    return inst;
   }
+  // One more than the highest instruction id: the size of a side table.
+  unsigned instructionLimit() const { return unsigned(arena_.size()); }
   // Builtins read by some instruction, in Builtin order.
   std::vector<Builtin> usedBuiltins() const;
   int findParam(std::string_view paramName) const;
-  // Replaces every use of `from` (operands and the result) by `to`.
-  void replaceAllUses(Instruction *from, Instruction *to);
   // Drops instructions that nothing reaches from the result; keeps order.
   void removeDeadInstructions();
+
+private:
+  // A deque never moves its elements, and one allocation holds many
+  // instructions: removing dead code frees nothing, which a compiler run
+  // (a few passes over one function) does not miss.
+  std::deque<Instruction> arena_;
 };
 
 } // namespace brdf

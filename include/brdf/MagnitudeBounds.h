@@ -3,13 +3,12 @@
 // their declared ranges). A finite bound proves the value is finite and
 // not NaN, which is what lets instsimplify rewrite x*0 to 0 exactly.
 #pragma once
-#include "brdf/Function.h"
-#include <vector>
+#include "brdf/InstructionMap.h"
 
 namespace brdf {
 
-// Indexed like f.body; +inf where nothing is known (H, division, pow,
-// sqrt, log, exp, ...).
-std::vector<double> computeMagnitudeBounds(const Function &f);
+// +inf where nothing is known (H, division, pow, sqrt, log, exp, ...), and
+// for an instruction created after the analysis ran.
+InstructionMap<double> computeMagnitudeBounds(const Function &f);
 
 } // namespace brdf

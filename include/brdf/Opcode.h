@@ -6,9 +6,14 @@
 namespace brdf {
 
 enum class Opcode : unsigned char {
-#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind) Enum,
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property) Enum,
 #include "brdf/Opcodes.def"
 };
+
+constexpr unsigned kOpcodeCount = 0
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property) +1
+#include "brdf/Opcodes.def"
+    ;
 
 enum class OpcodeKind : unsigned char { Leaf, Elementwise, Logic, Special };
 
@@ -16,11 +21,14 @@ std::string_view opcodeName(Opcode op);
 unsigned opcodeOperandCount(Opcode op);
 OpcodeKind opcodeKind(Opcode op);
 std::optional<Opcode> parseOpcodeName(std::string_view name);
+// The property column of Opcodes.def.
+enum class OpcodeProperty : unsigned char { None, Commutative, Immediate };
+OpcodeProperty opcodeProperty(Opcode op);
 // add, mul, min, max, dot, eq, ne, and, or: operands may be swapped.
-bool isCommutative(Opcode op);
+inline bool isCommutative(Opcode op) { return opcodeProperty(op) == OpcodeProperty::Commutative; }
 // extract (the component) and the approximations (the degree) carry an
 // integer immediate in Instruction::index, printed after the operands.
-bool hasIndexImmediate(Opcode op);
+inline bool hasIndexImmediate(Opcode op) { return opcodeProperty(op) == OpcodeProperty::Immediate; }
 
 // The builtin vectors a BRDF reads: I toward the light, O toward the
 // observer, N the normal, H = normalize(I + O), R = reflect(-I, N), T and B

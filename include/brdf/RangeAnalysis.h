@@ -8,9 +8,8 @@
 // The guard pass (lib/Transforms/Guard.cpp) asks it where an operation can
 // leave its domain; the approximation budget could ask it for magnitudes.
 #pragma once
-#include "brdf/Function.h"
+#include "brdf/InstructionMap.h"
 #include <cmath>
-#include <unordered_map>
 
 namespace brdf {
 
@@ -34,6 +33,6 @@ struct ValueRange {
 ValueRange transferRange(const Instruction &inst, const Function &f, const ValueRange *operands);
 
 // Every instruction's range, in one forward walk.
-std::unordered_map<const Instruction *, ValueRange> computeRanges(const Function &f);
+InstructionMap<ValueRange> computeRanges(const Function &f);
 
 } // namespace brdf

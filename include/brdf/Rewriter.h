@@ -5,7 +5,6 @@
 #include "brdf/Function.h"
 #include <functional>
 #include <initializer_list>
-#include <unordered_map>
 
 namespace brdf {
 
@@ -33,7 +32,7 @@ public:
 
 private:
   Function &f_;
-  std::vector<std::unique_ptr<Instruction>> body_;
+  std::vector<Instruction *> body_;
   SourceLocation loc_;
   bool changed_ = false;
 };

@@ -5,8 +5,7 @@
 // invariant float, normalize, cross, reflect). Dependent: anything else;
 // one such value makes the whole function frame-dependent.
 #include "brdf/FrameDependence.h"
-#include <unordered_map>
-#include <unordered_set>
+#include "brdf/InstructionMap.h"
 
 namespace brdf {
 
@@ -25,7 +24,7 @@ bool isUniformScale(const Instruction &x, FrameKind kind) {
          (x.type == Type::Float || x.op == Opcode::Splat || uniformConstantValue(&x).has_value());
 }
 
-FrameKind classify(const Instruction &inst, const std::unordered_map<const Instruction *, FrameKind> &kinds) {
+FrameKind classify(const Instruction &inst, const InstructionMap<FrameKind> &kinds) {
   FrameKind k[3] = {FrameKind::Invariant, FrameKind::Invariant, FrameKind::Invariant};
   bool anyDirection = false;
   for (unsigned i = 0; i < inst.numOperands; ++i) {
@@ -72,41 +71,26 @@ FrameKind classify(const Instruction &inst, const std::unordered_map<const Instr
 }
 } // namespace
 
-namespace {
-// The instructions the result reads: a dead binding in the source must not
+// Only what the result reads counts: a dead binding in the source must not
 // change the interface.
-std::unordered_set<const Instruction *> liveInstructions(const Function &f) {
-  std::unordered_set<const Instruction *> live;
-  live.reserve(f.body.size()); // no rehash on a large program
-  if (f.result)
-    live.insert(f.result);
-  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
-    if (live.count(it->get()))
-      for (unsigned k = 0; k < (*it)->numOperands; ++k)
-        live.insert((*it)->operands[k]);
-  return live;
-}
-} // namespace
-
 bool dependsOnFrame(const Function &f) {
-  std::unordered_set<const Instruction *> live = liveInstructions(f);
-  std::unordered_map<const Instruction *, FrameKind> kinds;
-  kinds.reserve(live.size());
-  for (const auto &inst : f.body) {
-    if (!live.count(inst.get()))
+  InstructionSet live = liveInstructions(f);
+  InstructionMap<FrameKind> kinds(f, FrameKind::Invariant);
+  for (const Instruction *inst : f.body) {
+    if (!live.contains(inst))
       continue;
     FrameKind k = classify(*inst, kinds);
     if (k == FrameKind::Dependent)
       return true;
-    kinds[inst.get()] = k;
+    kinds[inst] = k;
   }
   return false;
 }
 
 bool needsTangentFrame(const Function &f) {
-  std::unordered_set<const Instruction *> live = liveInstructions(f);
-  for (const auto &inst : f.body)
-    if (live.count(inst.get()) && inst->op == Opcode::Input &&
+  InstructionSet live = liveInstructions(f);
+  for (const Instruction *inst : f.body)
+    if (live.contains(inst) && inst->op == Opcode::Input &&
         (inst->builtin() == Builtin::T || inst->builtin() == Builtin::B))
       return true;
   return dependsOnFrame(f);

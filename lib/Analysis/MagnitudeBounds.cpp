@@ -2,17 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 
 namespace brdf {
 
-std::vector<double> computeMagnitudeBounds(const Function &f) {
+InstructionMap<double> computeMagnitudeBounds(const Function &f) {
   const double unknown = INFINITY;
   // Beyond this a product of bounded values could overflow: treat as unknown.
   const double limit = 1e150;
-  std::unordered_map<const Instruction *, double> bound;
-  std::vector<double> out;
-  out.reserve(f.body.size());
+  InstructionMap<double> bound(f, unknown);
   for (const auto &inst : f.body) {
     auto b = [&](unsigned k) { return bound.at(inst->operands[k]); };
     double r = unknown;
@@ -72,10 +69,9 @@ std::vector<double> computeMagnitudeBounds(const Function &f) {
       r = unknown;
     if (!(r <= limit))
       r = unknown;
-    bound[inst.get()] = r;
-    out.push_back(r);
+    bound[inst] = r;
   }
-  return out;
+  return bound;
 }
 
 } // namespace brdf

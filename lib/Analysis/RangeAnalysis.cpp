@@ -302,14 +302,13 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
   return r;
 }
 
-std::unordered_map<const Instruction *, ValueRange> computeRanges(const Function &f) {
-  std::unordered_map<const Instruction *, ValueRange> ranges;
-  ranges.reserve(f.body.size()); // no rehash on a large program
+InstructionMap<ValueRange> computeRanges(const Function &f) {
+  InstructionMap<ValueRange> ranges(f);
   for (const auto &inst : f.body) {
     ValueRange operands[3];
     for (unsigned k = 0; k < inst->numOperands; ++k)
       operands[k] = ranges.at(inst->operands[k]);
-    ranges[inst.get()] = transferRange(*inst, f, operands);
+    ranges[inst] = transferRange(*inst, f, operands);
   }
   return ranges;
 }

@@ -137,7 +137,7 @@ void recordOrigin(const Function &f, Interp &interp, size_t resultIndex, const V
 
 size_t resultIndexOf(const Function &f) {
   for (size_t i = 0; i < f.body.size(); ++i)
-    if (f.body[i].get() == f.result)
+    if (f.body[i] == f.result)
       return i;
   return 0;
 }

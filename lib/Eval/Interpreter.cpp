@@ -1,7 +1,7 @@
 #include "brdf/Interpreter.h"
 #include "brdf/Approximations.h"
 #include <cmath>
-#include <unordered_map>
+#include "brdf/InstructionMap.h"
 
 namespace brdf {
 
@@ -74,8 +74,14 @@ template <class Real> Real scalar(Opcode op, Real a, Real b, Real c) {
   case Opcode::And: return truth<Real>(a != 0 && b != 0);
   case Opcode::Or: return truth<Real>(a != 0 || b != 0);
   case Opcode::Not: return truth<Real>(a == 0);
-  default: return Real(NAN);
+  // Not lane by lane: evaluateInstruction handles these. No default, so
+  // -Wswitch names an opcode added to Opcodes.def and given no meaning.
+  case Opcode::Const: case Opcode::Param: case Opcode::Input: case Opcode::ApproxExp2: case Opcode::ApproxLog2:
+  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Dot:
+  case Opcode::Length: case Opcode::Normalize: case Opcode::Cross: case Opcode::Reflect: case Opcode::Fresnel:
+    break;
   }
+  return Real(NAN);
 }
 } // namespace
 
@@ -152,9 +158,9 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
 }
 
 std::vector<unsigned> operandSlots(const Function &f, unsigned *resultSlot) {
-  std::unordered_map<const Instruction *, unsigned> slot;
+  InstructionMap<unsigned> slot(f);
   for (size_t i = 0; i < f.body.size(); ++i)
-    slot[f.body[i].get()] = unsigned(i);
+    slot[f.body[i]] = unsigned(i);
   std::vector<unsigned> slots(3 * f.body.size());
   for (size_t i = 0; i < f.body.size(); ++i)
     for (unsigned k = 0; k < f.body[i]->numOperands; ++k)

@@ -1,5 +1,5 @@
 #include "brdf/Function.h"
-#include <unordered_set>
+#include "brdf/InstructionMap.h"
 
 namespace brdf {
 
@@ -13,13 +13,14 @@ std::optional<double> uniformConstantValue(const Instruction *x) {
   return x->constant[0];
 }
 
-std::unique_ptr<Instruction> makeInstruction(Opcode op, Type type, std::initializer_list<Instruction *> operands,
-                                             SourceLocation loc) {
-  auto inst = std::make_unique<Instruction>(op, type);
+Instruction *Function::create(Opcode op, Type type, std::initializer_list<Instruction *> operands,
+                              SourceLocation loc) {
+  Instruction &inst = arena_.emplace_back(op, type);
+  inst.id = unsigned(arena_.size() - 1);
   for (Instruction *o : operands)
-    inst->operands[inst->numOperands++] = o;
-  inst->loc = loc;
-  return inst;
+    inst.operands[inst.numOperands++] = o;
+  inst.loc = loc;
+  return &inst;
 }
 
 std::vector<Builtin> Function::usedBuiltins() const {
@@ -41,30 +42,21 @@ int Function::findParam(std::string_view paramName) const {
   return -1;
 }
 
-void Function::replaceAllUses(Instruction *from, Instruction *to) {
-  for (auto &inst : body)
-    for (unsigned i = 0; i < inst->numOperands; ++i)
-      if (inst->operands[i] == from)
-        inst->operands[i] = to;
-  if (result == from)
-    result = to;
+InstructionSet liveInstructions(const Function &f) {
+  // Walk backwards: operands come before users, so one sweep finds all.
+  InstructionSet live(f);
+  if (f.result)
+    live.insert(f.result);
+  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
+    if (live.contains(*it))
+      for (unsigned i = 0; i < (*it)->numOperands; ++i)
+        live.insert((*it)->operands[i]);
+  return live;
 }
 
 void Function::removeDeadInstructions() {
-  // Walk backwards: operands come before users, so one sweep finds all.
-  std::unordered_set<const Instruction *> live;
-  if (result)
-    live.insert(result);
-  for (auto it = body.rbegin(); it != body.rend(); ++it)
-    if (live.count(it->get()))
-      for (unsigned i = 0; i < (*it)->numOperands; ++i)
-        live.insert((*it)->operands[i]);
-  std::vector<std::unique_ptr<Instruction>> kept;
-  kept.reserve(live.size());
-  for (auto &inst : body)
-    if (live.count(inst.get()))
-      kept.push_back(std::move(inst));
-  body = std::move(kept);
+  InstructionSet live = liveInstructions(*this);
+  std::erase_if(body, [&](const Instruction *inst) { return !live.contains(inst); });
 }
 
 } // namespace brdf

@@ -3,7 +3,7 @@
 namespace brdf {
 
 Instruction *IRBuilder::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  return f_.append(makeInstruction(op, type, operands, loc_));
+  return f_.append(f_.create(op, type, operands, loc_));
 }
 
 Instruction *IRBuilder::constFloat(double value) {
@@ -53,11 +53,10 @@ Instruction *IRBuilder::elementwise(Opcode op, std::initializer_list<Instruction
   for (Instruction *o : operands)
     anyVector |= o->type == Type::Vec3;
   Type type = anyVector ? Type::Vec3 : Type::Float;
-  auto inst = std::make_unique<Instruction>(op, type);
+  Instruction *inst = f_.create(op, type, {}, loc_);
   for (Instruction *o : operands)
     inst->operands[inst->numOperands++] = (anyVector && o->type == Type::Float) ? splat(o) : o;
-  inst->loc = loc_;
-  return f_.append(std::move(inst));
+  return f_.append(inst);
 }
 
 Instruction *IRBuilder::select(Instruction *cond, Instruction *a, Instruction *b) {

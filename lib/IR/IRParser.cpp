@@ -369,7 +369,7 @@ private:
     if (!type)
       return error("unknown type '" + tok_.text + "' (the types are float and vec3)");
     advance();
-    auto inst = std::make_unique<Instruction>(*op, *type);
+    Instruction *inst = f_->create(*op, *type, {}, {});
     bool numeric = std::isdigit((unsigned char)name[0]);
     if (!numeric)
       inst->name = name;
@@ -426,7 +426,7 @@ private:
       }
     }
     inst->loc = parseLocation();
-    values_[name] = f_->append(std::move(inst));
+    values_[name] = f_->append(inst);
     if (positions_)
       positions_->push_back(position);
   }

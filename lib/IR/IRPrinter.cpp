@@ -1,6 +1,7 @@
 #include "brdf/IRPrinter.h"
 #include "brdf/NumberFormat.h"
-#include <unordered_map>
+#include "brdf/InstructionMap.h"
+#include <utility>
 #include <unordered_set>
 
 namespace brdf {
@@ -52,12 +53,13 @@ static std::string locSuffix(SourceLocation loc) {
 
 std::string printFunction(const Function &f) {
   std::vector<std::string> names = assignValueNames(f);
-  std::unordered_map<const Instruction *, size_t> indexOf;
+  // Position in the body plus one; 0 for an operand outside it.
+  InstructionMap<size_t> position(f, 0);
   for (size_t i = 0; i < f.body.size(); ++i)
-    indexOf[f.body[i].get()] = i;
+    position[f.body[i]] = i + 1;
   auto ref = [&](const Instruction *inst) {
-    auto it = indexOf.find(inst);
-    return it == indexOf.end() ? std::string("%<undefined>") : "%" + names[it->second];
+    size_t at = std::as_const(position)[inst];
+    return at == 0 ? std::string("%<undefined>") : "%" + names[at - 1];
   };
 
   std::string out = "brdf " + quoted(f.name) + (f.sourceFile.empty() ? "" : " source " + quoted(f.sourceFile)) +

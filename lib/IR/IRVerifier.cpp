@@ -3,14 +3,15 @@
 #include <cstring>
 #include "brdf/NumberFormat.h"
 #include <cmath>
-#include <unordered_set>
+#include "brdf/InstructionMap.h"
+#include <utility>
 
 namespace brdf {
 
 namespace {
 class Verifier {
 public:
-  explicit Verifier(const Function &f) : f_(f) {}
+  explicit Verifier(const Function &f) : f_(f), defined_(f, nullptr) {}
 
   std::vector<VerifierError> run() {
     for (size_t i = 0; i < f_.params.size(); ++i)
@@ -22,12 +23,12 @@ public:
       checkOperands(inst);
       checkImmediates(inst);
       checkTypes(inst);
-      defined_.insert(&inst);
+      defined_[&inst] = &inst;
     }
     current_ = -1;
     if (!f_.result)
       errors_.push_back({-1, "the function has no result (ret)"});
-    else if (!defined_.count(f_.result))
+    else if (!isDefined(f_.result))
       errors_.push_back({-1, "the result is not an instruction of the function"});
     return std::move(errors_);
   }
@@ -47,7 +48,7 @@ private:
       fail("has " + std::to_string(inst.numOperands) + " operands, expected " +
            std::to_string(opcodeOperandCount(inst.op)));
     for (unsigned k = 0; k < inst.numOperands; ++k)
-      if (!inst.operands[k] || !defined_.count(inst.operands[k]))
+      if (!inst.operands[k] || !isDefined(inst.operands[k]))
         fail("operand " + std::to_string(k) + " is used before it is defined");
   }
 
@@ -165,7 +166,10 @@ private:
   }
 
   const Function &f_;
-  std::unordered_set<const Instruction *> defined_;
+  // Each id's instruction once the walk has passed it; comparing the pointer
+  // (not only the id) catches an operand from another function.
+  InstructionMap<const Instruction *> defined_;
+  bool isDefined(const Instruction *x) const { return std::as_const(defined_)[x] == x; }
   std::vector<VerifierError> errors_;
   std::string where_;
   long current_ = -1;

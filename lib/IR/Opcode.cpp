@@ -7,9 +7,11 @@ struct OpcodeInfo {
   std::string_view spelling;
   unsigned operands;
   OpcodeKind kind;
+  OpcodeProperty property;
 };
 constexpr OpcodeInfo kOpcodes[] = {
-#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind) {Spelling, NumOperands, OpcodeKind::Kind},
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property) \
+  {Spelling, NumOperands, OpcodeKind::Kind, OpcodeProperty::Property},
 #include "brdf/Opcodes.def"
 };
 constexpr char kBuiltinNames[kBuiltinCount] = {'I', 'O', 'N', 'H', 'R', 'T', 'B'};
@@ -18,26 +20,13 @@ constexpr char kBuiltinNames[kBuiltinCount] = {'I', 'O', 'N', 'H', 'R', 'T', 'B'
 std::string_view opcodeName(Opcode op) { return kOpcodes[unsigned(op)].spelling; }
 unsigned opcodeOperandCount(Opcode op) { return kOpcodes[unsigned(op)].operands; }
 OpcodeKind opcodeKind(Opcode op) { return kOpcodes[unsigned(op)].kind; }
+OpcodeProperty opcodeProperty(Opcode op) { return kOpcodes[unsigned(op)].property; }
 
 std::optional<Opcode> parseOpcodeName(std::string_view name) {
   for (unsigned i = 0; i < sizeof kOpcodes / sizeof kOpcodes[0]; ++i)
     if (kOpcodes[i].spelling == name)
       return Opcode(i);
   return std::nullopt;
-}
-
-bool hasIndexImmediate(Opcode op) {
-  return op == Opcode::Extract || op == Opcode::ApproxExp2 || op == Opcode::ApproxLog2;
-}
-
-bool isCommutative(Opcode op) {
-  switch (op) {
-  case Opcode::Add: case Opcode::Mul: case Opcode::Min: case Opcode::Max:
-  case Opcode::Dot: case Opcode::Eq: case Opcode::Ne: case Opcode::And: case Opcode::Or:
-    return true;
-  default:
-    return false;
-  }
 }
 
 char builtinName(Builtin b) { return kBuiltinNames[unsigned(b)]; }

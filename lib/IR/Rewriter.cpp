@@ -1,26 +1,28 @@
 #include "brdf/Rewriter.h"
+#include "brdf/InstructionMap.h"
+#include <utility>
 
 namespace brdf {
 
 bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
-  std::unordered_map<Instruction *, Instruction *> replacement;
-  std::vector<std::unique_ptr<Instruction>> old = std::move(f_.body);
+  InstructionMap<Instruction *> replacement(f_, nullptr);
+  std::vector<Instruction *> old = std::move(f_.body);
   body_.clear();
   body_.reserve(old.size());
   changed_ = false;
   auto resolve = [&](Instruction *x) {
-    auto it = replacement.find(x);
-    return it == replacement.end() ? x : it->second;
+    Instruction *with = std::as_const(replacement)[x];
+    return with ? with : x;
   };
-  for (auto &inst : old) {
+  for (Instruction *inst : old) {
     for (unsigned k = 0; k < inst->numOperands; ++k)
       inst->operands[k] = resolve(inst->operands[k]);
     loc_ = inst->loc;
-    Instruction *current = inst.get();
+    Instruction *current = inst;
     // Created instructions go in before the visited one, which keeps the
     // list in definition order.
     Instruction *with = visit(*current);
-    body_.push_back(std::move(inst));
+    body_.push_back(inst);
     if (with && with != current) {
       replacement[current] = with;
       if (with->name.empty())
@@ -36,9 +38,9 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
 }
 
 Instruction *Rewriter::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  body_.push_back(makeInstruction(op, type, operands, loc_));
+  body_.push_back(f_.create(op, type, operands, loc_));
   changed_ = true;
-  return body_.back().get();
+  return body_.back();
 }
 
 Instruction *Rewriter::constFloat(double value) {

@@ -29,7 +29,8 @@
 #include "brdf/Rewriter.h"
 #include <algorithm>
 #include <numbers>
-#include <unordered_map>
+#include <optional>
+#include <utility>
 
 namespace brdf {
 
@@ -53,18 +54,16 @@ struct Candidate {
 
 double magnitude(const ValueRange &r) { return r.value.maxMagnitude(); }
 
-std::unordered_map<const Instruction *, double> sensitivities(const Function &f,
-                                                              const std::unordered_map<const Instruction *, ValueRange> &ranges) {
-  std::unordered_map<const Instruction *, double> s;
+InstructionMap<double> sensitivities(const Function &f, const InstructionMap<ValueRange> &ranges) {
+  InstructionMap<double> s(f, 0);
   if (!f.result)
     return s;
   s[f.result] = 1;
   for (size_t i = f.body.size(); i-- > 0;) {
     const Instruction &inst = *f.body[i];
-    auto it = s.find(&inst);
-    if (it == s.end() || it->second == 0)
+    double mine = std::as_const(s)[&inst];
+    if (mine == 0)
       continue;
-    double mine = it->second;
     auto add = [&](unsigned k, double factor) {
       double v = std::isfinite(factor) ? mine * factor : INFINITY;
       s[inst.operands[k]] += v;
@@ -97,7 +96,7 @@ std::unordered_map<const Instruction *, double> sensitivities(const Function &f,
   return s;
 }
 
-std::vector<Option> optionsFor(const Instruction &inst, const std::unordered_map<const Instruction *, ValueRange> &ranges) {
+std::vector<Option> optionsFor(const Instruction &inst, const InstructionMap<ValueRange> &ranges) {
   std::vector<Option> options;
   if (inst.op == Opcode::Exp || inst.op == Opcode::Exp2) {
     // Rounding x * log2(e) costs |x| 2^-53 relative; past |x| = 745 the
@@ -137,12 +136,12 @@ public:
     auto sens = sensitivities(f, ranges);
     std::vector<Candidate> candidates;
     for (const auto &inst : f.body) {
-      auto it = sens.find(inst.get());
-      if (it == sens.end() || !std::isfinite(it->second) || it->second == 0)
+      double sensitivity = std::as_const(sens)[inst];
+      if (!std::isfinite(sensitivity) || sensitivity == 0)
         continue;
       std::vector<Option> options = optionsFor(*inst, ranges);
       if (options.size() > 1)
-        candidates.push_back({inst.get(), it->second, std::move(options)});
+        candidates.push_back({inst, sensitivity, std::move(options)});
     }
     if (candidates.empty())
       return false;
@@ -157,7 +156,8 @@ public:
                                     [](auto &a, auto &b) { return a.contribution() < b.contribution(); });
       ++worst->chosen; // the exact form, last, contributes 0: this ends
     }
-    std::unordered_map<Instruction *, Option> chosen;
+    InstructionMap<std::optional<Option>> chosen(f);
+    bool anyChosen = false;
     for (const Candidate &c : candidates) {
       const Option &o = c.options[c.chosen];
       if (o.expDegree == 0) {
@@ -166,6 +166,7 @@ public:
         continue;
       }
       chosen[c.inst] = o;
+      anyChosen = true;
       std::string form = o.logDegree ? "approx_exp2(degree " + std::to_string(o.expDegree) + ") of y * approx_log2(degree " +
                                            std::to_string(o.logDegree) + ")"
                                      : "approx_exp2(degree " + std::to_string(o.expDegree) + ")";
@@ -174,14 +175,14 @@ public:
     }
     remark(*f.result, "predicted relative error " + formatShortest(predicted) + " (budget " +
                           formatShortest(options_.maxRelativeError) + ", half kept as margin)");
-    if (chosen.empty())
+    if (!anyChosen)
       return false;
     Rewriter r(f);
     return r.run([&](Instruction &inst) -> Instruction * {
-      auto it = chosen.find(&inst);
-      if (it == chosen.end())
+      const std::optional<Option> &choice = std::as_const(chosen)[&inst];
+      if (!choice)
         return nullptr;
-      const Option &o = it->second;
+      const Option &o = *choice;
       Type t = inst.type;
       auto approx = [&](Opcode op, Instruction *x, unsigned degree) {
         Instruction *a = r.create(op, t, {x});
@@ -198,7 +199,9 @@ public:
       Instruction *logarithm = approx(Opcode::ApproxLog2, x, o.logDegree);
       Instruction *product = r.create(Opcode::Mul, t, {y, logarithm});
       Instruction *value = approx(Opcode::ApproxExp2, product, o.expDegree);
-      if (ranges.at(x).value.lo > 0)
+      // x may be an earlier replacement, which the analysis never saw: its
+      // range reads as unknown.
+      if (std::as_const(ranges)[x].value.lo > 0)
         return value;
       // pow(0, y) is 0 for the y > 0 guard leaves here; the polynomial's is
       // 2^-126. A vec3 takes the same select in each lane.

@@ -4,6 +4,7 @@
 // a constant.
 #include "brdf/Interpreter.h"
 #include "brdf/Pass.h"
+#include "brdf/Rewriter.h"
 
 namespace brdf {
 namespace {
@@ -11,38 +12,30 @@ class ConstantFolding final : public Pass {
 public:
   std::string_view name() const override { return "constfold"; }
   bool run(Function &f) override {
-    bool changed = false;
-    for (auto &inst : f.body) {
-      if (opcodeKind(inst->op) == OpcodeKind::Leaf)
-        continue;
-      if (inst->op == Opcode::Select && inst->operands[0]->op == Opcode::Const) {
-        Instruction *chosen = inst->operands[0]->constant[0] != 0 ? inst->operands[1] : inst->operands[2];
-        f.replaceAllUses(inst.get(), chosen);
-        changed = true;
-        continue;
-      }
-      bool allConstant = true;
+    Rewriter rewriter(f);
+    return rewriter.run([&](Instruction &inst) -> Instruction * {
+      if (opcodeKind(inst.op) == OpcodeKind::Leaf)
+        return nullptr;
+      if (inst.op == Opcode::Select && inst.operands[0]->op == Opcode::Const)
+        return inst.operands[0]->constant[0] != 0 ? inst.operands[1] : inst.operands[2];
       Vec3d values[3];
-      for (unsigned k = 0; k < inst->numOperands; ++k) {
-        allConstant &= inst->operands[k]->op == Opcode::Const;
-        values[k] = inst->operands[k]->constant;
+      for (unsigned k = 0; k < inst.numOperands; ++k) {
+        if (inst.operands[k]->op != Opcode::Const)
+          return nullptr;
+        values[k] = inst.operands[k]->constant;
       }
-      if (!allConstant)
-        continue;
-      inst->constant = evaluateInstruction<double>(*inst, values);
-      if (inst->type == Type::Float) // a float holds its number in every lane
-        inst->constant[1] = inst->constant[2] = inst->constant[0];
+      inst.constant = evaluateInstruction<double>(inst, values);
+      if (inst.type == Type::Float) // a float holds its number in every lane
+        inst.constant[1] = inst.constant[2] = inst.constant[0];
       // A constant carries nothing but its value: the component or degree
       // the instruction had would make CSE tell equal constants apart.
-      inst->op = Opcode::Const;
-      inst->index = 0;
-      inst->numOperands = 0;
-      inst->operands = {};
-      changed = true;
-    }
-    if (changed)
-      f.removeDeadInstructions();
-    return changed;
+      inst.op = Opcode::Const;
+      inst.index = 0;
+      inst.numOperands = 0;
+      inst.operands = {};
+      rewriter.markChanged();
+      return nullptr;
+    });
   }
 };
 } // namespace

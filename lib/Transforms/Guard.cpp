@@ -20,12 +20,12 @@
 // degenerate points, so values there do not change; in float 1/eps times
 // a numerator of up to 1e18 stays finite.
 #include "brdf/ExpressionPrinter.h"
+#include "brdf/InstructionMap.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Pass.h"
 #include "brdf/RangeAnalysis.h"
 #include "brdf/Rewriter.h"
 #include <map>
-#include <unordered_set>
 
 namespace brdf {
 
@@ -50,7 +50,7 @@ public:
     f_ = &f;
     Rewriter r(f);
     r_ = &r;
-    ranges_.clear();
+    ranges_ = InstructionMap<ValueRange>(f);
     guarded_.clear();
     findGuardedNormalizes(f);
     bool changed = r.run([&](Instruction &inst) -> Instruction * {
@@ -68,14 +68,14 @@ private:
   Epsilons eps_;
   Function *f_ = nullptr;
   Rewriter *r_ = nullptr;
-  std::unordered_map<const Instruction *, ValueRange> ranges_;
+  InstructionMap<ValueRange> ranges_;
   std::map<std::pair<Instruction *, int>, Instruction *> guarded_; // one guard per value and rule
-  std::unordered_set<const Instruction *> guardedNormalizes_;
+  InstructionSet guardedNormalizes_;
 
   // normalize(v) already under select(dot(v, v) > c, normalize(v), 0):
   // this pass's own form, which a second run must leave alone.
   void findGuardedNormalizes(const Function &f) {
-    guardedNormalizes_.clear();
+    guardedNormalizes_ = InstructionSet(f);
     for (const auto &inst : f.body) {
       if (inst->op != Opcode::Select || inst->operands[1]->op != Opcode::Normalize)
         continue;
@@ -273,7 +273,7 @@ private:
         return safeNormalize(sum, normal);
       }
     case Opcode::Normalize:
-      if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.count(&inst))
+      if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.contains(&inst))
         return nullptr;
       remark(inst, "normalize of " + describe(inst.operands[0]) + ", which can be the zero vector: "
                    "the zero vector there (pbrt: a degenerate half vector contributes nothing)");

@@ -6,7 +6,7 @@
 #include "brdf/Rewriter.h"
 #include <cmath>
 #include <optional>
-#include <unordered_map>
+#include <utility>
 
 namespace brdf {
 namespace {
@@ -37,16 +37,8 @@ public:
   std::string_view name() const override { return "instsimplify"; }
 
   bool run(Function &f) override {
-    std::vector<double> bounds = computeMagnitudeBounds(f);
-    std::unordered_map<const Instruction *, double> boundOf;
-    for (size_t i = 0; i < f.body.size(); ++i)
-      boundOf[f.body[i].get()] = bounds[i];
-    auto finite = [&](const Instruction *x) {
-      if (options_.assumeFinite)
-        return true;
-      auto it = boundOf.find(x);
-      return it != boundOf.end() && std::isfinite(it->second);
-    };
+    InstructionMap<double> bound = computeMagnitudeBounds(f);
+    auto finite = [&](const Instruction *x) { return options_.assumeFinite || std::isfinite(std::as_const(bound)[x]); };
     Rewriter rewriter(f);
     auto zero = [&](Type t) { return t == Type::Float ? rewriter.constFloat(0) : rewriter.constVec3(0, 0, 0); };
     return rewriter.run([&](Instruction &inst) -> Instruction * {

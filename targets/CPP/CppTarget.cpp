@@ -5,6 +5,7 @@
 // docs/targets/cpp.md.
 #include "CLikeEmitter.h"
 #include "brdf/JsonText.h"
+#include "CppOperations.h"
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -17,11 +18,20 @@
 #include <set>
 
 namespace brdf {
+
+const OperationTable &cppOperations() {
+  static const OperationSpelling rows[] = {
+#include "CppOperations.def"
+  };
+  static const OperationTable table(rows);
+  return table;
+}
+
 namespace {
 
 class CppEmitter final : public CLikeEmitter {
 public:
-  CppEmitter() : CLikeEmitter(TargetSyntax::CPP) {}
+  CppEmitter() : CLikeEmitter(cppOperations()) {}
 
 protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "Real" : "V3"; }

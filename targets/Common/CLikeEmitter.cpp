@@ -221,7 +221,7 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
   for (const auto &inst : f.body) {
     if (inst->op == Opcode::Fresnel)
       fresnel[inst->type == Type::Vec3] = true;
-    if (signCorrectPow_.count(inst.get()) && !inlineWholeExponent(inst.get()))
+    if (signCorrectPow_.contains(inst) && !inlineWholeExponent(inst))
       pow[inst->type == Type::Vec3] = pow[0] = true; // the vec3 form calls the float one
   }
   for (int t = 0; t < 2; ++t) {
@@ -238,7 +238,7 @@ std::string CLikeEmitter::emitFunction(const Function &f, const std::string &ent
     args.push_back({"params", Type::Float, parameterStruct_});
 
   std::string prologue;
-  auto call = [&](Opcode op, std::vector<std::string> a) { return spellOperation(op, syntax_, a); };
+  auto call = [&](Opcode op, std::vector<std::string> a) { return operations_.spell(op, a); };
   auto assign = [&](const char *v, const std::string &value) {
     return "  " + (renamed ? declareLocal(Type::Vec3, v, value) : std::string(v) + " = " + value + ";") + "\n";
   };
@@ -284,8 +284,8 @@ std::string CLikeEmitter::powHelper(Type t) const {
   // undefined. At a negative base and a fractional power the reference is
   // NaN and any value will do.
   std::string zero = floatLiteral(0), one = floatLiteral(1);
-  std::string magnitude = spellOperation(Opcode::Pow, syntax_, {spellOperation(Opcode::Abs, syntax_, {"x"}), "y"});
-  std::string oddWhole = "x < " + zero + " && " + spellOperation(Opcode::Fract, syntax_, {"y * " + floatLiteral(0.5)}) +
+  std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {"x"}), "y"});
+  std::string oddWhole = "x < " + zero + " && " + operations_.spell(Opcode::Fract, {"y * " + floatLiteral(0.5)}) +
                          " != " + zero;
   return functionHeader(Type::Float, name, {{"x", Type::Float}, {"y", Type::Float}}) + " {\n" +
          "  " + declareLocal(Type::Float, "m", selectText("y == " + zero, one, magnitude)) + "\n" +
@@ -299,7 +299,7 @@ std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence
 
 CLikeEmitter::Expr CLikeEmitter::condition(const Instruction *inst) const {
   // A comparison feeding a condition prints as the comparison itself.
-  if (!locals_.count(inst) && isBoolean(inst->op))
+  if (!isLocal(inst) && isBoolean(inst->op))
     return printInline(inst);
   return {operand(inst, Relational) + " != " + floatLiteral(0), Equality};
 }
@@ -310,8 +310,8 @@ std::string CLikeEmitter::conditionOperand(const Instruction *inst, int minimumP
 }
 
 CLikeEmitter::Expr CLikeEmitter::print(const Instruction *inst) const {
-  if (auto it = locals_.find(inst); it != locals_.end())
-    return {it->second, Primary};
+  if (isLocal(inst))
+    return {locals_[inst], Primary};
   Expr e = printInline(inst);
   if (isBoolean(inst->op))
     return {boolToFloat(e.text), Primary};
@@ -372,7 +372,7 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
     // vector constant with equal lanes, may print as its scalar, as long as
     // the other operand stays a vec3 so the result is still one.
     auto scalarForm = [&](const Instruction *x) -> const Instruction * {
-      if (!scalarsBroadcastInArithmetic() || precedence < Additive || locals_.count(x))
+      if (!scalarsBroadcastInArithmetic() || precedence < Additive || isLocal(x))
         return nullptr;
       if (x->op == Opcode::Splat)
         return x->operands[0];
@@ -400,21 +400,20 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   std::vector<std::string> args;
   for (unsigned k = 0; k < inst->numOperands; ++k)
     args.push_back(arg(k));
-  if (signCorrectPow_.count(inst)) {
+  if (signCorrectPow_.contains(inst)) {
     // A constant whole exponent needs no helper: |x|^y, with x's sign for
     // an odd y; y = 0 is 1.
     if (auto y = inlineWholeExponent(inst)) {
       if (*y == 0)
         return {inst->type == Type::Float ? floatLiteral(1) : splat(floatLiteral(1)), Primary};
-      std::string magnitude = spellOperation(Opcode::Pow, syntax_,
-                                             {spellOperation(Opcode::Abs, syntax_, {args[0]}), args[1]});
+      std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {args[0]}), args[1]});
       if (std::fmod(*y, 2) == 0)
         return {magnitude, Primary};
-      return {spellOperation(Opcode::Sign, syntax_, {args[0]}) + " * " + magnitude, Multiplicative};
+      return {operations_.spell(Opcode::Sign, {args[0]}) + " * " + magnitude, Multiplicative};
     }
     return {helperName("brdf_pow", inst->type) + "(" + args[0] + ", " + args[1] + ")", Primary};
   }
-  std::string text = spellOperation(inst->op, syntax_, args, inst->index);
+  std::string text = operations_.spell(inst->op, args, inst->index);
   const std::string fresnelCall = "brdf_fresnel(";
   if (inst->op == Opcode::Fresnel && text.rfind(fresnelCall, 0) == 0) // the helper above, a global name
     text = helperName("brdf_fresnel", inst->type) + text.substr(fresnelCall.size() - 1);
@@ -422,16 +421,14 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
-  std::unordered_map<const Instruction *, unsigned> uses, depth;
-  uses.reserve(f.body.size()); // no rehash on a large program
-  depth.reserve(f.body.size());
+  InstructionMap<unsigned> uses(f, 0), depth(f, 0);
   // Uses by live instructions only: a value only dead code reads is dead
   // too, and must not be printed (it may read T or B, which a function
   // whose result does not need the frame does not take as arguments).
   if (f.result)
     ++uses[f.result];
   for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
-    if (uses.count(it->get()))
+    if (uses[*it])
       for (unsigned k = 0; k < (*it)->numOperands; ++k)
         ++uses[(*it)->operands[k]];
   // Generated names (v0, v1, ...) keep clear of every name the source used.
@@ -443,26 +440,24 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   // A pow whose base the range analysis cannot keep >= 0, at an exponent
   // that may be whole (or 0 at a zero base), needs the language's
   // definition spelled out where the target's pow leaves it undefined.
-  signCorrectPow_.clear();
+  signCorrectPow_ = InstructionSet(f);
   if (powNeedsNonNegativeBase()) {
-    std::unordered_map<const Instruction *, ValueRange> ranges = computeRanges(f);
-    for (const auto &inst : f.body) {
-      if (inst->op != Opcode::Pow || !uses[inst.get()])
+    InstructionMap<ValueRange> ranges = computeRanges(f);
+    for (const Instruction *inst : f.body) {
+      if (inst->op != Opcode::Pow || !uses[inst])
         continue;
       Interval base = ranges.at(inst->operands[0]).value, exponent = ranges.at(inst->operands[1]).value;
       bool fractionalExponent = exponent.isPoint() && std::floor(exponent.lo) != exponent.lo;
       bool negativeBase = base.lo < 0 && !fractionalExponent;
       bool zeroToZero = base.contains(0) && exponent.contains(0);
       if (negativeBase || zeroToZero)
-        signCorrectPow_[inst.get()] = true;
+        signCorrectPow_.insert(inst);
     }
   }
   std::string out;
   unsigned counter = 0;
-  locals_.clear();
-  locals_.reserve(f.body.size());
-  for (const auto &instPtr : f.body) {
-    const Instruction *inst = instPtr.get();
+  locals_ = InstructionMap<std::string>(f);
+  for (const Instruction *inst : f.body) {
     unsigned n = uses[inst];
     if (n == 0 || isCheap(*inst)) {
       depth[inst] = 0;
@@ -470,7 +465,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
     }
     unsigned d = 1;
     for (unsigned k = 0; k < inst->numOperands; ++k)
-      if (!locals_.count(inst->operands[k]))
+      if (!isLocal(inst->operands[k]))
         d = std::max(d, depth[inst->operands[k]] + 1);
     depth[inst] = d;
     bool named = !inst->name.empty();

@@ -6,19 +6,20 @@
 #pragma once
 #include "OperationTable.h"
 #include "brdf/Function.h"
+#include "brdf/InstructionMap.h"
 #include "brdf/Target.h"
 #include <algorithm>
 #include <optional>
 #include <set>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace brdf {
 
 class CLikeEmitter {
 public:
-  explicit CLikeEmitter(TargetSyntax syntax) : syntax_(syntax) {}
+  // `operations`: the target's own spelling table (OperationTable.h).
+  explicit CLikeEmitter(const OperationTable &operations) : operations_(operations) {}
   virtual ~CLikeEmitter() = default;
 
   // Gives each parameter a legal, unique identifier in this target (its own
@@ -151,13 +152,15 @@ private:
   std::string conditionOperand(const Instruction *inst, int minimumPrecedence) const;
   std::string operand(const Instruction *inst, int minimumPrecedence) const;
 
-  TargetSyntax syntax_;
+  const OperationTable &operations_;
   std::string prefix_, parameterStruct_;
   bool parameterArguments_ = false;
-  std::unordered_map<const Instruction *, bool> signCorrectPow_;
+  InstructionSet signCorrectPow_;
   std::vector<std::string> paramNames_;
   std::set<std::string> taken_;
-  std::unordered_map<const Instruction *, std::string> locals_;
+  // The local variable holding each value; empty where it prints inline.
+  InstructionMap<std::string> locals_;
+  bool isLocal(const Instruction *inst) const { return !locals_[inst].empty(); }
 };
 
 // A name fit for code: "Paper Blinn-Phong" -> "paper_blinn_phong".

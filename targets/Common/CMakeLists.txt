@@ -9,4 +9,4 @@ add_library(BRDFTargetCommon STATIC
   ShaderInterface.cpp
   TargetSupport.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis nlohmann_json::nlohmann_json PRIVATE ${BRDF_FMT})

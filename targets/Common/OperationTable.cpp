@@ -2,27 +2,8 @@
 
 namespace brdf {
 
-namespace {
-struct Row {
-  Opcode op;
-  std::string_view forms[4];
-};
-constexpr Row kRows[] = {
-#define BRDF_OPERATION(Op, Glsl, Hlsl, Cpp, Wgsl) {Opcode::Op, {Glsl, Hlsl, Cpp, Wgsl}},
-#include "Operations.def"
-};
-} // namespace
-
-std::string_view operationForm(Opcode op, TargetSyntax syntax) {
-  for (const Row &row : kRows)
-    if (row.op == op)
-      return row.forms[int(syntax)];
-  return "";
-}
-
-std::string spellOperation(Opcode op, TargetSyntax syntax, const std::vector<std::string> &operands,
-                           unsigned immediate) {
-  std::string_view form = operationForm(op, syntax);
+std::string OperationTable::spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate) const {
+  std::string_view form = this->form(op);
   std::string out;
   for (size_t i = 0; i < form.size(); ++i) {
     if (form[i] == '$' && i + 1 < form.size() && form[i + 1] >= '0' && form[i + 1] <= '2') {

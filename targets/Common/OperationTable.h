@@ -1,22 +1,47 @@
-// Which target implements each call-like IR operation, and how: the table
-// in Operations.def, as data (MaterialX ShaderGen's lesson).
+// How one target spells each call-like IR operation. Each target owns its
+// table, a <Target>Operations.def in its own folder (MaterialX ShaderGen's
+// per-language implementation tables), so adding a target or changing one
+// target's spelling touches no shared file; the shared printer only looks
+// forms up, and knows no target by name.
 #pragma once
 #include "brdf/Opcode.h"
+#include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace brdf {
 
-enum class TargetSyntax { GLSL, HLSL, CPP, WGSL };
+// One row of a target's table: the form with $0 $1 $2 for the operands and
+// $d for the instruction's immediate.
+struct OperationSpelling {
+  Opcode op;
+  std::string_view form;
+};
+// The row syntax of every <Target>Operations.def:
+//   static const OperationSpelling rows[] = {
+//   #include "GlslOperations.def"
+//   };
+#define BRDF_SPELLING(Op, Form) ::brdf::OperationSpelling{::brdf::Opcode::Op, Form},
 
-// The form with $0 $1 $2 for the operands, or "" when the opcode is not a
-// call-like operation (the printer handles it).
-std::string_view operationForm(Opcode op, TargetSyntax syntax);
-// The form with the operands substituted ($d: the instruction's immediate).
-std::string spellOperation(Opcode op, TargetSyntax syntax, const std::vector<std::string> &operands,
-                           unsigned immediate = 0);
-// Opcodes the printer handles without the table.
+class OperationTable {
+public:
+  template <std::size_t N> explicit OperationTable(const OperationSpelling (&rows)[N]) {
+    for (const OperationSpelling &row : rows)
+      forms_[unsigned(row.op)] = row.form;
+  }
+  // "" when this target does not spell the opcode as a call (the printer
+  // handles it structurally).
+  std::string_view form(Opcode op) const { return forms_[unsigned(op)]; }
+  // The form with the operands (and the immediate) substituted.
+  std::string spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate = 0) const;
+
+private:
+  std::array<std::string_view, kOpcodeCount> forms_{};
+};
+
+// Opcodes the printer handles without a table.
 bool isStructuralOpcode(Opcode op);
 
 } // namespace brdf

@@ -6,6 +6,14 @@
 
 namespace brdf {
 
+const OperationTable &glslOperations() {
+  static const OperationSpelling rows[] = {
+#include "GlslOperations.def"
+  };
+  static const OperationTable table(rows);
+  return table;
+}
+
 bool GlslEmitter::isReserved(const std::string &name) const {
   static const std::set<std::string> words = {
       "attribute", "const", "uniform", "varying", "layout", "centroid", "flat", "smooth", "noperspective",

@@ -7,9 +7,12 @@
 
 namespace brdf {
 
+// GLSL's spelling of the call-like operations (GlslOperations.def).
+const OperationTable &glslOperations();
+
 class GlslEmitter : public CLikeEmitter {
 public:
-  GlslEmitter() : CLikeEmitter(TargetSyntax::GLSL) {}
+  GlslEmitter() : CLikeEmitter(glslOperations()) {}
 
 protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "float" : "vec3"; }

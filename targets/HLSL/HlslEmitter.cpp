@@ -6,6 +6,14 @@
 
 namespace brdf {
 
+const OperationTable &hlslOperations() {
+  static const OperationSpelling rows[] = {
+#include "HlslOperations.def"
+  };
+  static const OperationTable table(rows);
+  return table;
+}
+
 bool HlslEmitter::isReserved(const std::string &name) const {
   static const std::set<std::string> words = {
       "asm", "bool", "break", "Buffer", "case", "cbuffer", "centroid", "class", "column_major", "compile",

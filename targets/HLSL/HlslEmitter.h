@@ -6,9 +6,12 @@
 
 namespace brdf {
 
+// HLSL's spelling of the call-like operations (HlslOperations.def).
+const OperationTable &hlslOperations();
+
 class HlslEmitter : public CLikeEmitter {
 public:
-  HlslEmitter() : CLikeEmitter(TargetSyntax::HLSL) {}
+  HlslEmitter() : CLikeEmitter(hlslOperations()) {}
 
 protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "float" : "float3"; }

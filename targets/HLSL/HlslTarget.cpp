@@ -1,6 +1,6 @@
 // HLSL backend: a pixel shader with entry point `main` (and --stage=vertex
 // its vertex shader), the parameters in a constant buffer, the bare
-// function, and reflection. What differs from GLSL is in Operations.def
+// function, and reflection. What differs from GLSL is in HlslOperations.def
 // (lerp, frac, rsqrt, atan2, saturate), in HlslEmitter (float3, splats,
 // asfloat for inf and NaN) and here (mul, semantics, constant buffers).
 // Interface: docs/targets/hlsl.md.

@@ -4,6 +4,14 @@
 
 namespace brdf {
 
+const OperationTable &wgslOperations() {
+  static const OperationSpelling rows[] = {
+#include "WgslOperations.def"
+  };
+  static const OperationTable table(rows);
+  return table;
+}
+
 bool WgslEmitter::isReserved(const std::string &name) const {
   // WGSL's keywords and reserved words (W3C WGSL, 15.2 and 15.3), the
   // predeclared types, the builtins the operation table calls (a local may

@@ -8,9 +8,12 @@
 
 namespace brdf {
 
+// WGSL's spelling of the call-like operations (WgslOperations.def).
+const OperationTable &wgslOperations();
+
 class WgslEmitter : public CLikeEmitter {
 public:
-  WgslEmitter() : CLikeEmitter(TargetSyntax::WGSL) {}
+  WgslEmitter() : CLikeEmitter(wgslOperations()) {}
 
   // "struct T {\n  member: TYPE,\n ...}\n", each member with `comments[i]`
   // after it when given.

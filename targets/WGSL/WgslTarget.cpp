@@ -3,7 +3,7 @@
 // in a uniform buffer at @group(0) @binding(0) laid out by WGSL's rules
 // (offsets in the reflection), the camera, light and transforms in a
 // second one at @binding(1); the bare function; reflection. What WGSL
-// spells differently is in Operations.def's last column and WgslEmitter.
+// spells differently is in WgslOperations.def and WgslEmitter.
 // Interface: docs/targets/wgsl.md.
 #include "WgslEmitter.h"
 #include "brdf/JsonText.h"

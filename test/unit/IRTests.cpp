@@ -1,11 +1,13 @@
 // The IR library: builder, printer, textual parser and verifier.
 #include "TestHelpers.h"
 #include "brdf/IRBuilder.h"
+#include "brdf/Interpreter.h"
 #include "brdf/IRParser.h"
 #include "brdf/IRPrinter.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/PassManager.h"
 #include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace brdf;
 using namespace brdf::test;
@@ -179,4 +181,30 @@ TEST_CASE("ir: constfold, cse and dce leave one copy of each constant", "[ir]") 
   size_t first = text.find("const float 1");
   REQUIRE(first != std::string::npos);
   CHECK(text.find("const float 1", first + 1) == std::string::npos);
+}
+
+TEST_CASE("opcodes: every row of Opcodes.def is consistent and has a meaning", "[ir][opcodes]") {
+  Function f;
+  for (unsigned i = 0; i < kOpcodeCount; ++i) {
+    Opcode op = Opcode(i);
+    INFO(opcodeName(op));
+    // The textual IR spells each opcode once, and reads it back.
+    CHECK(parseOpcodeName(opcodeName(op)) == op);
+    CHECK(opcodeOperandCount(op) <= 3);
+    CHECK((opcodeKind(op) == OpcodeKind::Leaf) == (opcodeOperandCount(op) == 0));
+    if (isCommutative(op))
+      CHECK(opcodeOperandCount(op) == 2);
+    if (hasIndexImmediate(op))
+      CHECK(opcodeOperandCount(op) == 1);
+    // Every lane-by-lane opcode means something at ordinary operands: one
+    // added to the table without a case in the interpreter evaluates to NaN.
+    bool approximation = op == Opcode::ApproxExp2 || op == Opcode::ApproxLog2;
+    if ((opcodeKind(op) == OpcodeKind::Elementwise || opcodeKind(op) == OpcodeKind::Logic) && !approximation) {
+      Instruction *inst = f.create(op, Type::Float, {}, {});
+      inst->numOperands = opcodeOperandCount(op);
+      Vec3d operands[3] = {{0.25, 0.25, 0.25}, {0.5, 0.5, 0.5}, {0.75, 0.75, 0.75}};
+      CHECK(std::isfinite(evaluateInstruction<double>(*inst, operands)[0]));
+    }
+  }
+  CHECK(parseOpcodeName("no-such-opcode") == std::nullopt);
 }

@@ -209,7 +209,7 @@ TEST_CASE("pipelines: the paper's Blinn-Phong at -O2 has no repeated dot and no 
   }
   ++uses[f->result];
   for (const auto &inst : f->body)
-    CHECK(uses[inst.get()] > 0);
+    CHECK(uses[inst] > 0);
 }
 
 static std::unique_ptr<Function> run(const std::string &source, const std::string &pipeline,
@@ -430,7 +430,7 @@ TEST_CASE("range analysis: what the language guarantees", "[analysis]") {
   auto named = [&](const char *name) -> const ValueRange & {
     for (const auto &inst : c.function->body)
       if (inst->name == name)
-        return ranges.at(inst.get());
+        return ranges.at(inst);
     FAIL("no value named " << name);
     throw;
   };

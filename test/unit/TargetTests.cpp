@@ -2,7 +2,11 @@
 // by its reference front end (glslang for GLSL and HLSL, then spirv-val on
 // the SPIR-V), the reflection agrees across targets, and the output is
 // deterministic. The C++ target's numbers are checked in CppAgreementTests.
+#include "CppOperations.h"
+#include "GlslEmitter.h"
+#include "HlslEmitter.h"
 #include "OperationTable.h"
+#include "WgslEmitter.h"
 #include "ParameterLayout.h"
 #include "ShaderValidation.h"
 #include "TestHelpers.h"
@@ -54,14 +58,18 @@ std::string explorerHost(const std::string &file) {
 
 } // namespace
 
-TEST_CASE("targets: every call-like operation has a spelling in every target", "[targets]") {
-  for (unsigned i = 0; i <= unsigned(Opcode::Fresnel); ++i) {
+TEST_CASE("targets: every opcode is structural or has a spelling in every target's table", "[targets]") {
+  std::pair<const char *, const OperationTable *> tables[] = {
+      {"glsl", &glslOperations()}, {"hlsl", &hlslOperations()}, {"cpp", &cppOperations()}, {"wgsl", &wgslOperations()}};
+  for (unsigned i = 0; i < kOpcodeCount; ++i) {
     Opcode op = Opcode(i);
     INFO(opcodeName(op));
-    if (isStructuralOpcode(op))
-      continue;
-    for (TargetSyntax syntax : {TargetSyntax::GLSL, TargetSyntax::HLSL, TargetSyntax::CPP, TargetSyntax::WGSL})
-      CHECK(!operationForm(op, syntax).empty());
+    for (auto [target, table] : tables) {
+      INFO(target);
+      // Exactly one of the two: a structural opcode spelled as a call too
+      // would have two meanings in one printer.
+      CHECK(isStructuralOpcode(op) == table->form(op).empty());
+    }
   }
 }
 
