@@ -7,8 +7,9 @@
 # puts OUTPUT_DIR on its include path (#include "a.h" for the C++ header),
 # and sets <target>_BRDF_SHADERS in the caller's scope to every generated
 # file, for install() or embedding. Each target writes what a scene writes
-# per material: glsl a.frag and a.vert, hlsl a.ps.hlsl and a.vs.hlsl,
-# cpp a.h, any other target a.<target>. OUTPUT_DIR defaults to
+# per material, as brdf-emit --list-outputs --target=T says: glsl a.frag
+# and a.vert, hlsl a.ps.hlsl and a.vs.hlsl, cpp a.h, unity a.hlsl, unreal
+# a.ush and a.custom-node.hlsl, any other target a.<target>. OUTPUT_DIR defaults to
 # ${CMAKE_CURRENT_BINARY_DIR}/brdf-shaders; PREFIX is brdf-emit's --prefix.
 function(brdf_add_shaders target)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "OPT;PREFIX;OUTPUT_DIR" "SOURCES;TARGETS")
@@ -21,16 +22,14 @@ function(brdf_add_shaders target)
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/brdf-shaders)
   endif()
-  # In the package the compiler is the imported brdfc::brdf-emit; in
-  # brdfc's own build, the brdf-emit it builds.
-  # A custom command depends on an imported executable through its file.
-  if(TARGET brdfc::brdf-emit)
-    set(emit brdfc::brdf-emit)
-    set(emit_dependency $<TARGET_FILE:brdfc::brdf-emit>)
-  else()
-    set(emit brdf-emit)
-    set(emit_dependency brdf-emit)
+  # The compiler is the package's imported brdfc::brdf-emit. It is asked at
+  # configure time which files each target writes (brdf-emit
+  # --list-outputs), so this function holds no table of its own; a custom
+  # command depends on an imported executable through its file.
+  if(NOT TARGET brdfc::brdf-emit)
+    message(FATAL_ERROR "brdf_add_shaders needs the installed brdfc package: find_package(brdfc CONFIG REQUIRED)")
   endif()
+  get_target_property(emit brdfc::brdf-emit LOCATION)
   set(options)
   if(ARG_OPT)
     list(APPEND options ${ARG_OPT})
@@ -44,25 +43,32 @@ function(brdf_add_shaders target)
     get_filename_component(source ${source} ABSOLUTE)
     get_filename_component(stem ${source} NAME_WE)
     foreach(kind IN LISTS ARG_TARGETS)
-      if(kind STREQUAL "glsl")
-        set(outputs ${stem}.frag fragment ${stem}.vert vertex)
-      elseif(kind STREQUAL "hlsl")
-        set(outputs ${stem}.ps.hlsl fragment ${stem}.vs.hlsl vertex)
-      elseif(kind STREQUAL "cpp")
-        set(outputs ${stem}.h fragment)
-      else()
-        set(outputs ${stem}.${kind} fragment)
+      if(NOT DEFINED _brdf_outputs_${kind})
+        execute_process(COMMAND ${emit} --list-outputs --target=${kind}
+                        OUTPUT_VARIABLE listed ERROR_VARIABLE problem RESULT_VARIABLE status)
+        if(NOT status EQUAL 0)
+          message(FATAL_ERROR "brdf_add_shaders(${target}): ${problem}")
+        endif()
+        string(REPLACE "\n" ";" listed "${listed}")
+        set(_brdf_outputs_${kind} ${listed})
       endif()
-      while(outputs)
-        list(POP_FRONT outputs file stage)
-        set(output ${ARG_OUTPUT_DIR}/${file})
+      foreach(line IN LISTS _brdf_outputs_${kind})
+        if(line STREQUAL "")
+          continue()
+        endif()
+        # "<suffix>\t<options>", the suffix after the BRDF's file stem.
+        string(REPLACE "\t" ";" fields "${line}")
+        list(GET fields 0 suffix)
+        list(GET fields 1 emit_options)
+        separate_arguments(emit_options UNIX_COMMAND "${emit_options}")
+        set(output ${ARG_OUTPUT_DIR}/${stem}${suffix})
         add_custom_command(OUTPUT ${output}
-          COMMAND ${emit} --target=${kind} --stage=${stage} ${options} -o ${output} ${source}
-          DEPENDS ${source} ${emit_dependency}
-          COMMENT "brdf-emit --target=${kind} ${file}"
+          COMMAND brdfc::brdf-emit --target=${kind} ${emit_options} ${options} -o ${output} ${source}
+          DEPENDS ${source} ${emit}
+          COMMENT "brdf-emit --target=${kind} ${stem}${suffix}"
           VERBATIM)
         list(APPEND generated ${output})
-      endwhile()
+      endforeach()
     endforeach()
   endforeach()
   target_sources(${target} PRIVATE ${generated})

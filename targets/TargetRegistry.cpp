@@ -1,4 +1,5 @@
 #include "brdf/Target.h"
+#include "brdf/TargetOutputs.h"
 #include <cctype>
 
 namespace brdf {
@@ -19,6 +20,19 @@ std::unique_ptr<Target> createTarget(std::string_view name) {
     if (info.name == name)
       return info.create();
   return nullptr;
+}
+
+TargetOutput targetOutput(std::string suffix, EmitKind emit, ShaderStage stage, const std::string &profile) {
+  TargetOutput o{std::move(suffix), {}};
+  o.options.emit = emit;
+  o.options.stage = stage;
+  o.options.profile = profile;
+  return o;
+}
+
+std::vector<TargetOutput> targetOutputs(std::string_view target, const std::string &profile) {
+  std::unique_ptr<Target> t = createTarget(target);
+  return t ? t->outputs(profile) : std::vector<TargetOutput>{};
 }
 
 std::optional<ParameterPassing> parameterPassingNamed(std::string_view name) {

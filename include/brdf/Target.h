@@ -41,12 +41,30 @@ struct TargetOptions {
   ParameterPassing parameters = ParameterPassing::Uniforms;
 };
 
+// One file a target writes for a BRDF: a suffix for the BRDF's name and
+// the options that emit it.
+struct TargetOutput {
+  std::string suffix; // ".frag", ".330.frag", ".ps.hlsl", ".h", Unity ".hlsl", Unreal ".ush" and ".custom-node.hlsl"
+  TargetOptions options;
+};
+
+// An output of a complete shader or function for one stage, in `profile`.
+TargetOutput targetOutput(std::string suffix, EmitKind emit, ShaderStage stage, const std::string &profile);
+
 class Target {
 public:
   virtual ~Target() = default;
   virtual std::string_view name() const = 0;
   // The generated text; on failure returns "" and sets `error`.
   virtual std::string emit(const Function &f, const TargetOptions &options, std::string &error) const = 0;
+  // The files this target writes for one BRDF (a GLSL pair, an HLSL pair,
+  // a C++ header...): what a scene writes per material, what the library's
+  // emitAll returns and what brdf_add_shaders generates (brdf-emit
+  // --list-outputs). `profile` is the target's dialect ("" for its
+  // default). Unless a target says otherwise: one shader, ".<name>".
+  virtual std::vector<TargetOutput> outputs(const std::string &profile) const {
+    return {targetOutput("." + std::string(name()), EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 };
 
 struct TargetInfo {

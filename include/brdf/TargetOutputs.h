@@ -1,7 +1,6 @@
-// The files a target writes for one BRDF (a GLSL pair, an HLSL pair, a C++
-// header...), each a suffix for the BRDF's name and the options that emit
-// it: what a scene writes per material and what the library's emitAll
-// returns.
+// The files a target writes for one BRDF, by the target's name: what a
+// scene writes per material and what the library's emitAll returns. Each
+// target says which (Target::outputs, brdf/Target.h).
 #pragma once
 #include "brdf/Target.h"
 #include <string>
@@ -10,13 +9,7 @@
 
 namespace brdf {
 
-struct TargetOutput {
-  std::string suffix; // ".frag", ".330.frag", ".ps.hlsl", ".h", Unity ".hlsl", Unreal ".ush" and ".custom-node.hlsl"
-  TargetOptions options;
-};
-
-// `profile` is the target's dialect ("" for its default); it appears in
-// the suffix when given so that two dialects can share a folder.
+// Empty for a name no target has.
 std::vector<TargetOutput> targetOutputs(std::string_view target, const std::string &profile);
 
 } // namespace brdf

@@ -94,9 +94,12 @@ Result<std::string> Compiler::emit(const Module &module, std::string_view target
 
 Result<std::vector<Output>> Compiler::emitAll(const Module &module, std::string_view target,
                                               const EmitOptions &options) const {
+  std::vector<brdf::TargetOutput> outputs = brdf::targetOutputs(target, options.profile);
+  if (outputs.empty()) // no such target: emit's diagnostic names the known ones
+    return {std::nullopt, emit(module, target, options).diagnostics};
   Result<std::vector<Output>> r;
   r.value.emplace();
-  for (const brdf::TargetOutput &o : brdf::targetOutputs(target, options.profile)) {
+  for (const brdf::TargetOutput &o : outputs) {
     EmitOptions each = options;
     each.emit = o.options.emit;
     each.stage = o.options.stage;

@@ -4,6 +4,5 @@ add_library(BRDFDriver STATIC
   ModuleLoader.cpp
   Pipeline.cpp
   Specialization.cpp
-  TargetOutputs.cpp
   ToolSupport.cpp)
 target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval)

@@ -163,6 +163,9 @@ std::string floatInitializer(double v) {
 class CppTarget final : public Target {
 public:
   std::string_view name() const override { return "cpp"; }
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex) {

@@ -22,6 +22,12 @@ struct Profile {
 class GlslTarget final : public Target {
 public:
   std::string_view name() const override { return "glsl"; }
+  // The profile, when given, names the pair so that two dialects can share a folder.
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    std::string p = profile.empty() ? "" : "." + profile;
+    return {targetOutput(p + ".frag", EmitKind::Shader, ShaderStage::Fragment, profile),
+            targetOutput(p + ".vert", EmitKind::Shader, ShaderStage::Vertex, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     Profile profile;

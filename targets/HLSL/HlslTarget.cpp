@@ -18,6 +18,10 @@ namespace {
 class HlslTarget final : public Target {
 public:
   std::string_view name() const override { return "hlsl"; }
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".ps.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile),
+            targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     if (!options.profile.empty()) {

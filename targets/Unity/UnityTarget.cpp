@@ -16,6 +16,10 @@ namespace {
 class UnityTarget final : public Target {
 public:
   std::string_view name() const override { return "unity"; }
+  // The Custom Function node's file.
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     std::optional<NodeFunction> fn = emitNodeFunction(f, options, "Unity", {"Out", "half2", "half3", "half4"}, error);

@@ -16,6 +16,12 @@ namespace {
 class UnrealTarget final : public Target {
 public:
   std::string_view name() const override { return "unreal"; }
+  // The .ush include the node's Include File Paths name, and the node's
+  // Code, to paste (docs/targets/unreal.md).
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".ush", EmitKind::Function, ShaderStage::Fragment, profile),
+            targetOutput(".custom-node.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     // Unreal wraps the node's Code in a function of its own that takes

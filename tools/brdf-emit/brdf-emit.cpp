@@ -5,6 +5,7 @@
 #include "brdf/OutputFile.h"
 #include "brdf/Scene.h"
 #include "brdf/Target.h"
+#include "brdf/TargetOutputs.h"
 #include "brdf/ToolSupport.h"
 #include <iostream>
 
@@ -60,16 +61,31 @@ static int emitScene(const CommandLine &cl, const std::string &scene) {
   return 0;
 }
 
+// --list-outputs: the files the target writes for one BRDF, a line each:
+// the suffix, a tab, and the options that emit it (brdf_add_shaders reads this).
+static int listOutputs(const std::string &target, const std::string &profile) {
+  std::vector<TargetOutput> outputs = targetOutputs(target, profile);
+  if (outputs.empty())
+    return fail("brdf-emit", "unknown target '" + target + "'; the targets are: " + knownTargetList());
+  for (const TargetOutput &o : outputs)
+    std::cout << o.suffix << "\t--emit=" << (o.options.emit == EmitKind::Function ? "function" : "shader")
+              << " --stage=" << (o.options.stage == ShaderStage::Vertex ? "vertex" : "fragment")
+              << (profile.empty() ? "" : " --profile=" + profile) << "\n";
+  return 0;
+}
+
 static int toolMain(int argc, char **argv) {
   enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--prefix", "--params", "--scene", "--out-dir"})
     specs.push_back({name, true});
   specs.push_back({"--list-targets", false});
+  specs.push_back({"--list-outputs", false});
   specs.push_back({"--report", false});
   int status;
   auto cl = parseToolCommandLine("brdf-emit", argc, argv, specs,
-                                 std::string(kUsage) + pipelineOptionHelp() + "  --list-targets        list the targets\n",
+                                 std::string(kUsage) + pipelineOptionHelp() + "  --list-targets        list the targets\n" +
+                                     "  --list-outputs        list the files --target writes per BRDF, with their options\n",
                                  status);
   if (!cl)
     return status;
@@ -78,6 +94,8 @@ static int toolMain(int argc, char **argv) {
       std::cout << t.name << "\t" << t.description << "\n";
     return 0;
   }
+  if (cl->has("--list-outputs"))
+    return listOutputs(cl->value("--target").value_or("glsl"), cl->value("--profile").value_or(""));
   if (auto scene = cl->value("--scene"))
     return emitScene(*cl, *scene);
   std::string targetName = cl->value("--target").value_or("glsl"), input, error;
