@@ -6,6 +6,7 @@
 #include "brdf/SourceBuffer.h"
 #include "brdf/Type.h"
 #include <array>
+#include <cassert>
 #include <deque>
 #include <initializer_list>
 #include <memory>
@@ -83,6 +84,7 @@ public:
   // yet placed in `body`; it lives as long as the function does.
   Instruction *create(Opcode op, Type type, std::initializer_list<Instruction *> operands, SourceLocation loc);
   Instruction *append(Instruction *inst) {
+    assert(inst->id < arena_.size() && &arena_[inst->id] == inst && "an instruction another function created");
     body.push_back(inst);
     return inst;
   }

@@ -22,6 +22,9 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
     // Created instructions go in before the visited one, which keeps the
     // list in definition order.
     Instruction *with = visit(*current);
+    // A replacement is an earlier value or one created during this visit:
+    // either way this function's, and defined before `current` is used.
+    assert(!with || with->id < f_.instructionLimit());
     body_.push_back(inst);
     if (with && with != current) {
       replacement[current] = with;

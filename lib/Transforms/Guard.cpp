@@ -356,9 +356,22 @@ private:
     }
     case Opcode::Sub:
       return options_.precision == PassOptions::Precision::Half ? sineSquared(inst) : nullptr;
-    default:
+    // Finite for finite operands, or (tan near an odd multiple of pi/2,
+    // which no float reaches exactly) large but finite: nothing to guard.
+    // smoothstep(e, e, x) divides by 0 as GLSL's does; the language leaves
+    // it undefined, and no example writes it. No default: an opcode added
+    // to Opcodes.def must be placed here or above (-Wswitch).
+    case Opcode::Const: case Opcode::Param: case Opcode::Neg: case Opcode::Add: case Opcode::Mul:
+    case Opcode::Min: case Opcode::Max: case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Atan:
+    case Opcode::Atan2: case Opcode::ApproxExp2: case Opcode::ApproxLog2: case Opcode::Abs: case Opcode::Floor:
+    case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Clamp:
+    case Opcode::Mix: case Opcode::Step: case Opcode::Smoothstep: case Opcode::Lt: case Opcode::Le: case Opcode::Gt:
+    case Opcode::Ge: case Opcode::Eq: case Opcode::Ne: case Opcode::And: case Opcode::Or: case Opcode::Not:
+    case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Dot:
+    case Opcode::Cross: case Opcode::Length: case Opcode::Reflect: case Opcode::Fresnel:
       return nullptr;
     }
+    return nullptr;
   }
 
   // 1 - dot(u, v)^2 for unit u and v is |u x v|^2, which keeps its

@@ -176,6 +176,10 @@ export default createMaterial;
 class ThreeJsTarget final : public Target {
 public:
   std::string_view name() const override { return "threejs"; }
+  // An ES module, which a page imports by file name.
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     if (!options.profile.empty())
