@@ -20,12 +20,12 @@
 // degenerate points, so values there do not change; in float 1/eps times
 // a numerator of up to 1e18 stays finite.
 #include "brdf/ExpressionPrinter.h"
+#include "brdf/InstructionMap.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Pass.h"
 #include "brdf/RangeAnalysis.h"
 #include "brdf/Rewriter.h"
 #include <map>
-#include <unordered_set>
 
 namespace brdf {
 
@@ -50,7 +50,7 @@ public:
     f_ = &f;
     Rewriter r(f);
     r_ = &r;
-    ranges_.clear();
+    ranges_ = InstructionMap<ValueRange>(f);
     guarded_.clear();
     findGuardedNormalizes(f);
     bool changed = r.run([&](Instruction &inst) -> Instruction * {
@@ -68,14 +68,14 @@ private:
   Epsilons eps_;
   Function *f_ = nullptr;
   Rewriter *r_ = nullptr;
-  std::unordered_map<const Instruction *, ValueRange> ranges_;
+  InstructionMap<ValueRange> ranges_;
   std::map<std::pair<Instruction *, int>, Instruction *> guarded_; // one guard per value and rule
-  std::unordered_set<const Instruction *> guardedNormalizes_;
+  InstructionSet guardedNormalizes_;
 
   // normalize(v) already under select(dot(v, v) > c, normalize(v), 0):
   // this pass's own form, which a second run must leave alone.
   void findGuardedNormalizes(const Function &f) {
-    guardedNormalizes_.clear();
+    guardedNormalizes_ = InstructionSet(f);
     for (const auto &inst : f.body) {
       if (inst->op != Opcode::Select || inst->operands[1]->op != Opcode::Normalize)
         continue;
@@ -273,7 +273,7 @@ private:
         return safeNormalize(sum, normal);
       }
     case Opcode::Normalize:
-      if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.count(&inst))
+      if (range(inst.operands[0]).length.lo > 0 || guardedNormalizes_.contains(&inst))
         return nullptr;
       remark(inst, "normalize of " + describe(inst.operands[0]) + ", which can be the zero vector: "
                    "the zero vector there (pbrt: a degenerate half vector contributes nothing)");
@@ -356,9 +356,22 @@ private:
     }
     case Opcode::Sub:
       return options_.precision == PassOptions::Precision::Half ? sineSquared(inst) : nullptr;
-    default:
+    // Finite for finite operands, or (tan near an odd multiple of pi/2,
+    // which no float reaches exactly) large but finite: nothing to guard.
+    // smoothstep(e, e, x) divides by 0 as GLSL's does; the language leaves
+    // it undefined, and no example writes it. No default: an opcode added
+    // to Opcodes.def must be placed here or above (-Wswitch).
+    case Opcode::Const: case Opcode::Param: case Opcode::Neg: case Opcode::Add: case Opcode::Mul:
+    case Opcode::Min: case Opcode::Max: case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Atan:
+    case Opcode::Atan2: case Opcode::ApproxExp2: case Opcode::ApproxLog2: case Opcode::Abs: case Opcode::Floor:
+    case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Clamp:
+    case Opcode::Mix: case Opcode::Step: case Opcode::Smoothstep: case Opcode::Lt: case Opcode::Le: case Opcode::Gt:
+    case Opcode::Ge: case Opcode::Eq: case Opcode::Ne: case Opcode::And: case Opcode::Or: case Opcode::Not:
+    case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Dot:
+    case Opcode::Cross: case Opcode::Length: case Opcode::Reflect: case Opcode::Fresnel:
       return nullptr;
     }
+    return nullptr;
   }
 
   // 1 - dot(u, v)^2 for unit u and v is |u x v|^2, which keeps its

@@ -13,5 +13,5 @@ file(WRITE ${CPP_RUNTIME_TEXT}.in
 configure_file(${CPP_RUNTIME_TEXT}.in ${CPP_RUNTIME_TEXT} @ONLY)
 
 add_library(BRDFTargetCPP STATIC CppTarget.cpp CppBatchEmission.cpp)
-target_include_directories(BRDFTargetCPP PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(BRDFTargetCPP PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(BRDFTargetCPP PUBLIC BRDFTargetCommon)

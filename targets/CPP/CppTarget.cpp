@@ -6,6 +6,7 @@
 #include "CLikeEmitter.h"
 #include "brdf/JsonText.h"
 #include "CppBatchEmission.h"
+#include "CppOperations.h"
 #include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -18,11 +19,20 @@
 #include <set>
 
 namespace brdf {
+
+const OperationTable &cppOperations() {
+  static const OperationSpelling rows[] = {
+#include "CppOperations.def"
+  };
+  static const OperationTable table(rows);
+  return table;
+}
+
 namespace {
 
 class CppEmitter final : public CLikeEmitter {
 public:
-  CppEmitter() : CLikeEmitter(TargetSyntax::CPP) {}
+  CppEmitter() : CLikeEmitter(cppOperations()) {}
 
 protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "Real" : "V3"; }
@@ -162,6 +172,9 @@ std::string floatInitializer(double v) {
 class CppTarget final : public Target {
 public:
   std::string_view name() const override { return "cpp"; }
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex) {

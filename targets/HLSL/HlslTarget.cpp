@@ -1,6 +1,6 @@
 // HLSL backend: a pixel shader with entry point `main` (and --stage=vertex
 // its vertex shader), the parameters in a constant buffer, the bare
-// function, and reflection. What differs from GLSL is in Operations.def
+// function, and reflection. What differs from GLSL is in HlslOperations.def
 // (lerp, frac, rsqrt, atan2, saturate), in HlslEmitter (float3, splats,
 // asfloat for inf and NaN) and here (mul, semantics, constant buffers).
 // Interface: docs/targets/hlsl.md.
@@ -18,6 +18,10 @@ namespace {
 class HlslTarget final : public Target {
 public:
   std::string_view name() const override { return "hlsl"; }
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".ps.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile),
+            targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
+  }
 
   std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
     if (!options.profile.empty()) {
