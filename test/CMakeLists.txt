@@ -167,7 +167,7 @@ option(BRDF_ASAN_IN_CTEST "add the asan-suite test (an ASan + UBSan build of the
        ${BRDF_TSAN_DEFAULT})
 if(BRDF_ASAN_IN_CTEST AND NOT BRDF_SANITIZE AND NOT BRDF_SANITIZE_THREAD)
   add_test(NAME asan-suite COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run-asan-suite.sh ${PROJECT_SOURCE_DIR}
-                                      ${PROJECT_BINARY_DIR}/asan-tree)
+                                      ${PROJECT_BINARY_DIR}/asan-tree ${LIT_EXECUTABLE})
   set_tests_properties(asan-suite PROPERTIES TIMEOUT 3000 RESOURCE_LOCK sanitizer-tree)
 else()
   message(STATUS "brdfc: asan-suite not in ctest (CI=true or -DBRDF_ASAN_IN_CTEST=ON adds it)")

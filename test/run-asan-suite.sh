@@ -5,10 +5,14 @@
 # bound the time), then runs the unit tests, the API tests and the lit
 # suites of the frontend, the IR, the passes, the targets, the tools, the
 # hostile inputs and the scenes against that tree. Any sanitizer report
-# fails the run (halt_on_error; LeakSanitizer on).
-# usage: run-asan-suite.sh SOURCE_DIR ASAN_BUILD_DIR
+# fails the run (halt_on_error; LeakSanitizer on). Left out: the three C++
+# target tests whose time is the host compiler building generated headers
+# (compile-headers, batch-object-code, batch-lanes, about 2 minutes): the
+# sanitizer instruments the tools, not g++, and the same headers come from
+# the sanitized brdf-emit in the C++ golden and example tests that do run.
+# usage: run-asan-suite.sh SOURCE_DIR ASAN_BUILD_DIR LIT
 set -eu
-source="$1" build="$2"
+source="$1" build="$2" lit="$3"
 launcher=""
 command -v ccache >/dev/null 2>&1 && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
 if [ ! -f "$build/build.ninja" ]; then
@@ -24,6 +28,7 @@ export LSAN_OPTIONS="suppressions=$source/test/fuzz/lsan.supp"
 "$build/bin/brdf-unit-tests"
 "$build/bin/brdfc-api-tests"
 cd "$source"
-python3 /usr/lib/llvm-14/build/utils/lit/lit.py -q --param build_dir="$build" \
+python3 "$lit" -q --param build_dir="$build" \
+  --filter-out 'Targets/CPP/(compile-headers|batch-object-code|batch-lanes)\.test' \
   test/Frontend test/IR test/Transforms test/Targets test/tools test/bad test/Scene test/Import test/Eval test/Check
 echo "asan-suite: no sanitizer report in the unit tests, the API tests and the lit suites"

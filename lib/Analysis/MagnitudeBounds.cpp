@@ -59,8 +59,12 @@ InstructionMap<double> computeMagnitudeBounds(const Function &f) {
     case Opcode::And: case Opcode::Or: case Opcode::Not:
       r = 1; // 1 or 0, even for NaN operands
       break;
-    default:
-      r = unknown; // div, pow, exp, log, sqrt, normalize, tan, ... can leave the finite numbers
+    // These can leave the finite numbers at finite operands.
+    case Opcode::Div: case Opcode::Pow: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Exp:
+    case Opcode::Log: case Opcode::Exp2: case Opcode::Log2: case Opcode::ApproxExp2: case Opcode::ApproxLog2:
+    case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Smoothstep: case Opcode::Normalize:
+      r = unknown;
+      break;
     }
     for (unsigned k = 0; k < inst->numOperands && std::isfinite(r); ++k)
       if (opcodeKind(inst->op) != OpcodeKind::Logic && !std::isfinite(b(k)) && inst->op != Opcode::Select)

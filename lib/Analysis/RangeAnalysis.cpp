@@ -92,10 +92,19 @@ bool isExact(Opcode op) {
   case Opcode::Min: case Opcode::Max: case Opcode::Clamp: case Opcode::Saturate: case Opcode::Select:
   case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Floor: case Opcode::Ceil:
   case Opcode::Sign: case Opcode::Step:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
     return true;
-  default:
-    return opcodeKind(op) == OpcodeKind::Logic;
+  // Rounded: their bounds are widened by an ulp.
+  case Opcode::Add: case Opcode::Sub: case Opcode::Mul: case Opcode::Div: case Opcode::Pow: case Opcode::Sin:
+  case Opcode::Cos: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Atan: case Opcode::Atan2:
+  case Opcode::Exp: case Opcode::Log: case Opcode::Exp2: case Opcode::Log2: case Opcode::ApproxExp2:
+  case Opcode::ApproxLog2: case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Fract: case Opcode::Mix:
+  case Opcode::Smoothstep: case Opcode::Dot: case Opcode::Cross: case Opcode::Length: case Opcode::Normalize:
+  case Opcode::Reflect: case Opcode::Fresnel:
+    return false;
   }
+  return false;
 }
 
 // select(lt(abs(y), c), k, y) with c > 0 and k != 0 is never 0: the guard
@@ -269,9 +278,9 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
     r.value = add(a(), mul(sub(one, a()), power(t, point(5))));
     break;
   }
-  default:
-    if (opcodeKind(inst.op) == OpcodeKind::Logic)
-      r.value = {0, 1};
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+    r.value = {0, 1};
     break;
   }
   if (!isExact(inst.op))

@@ -42,7 +42,11 @@ Vec3<float> HalfInterpreter::evaluate(const Vec3d &wi, const Vec3d &wo, const st
       break;
     }
     case Opcode::Input: v = builtinValue<float>(inst.builtin(), i, o); break;
-    default: {
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Special_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+    {
       Vec3<float> operands[3];
       for (unsigned k = 0; k < inst.numOperands; ++k)
         operands[k] = values_[operandSlots_[3 * n + k]];

@@ -141,7 +141,15 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
   case Opcode::Param:
   case Opcode::Input:
     return splat(Real(NAN));
-  default:
+  // Lane by lane, below: the remaining elementwise opcodes and logic.
+  case Opcode::Neg: case Opcode::Add: case Opcode::Sub: case Opcode::Mul: case Opcode::Div: case Opcode::Pow:
+  case Opcode::Min: case Opcode::Max: case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Asin:
+  case Opcode::Acos: case Opcode::Atan: case Opcode::Atan2: case Opcode::Exp: case Opcode::Log: case Opcode::Exp2:
+  case Opcode::Log2: case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Abs: case Opcode::Floor:
+  case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Clamp:
+  case Opcode::Mix: case Opcode::Step: case Opcode::Smoothstep:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
     break;
   }
   Vec3<Real> out;
@@ -193,7 +201,11 @@ Vec3<Real> Interpreter<Real>::evaluate(const Vec3<Real> &wi, const Vec3<Real> &w
     case Opcode::Input:
       values_[i] = builtinValue<Real>(inst.builtin(), wi, wo);
       break;
-    default: {
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Special_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+    {
       Vec3<Real> operands[3];
       for (unsigned k = 0; k < inst.numOperands; ++k)
         operands[k] = values_[operandSlots_[3 * i + k]];

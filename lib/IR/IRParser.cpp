@@ -401,7 +401,10 @@ private:
       advance();
       break;
     }
-    default:
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Special_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
       for (unsigned k = 0; k < opcodeOperandCount(*op); ++k) {
         if (k && !expectPunct(","))
           return;

@@ -97,7 +97,10 @@ std::string printFunction(const Function &f) {
     case Opcode::Input:
       out += std::string(" ") + builtinName(inst.builtin());
       break;
-    default:
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Special_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
       for (unsigned k = 0; k < inst.numOperands; ++k)
         out += (k ? ", " : " ") + ref(inst.operands[k]);
       if (hasIndexImmediate(inst.op))

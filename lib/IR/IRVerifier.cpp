@@ -160,8 +160,12 @@ private:
       expect(inst, 0, inst.type);
       expect(inst, 1, Type::Float);
       break;
-    default:
-      fail("has no type rule");
+    // Their kinds' rules, above.
+#define BRDF_Leaf_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+      break;
     }
   }
 
