@@ -43,8 +43,8 @@ void raiseOnError(Diagnostics d) {
 EmitOptions emitOptions(const std::string &emit, const std::string &stage, const std::string &profile,
                         const std::string &prefix = "", const std::string &params = "uniforms") {
   EmitOptions o;
-  if (std::string error = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !error.empty())
-    throw py::value_error(error);
+  if (brdf::Status named = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !named)
+    throw py::value_error(named.error());
   return o;
 }
 

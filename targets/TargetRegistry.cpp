@@ -45,7 +45,7 @@ std::optional<ParameterPassing> parameterPassingNamed(std::string_view name) {
   return std::nullopt;
 }
 
-std::string targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
+Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
                                std::string_view prefix, std::string_view parameters, TargetOptions &options) {
   auto quoted = [](std::string_view s) { return "'" + std::string(s) + "'"; };
   if (stage == "vertex")
@@ -53,7 +53,7 @@ std::string targetOptionsNamed(std::string_view emit, std::string_view stage, st
   else if (stage == "fragment")
     options.stage = ShaderStage::Fragment;
   else
-    return "unknown stage " + quoted(stage) + "; use fragment or vertex";
+    return failure("unknown stage " + quoted(stage) + "; use fragment or vertex");
   if (emit == "function")
     options.emit = EmitKind::Function;
   else if (emit == "reflection")
@@ -61,21 +61,21 @@ std::string targetOptionsNamed(std::string_view emit, std::string_view stage, st
   else if (emit == "shader")
     options.emit = EmitKind::Shader;
   else
-    return "unknown --emit kind " + quoted(emit) + "; use shader, function or reflection";
+    return failure("unknown --emit kind " + quoted(emit) + "; use shader, function or reflection");
   bool identifier = prefix.empty() || !std::isdigit((unsigned char)prefix[0]);
   for (char c : prefix)
     identifier &= std::isalnum((unsigned char)c) || c == '_';
   if (!identifier)
-    return "--prefix " + quoted(prefix) +
+    return failure("--prefix " + quoted(prefix) +
            " cannot start an identifier: use letters, digits and '_', not starting with a digit (such as "
-           "--prefix=ggx_)";
+           "--prefix=ggx_)");
   if (auto passing = parameterPassingNamed(parameters))
     options.parameters = *passing;
   else
-    return "unknown --params " + quoted(parameters) + "; use uniforms, struct or ubo";
+    return failure("unknown --params " + quoted(parameters) + "; use uniforms, struct or ubo");
   options.profile = profile;
   options.prefix = prefix;
-  return "";
+  return {};
 }
 
 std::string knownTargetList() {

@@ -2,6 +2,7 @@
 // the uniforms its parameters became. No GL calls, so the studio's session
 // (lib/Studio) builds it without a context.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Function.h"
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ struct GlslProgramSources {
   std::vector<std::string> uniforms;
   std::vector<ParamKind> kinds;
 };
-// Returns "" or the target's error.
-std::string emitGlslProgram(const Function &f, GlslProgramSources &out);
+// Fails with the target's error.
+Status emitGlslProgram(const Function &f, GlslProgramSources &out);
 
 } // namespace brdf

@@ -1,5 +1,6 @@
 // Writing a tool's output file atomically: all of it or nothing.
 #pragma once
+#include "brdf/Expected.h"
 #include <string>
 #include <string_view>
 #include <utility>
@@ -14,13 +15,12 @@ namespace brdf {
 // old one's mode. A symbolic link is written through: its target is
 // replaced, the link stays. Anything else (/dev/null, /dev/full, a FIFO, a
 // terminal) cannot be renamed over and is opened and written in place, with
-// write and close errors reported. Returns an error message, or "" on
-// success.
-std::string writeFileAtomically(const std::string &path, std::string_view contents);
+// write and close errors reported.
+Status writeFileAtomically(const std::string &path, std::string_view contents);
 
 // Reads a whole file ("-" is standard input). A directory is an error, not an
-// empty file. Returns false with `error` set.
-bool readWholeFile(const std::string &path, std::string &contents, std::string &error);
+// empty file.
+Expected<std::string> readWholeFile(const std::string &path);
 
 // True when `a` and `b` name the same existing regular file (through links
 // and different spellings): a tool refuses to write its output over its input.
@@ -31,8 +31,7 @@ bool isSameRegularFile(const std::string &a, const std::string &b);
 // it, and only when all of them are written are they renamed into place, in
 // order (so the last one, a manifest, appears last). On an error nothing in
 // `directory` has changed (a folder the call created is removed again).
-// Returns "" or an error.
-std::string writeFilesAtomically(const std::string &directory,
+Status writeFilesAtomically(const std::string &directory,
                                  const std::vector<std::pair<std::string, std::string>> &files);
 
 } // namespace brdf

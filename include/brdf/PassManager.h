@@ -1,5 +1,6 @@
 // Runs a pipeline of passes: -passes=a,b,c or an -O level.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Pass.h"
 #include <iosfwd>
 #include <string>
@@ -16,9 +17,9 @@ struct PassRunOptions {
 
 class PassManager {
 public:
-  // Parses "a,b,c" (spaces allowed). Returns "" or an error that names the
-  // unknown pass and lists the known ones.
-  std::string addPipeline(std::string_view text);
+  // Parses "a,b,c" (spaces allowed). Fails naming the unknown pass and
+  // listing the known ones.
+  Status addPipeline(std::string_view text);
   // -O0: nothing. -O1: constfold, instsimplify, cse, dce. -O2: those with
   // fresnel-inline, pow-reduce and guard (unless the pass options turn
   // guard off: set them first), repeated to a fixed point. -O3: as -O2.

@@ -4,6 +4,7 @@
 // parameter values across recompiles by name, read and write presets, and
 // say which brdf-render command gives the viewport's image.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/GlslProgram.h"
 #include "brdf/Render.h"
 #include "brdfc/Compiler.h"
@@ -62,9 +63,9 @@ public:
   void resetValues();
 
   // The code view's panes: "glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs",
-  // "cpp", "unity", "unreal.ush", "unreal.node", "ir", at the session's level. "" and an error message in
-  // `error` for an unknown pane.
-  std::string code(const std::string &pane, std::string &error) const;
+  // "cpp", "unity", "unreal.ush", "unreal.node", "ir", at the session's level; a failure for an
+  // unknown pane.
+  Expected<std::string> code(const std::string &pane) const;
 
   // The brdf-render command that gives the viewport's image: every field
   // of `s` and every parameter value, to 9 significant digits.

@@ -1,5 +1,6 @@
 // The one interface every backend implements, and the registry of targets.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Function.h"
 #include <memory>
 #include <optional>
@@ -26,9 +27,9 @@ std::optional<ParameterPassing> parameterPassingNamed(std::string_view name);
 struct TargetOptions;
 
 // The spellings the tools (--emit, --stage, --params, --prefix) and the
-// Python module share: fills `options`; "" or the error, naming the option
-// as `--emit`, `--stage`, ... .
-std::string targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
+// Python module share: fills `options`, or fails naming the option as
+// `--emit`, `--stage`, ... .
+Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
                                std::string_view prefix, std::string_view parameters, TargetOptions &options);
 
 struct TargetOptions {
@@ -55,8 +56,8 @@ class Target {
 public:
   virtual ~Target() = default;
   virtual std::string_view name() const = 0;
-  // The generated text; on failure returns "" and sets `error`.
-  virtual std::string emit(const Function &f, const TargetOptions &options, std::string &error) const = 0;
+  // The generated text, or why this target cannot write it with these options.
+  virtual Expected<std::string> emit(const Function &f, const TargetOptions &options) const = 0;
   // The files this target writes for one BRDF (a GLSL pair, an HLSL pair,
   // a C++ header...): what a scene writes per material, what the library's
   // emitAll returns and what brdf_add_shaders generates (brdf-emit

@@ -46,10 +46,10 @@ Result<Module> Compiler::compile(std::string_view source, std::string_view displ
 }
 
 Result<Module> Compiler::compileFile(const std::string &path) const {
-  std::string text, error;
-  if (!brdf::readWholeFile(path, text, error))
-    return failure<Module>(error);
-  return compile(text, path == "-" ? "<stdin>" : path);
+  brdf::Expected<std::string> text = brdf::readWholeFile(path);
+  if (!text)
+    return failure<Module>(text.error());
+  return compile(*text, path == "-" ? "<stdin>" : path);
 }
 
 Diagnostics Compiler::optimize(Module &module, const Pipeline &pipeline) const {
@@ -83,12 +83,11 @@ Result<std::string> Compiler::emit(const Module &module, std::string_view target
   if (!t)
     return failure<std::string>("unknown target '" + std::string(target) + "'; the targets are: " +
                                 brdf::knownTargetList());
-  std::string error;
-  std::string text = t->emit(module.function(), options, error);
-  if (!error.empty())
-    return failure<std::string>(std::move(error));
+  brdf::Expected<std::string> text = t->emit(module.function(), options);
+  if (!text)
+    return failure<std::string>(text.error());
   Result<std::string> r;
-  r.value = std::move(text);
+  r.value = std::move(*text);
   return r;
 }
 

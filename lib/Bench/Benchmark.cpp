@@ -245,8 +245,8 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
         points += "\n";
       }
     fs::path pointsFile = work / (stem + ".points");
-    if (std::string e = writeFileAtomically(pointsFile.string(), points); !e.empty())
-      return e;
+    if (Status e = writeFileAtomically(pointsFile.string(), points); !e)
+      return e.error();
     // The reference: the source in long double at the same inputs.
     Interpreter<long double> exact(*source.function);
     std::vector<double> reference;
@@ -288,10 +288,10 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       pm.addOptimizationLevel(variant.level);
       if (auto failures = pm.run(*m.function); !failures.empty())
         return input + ": " + failures.front();
-      std::string error;
-      std::string header = target->emit(*m.function, {}, error);
-      if (!error.empty())
-        return input + ": " + error;
+      Expected<std::string> emitted = target->emit(*m.function, {});
+      if (!emitted)
+        return input + ": " + emitted.error();
+      std::string header = std::move(*emitted);
       size_t open = header.find("namespace brdf::");
       size_t brace = header.find(" {", open);
       std::string ns = "brdf::bench_v" + std::to_string(v);
@@ -301,15 +301,15 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       if (close != std::string::npos)
         header.replace(close, std::string("// namespace ").size() + original.size(), "// namespace " + ns);
       fs::path path = work / (stem + ".v" + std::to_string(v) + ".h");
-      if (std::string e = writeFileAtomically(path.string(), header); !e.empty())
-        return e;
+      if (Status e = writeFileAtomically(path.string(), header); !e)
+        return e.error();
       headers.push_back(path.string());
       entries.push_back({variant.label, ns});
       info[variant.label] = {m.function->body.size(), variant.maxRelativeError};
     }
     fs::path harness = work / (stem + ".bench.cpp");
-    if (std::string e = writeFileAtomically(harness.string(), harnessSource(entries, headers)); !e.empty())
-      return e;
+    if (Status e = writeFileAtomically(harness.string(), harnessSource(entries, headers)); !e)
+      return e.error();
     for (const std::string &flags : options.flagSets) {
       ++step;
       if (options.progress)

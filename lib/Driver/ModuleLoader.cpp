@@ -100,16 +100,16 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
 }
 
 LoadedModule loadModule(const std::string &path, std::ostream &errors) {
-  std::string text, error;
-  if (!readWholeFile(path, text, error)) {
+  Expected<std::string> text = readWholeFile(path);
+  if (!text) {
     Diagnostic unreadable;
-    unreadable.message = error;
+    unreadable.message = text.error();
     LoadedModule m;
     m.diagnostics.push_back(unreadable);
     errors << formatDiagnosticReport(m.diagnostics, nullptr);
     return m;
   }
-  return loadModuleFromText(path, std::move(text), errors);
+  return loadModuleFromText(path, std::move(*text), errors);
 }
 
 LoadedModule loadModuleFromText(const std::string &path, std::string text, std::ostream &errors) {

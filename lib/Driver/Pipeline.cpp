@@ -33,8 +33,8 @@ std::string runPipeline(Function &f, const Pipeline &pipeline) {
   if (pipeline.level)
     pm.addOptimizationLevel(*pipeline.level);
   for (const std::string &passes : pipeline.passes)
-    if (std::string error = pm.addPipeline(passes); !error.empty())
-      return error;
+    if (Status status = pm.addPipeline(passes); !status)
+      return status.error();
   // Specialisation is the explicit way to change the interface: a bound
   // parameter often switches a lobe off, and that lobe's parameters go too.
   if (pipeline.pruneInterface || !pipeline.bindings.empty())

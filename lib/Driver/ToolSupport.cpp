@@ -137,8 +137,8 @@ std::string applyChosenMeaning(const CommandLine &cl, Function &f) {
     return ""; // the language's own fresnel()
   PassManager pm;
   pm.setPassOptions(passOptions);
-  if (std::string error = pm.addPipeline("fresnel-inline"); !error.empty())
-    return error;
+  if (Status status = pm.addPipeline("fresnel-inline"); !status)
+    return status.error();
   std::vector<std::string> failures = pm.run(f, PassRunOptions{});
   return failures.empty() ? "" : "the IR is invalid " + failures.front();
 }

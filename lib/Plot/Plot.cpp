@@ -219,7 +219,7 @@ std::string plot::drawToFile(const std::string &path, unsigned width, unsigned h
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS)
     return std::string("cairo: ") + cairo_status_to_string(status);
-  return writeFileAtomically(path, bytes);
+  return writeFileAtomically(path, bytes).error();
 }
 
 std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {

@@ -22,8 +22,8 @@ std::string renderWithGl(const Function &f, const Mesh &mesh, const RenderSettin
   if (!OSMesaMakeCurrent(context.get(), window.data(), GL_UNSIGNED_BYTE, GLsizei(s.width), GLsizei(s.height)))
     return "OSMesa could not make its context current";
   GlslProgramSources sources;
-  if (std::string error = emitGlslProgram(f, sources); !error.empty())
-    return error;
+  if (Status status = emitGlslProgram(f, sources); !status)
+    return status.error();
   GlScene scene; // destroyed before the context
   if (std::string error = scene.setProgram(sources); !error.empty())
     return error;

@@ -32,7 +32,7 @@ std::string writePfm(const std::string &path, const LinearImage &image, const Re
         float v = image.rgba[(size_t(y) * image.width + x) * 4 + size_t(c)] * s.exposure;
         bytes.append(reinterpret_cast<const char *>(&v), sizeof v);
       }
-  return writeFileAtomically(path, bytes);
+  return writeFileAtomically(path, bytes).error();
 }
 
 std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba) {
@@ -42,7 +42,7 @@ std::string writePng(const std::string &path, unsigned width, unsigned height, c
   };
   if (!stbi_write_png_to_func(append, &bytes, int(width), int(height), 4, rgba.data(), int(width * 4)))
     return "cannot encode the PNG";
-  return writeFileAtomically(path, bytes);
+  return writeFileAtomically(path, bytes).error();
 }
 
 } // namespace brdf

@@ -110,11 +110,12 @@ private:
   }
 
   bool load(Json &scene) {
-    std::string text, error;
-    if (!readWholeFile(path_, text, error)) {
-      result_.errors.push_back(error);
+    Expected<std::string> read = readWholeFile(path_);
+    if (!read) {
+      result_.errors.push_back(read.error());
       return false;
     }
+    const std::string &text = *read;
     try {
       scene = Json::parse(text);
     } catch (const Json::parse_error &e) {
@@ -242,14 +243,14 @@ private:
     std::filesystem::path source = std::filesystem::path(path_).parent_path() / brdf;
     // Read once: the source may be a pipe or a device that a second read
     // would find empty (or wait on for ever).
-    std::string text, error;
-    if (!readWholeFile(source.string(), text, error)) {
+    Expected<std::string> text = readWholeFile(source.string());
+    if (!text) {
       std::error_code ec;
       bool missing = std::filesystem::symlink_status(source, ec).type() == std::filesystem::file_type::not_found;
-      fail(where + ".brdf", missing ? "no such file '" + source.string() + "'" : error);
+      fail(where + ".brdf", missing ? "no such file '" + source.string() + "'" : text.error());
       return nullptr;
     }
-    LoadedModule module = loadModuleFromText(source.string(), text, diagnostics_);
+    LoadedModule module = loadModuleFromText(source.string(), *text, diagnostics_);
     if (!module.function) {
       fail(where + ".brdf", "'" + brdf + "' does not compile (see the diagnostics above)");
       return nullptr;
@@ -329,7 +330,7 @@ private:
     // Before: the generic program at the same level.
     {
       std::ostringstream quiet; // its diagnostics were printed once already
-      LoadedModule again = loadModuleFromText(source.string(), text, quiet);
+      LoadedModule again = loadModuleFromText(source.string(), *text, quiet);
       PassManager pm;
       pm.addOptimizationLevel(options_.optimizationLevel);
       pm.run(*again.function);
@@ -379,13 +380,12 @@ private:
     for (const TargetChoice &t : targets) {
       auto target = createTarget(t.target);
       for (const TargetOutput &o : outputsFor(t)) {
-        std::string error;
-        std::string text = target->emit(f, o.options, error);
-        if (!error.empty()) {
-          fail(where, "target " + t.spelling + ": " + error);
+        Expected<std::string> text = target->emit(f, o.options);
+        if (!text) {
+          fail(where, "target " + t.spelling + ": " + text.error());
           return nullptr;
         }
-        result_.files[name + o.suffix] = text;
+        result_.files[name + o.suffix] = std::move(*text);
       }
     }
     entry["files"] = filesOf(name, targets);
@@ -427,8 +427,8 @@ size_t writeScene(const std::string &scenePath, const std::string &outDir, const
     if (name != "manifest.json")
       files.emplace_back(name, text);
   files.emplace_back("manifest.json", result.files.at("manifest.json"));
-  if (std::string e = writeFilesAtomically(outDir, files); !e.empty()) {
-    result.errors.push_back(e);
+  if (Status e = writeFilesAtomically(outDir, files); !e) {
+    result.errors.push_back(e.error());
     return 0;
   }
   return files.size();

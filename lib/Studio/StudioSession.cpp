@@ -80,8 +80,8 @@ StudioAttempt StudioSession::compile(std::string_view text, std::string_view dis
     brdfc::Diagnostics d = compiler_.optimize(*compiled, level_);
     if (d.hasErrors())
       attempt.diagnostics = d;
-    else if (std::string error = emitGlslProgram(compiled->function(), glsl); !error.empty())
-      attempt.diagnostics.addError(error);
+    else if (Status status = emitGlslProgram(compiled->function(), glsl); !status)
+      attempt.diagnostics.addError(status.error());
     else
       attempt.ok = true;
   }
@@ -109,9 +109,9 @@ void StudioSession::resetValues() {
     values_ = defaultParamValues(module_->function());
 }
 
-std::string StudioSession::code(const std::string &pane, std::string &error) const {
+Expected<std::string> StudioSession::code(const std::string &pane) const {
   if (!module_)
-    return "";
+    return std::string();
   if (pane == "ir")
     return module_->ir();
   struct Pane {
@@ -133,14 +133,11 @@ std::string StudioSession::code(const std::string &pane, std::string &error) con
       options.emit = p.kind;
       options.stage = p.stage;
       brdfc::Result<std::string> text = compiler_.emit(*module_, p.target, options);
-      if (!text) {
-        error = text.diagnostics.format();
-        return "";
-      }
+      if (!text)
+        return failure(text.diagnostics.format());
       return *text;
     }
-  error = "unknown code pane '" + pane + "'";
-  return "";
+  return failure("unknown code pane '" + pane + "'");
 }
 
 std::string StudioSession::renderCommand(const RenderSettings &s, const std::string &brdfPath,

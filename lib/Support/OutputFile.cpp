@@ -32,40 +32,42 @@ std::string writeAll(int fd, std::string_view contents) {
 // Follows `path` through symbolic links to the file they finally name
 // (which may not exist yet: a dangling link creates its target). A loop
 // is an error.
-std::string resolveLinks(const std::string &path, std::string &resolved) {
+Status resolveLinks(const std::string &path, std::string &resolved) {
   resolved = path;
   for (int hops = 0; hops < 40; ++hops) {
     struct stat st;
     if (::lstat(resolved.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
-      return "";
+      return {};
     std::string target(PATH_MAX, '\0');
     ssize_t n = ::readlink(resolved.c_str(), target.data(), target.size());
     if (n < 0)
-      return "cannot write '" + path + "': " + errnoText();
+      return failure("cannot write '" + path + "': " + errnoText());
     target.resize(size_t(n));
     std::filesystem::path next(target);
     resolved = next.is_absolute() ? target : (std::filesystem::path(resolved).parent_path() / next).string();
   }
-  return "cannot write '" + path + "': " + std::strerror(ELOOP);
+  return failure("cannot write '" + path + "': " + std::strerror(ELOOP));
 }
 
 // In place, for what cannot be renamed over: devices, FIFOs, terminals.
-std::string writeInPlace(const std::string &path, std::string_view contents) {
+Status writeInPlace(const std::string &path, std::string_view contents) {
   int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd < 0)
-    return "cannot open '" + path + "': " + errnoText();
+    return failure("cannot open '" + path + "': " + errnoText());
   std::string why = writeAll(fd, contents);
   if (::close(fd) != 0 && why.empty())
     why = errnoText();
-  return why.empty() ? "" : "cannot write '" + path + "': " + why;
+  if (!why.empty())
+    return failure("cannot write '" + path + "': " + why);
+  return {};
 }
 
-std::string writeThroughTemporary(const std::string &shown, const std::string &path, std::string_view contents,
+Status writeThroughTemporary(const std::string &shown, const std::string &path, std::string_view contents,
                                   const struct stat *existing) {
   std::string temp = path + ".tmp.XXXXXX";
   int fd = mkstemp(temp.data());
   if (fd < 0)
-    return "cannot create '" + temp + "': " + errnoText();
+    return failure("cannot create '" + temp + "': " + errnoText());
   std::string why = writeAll(fd, contents);
   // mkstemp creates 0600: keep the replaced file's mode, or use the usual one.
   mode_t mode;
@@ -84,60 +86,59 @@ std::string writeThroughTemporary(const std::string &shown, const std::string &p
     why = errnoText();
   if (!why.empty()) {
     ::unlink(temp.c_str());
-    return "cannot write '" + shown + "': " + why;
+    return failure("cannot write '" + shown + "': " + why);
   }
-  return "";
+  return {};
 }
 
 } // namespace
 
-std::string writeFileAtomically(const std::string &path, std::string_view contents) {
+Status writeFileAtomically(const std::string &path, std::string_view contents) {
   if (path == "-") {
     std::fflush(stdout);
     std::string why = writeAll(STDOUT_FILENO, contents);
-    return why.empty() ? "" : "cannot write to standard output: " + why;
+    if (!why.empty())
+      return failure("cannot write to standard output: " + why);
+    return {};
   }
   std::string target;
-  if (std::string error = resolveLinks(path, target); !error.empty())
-    return error;
+  if (Status resolved = resolveLinks(path, target); !resolved)
+    return resolved;
   struct stat st;
   if (::stat(target.c_str(), &st) != 0) {
     if (errno != ENOENT)
-      return "cannot write '" + path + "': " + errnoText();
+      return failure("cannot write '" + path + "': " + errnoText());
     return writeThroughTemporary(path, target, contents, nullptr);
   }
   if (S_ISDIR(st.st_mode))
-    return "cannot write '" + path + "': " + std::strerror(EISDIR);
+    return failure("cannot write '" + path + "': " + std::strerror(EISDIR));
   if (!S_ISREG(st.st_mode))
     return writeInPlace(path, contents);
   return writeThroughTemporary(path, target, contents, &st);
 }
 
-bool readWholeFile(const std::string &path, std::string &contents, std::string &error) {
+Expected<std::string> readWholeFile(const std::string &path) {
   int fd = path == "-" ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   std::string shown = path == "-" ? "standard input" : "'" + path + "'";
-  if (fd < 0) {
-    error = "cannot open " + shown + ": " + errnoText();
-    return false;
-  }
+  if (fd < 0)
+    return failure("cannot open " + shown + ": " + errnoText());
   struct stat st;
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-    error = "cannot read " + shown + ": " + std::strerror(EISDIR);
     if (fd != STDIN_FILENO)
       ::close(fd);
-    return false;
+    return failure("cannot read " + shown + ": " + std::strerror(EISDIR));
   }
-  contents.clear();
+  std::string contents;
   char buffer[65536];
   for (;;) {
     ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR)
       continue;
     if (n < 0) {
-      error = "cannot read " + shown + ": " + errnoText();
+      std::string why = errnoText();
       if (fd != STDIN_FILENO)
         ::close(fd);
-      return false;
+      return failure("cannot read " + shown + ": " + why);
     }
     if (n == 0)
       break;
@@ -145,7 +146,7 @@ bool readWholeFile(const std::string &path, std::string &contents, std::string &
   }
   if (fd != STDIN_FILENO)
     ::close(fd);
-  return true;
+  return contents;
 }
 
 bool isSameRegularFile(const std::string &a, const std::string &b) {
@@ -156,14 +157,14 @@ bool isSameRegularFile(const std::string &a, const std::string &b) {
          sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-std::string writeFilesAtomically(const std::string &directory,
+Status writeFilesAtomically(const std::string &directory,
                                  const std::vector<std::pair<std::string, std::string>> &files) {
   namespace fs = std::filesystem;
   std::error_code ec;
   bool created = !fs::exists(directory, ec);
   fs::create_directories(directory, ec);
   if (ec)
-    return "cannot create '" + directory + "': " + ec.message();
+    return failure("cannot create '" + directory + "': " + ec.message());
   std::string temp = (fs::path(directory) / ".tmp.XXXXXX").string();
   auto undo = [&] {
     fs::remove_all(temp, ec);
@@ -173,7 +174,7 @@ std::string writeFilesAtomically(const std::string &directory,
   if (!mkdtemp(temp.data())) {
     std::string why = errnoText();
     undo();
-    return "cannot create a folder in '" + directory + "': " + why;
+    return failure("cannot create a folder in '" + directory + "': " + why);
   }
   mode_t mask = umask(0);
   umask(mask);
@@ -185,7 +186,7 @@ std::string writeFilesAtomically(const std::string &directory,
       why = errnoText();
     if (!why.empty()) {
       undo();
-      return "cannot write '" + (fs::path(directory) / name).string() + "': " + why;
+      return failure("cannot write '" + (fs::path(directory) / name).string() + "': " + why);
     }
   }
   // Renames within one folder need no space: once every file is written,
@@ -196,11 +197,11 @@ std::string writeFilesAtomically(const std::string &directory,
     if (std::rename(from.c_str(), to.c_str()) != 0) {
       std::string why = errnoText();
       undo();
-      return "cannot write '" + to + "': " + why;
+      return failure("cannot write '" + to + "': " + why);
     }
   }
   fs::remove(temp, ec);
-  return "";
+  return {};
 }
 
 } // namespace brdf

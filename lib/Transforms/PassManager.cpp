@@ -19,23 +19,23 @@ static std::string trim(std::string_view s) {
   return b == std::string_view::npos ? "" : std::string(s.substr(b, e - b + 1));
 }
 
-std::string PassManager::addPipeline(std::string_view text) {
+Status PassManager::addPipeline(std::string_view text) {
   Stage stage;
   size_t start = 0;
   while (start <= text.size()) {
     size_t comma = text.find(',', start);
     std::string name = trim(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (name.empty())
-      return "empty pass name in the pipeline '" + std::string(text) + "'";
+      return failure("empty pass name in the pipeline '" + std::string(text) + "'");
     if (!createPass(name))
-      return "unknown pass '" + name + "'; the known passes are: " + knownPassList();
+      return failure("unknown pass '" + name + "'; the known passes are: " + knownPassList());
     stage.passes.push_back(name);
     if (comma == std::string_view::npos)
       break;
     start = comma + 1;
   }
   stages_.push_back(std::move(stage));
-  return "";
+  return {};
 }
 
 void PassManager::addOptimizationLevel(unsigned level) {

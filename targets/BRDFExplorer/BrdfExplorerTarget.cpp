@@ -26,12 +26,11 @@ class BrdfExplorerTarget final : public Target {
 public:
   std::string_view name() const override { return "brdf-explorer"; }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||
         !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms) {
-      error = "the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
-              "--emit=function, --prefix or --params=struct|ubo";
-      return "";
+      return failure("the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
+              "--emit=function, --prefix or --params=struct|ubo");
     }
     GlslEmitter emitter;
     for (const char *name : kExplorerUniforms)
@@ -74,9 +73,10 @@ public:
       out += "float " + names[i] + " " + formatShortest(lo) + " " + formatShortest(hi) + " " + formatShortest(d) + "\n";
     }
     out += "::end parameters\n\n::begin shader\n\n";
-    std::string function = emitter.emitFunction(f, entry, error);
-    if (!error.empty())
-      return "";
+    Expected<std::string> emitted = emitter.emitFunction(f, entry);
+    if (!emitted)
+      return forward(emitted);
+    std::string function = std::move(*emitted);
     out += function + "\n";
     out += "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{\n";
     std::vector<std::string> arguments(kBuiltinCount);

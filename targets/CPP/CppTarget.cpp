@@ -176,10 +176,9 @@ public:
     return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex) {
-      error = options.profile.empty() ? "the C++ target has no vertex stage" : "the C++ target has no profiles";
-      return "";
+      return failure(options.profile.empty() ? "the C++ target has no vertex stage" : "the C++ target has no profiles");
     }
     CppEmitter emitter;
     std::vector<std::string> members = emitter.assignParamNames(f);

@@ -201,13 +201,11 @@ std::optional<double> inlineWholeExponent(const Instruction *pow) {
 }
 } // namespace
 
-std::string CLikeEmitter::emitFunction(const Function &f, const std::string &entry, std::string &error) {
+Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::string &entry) {
   reserveName(entry);
   bool localFrame = dependsOnFrame(f);
-  if (localFrame && !f.tangentFrame) {
-    error = "internal error: the optimised BRDF depends on the shading frame but its interface has no tangent frame";
-    return "";
-  }
+  if (localFrame && !f.tangentFrame)
+    return failure("internal error: the optimised BRDF depends on the shading frame but its interface has no tangent frame");
   // A language whose arguments are constants takes the directions under
   // other names when the prologue below rewrites them.
   bool renamed = localFrame && !argumentsAreMutable();

@@ -41,9 +41,8 @@ public:
   // still reads; the body computes H and R itself, and first expresses the
   // directions in the local shading frame when the BRDF depends on the
   // frame (brdf/FrameDependence.h), as the language defines components.
-  // Returns "" and sets `error` if the body needs a frame the interface
-  // lacks.
-  std::string emitFunction(const Function &f, const std::string &entry, std::string &error);
+  // Fails if the body needs a frame the interface lacks.
+  Expected<std::string> emitFunction(const Function &f, const std::string &entry);
   // I, O, N, then T, B when the interface has the tangent frame.
   static std::vector<Builtin> interfaceBuiltins(const Function &f);
   // "I, O, N": the arguments a caller passes to emitFunction's function,

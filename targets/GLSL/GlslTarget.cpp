@@ -29,7 +29,7 @@ public:
             targetOutput(p + ".vert", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     Profile profile;
     if (options.profile.empty() || options.profile == "330")
       profile.version = "#version 330 core";
@@ -38,8 +38,7 @@ public:
     else if (options.profile == "es300")
       profile = {"#version 300 es", true};
     else {
-      error = "unknown GLSL profile '" + options.profile + "'; the profiles are 330 (the default), 450 and es300";
-      return "";
+      return failure("unknown GLSL profile '" + options.profile + "'; the profiles are 330 (the default), 450 and es300");
     }
     GlslEmitter emitter;
     emitter.configure(options);
@@ -56,9 +55,10 @@ public:
     std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
                            : inBlock ? uniformBlock(f, names, buffer)
                                      : glslParameterUniforms(f, names, profile.es);
-    std::string function = emitter.emitFunction(f, entry, error);
-    if (!error.empty())
-      return "";
+    Expected<std::string> emitted = emitter.emitFunction(f, entry);
+    if (!emitted)
+      return forward(emitted);
+    std::string function = std::move(*emitted);
     switch (options.emit) {
     case EmitKind::Reflection: {
       auto j = reflect(f, "glsl", entry, names, emitter.parameterStructType(), inBlock ? &buffer : nullptr);

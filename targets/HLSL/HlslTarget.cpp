@@ -23,23 +23,22 @@ public:
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty()) {
-      error = "the HLSL target has no profiles (its output is Shader Model 4+ HLSL)";
-      return "";
+      return failure("the HLSL target has no profiles (its output is Shader Model 4+ HLSL)");
     }
     if (options.parameters == ParameterPassing::UniformBlock) {
-      error = "--params=ubo is GLSL's uniform block; HLSL's parameters already are a constant buffer, "
-              "with its offsets in the reflection";
-      return "";
+      return failure("--params=ubo is GLSL's uniform block; HLSL's parameters already are a constant buffer, "
+              "with its offsets in the reflection");
     }
     HlslEmitter emitter;
     emitter.configure(options);
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = emitter.entryName(f);
-    std::string function = emitter.emitFunction(f, entry, error);
-    if (!error.empty())
-      return "";
+    Expected<std::string> emitted = emitter.emitFunction(f, entry);
+    if (!emitted)
+      return forward(emitted);
+    std::string function = std::move(*emitted);
     bool inStruct = emitter.parametersInStruct();
     std::string parameters = inStruct ? "\n" + emitter.parameterStructDeclaration(f, names) + "\n"
                                       : parameterBuffer(f, names, emitter.globalPrefix());

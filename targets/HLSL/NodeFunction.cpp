@@ -40,18 +40,15 @@ nlohmann::ordered_json NodeFunction::argumentsJson() const {
   return list;
 }
 
-std::optional<NodeFunction> emitNodeFunction(const Function &f, const TargetOptions &options,
-                                             const std::string &targetName, const std::vector<std::string> &reserved,
-                                             std::string &error) {
+Expected<NodeFunction> emitNodeFunction(const Function &f, const TargetOptions &options,
+                                        const std::string &targetName, const std::vector<std::string> &reserved) {
   if (!options.profile.empty())
-    error = "the " + targetName + " target has no profiles";
-  else if (options.stage == ShaderStage::Vertex)
-    error = "the " + targetName + " target has no vertex stage: the engine's own shader calls the function";
-  else if (options.parameters != ParameterPassing::Uniforms)
-    error = "the " + targetName + " target passes every parameter as an argument; --params=" +
-            (options.parameters == ParameterPassing::Struct ? "struct" : "ubo") + " does not apply";
-  if (!error.empty())
-    return std::nullopt;
+    return failure("the " + targetName + " target has no profiles");
+  if (options.stage == ShaderStage::Vertex)
+    return failure("the " + targetName + " target has no vertex stage: the engine's own shader calls the function");
+  if (options.parameters != ParameterPassing::Uniforms)
+    return failure("the " + targetName + " target passes every parameter as an argument; --params=" +
+                   (options.parameters == ParameterPassing::Struct ? "struct" : "ubo") + " does not apply");
   NodeFunctionEmitter emitter;
   emitter.configure(options);
   emitter.passParametersAsArguments();
@@ -60,9 +57,10 @@ std::optional<NodeFunction> emitNodeFunction(const Function &f, const TargetOpti
   NodeFunction out;
   out.parameterNames = emitter.assignParamNames(f);
   out.entry = emitter.entryName(f);
-  out.definitions = emitter.emitFunction(f, out.entry, error);
-  if (!error.empty())
-    return std::nullopt;
+  Expected<std::string> definitions = emitter.emitFunction(f, out.entry);
+  if (!definitions)
+    return forward(definitions);
+  out.definitions = std::move(*definitions);
   out.arguments = emitter.functionArguments(f, out.parameterNames);
   return out;
 }

@@ -28,9 +28,8 @@ struct NodeFunction {
 // `targetName` ("Unity") words the errors: there are no profiles, no
 // vertex stage and no --params=struct. `reserved` are names the engine's
 // wrapper uses (Unity's `Out`), which no argument or local may take.
-std::optional<NodeFunction> emitNodeFunction(const Function &f, const TargetOptions &options,
-                                             const std::string &targetName, const std::vector<std::string> &reserved,
-                                             std::string &error);
+Expected<NodeFunction> emitNodeFunction(const Function &f, const TargetOptions &options,
+                                        const std::string &targetName, const std::vector<std::string> &reserved);
 
 // "BRDF_BLINN_PHONG_USH" for the entry and a suffix: an include guard.
 std::string includeGuardMacro(const std::string &entry, const std::string &suffix);

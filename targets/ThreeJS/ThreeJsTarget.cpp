@@ -181,19 +181,18 @@ public:
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty())
-      error = "the threejs target has no profiles: it writes GLSL ES 3.00 (WebGL 2)";
-    else if (options.stage == ShaderStage::Vertex)
-      error = "the threejs target writes both stages in one module: --stage does not apply";
-    else if (options.emit == EmitKind::Function)
-      error = "the threejs target writes a whole ES module; for the GLSL ES function alone use "
-              "--target=glsl --profile=es300 --emit=function";
-    else if (options.parameters != ParameterPassing::Uniforms)
-      error = "the threejs target keeps the parameters in the material's uniforms; --params=" +
-              std::string(options.parameters == ParameterPassing::Struct ? "struct" : "ubo") + " does not apply";
-    if (!error.empty())
-      return "";
+      return failure("the threejs target has no profiles: it writes GLSL ES 3.00 (WebGL 2)");
+    if (options.stage == ShaderStage::Vertex)
+      return failure("the threejs target writes both stages in one module: --stage does not apply");
+    if (options.emit == EmitKind::Function)
+      return failure("the threejs target writes a whole ES module; for the GLSL ES function alone use "
+                     "--target=glsl --profile=es300 --emit=function");
+    if (options.parameters != ParameterPassing::Uniforms)
+      return failure("the threejs target keeps the parameters in the material's uniforms; --params=" +
+                     std::string(options.parameters == ParameterPassing::Struct ? "struct" : "ubo") +
+                     " does not apply");
     ThreeJsGlslEmitter emitter;
     emitter.configure(options);
     for (const char *name : {"brdf_LightPosition", "brdf_LightIntensity", "brdf_CameraPosition", "brdf_FragColor",
@@ -201,9 +200,10 @@ public:
       emitter.reserveName(name);
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = emitter.entryName(f);
-    std::string function = emitter.emitFunction(f, entry, error);
-    if (!error.empty())
-      return "";
+    Expected<std::string> emitted = emitter.emitFunction(f, entry);
+    if (!emitted)
+      return forward(emitted);
+    std::string function = std::move(*emitted);
     nlohmann::ordered_json j = reflect(f, "threejs", entry, names);
     j["threejs"] = threeJson(f);
     if (options.emit == EmitKind::Reflection)

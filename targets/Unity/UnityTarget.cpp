@@ -21,10 +21,10 @@ public:
     return {targetOutput(".hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
-    std::optional<NodeFunction> fn = emitNodeFunction(f, options, "Unity", {"Out", "half2", "half3", "half4"}, error);
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+    Expected<NodeFunction> fn = emitNodeFunction(f, options, "Unity", {"Out", "half2", "half3", "half4"});
     if (!fn)
-      return "";
+      return forward(fn);
     if (options.emit == EmitKind::Reflection) {
       nlohmann::ordered_json j = reflect(f, "unity", fn->entry, fn->parameterNames);
       j["custom_function"] = {{"type", "File"},

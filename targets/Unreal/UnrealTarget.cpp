@@ -23,13 +23,13 @@ public:
             targetOutput(".custom-node.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     // Unreal wraps the node's Code in a function of its own that takes
     // `Parameters` (FMaterialPixelParameters) before the inputs.
-    std::optional<NodeFunction> fn =
-        emitNodeFunction(f, options, "Unreal", {"Parameters", "MaterialFloat", "MaterialFloat3"}, error);
+    Expected<NodeFunction> fn =
+        emitNodeFunction(f, options, "Unreal", {"Parameters", "MaterialFloat", "MaterialFloat3"});
     if (!fn)
-      return "";
+      return forward(fn);
     std::string code = "return " + fn->call() + ";\n";
     switch (options.emit) {
     case EmitKind::Reflection: {

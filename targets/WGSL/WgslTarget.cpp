@@ -41,27 +41,23 @@ class WgslTarget final : public Target {
 public:
   std::string_view name() const override { return "wgsl"; }
 
-  std::string emit(const Function &f, const TargetOptions &options, std::string &error) const override {
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty()) {
-      error = "the WGSL target has no profiles (its output is WGSL for WebGPU)";
-      return "";
+      return failure("the WGSL target has no profiles (its output is WGSL for WebGPU)");
     }
     if (options.parameters == ParameterPassing::UniformBlock) {
-      error = "--params=ubo is GLSL's uniform block; WGSL's parameters already are one uniform buffer, "
-              "with its offsets in the reflection";
-      return "";
+      return failure("--params=ubo is GLSL's uniform block; WGSL's parameters already are one uniform buffer, "
+              "with its offsets in the reflection");
     }
     if (options.stage == ShaderStage::Vertex && options.emit == EmitKind::Shader) {
-      error = "a WGSL module holds both stages (entry points brdf_vertex and brdf_fragment): drop --stage";
-      return "";
+      return failure("a WGSL module holds both stages (entry points brdf_vertex and brdf_fragment): drop --stage");
     }
     for (const auto &inst : f.body)
       for (double c : inst->constant)
         if (inst->op == Opcode::Const && !std::isfinite(c)) {
-          error = "line " + std::to_string(inst->loc.line) +
+          return failure("line " + std::to_string(inst->loc.line) +
                   ": WGSL has no infinity or NaN (a constant expression that makes one is a shader-creation error); "
-                  "the WGSL target cannot print this constant";
-          return "";
+                  "the WGSL target cannot print this constant");
         }
     WgslEmitter emitter;
     emitter.configure(options);
@@ -80,9 +76,10 @@ public:
       emitter.setParamReferences(references);
     }
     std::string entry = emitter.entryName(f);
-    std::string function = emitter.emitFunction(f, entry, error);
-    if (!error.empty())
-      return "";
+    Expected<std::string> emitted = emitter.emitFunction(f, entry);
+    if (!emitted)
+      return forward(emitted);
+    std::string function = std::move(*emitted);
     bool hasBuffer = !f.params.empty() || inStruct;
     ParameterBuffer buffer{instance, BufferLayout::WgslUniform, kParameterBinding,
                            layoutParameters(f, BufferLayout::WgslUniform)};

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
+#include <unordered_set>
 
 namespace brdf::fuzz {
 
@@ -88,10 +90,21 @@ void checkShader(const std::string &target, const TargetOptions &options, const 
   using namespace brdf::test;
   if (options.emit != EmitKind::Shader || (target != "glsl" && target != "hlsl"))
     return;
+  // glslang is most of an input's time, and mutants of one program often
+  // emit the same shader (at -O0 and -O2, or after a change the passes
+  // remove): a text glslang accepted once is accepted again, so it is not
+  // compiled twice. Bounded, so a long run does not grow without limit.
+  static std::unordered_set<std::string> accepted;
+  std::string key = target + '\n' + std::to_string(int(options.stage)) + '\n' + text;
+  if (accepted.count(key))
+    return;
   ShaderKind kind = options.stage == ShaderStage::Vertex ? ShaderKind::Vertex : ShaderKind::Fragment;
   ValidationResult r = validateShader(text, target == "glsl" ? ShaderLanguage::GLSL : ShaderLanguage::HLSL, kind);
   if (!r.ok)
     failOracle("glslang rejects a generated shader", r.log + "\n" + text);
+  if (accepted.size() > 20000)
+    accepted.clear();
+  accepted.insert(std::move(key));
 }
 
 void emitEverything(const Function &f) {
@@ -108,10 +121,8 @@ void emitEverything(const Function &f) {
           options.emit = kind;
           options.stage = stage;
           options.profile = row[p];
-          std::string error;
-          std::string text = target->emit(f, options, error);
-          if (error.empty())
-            checkShader(row[0], options, text);
+          if (Expected<std::string> text = target->emit(f, options))
+            checkShader(row[0], options, *text);
         }
   }
 }
@@ -134,7 +145,7 @@ void checkOptimiseAndEmit(const Function &f, bool eachPass) {
     for (const PassInfo &info : registeredPasses()) {
       std::unique_ptr<Function> g = copyOf(f);
       PassManager pm;
-      if (!pm.addPipeline(info.name).empty())
+      if (!pm.addPipeline(info.name))
         failOracle("a registered pass is not accepted by name", std::string(info.name));
       if (std::vector<std::string> failures = pm.run(*g, verifyEach); !failures.empty())
         failOracle("a pass broke the IR", failures.front());

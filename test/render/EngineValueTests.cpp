@@ -315,9 +315,9 @@ TEST_CASE("render: the Unity and Unreal HLSL, run through glslang, spirv-cross a
 
         TargetOptions options;
         options.emit = engine.emit;
-        std::string error;
-        std::string generated = createTarget(engine.target)->emit(*f, options, error);
-        REQUIRE(error.empty());
+        Expected<std::string> emitted = createTarget(engine.target)->emit(*f, options);
+        REQUIRE(emitted);
+        std::string generated = *emitted;
         std::smatch match;
         REQUIRE(std::regex_search(generated, match, engine.entry));
         Measured m = measure(*f, pixelShader(*f, generated, match[1], engine.returnsValue, defaultParamValues(*f)), samples,

@@ -25,11 +25,10 @@ std::string emitUbo(const Function &f, EmitKind kind, ShaderStage stage) {
   options.emit = kind;
   options.stage = stage;
   options.parameters = ParameterPassing::UniformBlock;
-  std::string error;
-  std::string text = createTarget("glsl")->emit(f, options, error);
-  INFO(error);
-  REQUIRE(error.empty());
-  return text;
+  Expected<std::string> text = createTarget("glsl")->emit(f, options);
+  INFO(text.error());
+  REQUIRE(text);
+  return *text;
 }
 
 // The largest 8-bit difference over pixels that both images cover with
@@ -105,8 +104,9 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
   // The control: the same values where HLSL's packing puts them.
   TargetOptions hlslOptions;
   hlslOptions.emit = EmitKind::Reflection;
-  std::string error;
-  std::vector<unsigned char> hlslBytes = fill(nlohmann::json::parse(createTarget("hlsl")->emit(*f, hlslOptions, error)));
+  Expected<std::string> hlslReflection = createTarget("hlsl")->emit(*f, hlslOptions);
+  REQUIRE(hlslReflection);
+  std::vector<unsigned char> hlslBytes = fill(nlohmann::json::parse(*hlslReflection));
   hlslBytes.resize(bytes.size(), 0);
 
   RenderSettings s;
@@ -130,7 +130,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
     sources.fragment = emitUbo(*f, EmitKind::Shader, ShaderStage::Fragment);
     REQUIRE(sources.fragment.find("layout(std140) uniform BrdfParameters {") != std::string::npos);
     GlScene scene;
-    error = scene.setProgram(sources);
+    std::string error = scene.setProgram(sources);
     INFO(sources.fragment << error);
     REQUIRE(error.empty());
     scene.setMesh(mesh);

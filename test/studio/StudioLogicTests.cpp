@@ -99,18 +99,21 @@ TEST_CASE("session: a formula with errors keeps the last good build") {
 TEST_CASE("session: the -O level changes the code, never the interface") {
   StudioSession session("-O0");
   REQUIRE(session.compile(kSource, "a.brdf").ok);
-  std::string error;
-  std::string o0 = session.code("ir", error);
+  Expected<std::string> o0 = session.code("ir");
   REQUIRE(session.setLevel("-O2").ok);
-  std::string o2 = session.code("ir", error);
-  CHECK(error.empty());
-  CHECK(o0 != o2);
+  Expected<std::string> o2 = session.code("ir");
+  REQUIRE(o0);
+  REQUIRE(o2);
+  CHECK(*o0 != *o2);
   CHECK(session.function().params.size() == 3);
-  for (const char *pane : {"glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs", "cpp", "unity", "unreal.ush", "unreal.node"})
-    CHECK_FALSE(session.code(pane, error).empty());
-  CHECK(error.empty());
-  session.code("wgsl", error);
-  CHECK(error == "unknown code pane 'wgsl'");
+  for (const char *pane : {"glsl.frag", "glsl.vert", "hlsl.ps", "hlsl.vs", "cpp", "unity", "unreal.ush", "unreal.node"}) {
+    Expected<std::string> code = session.code(pane);
+    REQUIRE(code);
+    CHECK_FALSE(code->empty());
+  }
+  Expected<std::string> unknown = session.code("wgsl");
+  CHECK_FALSE(unknown);
+  CHECK(unknown.error() == "unknown code pane 'wgsl'");
 }
 
 TEST_CASE("presets: written as a scene material, read back all or nothing") {

@@ -174,7 +174,7 @@ TEST_CASE("ir: constfold, cse and dce leave one copy of each constant", "[ir]") 
   brdf::test::Compiled c = brdf::test::compile("a = rgb(2, 1, 3)[1]\nx = dot(N, I)\nx * a + x * 1");
   REQUIRE(c.function);
   brdf::PassManager pm;
-  REQUIRE(pm.addPipeline("constfold,cse,dce").empty());
+  REQUIRE(pm.addPipeline("constfold,cse,dce").ok());
   REQUIRE(pm.run(*c.function).empty());
   std::string text = brdf::printFunction(*c.function);
   INFO(text);

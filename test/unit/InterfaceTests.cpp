@@ -24,9 +24,9 @@ std::unique_ptr<Function> compiledAt(const std::string &path, unsigned level) {
 
 std::string emitted(const Target &target, const Function &f, EmitKind kind, TargetOptions options = {}) {
   options.emit = kind;
-  std::string error, text = target.emit(f, options, error);
-  REQUIRE(error.empty());
-  return text;
+  Expected<std::string> text = target.emit(f, options);
+  REQUIRE(text);
+  return *text;
 }
 
 // What a caller depends on in a shader or header: the function's
@@ -113,7 +113,7 @@ TEST_CASE("interface: unread parameters stay until prune-interface", "[interface
   REQUIRE(pm.run(*c.function).empty());
   CHECK(c.function->params.size() == 2);
   PassManager prune;
-  REQUIRE(prune.addPipeline("prune-interface").empty());
+  REQUIRE(prune.addPipeline("prune-interface").ok());
   REQUIRE(prune.run(*c.function).empty());
   CHECK(c.function->params.empty());
 }

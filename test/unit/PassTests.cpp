@@ -23,7 +23,7 @@ static size_t countOp(const Function &f, Opcode op) {
 
 static void runPipeline(Function &f, const std::string &pipeline) {
   PassManager pm;
-  REQUIRE(pm.addPipeline(pipeline).empty());
+  REQUIRE(pm.addPipeline(pipeline).ok());
   PassRunOptions options;
   options.verifyEach = true;
   REQUIRE(pm.run(f, options).empty());
@@ -31,10 +31,11 @@ static void runPipeline(Function &f, const std::string &pipeline) {
 
 TEST_CASE("pass manager: unknown passes are named with the known ones", "[passes]") {
   PassManager pm;
-  std::string error = pm.addPipeline("cse,frobnicate");
-  CHECK(error.find("unknown pass 'frobnicate'") != std::string::npos);
-  CHECK(error.find("constfold, instsimplify, cse, dce, fresnel-inline, pow-reduce") != std::string::npos);
-  CHECK(!PassManager().addPipeline(",").empty());
+  Status added = pm.addPipeline("cse,frobnicate");
+  CHECK_FALSE(added);
+  CHECK(added.error().find("unknown pass 'frobnicate'") != std::string::npos);
+  CHECK(added.error().find("constfold, instsimplify, cse, dce, fresnel-inline, pow-reduce") != std::string::npos);
+  CHECK(!PassManager().addPipeline(",").ok());
 }
 
 TEST_CASE("cse: dot(N, H) and dot(H, N) are one value", "[passes][cse]") {
@@ -154,7 +155,7 @@ static std::unique_ptr<Function> optimised(const std::string &path, const std::s
   pm.setPassOptions(options);
   pm.addOptimizationLevel(level);
   if (!pipeline.empty())
-    REQUIRE(pm.addPipeline(pipeline).empty());
+    REQUIRE(pm.addPipeline(pipeline).ok());
   PassRunOptions run;
   run.verifyEach = true;
   REQUIRE(pm.run(*c.function, run).empty());
@@ -218,7 +219,7 @@ static std::unique_ptr<Function> run(const std::string &source, const std::strin
   REQUIRE(c.function);
   PassManager pm;
   pm.setPassOptions(options);
-  REQUIRE(pm.addPipeline(pipeline).empty());
+  REQUIRE(pm.addPipeline(pipeline).ok());
   PassRunOptions o;
   o.verifyEach = true;
   REQUIRE(pm.run(*c.function, o).empty());

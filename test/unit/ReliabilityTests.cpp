@@ -4,6 +4,7 @@
 #include "brdf/Approximations.h"
 #include "brdf/OutputFile.h"
 #include "brdf/Spelling.h"
+#include "brdf/Target.h"
 #include "brdf/ToolSupport.h"
 #include "brdf/Utf8.h"
 #include <catch2/catch.hpp>
@@ -102,11 +103,35 @@ TEST_CASE("output: a folder of files is written all or nothing", "[reliability]"
   fs::remove_all(dir);
   // A name that cannot be created (a missing subfolder) fails the set: no
   // folder is left behind.
-  CHECK_FALSE(writeFilesAtomically(dir.string(), {{"a.txt", "a"}, {"missing/b.txt", "b"}}).empty());
+  CHECK_FALSE(writeFilesAtomically(dir.string(), {{"a.txt", "a"}, {"missing/b.txt", "b"}}).ok());
   CHECK_FALSE(fs::exists(dir));
-  CHECK(writeFilesAtomically(dir.string(), {{"a.txt", "a"}, {"manifest.json", "{}"}}).empty());
+  CHECK(writeFilesAtomically(dir.string(), {{"a.txt", "a"}, {"manifest.json", "{}"}}).ok());
   CHECK(fs::exists(dir / "a.txt"));
   CHECK(fs::exists(dir / "manifest.json"));
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2); // no temporary left
   fs::remove_all(dir);
+}
+
+TEST_CASE("errors: Expected and Status carry a value or the message, never both", "[errors]") {
+  Expected<std::string> value = std::string("text");
+  REQUIRE(value);
+  CHECK(*value == "text");
+  CHECK(value.error().empty());
+  Expected<std::string> failed = failure("cannot read 'x': No such file or directory");
+  CHECK_FALSE(failed);
+  CHECK(failed.error() == "cannot read 'x': No such file or directory");
+  Status passed = forward(failed);
+  CHECK_FALSE(passed);
+  CHECK(passed.error() == failed.error());
+  CHECK(Status());
+  // A target's refusal and a failed read come back this way, not as "".
+  Function f;
+  TargetOptions options;
+  options.profile = "no-such-profile";
+  Expected<std::string> shader = createTarget("glsl")->emit(f, options);
+  CHECK_FALSE(shader);
+  CHECK(shader.error().find("unknown GLSL profile 'no-such-profile'") != std::string::npos);
+  Expected<std::string> missing = readWholeFile("/nonexistent/brdf/file");
+  CHECK_FALSE(missing);
+  CHECK(missing.error().find("cannot open '/nonexistent/brdf/file'") == 0);
 }

@@ -239,11 +239,13 @@ TEST_CASE("targets: the reflection's buffer offsets are glslang's for every exam
         TargetOptions options;
         options.profile = c.profile;
         options.parameters = c.passing;
-        std::string error;
-        std::string shader = createTarget(c.target)->emit(*f, options, error);
+        Expected<std::string> emitted = createTarget(c.target)->emit(*f, options);
         options.emit = EmitKind::Reflection;
-        auto j = nlohmann::json::parse(createTarget(c.target)->emit(*f, options, error));
-        REQUIRE(error.empty());
+        Expected<std::string> reflection = createTarget(c.target)->emit(*f, options);
+        REQUIRE(emitted);
+        REQUIRE(reflection);
+        const std::string &shader = *emitted;
+        auto j = nlohmann::json::parse(*reflection);
         if (f->params.empty()) {
           CHECK(!j.contains("parameter_buffer"));
           continue;

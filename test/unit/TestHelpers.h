@@ -69,11 +69,10 @@ inline std::string emitWith(const Function &f, const std::string &target, EmitKi
   options.emit = kind;
   options.stage = stage;
   options.profile = profile;
-  std::string error;
-  std::string text = t->emit(f, options, error);
-  INFO(target << ": " << error);
-  REQUIRE(error.empty());
-  return text;
+  Expected<std::string> text = t->emit(f, options);
+  INFO(target << ": " << text.error());
+  REQUIRE(text);
+  return *text;
 }
 
 inline bool relativelyClose(double a, double b, double tolerance) {

@@ -56,8 +56,8 @@ static int toolMain(int argc, char **argv) {
     std::filesystem::create_directories(*dir);
     for (auto [name, text] : {std::pair{"bench.md", report.markdown + "\n" + report.summary},
                               std::pair{"bench.csv", report.csv}, std::pair{"bench.json", report.json}})
-      if (std::string e = writeFileAtomically(*dir + "/" + name, text); !e.empty())
-        return fail("brdf-bench", e);
+      if (Status e = writeFileAtomically(*dir + "/" + name, text); !e)
+        return fail("brdf-bench", e.error());
     for (const char *plot : {"pareto.svg", "pareto.png"})
       if (std::string e = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")", *dir + "/" + plot);
           !e.empty())

@@ -81,7 +81,7 @@ static int toolMain(int argc, char **argv) {
                              passOptions.maxRelativeError > kSourceAgreementBound ? "the --max-rel-error budget"
                                                                                   : "no approximation asked for"};
   std::string out = cl->has("--json") ? formatCheckReportJson(r, context) : formatCheckReportText(r, context);
-  if (error = writeFileAtomically("-", out); !error.empty())
+  if (error = writeFileAtomically("-", out).error(); !error.empty())
     return fail("brdf-check", error);
   return checkVerdict(r, context).failed() ? 1 : 0;
 }

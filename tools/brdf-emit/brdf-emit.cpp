@@ -105,7 +105,8 @@ static int toolMain(int argc, char **argv) {
   TargetOptions options;
   error = targetOptionsNamed(cl->value("--emit").value_or("shader"), cl->value("--stage").value_or("fragment"),
                              cl->value("--profile").value_or(""), cl->value("--prefix").value_or(""),
-                             cl->value("--params").value_or("uniforms"), options);
+                             cl->value("--params").value_or("uniforms"), options)
+              .error();
   if (error.empty())
     error = singleInput(*cl, input);
   std::string output = cl->value("-o").value_or("-");
@@ -118,10 +119,9 @@ static int toolMain(int argc, char **argv) {
     return 1;
   if (error = runPipelineFromCommandLine(*cl, *m.function); !error.empty())
     return fail("brdf-emit", error);
-  std::string text = target->emit(*m.function, options, error);
-  if (error.empty())
-    error = writeFileAtomically(output, text);
-  return error.empty() ? 0 : fail("brdf-emit", error);
+  Expected<std::string> text = target->emit(*m.function, options);
+  Status written = text ? writeFileAtomically(output, *text) : forward(text);
+  return written ? 0 : fail("brdf-emit", written.error());
 }
 
 int main(int argc, char **argv) { return runTool("brdf-emit", argc, argv, toolMain); }

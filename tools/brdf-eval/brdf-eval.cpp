@@ -56,12 +56,13 @@ static int toolMain(int argc, char **argv) {
   if (!m.function)
     return 1;
   std::vector<Vec3d> params = defaultParamValues(*m.function);
-  std::string dirs;
   std::vector<DirectionPair> pairs;
   if (error = runPipelineFromCommandLine(*cl, *m.function); error.empty())
     error = applyParamOverrides(*m.function, cl->values("--param"), params);
-  if (error.empty() && readWholeFile(dirsPath.value_or("-"), dirs, error))
-    error = parseDirectionList(dirs, dirsPath.value_or("<stdin>"), options, pairs);
+  if (error.empty()) {
+    Expected<std::string> dirs = readWholeFile(dirsPath.value_or("-"));
+    error = dirs ? parseDirectionList(*dirs, dirsPath.value_or("<stdin>"), options, pairs) : dirs.error();
+  }
   if (!error.empty())
     return fail("brdf-eval", error);
   Interpreter<double> interpreter(*m.function);
@@ -70,8 +71,8 @@ static int toolMain(int argc, char **argv) {
     Vec3d rgb = interpreter.evaluate(p.wi, p.wo, params);
     out += formatFull(rgb[0]) + " " + formatFull(rgb[1]) + " " + formatFull(rgb[2]) + "\n";
   }
-  error = writeFileAtomically("-", out);
-  return error.empty() ? 0 : fail("brdf-eval", error);
+  Status written = writeFileAtomically("-", out);
+  return written ? 0 : fail("brdf-eval", written.error());
 }
 
 int main(int argc, char **argv) { return runTool("brdf-eval", argc, argv, toolMain); }

@@ -37,10 +37,10 @@ static int toolMain(int argc, char **argv) {
   std::string output = cl.value("-o").value_or("-");
   if (std::string error = refuseOutputOverInput(output, input); !error.empty())
     return fail("brdf-import", error);
-  std::string text, error;
-  if (!readWholeFile(input, text, error))
-    return fail("brdf-import", error);
-  SourceBuffer file(input == "-" ? "<stdin>" : input, std::move(text));
+  Expected<std::string> text = readWholeFile(input);
+  if (!text)
+    return fail("brdf-import", text.error());
+  SourceBuffer file(input == "-" ? "<stdin>" : input, std::move(*text));
   DiagnosticEngine diags(&file);
   FrontendOptions options;
   options.defaultName = fileStem(input);
@@ -49,9 +49,9 @@ static int toolMain(int argc, char **argv) {
   std::cerr << formatDiagnosticReport(diags.diagnostics(), &file);
   if (!function)
     return 1;
-  if (std::string error = writeFileAtomically(output, cl.has("--ir") ? printFunction(*function) : translation.source);
-      !error.empty())
-    return fail("brdf-import", error);
+  if (Status written = writeFileAtomically(output, cl.has("--ir") ? printFunction(*function) : translation.source);
+      !written)
+    return fail("brdf-import", written.error());
   return 0;
 }
 

@@ -47,8 +47,8 @@ static int toolMain(int argc, char **argv) {
     return 1;
   if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
     return fail("brdf-opt", error);
-  if (std::string error = writeFileAtomically(cl.value("-o").value_or("-"), printFunction(*m.function)); !error.empty())
-    return fail("brdf-opt", error);
+  if (Status status = writeFileAtomically(cl.value("-o").value_or("-"), printFunction(*m.function)); !status)
+    return fail("brdf-opt", status.error());
   return 0;
 }
 

@@ -59,7 +59,7 @@ static int toolMain(int argc, char **argv) {
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, settings);
   if (auto data = cl->value("--data"))
-    error = writeFileAtomically(*data, plotCsv(curves));
+    error = writeFileAtomically(*data, plotCsv(curves)).error();
   if (error.empty())
     error = drawPlot(curves, settings, *output);
   return error.empty() ? 0 : fail("brdf-plot", error);

@@ -169,9 +169,8 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
       QString path = QFileDialog::getSaveFileName(this, tr("Export code"));
       if (path.isEmpty())
         return;
-      if (std::string error = writeFileAtomically(path.toStdString(), text->toPlainText().toStdString());
-          !error.empty())
-        QMessageBox::warning(this, tr("Export"), QString::fromStdString(error));
+      if (Status status = writeFileAtomically(path.toStdString(), text->toPlainText().toStdString()); !status)
+        QMessageBox::warning(this, tr("Export"), QString::fromStdString(status.error()));
     });
   }
   codeLayout->addWidget(codeSplit, 1);
@@ -371,8 +370,8 @@ void StudioWindow::buildMenus() {
     if (file_.isEmpty())
       return;
     std::string text = editor_->toPlainText().toStdString();
-    if (std::string error = writeFileAtomically(file_.toStdString(), text); !error.empty())
-      QMessageBox::warning(this, tr("Save"), QString::fromStdString(error));
+    if (Status status = writeFileAtomically(file_.toStdString(), text); !status)
+      QMessageBox::warning(this, tr("Save"), QString::fromStdString(status.error()));
     else
       diskText_ = editor_->toPlainText();
   });
@@ -396,8 +395,8 @@ void StudioWindow::buildMenus() {
     if (path.isEmpty())
       return;
     std::string text = presetJson(session_.function(), session_.values(), file_.toStdString());
-    if (std::string error = writeFileAtomically(path.toStdString(), text); !error.empty())
-      QMessageBox::warning(this, tr("Save preset"), QString::fromStdString(error));
+    if (Status status = writeFileAtomically(path.toStdString(), text); !status)
+      QMessageBox::warning(this, tr("Save preset"), QString::fromStdString(status.error()));
   });
   file->addAction(tr("&Load preset\u2026"), this, [this] {
     if (!session_.hasBuild())
@@ -569,8 +568,8 @@ void StudioWindow::pushValues() {
 
 void StudioWindow::refreshCode() {
   for (auto [choice, text] : codePanes_) {
-    std::string error, code = session_.code(choice->currentData().toString().toStdString(), error);
-    text->setPlainText(QString::fromStdString(error.empty() ? code : error));
+    Expected<std::string> code = session_.code(choice->currentData().toString().toStdString());
+    text->setPlainText(QString::fromStdString(code ? *code : code.error()));
   }
 }
 
