@@ -10,6 +10,11 @@ namespace brdf {
 struct FrontendOptions {
   // The BRDF's name when the source has no @name: usually the file stem.
   std::string defaultName = "brdf";
+  // The most operations that expanding user functions may produce before
+  // the compile stops with an error (docs/reliability.md). The fuzz
+  // harness lowers it: a 4 KiB input that copies a body a million times
+  // spends its time copying, not finding defects.
+  size_t maxExpandedOperations = 1000000;
 };
 
 // Returns null when the source has errors; warnings and errors go to diags.

@@ -216,6 +216,7 @@ bool Sema::checkNewName(const std::string &name, SourceRange where, const char *
 
 void Sema::run(const FrontendOptions &options) {
   f_.name = options.defaultName;
+  maxExpandedOperations_ = options.maxExpandedOperations;
   const Stmt *firstStatement = nullptr;
   const Stmt *last = nullptr;
   Instruction *lastValue = nullptr;
@@ -673,10 +674,10 @@ Instruction *Sema::expandUserFunction(const Node &call, size_t index) {
     diags_.error(call.range, "user function calls are nested more than 256 deep");
     return nullptr;
   }
-  if (expandedOperations_ > kMaxExpandedOperations) {
+  if (expandedOperations_ > maxExpandedOperations_) {
     if (!expansionLimitReported_) {
       auto &d = diags_.error(call.range, "expanding the user functions makes more than " +
-                                             std::to_string(kMaxExpandedOperations) +
+                                             std::to_string(maxExpandedOperations_) +
                                              " operations (each call is a copy of the function's body)");
       DiagnosticEngine::addNote(d, fn.stmt->nameRange,
                                 "'" + call.name + "' is defined here; compute a value once and reuse it");

@@ -13,9 +13,6 @@ class Sema {
 public:
   // How many names one compilation looks for "did you mean" suggestions for.
   static constexpr unsigned kSuggestionLimit = 50;
-  // The most operations that expanding user functions may produce
-  // (docs/reliability.md).
-  static constexpr size_t kMaxExpandedOperations = 1000000;
   Sema(const ast::Program &program, const SourceBuffer &source, DiagnosticEngine &diags, Function &function);
   void run(const FrontendOptions &options);
   // After syntax errors a name's binding may have been lost with its line:
@@ -75,9 +72,10 @@ private:
   unsigned suggestionsLeft_ = kSuggestionLimit;
   size_t skippedCallNotes_ = 0; // call-chain notes left out of the current error
   // Operations lowered inside user-function expansions so far, against
-  // kMaxExpandedOperations (a chain of functions that each call the
+  // FrontendOptions::maxExpandedOperations (a chain of functions that each call the
   // previous twice doubles at every step).
   size_t expandedOperations_ = 0;
+  size_t maxExpandedOperations_ = 0;
   bool expansionLimitReported_ = false;
   // Parameter name -> index in f_.params, for the name lookup of every use
   // (Function::findParam is linear: 20 000 implicit parameters made it

@@ -15,6 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     DiagnosticEngine diags(&source);
     FrontendOptions options;
     options.defaultName = "fuzz";
+    // The limit itself is tested at its documented size (test/Frontend);
+    // here a small one keeps one input from copying a body a million times
+    // under ASan (over libFuzzer's -timeout on a loaded machine).
+    options.maxExpandedOperations = 20000;
     std::unique_ptr<Function> f = compileSource(source, diags, options);
     if (!f || diags.hasErrors())
       return 0;
