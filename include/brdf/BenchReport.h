@@ -1,6 +1,7 @@
 // brdf-bench's tables and headlines from its rows: in the library, so the
 // tool only parses options and writes files.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Benchmark.h"
 #include "brdf/CommandLine.h"
 #include "brdf/ParetoPlot.h"
@@ -22,8 +23,8 @@ struct BenchReport {
 BenchReport makeBenchReport(const std::vector<BenchRow> &rows, const std::string &flags);
 
 // The inputs (files, or folders searched for .brdf), --variants, --flags,
-// --cxx ($CXX, else c++), --baselines, --work-dir and --repetitions. "" or
-// the error.
-std::string benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &options);
+// --cxx ($CXX, else c++), --baselines, --work-dir and --repetitions, or fails
+// with the error.
+Status benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &options);
 
 } // namespace brdf

@@ -6,6 +6,7 @@
 // which are compared with the long double interpreter on the source.
 // docs/tools/brdf-bench.md.
 #pragma once
+#include "brdf/Expected.h"
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,8 +20,8 @@ struct BenchVariant {
   bool baseline = false;      // the hand-written header instead
 };
 
-// Parses "O0,O2,E1e-3,baseline"; returns "" or an error.
-std::string parseBenchVariants(const std::string &list, std::vector<BenchVariant> &out);
+// Parses "O0,O2,E1e-3,baseline"; fails with an error.
+Status parseBenchVariants(const std::string &list, std::vector<BenchVariant> &out);
 
 struct BenchOptions {
   std::vector<std::string> inputs; // .brdf files
@@ -42,7 +43,7 @@ struct BenchRow {
   double budget = 0;       // the variant's --max-rel-error
 };
 
-// Runs everything; returns "" or an error (a compiler failure says which file).
-std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows);
+// Runs everything; fails with an error (a compiler failure says which file).
+Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows);
 
 } // namespace brdf

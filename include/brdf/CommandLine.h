@@ -1,6 +1,7 @@
 // The small option parser the tools share: -o FILE, -O2, --flag,
 // --key=value or --key value, repeated options, and one input.
 #pragma once
+#include "brdf/Expected.h"
 #include <map>
 #include <optional>
 #include <string>
@@ -21,8 +22,8 @@ class CommandLine {
 public:
   explicit CommandLine(std::vector<OptionSpec> specs) : specs_(std::move(specs)) {}
 
-  // Returns "" or an error message (unknown option, missing value, ...).
-  std::string parse(int argc, char **argv);
+  // Fails with an error message (unknown option, missing value, ...).
+  Status parse(int argc, char **argv);
 
   bool has(const std::string &name) const { return values_.count(name) != 0; }
   std::optional<std::string> value(const std::string &name) const;

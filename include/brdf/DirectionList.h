@@ -4,6 +4,7 @@
 // such a file (brdf-eval, the tests' generators) accepts the same text and
 // reports the same errors.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/StressSet.h" // DirectionPair
 #include <string>
 #include <string_view>
@@ -16,8 +17,8 @@ struct DirectionListOptions {
   bool normalize = false; // else a vector whose length is not 1 within 1e-6 is an error
 };
 
-// Parses `text`; "" or "NAME:LINE: why" naming the first bad line.
-std::string parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
-                               std::vector<DirectionPair> &out);
+// Parses `text`, or fails with "NAME:LINE: why" naming the first bad line.
+Status parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
+                          std::vector<DirectionPair> &out);
 
 } // namespace brdf

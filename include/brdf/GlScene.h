@@ -3,6 +3,7 @@
 // Qt's for brdf-studio. One drawing path, so the studio's viewport and
 // `brdf-render --backend=gl` give the same pixels for the same state.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/GlslProgram.h"
 #include "brdf/Render.h"
 #include <memory>
@@ -21,14 +22,14 @@ public:
 
   // Compiles and links the pair; on failure keeps the previous program and
   // returns the driver's log.
-  std::string setProgram(const GlslProgramSources &sources);
+  Status setProgram(const GlslProgramSources &sources);
   bool hasProgram() const;
   void setMesh(const Mesh &mesh);
   // Draws with the program, the mesh and `s` (camera, light, rotation,
   // parameters) into a float colour target of s.width x s.height and reads
   // it back; row 0 at the top, alpha 0 where no triangle covers a pixel.
   // Leaves the framebuffer binding and viewport as it found them.
-  std::string render(const RenderSettings &s, LinearImage &out);
+  Status render(const RenderSettings &s, LinearImage &out);
 
 private:
   struct State;

@@ -2,6 +2,7 @@
 // time on a log x axis, relative error on a log y axis; the points on each
 // series' Pareto front are joined, the rest drawn as open circles.
 #pragma once
+#include "brdf/Expected.h"
 #include <string>
 #include <vector>
 
@@ -19,6 +20,6 @@ struct ParetoSeries {
 };
 
 // SVG or PNG by the extension; errors below 1e-9 are drawn at 1e-9.
-std::string drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path);
+Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path);
 
 } // namespace brdf

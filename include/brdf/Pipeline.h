@@ -1,6 +1,7 @@
 // A pass pipeline as data: what -O, -passes, --bind and the pass options
 // of a tool ask for, and what the library's Compiler::optimize takes.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Function.h"
 #include "brdf/PassManager.h"
 #include <optional>
@@ -24,11 +25,11 @@ struct Pipeline {
   bool verify = true;
 };
 
-// Binds, then runs the passes on `f`. Returns "" or an error; on an error
+// Binds, then runs the passes on `f`. Fails with an error; on an error
 // `f` may be partly transformed.
-std::string runPipeline(Function &f, const Pipeline &pipeline);
+Status runPipeline(Function &f, const Pipeline &pipeline);
 
-// Applies "NAME=VALUE" bindings (range-checked). Returns "" or an error.
-std::string applyBindings(const std::vector<std::string> &assignments, Function &f);
+// Applies "NAME=VALUE" bindings (range-checked). Fails with an error.
+Status applyBindings(const std::vector<std::string> &assignments, Function &f);
 
 } // namespace brdf

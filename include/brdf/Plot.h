@@ -2,6 +2,7 @@
 // plane of incidence (polar), against the half-angle theta_h, and the
 // directional albedo against the incident angle; several BRDFs overlaid.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
@@ -30,9 +31,9 @@ struct PlotSettings {
   unsigned width = 720, height = 540;
 };
 
-// --kind, --theta-i, --samples and --size as brdf-plot spells them; "" or
-// the error.
-std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings);
+// --kind, --theta-i, --samples and --size as brdf-plot spells them, or fails
+// with the error.
+Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings);
 
 // Samples each BRDF (its luminance, Rec. 709; f_r, the cosine divided out
 // of an @cosine file). Albedo is the cosine-weighted stratified estimate of
@@ -40,8 +41,8 @@ std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &set
 std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const PlotSettings &settings);
 
 // Draws the curves with axes, labels, grid and legend; SVG or PNG by the
-// file name's extension (cairo). Returns "" or an error.
-std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &settings, const std::string &path);
+// file name's extension (cairo). Fails with an error.
+Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &settings, const std::string &path);
 
 // The curves as CSV: curve,x,y per line.
 std::string plotCsv(const std::vector<PlotCurve> &curves);

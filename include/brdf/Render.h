@@ -3,6 +3,7 @@
 // brdf-emit writes them) or on the CPU (a rasteriser with the same camera,
 // interpolation and tone mapping, shading with the interpreter).
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
 #include <array>
@@ -24,8 +25,8 @@ Mesh makeSphere(unsigned slices = 64, unsigned stacks = 32);
 // sign, so a BRDF shows on concave and convex parts.
 Mesh makeTorus(unsigned rings = 96, unsigned sides = 48);
 // An OBJ file (tinyobjloader); normals computed where the file has none,
-// tangents from the normal and the world up axis. Returns "" or an error.
-std::string loadObj(const std::string &path, Mesh &mesh);
+// tangents from the normal and the world up axis. Fails with an error.
+Status loadObj(const std::string &path, Mesh &mesh);
 
 // brdf-studio's background (and brdf-render --background=grey): linear
 // mid grey, so the unlit side of the mesh stands out.
@@ -60,17 +61,17 @@ struct LinearImage {
   std::vector<float> rgba;
 };
 
-// Returns "" or an error (no GL context, a shader that fails with its log).
-std::string renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
-std::string renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
+// Fails with an error (no GL context, a shader that fails with its log).
+Status renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
+Status renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
 
 // Exposure, then gamma (or sRGB), to 8-bit RGBA; uncovered pixels get the
 // background.
 std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSettings &s);
 // Writes the linear radiance as a PFM (float RGB, for tests and
-// compositing); returns "" or an error. Atomic.
-std::string writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s);
-// Writes a PNG (stb_image_write); returns "" or an error. Atomic.
-std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba);
+// compositing); fails with an error. Atomic.
+Status writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s);
+// Writes a PNG (stb_image_write); fails with an error. Atomic.
+Status writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba);
 
 } // namespace brdf

@@ -31,7 +31,7 @@ std::vector<Vec3d> carryParameterValues(const Function &now, const Function *bef
 std::string presetJson(const Function &f, const std::vector<Vec3d> &values, const std::string &brdfPath);
 // Applies a preset's "bind" to `values`: all of it, or nothing and an error
 // (a name the BRDF does not declare, a value of the wrong kind).
-std::string applyPreset(const Function &f, std::string_view json, std::vector<Vec3d> &values);
+Status applyPreset(const Function &f, std::string_view json, std::vector<Vec3d> &values);
 
 class StudioSession {
 public:

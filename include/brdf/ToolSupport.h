@@ -1,6 +1,7 @@
 // What every tool's main shares: the version line, the pass pipeline
 // options (-O, -passes, --print-after-all, --verify-each), --param parsing.
 #pragma once
+#include "brdf/Expected.h"
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
@@ -19,28 +20,28 @@ std::vector<OptionSpec> pipelineOptionSpecs();
 // Text for --help describing them.
 const char *pipelineOptionHelp();
 
-// -O's level, when given; "" or the error.
-std::string optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level);
+// -O's level, when given; fails with the error.
+Status optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level);
 
 // Reads the pipeline options of a command line into `pipeline`. Returns
-// "" or an error.
-std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline);
+// Fails with an error.
+Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline);
 
 // The pass options the pipeline options give (--remarks aside). Returns ""
 // or an error.
-std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &options);
+Status passOptionsFromCommandLine(const CommandLine &cl, PassOptions &options);
 
 // The program as written with the changes of meaning the command line
 // asks for explicitly: --bind, and --fresnel=exact|sg (fresnel-inline with
 // that choice). What brdf-check compares the compiled program with.
-std::string applyChosenMeaning(const CommandLine &cl, Function &f);
+Status applyChosenMeaning(const CommandLine &cl, Function &f);
 
 // Applies --bind, then runs the pipeline the command line asks for on `f`.
-// Returns "" or an error.
-std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f);
+// Fails with an error.
+Status runPipelineFromCommandLine(const CommandLine &cl, Function &f);
 
-// Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; returns "" or an error.
-std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
+// Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; fails with an error.
+Status applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
                                 std::vector<Vec3d> &values);
 
 // --help, -h and --version, which every tool accepts.
@@ -56,8 +57,8 @@ bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::strin
 std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char **argv, std::vector<OptionSpec> specs,
                                                 const std::string &help, int &status);
 
-// The one INPUT of a tool that takes exactly one; "" or the error.
-std::string singleInput(const CommandLine &cl, std::string &input);
+// The one INPUT of a tool that takes exactly one; fails with the error.
+Status singleInput(const CommandLine &cl, std::string &input);
 
 // A progress bar on stderr, "TOOL: [=====     ] 40% STAGE", redrawn in place.
 std::function<void(double, const char *)> progressBar(const char *tool);
@@ -71,8 +72,8 @@ int fail(const char *tool, const std::string &message);
 // `return runTool("brdf-x", argc, argv, toolMain);`.
 int runTool(const char *tool, int argc, char **argv, int (*body)(int, char **));
 
-// "" or the error for `-o OUTPUT` that names the input file itself (the
+// Fails for `-o OUTPUT` that names the input file itself (the
 // run would destroy what it reads).
-std::string refuseOutputOverInput(const std::string &output, const std::string &input);
+Status refuseOutputOverInput(const std::string &output, const std::string &input);
 
 } // namespace brdf

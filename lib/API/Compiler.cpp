@@ -54,8 +54,8 @@ Result<Module> Compiler::compileFile(const std::string &path) const {
 
 Diagnostics Compiler::optimize(Module &module, const Pipeline &pipeline) const {
   Diagnostics d({}, module.source());
-  if (std::string error = brdf::runPipeline(module.function(), pipeline); !error.empty())
-    d.addError(std::move(error));
+  if (brdf::Status ran = brdf::runPipeline(module.function(), pipeline); !ran)
+    d.addError(ran.error());
   return d;
 }
 
@@ -179,8 +179,8 @@ Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<c
                                         std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
   const brdf::Function &f = module.function();
   std::vector<brdf::Vec3d> values = brdf::defaultParamValues(f);
-  if (std::string error = brdf::applyParamOverrides(f, parameters, values); !error.empty())
-    return failure<std::vector<double>>(std::move(error));
+  if (brdf::Status applied = brdf::applyParamOverrides(f, parameters, values); !applied)
+    return failure<std::vector<double>>(applied.error());
   brdf::Interpreter<double> interpreter(f);
   Result<std::vector<double>> r;
   r.value.emplace();

@@ -85,7 +85,7 @@ BenchReport makeBenchReport(const std::vector<BenchRow> &rows, const std::string
   return report;
 }
 
-std::string benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &options) {
+Status benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &options) {
   for (const std::string &input : cl.positional()) {
     if (std::filesystem::is_directory(input)) {
       std::vector<std::string> found;
@@ -99,10 +99,10 @@ std::string benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &opt
     }
   }
   if (options.inputs.empty())
-    return "no input (see --help)";
-  if (std::string e = parseBenchVariants(cl.value("--variants").value_or("O0,O2,E1e-2,E1e-3,E1e-4,baseline"),
-                                         options.variants);
-      !e.empty())
+    return failure("no input (see --help)");
+  if (Status e = parseBenchVariants(cl.value("--variants").value_or("O0,O2,E1e-2,E1e-3,E1e-4,baseline"),
+                                    options.variants);
+      !e)
     return e;
   if (!cl.values("--flags").empty())
     options.flagSets = cl.values("--flags");
@@ -111,8 +111,8 @@ std::string benchOptionsFromCommandLine(const CommandLine &cl, BenchOptions &opt
   options.baselineDir = cl.value("--baselines").value_or("bench/baselines");
   options.workDir = cl.value("--work-dir").value_or("");
   if (auto r = cl.value("--repetitions"); r && !parseWholeNumber(*r, 1, 10000, options.repetitions))
-    return "--repetitions wants 1 to 10000, not '" + *r + "'";
-  return "";
+    return failure("--repetitions wants 1 to 10000, not '" + *r + "'");
+  return {};
 }
 
 } // namespace brdf

@@ -18,7 +18,7 @@
 
 namespace brdf {
 
-std::string parseBenchVariants(const std::string &list, std::vector<BenchVariant> &out) {
+Status parseBenchVariants(const std::string &list, std::vector<BenchVariant> &out) {
   out.clear();
   std::stringstream in(list);
   std::string item;
@@ -31,15 +31,15 @@ std::string parseBenchVariants(const std::string &list, std::vector<BenchVariant
       char *end = nullptr;
       double e = std::strtod(item.c_str() + 1, &end);
       if (*end != 0 || !(e > 0 && e < 1))
-        return "variant '" + item + "': E wants an error budget between 0 and 1, such as E1e-3";
+        return failure("variant '" + item + "': E wants an error budget between 0 and 1, such as E1e-3");
       out.push_back({"approx " + item.substr(1), 2, e, false});
     } else {
-      return "unknown variant '" + item + "'; use O0..O3, E<budget> (E1e-3), baseline or simd";
+      return failure("unknown variant '" + item + "'; use O0..O3, E<budget> (E1e-3), baseline or simd");
     }
   }
   if (out.empty())
-    return "no variants";
-  return "";
+    return failure("no variants");
+  return {};
 }
 
 namespace {
@@ -203,19 +203,19 @@ std::string hexFloat(float x) {
 
 } // namespace
 
-std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
+Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
   fs::path work = options.workDir.empty() ? fs::temp_directory_path() / "brdf-bench" : fs::path(options.workDir);
   std::error_code ec;
   fs::create_directories(work, ec);
   if (ec)
-    return "cannot create " + work.string() + ": " + ec.message();
+    return failure("cannot create " + work.string() + ": " + ec.message());
   auto target = createTarget("cpp");
   size_t step = 0, steps = options.inputs.size() * options.flagSets.size();
   for (const std::string &input : options.inputs) {
     std::ostringstream diagnostics;
     LoadedModule source = loadModule(input, diagnostics);
     if (!source.function)
-      return input + ": " + diagnostics.str();
+      return failure(input + ": " + diagnostics.str());
     std::string stem = fileStem(input);
     // Timing pairs: random non-degenerate directions; error pairs: the
     // stress set's non-degenerate pairs. Both rounded to float first.
@@ -246,7 +246,7 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       }
     fs::path pointsFile = work / (stem + ".points");
     if (Status e = writeFileAtomically(pointsFile.string(), points); !e)
-      return e.error();
+      return e;
     // The reference: the source in long double at the same inputs.
     Interpreter<long double> exact(*source.function);
     std::vector<double> reference;
@@ -287,10 +287,10 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       pm.setPassOptions(passOptions);
       pm.addOptimizationLevel(variant.level);
       if (auto failures = pm.run(*m.function); !failures.empty())
-        return input + ": " + failures.front();
+        return failure(input + ": " + failures.front());
       Expected<std::string> emitted = target->emit(*m.function, {});
       if (!emitted)
-        return input + ": " + emitted.error();
+        return failure(input + ": " + emitted.error());
       std::string header = std::move(*emitted);
       size_t open = header.find("namespace brdf::");
       size_t brace = header.find(" {", open);
@@ -302,14 +302,14 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
         header.replace(close, std::string("// namespace ").size() + original.size(), "// namespace " + ns);
       fs::path path = work / (stem + ".v" + std::to_string(v) + ".h");
       if (Status e = writeFileAtomically(path.string(), header); !e)
-        return e.error();
+        return e;
       headers.push_back(path.string());
       entries.push_back({variant.label, ns});
       info[variant.label] = {m.function->body.size(), variant.maxRelativeError};
     }
     fs::path harness = work / (stem + ".bench.cpp");
     if (Status e = writeFileAtomically(harness.string(), harnessSource(entries, headers)); !e)
-      return e.error();
+      return e;
     for (const std::string &flags : options.flagSets) {
       ++step;
       if (options.progress)
@@ -320,14 +320,14 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       std::string command = options.compiler + " -std=c++20 " + flags + " -o " + quote(binary.string()) + " " +
                             quote(harness.string());
       if (runCommand(command, output) != 0)
-        return "compiling " + harness.string() + " failed (" + command + "):\n" + output;
+        return failure("compiling " + harness.string() + " failed (" + command + "):\n" + output);
       if (options.progress)
         options.progress("[" + std::to_string(step) + "/" + std::to_string(steps) + "] " + stem + " (" + flags +
                          "): measuring");
       if (runCommand(quote(binary.string()) + " " + quote(pointsFile.string()) + " " +
                          std::to_string(options.repetitions),
                      output) != 0)
-        return binary.string() + " failed:\n" + output;
+        return failure(binary.string() + " failed:\n" + output);
       std::istringstream lines(output);
       std::string line;
       std::map<std::pair<std::string, std::string>, size_t> rowOf;
@@ -375,7 +375,7 @@ std::string runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &ro
       }
     }
   }
-  return "";
+  return {};
 }
 
 } // namespace brdf

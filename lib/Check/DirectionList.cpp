@@ -82,8 +82,8 @@ bool checkDirection(const char *name, Vec3d &v, bool normalizeIt, std::string &w
 
 } // namespace
 
-std::string parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
-                               std::vector<DirectionPair> &out) {
+Status parseDirectionList(std::string_view text, std::string_view name, const DirectionListOptions &options,
+                          std::vector<DirectionPair> &out) {
   std::string error;
   forEachContentLine(text, [&](unsigned number, std::string_view line) {
     double v[6] = {};
@@ -107,7 +107,9 @@ std::string parseDirectionList(std::string_view text, std::string_view name, con
       out.push_back(pair);
     return ok;
   });
-  return error;
+  if (!error.empty())
+    return failure(error);
+  return {};
 }
 
 } // namespace brdf

@@ -16,7 +16,7 @@ std::vector<std::string> CommandLine::values(const std::string &name) const {
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
-std::string CommandLine::parse(int argc, char **argv) {
+Status CommandLine::parse(int argc, char **argv) {
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "-" || arg.empty() || arg[0] != '-') {
@@ -45,18 +45,18 @@ std::string CommandLine::parse(int argc, char **argv) {
       }
     }
     if (!match)
-      return "unknown option '" + arg + "' (see --help)";
+      return failure("unknown option '" + arg + "' (see --help)");
     if (match->takesValue && !hasValue) {
       if (i + 1 >= argc)
-        return "option '" + arg + "' needs a value";
+        return failure("option '" + arg + "' needs a value");
       value = argv[++i];
     }
     auto &slot = values_[match->name];
     if (!match->repeatable && !slot.empty() && match->takesValue && slot.back() != value)
-      return "option '" + match->name + "' is given twice";
+      return failure("option '" + match->name + "' is given twice");
     slot.push_back(value);
   }
-  return "";
+  return {};
 }
 
 bool parseNumber(std::string_view text, double &out) {

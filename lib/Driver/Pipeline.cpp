@@ -4,22 +4,22 @@
 
 namespace brdf {
 
-std::string applyBindings(const std::vector<std::string> &assignments, Function &f) {
+Status applyBindings(const std::vector<std::string> &assignments, Function &f) {
   std::vector<ParameterBinding> bindings;
   for (const std::string &a : assignments) {
     ParameterBinding binding;
-    std::string error = parseParameterAssignment(f, a, binding);
-    if (error.empty())
-      error = checkParameterRange(f, binding);
-    if (!error.empty())
-      return "--bind: " + error;
+    Status bound = parseParameterAssignment(f, a, binding);
+    if (bound)
+      bound = checkParameterRange(f, binding);
+    if (!bound)
+      return failure("--bind: " + bound.error());
     bindings.push_back(binding);
   }
   bindParameters(f, bindings);
-  return "";
+  return {};
 }
 
-std::string runPipeline(Function &f, const Pipeline &pipeline) {
+Status runPipeline(Function &f, const Pipeline &pipeline) {
   PassOptions passOptions = pipeline.passOptions;
   // A bound parameter is usually a lobe switched off (ks = 0): its product
   // with the lobe must fold even where the lobe could be inf at a
@@ -27,28 +27,28 @@ std::string runPipeline(Function &f, const Pipeline &pipeline) {
   if (!pipeline.bindings.empty())
     passOptions.assumeFinite = true;
   if (pipeline.level && *pipeline.level > 3)
-    return "unknown optimisation level '-O" + std::to_string(*pipeline.level) + "'; use -O0, -O1, -O2 or -O3";
+    return failure("unknown optimisation level '-O" + std::to_string(*pipeline.level) + "'; use -O0, -O1, -O2 or -O3");
   PassManager pm;
   pm.setPassOptions(passOptions);
   if (pipeline.level)
     pm.addOptimizationLevel(*pipeline.level);
   for (const std::string &passes : pipeline.passes)
     if (Status status = pm.addPipeline(passes); !status)
-      return status.error();
+      return status;
   // Specialisation is the explicit way to change the interface: a bound
   // parameter often switches a lobe off, and that lobe's parameters go too.
   if (pipeline.pruneInterface || !pipeline.bindings.empty())
     pm.addPipeline("prune-interface");
-  if (std::string error = applyBindings(pipeline.bindings, f); !error.empty())
+  if (Status error = applyBindings(pipeline.bindings, f); !error)
     return error;
   std::vector<std::string> failures = pm.run(f, pipeline.runOptions);
   if (!failures.empty())
-    return "the IR is invalid " + failures.front();
+    return failure("the IR is invalid " + failures.front());
   if (pipeline.verify)
     for (const VerifierError &problem : verifyFunction(f))
-      return "internal error: the pipeline produced invalid IR: " + problem.message +
-             " (--disable-verify skips this check)";
-  return "";
+      return failure("internal error: the pipeline produced invalid IR: " + problem.message +
+             " (--disable-verify skips this check)");
+  return {};
 }
 
 } // namespace brdf

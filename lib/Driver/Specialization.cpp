@@ -18,10 +18,10 @@ static bool parseNumber(std::string_view text, double &out) {
   return result.ec == std::errc() && result.ptr == text.data() + text.size();
 }
 
-std::string parseParameterAssignment(const Function &f, const std::string &text, ParameterBinding &binding) {
+Status parseParameterAssignment(const Function &f, const std::string &text, ParameterBinding &binding) {
   size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    return "expected NAME=VALUE (or NAME=r,g,b for a colour), got '" + text + "'";
+    return failure("expected NAME=VALUE (or NAME=r,g,b for a colour), got '" + text + "'");
   std::string name = text.substr(0, eq);
   int index = f.findParam(name);
   if (index < 0) {
@@ -32,8 +32,8 @@ std::string parseParameterAssignment(const Function &f, const std::string &text,
       list += (list.empty() ? "" : ", ") + p.name;
     }
     std::string near = closestMatch(name, known);
-    return "unknown parameter '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-           (list.empty() ? "; this BRDF has no parameters" : "; the parameters are: " + list);
+    return failure("unknown parameter '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+           (list.empty() ? "; this BRDF has no parameters" : "; the parameters are: " + list));
   }
   const Parameter &p = f.params[size_t(index)];
   std::vector<double> numbers;
@@ -43,7 +43,7 @@ std::string parseParameterAssignment(const Function &f, const std::string &text,
     double v;
     std::string_view piece = rest.substr(0, comma);
     if (!parseNumber(piece, v))
-      return "the value of parameter '" + name + "' is not a number: '" + std::string(piece) + "'";
+      return failure("the value of parameter '" + name + "' is not a number: '" + std::string(piece) + "'");
     numbers.push_back(v);
     if (comma == std::string_view::npos)
       break;
@@ -52,24 +52,24 @@ std::string parseParameterAssignment(const Function &f, const std::string &text,
   if (p.kind == ParamKind::Color && numbers.size() == 1)
     numbers = {numbers[0], numbers[0], numbers[0]};
   if (p.kind == ParamKind::Color ? numbers.size() != 3 : numbers.size() != 1)
-    return "parameter '" + name + "' is a " + (p.kind == ParamKind::Color ? "colour: give r,g,b" : "float: give one number");
+    return failure("parameter '" + name + "' is a " + (p.kind == ParamKind::Color ? "colour: give r,g,b" : "float: give one number"));
   binding.index = unsigned(index);
   binding.value = {numbers[0], numbers[numbers.size() > 1 ? 1 : 0], numbers[numbers.size() > 2 ? 2 : 0]};
-  return "";
+  return {};
 }
 
-std::string checkParameterRange(const Function &f, const ParameterBinding &binding) {
+Status checkParameterRange(const Function &f, const ParameterBinding &binding) {
   const Parameter &p = f.params.at(binding.index);
   unsigned components = p.kind == ParamKind::Color ? 3 : 1;
   for (unsigned k = 0; k < components; ++k) {
     double v = binding.value[k];
     if (p.kind == ParamKind::Bool && v != 0 && v != 1)
-      return "bool parameter '" + p.name + "' takes true or false (1 or 0), not " + formatShortest(v);
+      return failure("bool parameter '" + p.name + "' takes true or false (1 or 0), not " + formatShortest(v));
     if (p.range && !(v >= p.range->first && v <= p.range->second))
-      return formatShortest(v) + " is outside the range [" + formatShortest(p.range->first) + ", " +
-             formatShortest(p.range->second) + "] of parameter '" + p.name + "'";
+      return failure(formatShortest(v) + " is outside the range [" + formatShortest(p.range->first) + ", " +
+                     formatShortest(p.range->second) + "] of parameter '" + p.name + "'");
   }
-  return "";
+  return {};
 }
 
 void bindParameters(Function &f, const std::vector<ParameterBinding> &bindings) {

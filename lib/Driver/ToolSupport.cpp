@@ -59,7 +59,7 @@ const char *pipelineOptionHelp() {
          "                        by default)\n";
 }
 
-std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passOptions) {
+Status passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passOptions) {
   passOptions.fastMath = cl.has("--fast-math");
   passOptions.assumeFinite = cl.has("--assume-finite");
   passOptions.guard = !cl.has("--no-guard");
@@ -67,12 +67,12 @@ std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passO
   if (precision == "fp16")
     passOptions.precision = PassOptions::Precision::Half;
   else if (precision != "float")
-    return "unknown --precision '" + precision + "'; use float or fp16";
+    return failure("unknown --precision '" + precision + "'; use float or fp16");
   if (auto e = cl.value("--max-rel-error")) {
     char *end = nullptr;
     double value = std::strtod(e->c_str(), &end);
     if (e->empty() || *end != 0 || !(value > 0 && value < 1))
-      return "--max-rel-error wants a number between 0 and 1, such as 1e-3, not '" + *e + "'";
+      return failure("--max-rel-error wants a number between 0 and 1, such as 1e-3, not '" + *e + "'");
     passOptions.maxRelativeError = value;
   }
   std::string fresnel = cl.value("--fresnel").value_or("schlick");
@@ -81,23 +81,23 @@ std::string passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passO
   else if (fresnel == "sg")
     passOptions.fresnel = FresnelExpansion::SphericalGaussian;
   else if (fresnel != "schlick")
-    return "unknown --fresnel kind '" + fresnel + "'; use schlick, exact or sg";
-  return "";
+    return failure("unknown --fresnel kind '" + fresnel + "'; use schlick, exact or sg");
+  return {};
 }
 
-std::string optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level) {
+Status optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<unsigned> &level) {
   if (auto text = cl.value("-O")) {
     if (text->size() != 1 || (*text)[0] < '0' || (*text)[0] > '3')
-      return "unknown optimisation level '-O" + *text + "'; use -O0, -O1, -O2 or -O3";
+      return failure("unknown optimisation level '-O" + *text + "'; use -O0, -O1, -O2 or -O3");
     level = unsigned((*text)[0] - '0');
   }
-  return "";
+  return {};
 }
 
-std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
-  if (std::string error = passOptionsFromCommandLine(cl, pipeline.passOptions); !error.empty())
+Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
+  if (Status error = passOptionsFromCommandLine(cl, pipeline.passOptions); !error)
     return error;
-  if (std::string error = optimizationLevelFromCommandLine(cl, pipeline.level); !error.empty())
+  if (Status error = optimizationLevelFromCommandLine(cl, pipeline.level); !error)
     return error;
   for (const char *name : {"-passes", "--passes"})
     for (const std::string &passes : cl.values(name))
@@ -111,47 +111,49 @@ std::string pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   options.stats = cl.has("--stats");
   options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
-  return "";
+  return {};
 }
 
-std::string runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
+Status runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   Pipeline pipeline;
-  if (std::string error = pipelineFromCommandLine(cl, pipeline); !error.empty())
+  if (Status error = pipelineFromCommandLine(cl, pipeline); !error)
     return error;
   std::vector<Remark> remarks;
   if (cl.has("--remarks"))
     pipeline.passOptions.remarks = &remarks;
-  std::string error = runPipeline(f, pipeline);
+  Status ran = runPipeline(f, pipeline);
   for (const Remark &remark : remarks)
     std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
-  return error;
+  return ran;
 }
 
-std::string applyChosenMeaning(const CommandLine &cl, Function &f) {
+Status applyChosenMeaning(const CommandLine &cl, Function &f) {
   PassOptions passOptions;
-  if (std::string error = passOptionsFromCommandLine(cl, passOptions); !error.empty())
+  if (Status error = passOptionsFromCommandLine(cl, passOptions); !error)
     return error;
-  if (std::string error = applyBindings(cl.values("--bind"), f); !error.empty())
+  if (Status error = applyBindings(cl.values("--bind"), f); !error)
     return error;
   if (passOptions.fresnel == FresnelExpansion::Schlick)
-    return ""; // the language's own fresnel()
+    return {}; // the language's own fresnel()
   PassManager pm;
   pm.setPassOptions(passOptions);
   if (Status status = pm.addPipeline("fresnel-inline"); !status)
-    return status.error();
+    return status;
   std::vector<std::string> failures = pm.run(f, PassRunOptions{});
-  return failures.empty() ? "" : "the IR is invalid " + failures.front();
+  if (!failures.empty())
+    return failure("the IR is invalid " + failures.front());
+  return {};
 }
 
-std::string applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
+Status applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
                                 std::vector<Vec3d> &values) {
   for (const std::string &a : assignments) {
     ParameterBinding binding;
-    if (std::string error = parseParameterAssignment(f, a, binding); !error.empty())
-      return "--param: " + error;
+    if (Status parsed = parseParameterAssignment(f, a, binding); !parsed)
+      return failure("--param: " + parsed.error());
     values[binding.index] = binding.value;
   }
-  return "";
+  return {};
 }
 
 void addInfoOptionSpecs(std::vector<OptionSpec> &specs) {
@@ -188,10 +190,10 @@ int runTool(const char *tool, int argc, char **argv, int (*body)(int, char **)) 
   }
 }
 
-std::string refuseOutputOverInput(const std::string &output, const std::string &input) {
+Status refuseOutputOverInput(const std::string &output, const std::string &input) {
   if (isSameRegularFile(output, input))
-    return "the output file '" + output + "' is the input file: it would be overwritten";
-  return "";
+    return failure("the output file '" + output + "' is the input file: it would be overwritten");
+  return {};
 }
 
 std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char **argv, std::vector<OptionSpec> specs,
@@ -199,8 +201,8 @@ std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char
   addInfoOptionSpecs(specs);
   CommandLine cl(std::move(specs));
   status = 0;
-  if (std::string error = cl.parse(argc, argv); !error.empty()) {
-    status = fail(tool, error);
+  if (Status parsed = cl.parse(argc, argv); !parsed) {
+    status = fail(tool, parsed.error());
     return std::nullopt;
   }
   if (handleInfoOptions(cl, tool, help))
@@ -208,11 +210,11 @@ std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char
   return cl;
 }
 
-std::string singleInput(const CommandLine &cl, std::string &input) {
+Status singleInput(const CommandLine &cl, std::string &input) {
   if (cl.positional().size() != 1)
-    return cl.positional().empty() ? "no input file (see --help)" : "more than one input file";
+    return failure(cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
   input = cl.positional()[0];
-  return "";
+  return {};
 }
 
 std::function<void(double, const char *)> progressBar(const char *tool) {

@@ -36,7 +36,7 @@ inline std::string number(double v) {
 }
 
 // Paints an SVG or a PNG (by the extension) and writes it atomically.
-std::string drawToFile(const std::string &path, unsigned width, unsigned height,
+Status drawToFile(const std::string &path, unsigned width, unsigned height,
                        const std::function<void(cairo_t *)> &paint);
 
 } // namespace brdf::plot

@@ -25,7 +25,7 @@ std::vector<size_t> paretoFront(const std::vector<ParetoPoint> &points) {
 }
 } // namespace
 
-std::string drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path) {
+Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path) {
   const unsigned W = 900, H = 620;
   double tmin = INFINITY, tmax = 0, emin = INFINITY, emax = 0;
   for (const ParetoSeries &s : series)
@@ -36,7 +36,7 @@ std::string drawParetoPlot(const std::vector<ParetoSeries> &series, const std::s
       emax = std::max(emax, std::max(p.error, kErrorFloor));
     }
   if (!(tmax > 0))
-    return "nothing to plot";
+    return failure("nothing to plot");
   double x0 = std::floor(std::log10(tmin * 1e9)), x1 = std::ceil(std::log10(tmax * 1e9));
   double y0 = std::floor(std::log10(emin)), y1 = std::ceil(std::log10(emax));
   if (x1 <= x0)

@@ -200,12 +200,12 @@ cairo_status_t appendBytes(void *closure, const unsigned char *data, unsigned in
 }
 } // namespace
 
-std::string plot::drawToFile(const std::string &path, unsigned width, unsigned height,
+Status plot::drawToFile(const std::string &path, unsigned width, unsigned height,
                              const std::function<void(cairo_t *)> &paint) {
   bool svg = path.size() >= 4 && path.substr(path.size() - 4) == ".svg";
   bool png = path.size() >= 4 && path.substr(path.size() - 4) == ".png";
   if (!svg && !png)
-    return "the plot's file must end in .svg or .png";
+    return failure("the plot's file must end in .svg or .png");
   std::string bytes;
   cairo_surface_t *surface = svg ? cairo_svg_surface_create_for_stream(appendBytes, &bytes, width, height)
                                  : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(width), int(height));
@@ -218,29 +218,29 @@ std::string plot::drawToFile(const std::string &path, unsigned width, unsigned h
   cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS)
-    return std::string("cairo: ") + cairo_status_to_string(status);
-  return writeFileAtomically(path, bytes).error();
+    return failure(std::string("cairo: ") + cairo_status_to_string(status));
+  return writeFileAtomically(path, bytes);
 }
 
-std::string drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {
+Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {
   return drawToFile(path, s.width, s.height, [&](cairo_t *cr) { draw(cr, curves, s); });
 }
 
-std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings) {
+Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings) {
   std::string kind = cl.value("--kind").value_or("polar");
   if (kind == "theta-h")
     settings.kind = PlotKind::ThetaH;
   else if (kind == "albedo")
     settings.kind = PlotKind::Albedo;
   else if (kind != "polar")
-    return "unknown --kind '" + kind + "'; use polar, theta-h or albedo";
+    return failure("unknown --kind '" + kind + "'; use polar, theta-h or albedo");
   double &theta = settings.thetaIncidentDegrees;
   if (auto t = cl.value("--theta-i"); t && !(parseNumber(*t, theta) && theta >= 0 && theta < 90))
-    return "--theta-i is an angle in degrees, 0 to 89.99";
+    return failure("--theta-i is an angle in degrees, 0 to 89.99");
   if (auto t = cl.value("--samples")) {
     double n;
     if (!parseNumber(*t, n) || n < 2 || n > 4096 || n != std::floor(n))
-      return "--samples is a whole number from 2 to 4096";
+      return failure("--samples is a whole number from 2 to 4096");
     settings.samples = unsigned(n);
   }
   if (auto t = cl.value("--size")) {
@@ -248,11 +248,11 @@ std::string plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &set
     double w, h;
     if (x == std::string::npos || !parseNumber(t->substr(0, x), w) || !parseNumber(t->substr(x + 1), h) || w < 200 ||
         h < 150 || w > 8192 || h > 8192)
-      return "--size is WxH, from 200x150 to 8192x8192";
+      return failure("--size is WxH, from 200x150 to 8192x8192");
     settings.width = unsigned(w);
     settings.height = unsigned(h);
   }
-  return "";
+  return {};
 }
 
 } // namespace brdf

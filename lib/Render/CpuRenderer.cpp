@@ -40,7 +40,7 @@ Mesh rotated(const Mesh &mesh, const RenderSettings &s) {
 }
 } // namespace
 
-std::string renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSettings &s, LinearImage &out) {
+Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSettings &s, LinearImage &out) {
   const Mesh mesh = rotated(objectMesh, s);
   Matrix4 vp = viewProjection(s);
   size_t n = mesh.positions.size();
@@ -141,7 +141,7 @@ std::string renderWithCpu(const Function &f, const Mesh &objectMesh, const Rende
   }
   if (s.progress)
     s.progress(1.0);
-  return "";
+  return {};
 }
 
 } // namespace brdf

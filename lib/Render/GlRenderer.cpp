@@ -12,20 +12,20 @@ struct ContextDeleter {
 };
 } // namespace
 
-std::string renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out) {
+Status renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out) {
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                             OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   std::unique_ptr<osmesa_context, ContextDeleter> context(OSMesaCreateContextAttribs(attributes, nullptr));
   if (!context)
-    return "OSMesa could not create an OpenGL 3.3 core context";
+    return failure("OSMesa could not create an OpenGL 3.3 core context");
   std::vector<unsigned char> window(size_t(s.width) * s.height * 4);
   if (!OSMesaMakeCurrent(context.get(), window.data(), GL_UNSIGNED_BYTE, GLsizei(s.width), GLsizei(s.height)))
-    return "OSMesa could not make its context current";
+    return failure("OSMesa could not make its context current");
   GlslProgramSources sources;
   if (Status status = emitGlslProgram(f, sources); !status)
-    return status.error();
+    return status;
   GlScene scene; // destroyed before the context
-  if (std::string error = scene.setProgram(sources); !error.empty())
+  if (Status error = scene.setProgram(sources); !error)
     return error;
   scene.setMesh(mesh);
   return scene.render(s, out);

@@ -11,7 +11,7 @@
 namespace brdf {
 namespace {
 
-std::string compileShader(GLenum kind, const std::string &source, GLuint &shader) {
+Status compileShader(GLenum kind, const std::string &source, GLuint &shader) {
   shader = glCreateShader(kind);
   const char *text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
@@ -19,12 +19,12 @@ std::string compileShader(GLenum kind, const std::string &source, GLuint &shader
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok)
-    return "";
+    return {};
   char log[4096] = {};
   glGetShaderInfoLog(shader, sizeof log, nullptr, log);
   glDeleteShader(shader);
   shader = 0;
-  return std::string(kind == GL_VERTEX_SHADER ? "the vertex" : "the fragment") + " shader does not compile:\n" + log;
+  return failure(std::string(kind == GL_VERTEX_SHADER ? "the vertex" : "the fragment") + " shader does not compile:\n" + log);
 }
 
 } // namespace
@@ -56,11 +56,11 @@ GlScene::~GlScene() {
 
 bool GlScene::hasProgram() const { return state_->program != 0; }
 
-std::string GlScene::setProgram(const GlslProgramSources &sources) {
+Status GlScene::setProgram(const GlslProgramSources &sources) {
   GLuint vs = 0, fs = 0;
-  if (std::string e = compileShader(GL_VERTEX_SHADER, sources.vertex, vs); !e.empty())
+  if (Status e = compileShader(GL_VERTEX_SHADER, sources.vertex, vs); !e)
     return e;
-  if (std::string e = compileShader(GL_FRAGMENT_SHADER, sources.fragment, fs); !e.empty()) {
+  if (Status e = compileShader(GL_FRAGMENT_SHADER, sources.fragment, fs); !e) {
     glDeleteShader(vs);
     return e;
   }
@@ -76,14 +76,14 @@ std::string GlScene::setProgram(const GlslProgramSources &sources) {
     char log[4096] = {};
     glGetProgramInfoLog(program, sizeof log, nullptr, log);
     glDeleteProgram(program);
-    return std::string("the shaders do not link:\n") + log;
+    return failure(std::string("the shaders do not link:\n") + log);
   }
   if (state_->program)
     glDeleteProgram(state_->program);
   state_->program = program;
   state_->uniforms = sources.uniforms;
   state_->kinds = sources.kinds;
-  return "";
+  return {};
 }
 
 void GlScene::setMesh(const Mesh &mesh) {
@@ -103,10 +103,10 @@ void GlScene::setMesh(const Mesh &mesh) {
   state_->indexCount = GLsizei(mesh.indices.size());
 }
 
-std::string GlScene::render(const RenderSettings &s, LinearImage &out) {
+Status GlScene::render(const RenderSettings &s, LinearImage &out) {
   State &st = *state_;
   if (!st.program)
-    return "no shader program to draw with";
+    return failure("no shader program to draw with");
   GLint previousFramebuffer = 0, previousViewport[4] = {};
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFramebuffer);
   glGetIntegerv(GL_VIEWPORT, previousViewport);
@@ -132,7 +132,7 @@ std::string GlScene::render(const RenderSettings &s, LinearImage &out) {
   };
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     restore();
-    return "the float framebuffer is incomplete";
+    return failure("the float framebuffer is incomplete");
   }
 
   glUseProgram(st.program);
@@ -168,14 +168,14 @@ std::string GlScene::render(const RenderSettings &s, LinearImage &out) {
   glUseProgram(0);
   restore();
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
-    return "OpenGL error " + std::to_string(e);
+    return failure("OpenGL error " + std::to_string(e));
   out.width = s.width;
   out.height = s.height;
   out.rgba.resize(pixels.size());
   for (unsigned y = 0; y < s.height; ++y) // GL's row 0 is the bottom
     std::copy_n(&pixels[size_t(s.height - 1 - y) * s.width * 4], s.width * 4, &out.rgba[size_t(y) * s.width * 4]);
   // The fragment shader writes alpha 1 where it ran.
-  return "";
+  return {};
 }
 
 } // namespace brdf

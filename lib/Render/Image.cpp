@@ -23,7 +23,7 @@ std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSetting
   return out;
 }
 
-std::string writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s) {
+Status writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s) {
   std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
   // PFM stores rows bottom to top, little-endian floats (scale -1).
   for (unsigned y = image.height; y-- > 0;)
@@ -32,17 +32,17 @@ std::string writePfm(const std::string &path, const LinearImage &image, const Re
         float v = image.rgba[(size_t(y) * image.width + x) * 4 + size_t(c)] * s.exposure;
         bytes.append(reinterpret_cast<const char *>(&v), sizeof v);
       }
-  return writeFileAtomically(path, bytes).error();
+  return writeFileAtomically(path, bytes);
 }
 
-std::string writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba) {
+Status writePng(const std::string &path, unsigned width, unsigned height, const std::vector<unsigned char> &rgba) {
   std::string bytes;
   auto append = [](void *context, void *data, int size) {
     static_cast<std::string *>(context)->append(static_cast<const char *>(data), size_t(size));
   };
   if (!stbi_write_png_to_func(append, &bytes, int(width), int(height), 4, rgba.data(), int(width * 4)))
-    return "cannot encode the PNG";
-  return writeFileAtomically(path, bytes).error();
+    return failure("cannot encode the PNG");
+  return writeFileAtomically(path, bytes);
 }
 
 } // namespace brdf

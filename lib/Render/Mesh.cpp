@@ -50,16 +50,16 @@ Mesh makeTorus(unsigned rings, unsigned sides) {
   return m;
 }
 
-std::string loadObj(const std::string &path, Mesh &mesh) {
+Status loadObj(const std::string &path, Mesh &mesh) {
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(path))
-    return "cannot read the OBJ file '" + path + "': " + (reader.Error().empty() ? "unreadable" : reader.Error());
+    return failure("cannot read the OBJ file '" + path + "': " + (reader.Error().empty() ? "unreadable" : reader.Error()));
   const auto &attrib = reader.GetAttrib();
   mesh = Mesh();
   for (const auto &shape : reader.GetShapes())
     for (const auto &index : shape.mesh.indices) {
       if (index.vertex_index < 0)
-        return "'" + path + "' has a face with a missing vertex";
+        return failure("'" + path + "' has a face with a missing vertex");
       const float *p = &attrib.vertices[size_t(3 * index.vertex_index)];
       mesh.positions.push_back({p[0], p[1], p[2]});
       if (index.normal_index >= 0) {
@@ -69,7 +69,7 @@ std::string loadObj(const std::string &path, Mesh &mesh) {
       mesh.indices.push_back(unsigned(mesh.indices.size()));
     }
   if (mesh.indices.empty())
-    return "'" + path + "' has no triangles";
+    return failure("'" + path + "' has no triangles");
   if (mesh.normals.size() != mesh.positions.size()) { // flat normals per face
     mesh.normals.assign(mesh.positions.size(), {0, 0, 1});
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -88,7 +88,7 @@ std::string loadObj(const std::string &path, Mesh &mesh) {
     float l = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
     mesh.tangents.push_back({t[0] / l, t[1] / l, t[2] / l, 1.0f});
   }
-  return "";
+  return {};
 }
 
 } // namespace brdf

@@ -305,7 +305,7 @@ private:
         ParameterBinding b{unsigned(index), {}};
         std::string error = jsonValue(it.value(), f.params[size_t(index)], b.value);
         if (error.empty())
-          error = checkParameterRange(f, b);
+          error = checkParameterRange(f, b).error();
         if (!error.empty()) {
           fail(where + "." + field, error);
           continue;

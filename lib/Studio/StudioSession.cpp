@@ -32,12 +32,12 @@ std::string presetJson(const Function &f, const std::vector<Vec3d> &values, cons
   return j.dump(2) + "\n";
 }
 
-std::string applyPreset(const Function &f, std::string_view text, std::vector<Vec3d> &values) {
+Status applyPreset(const Function &f, std::string_view text, std::vector<Vec3d> &values) {
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object())
-    return "the preset is not a JSON object";
+    return failure("the preset is not a JSON object");
   if (!j.contains("bind") || !j["bind"].is_object())
-    return "the preset has no \"bind\" object";
+    return failure("the preset has no \"bind\" object");
   std::vector<Vec3d> out = values;
   out.resize(f.params.size());
   for (auto &[name, v] : j["bind"].items()) {
@@ -45,7 +45,7 @@ std::string applyPreset(const Function &f, std::string_view text, std::vector<Ve
     while (i < f.params.size() && f.params[i].name != name)
       ++i;
     if (i == f.params.size())
-      return fmt::format("the preset sets '{}', which this BRDF does not declare", name);
+      return failure(fmt::format("the preset sets '{}', which this BRDF does not declare", name));
     const Parameter &p = f.params[i];
     if (p.kind == ParamKind::Color && v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() &&
         v[2].is_number())
@@ -57,13 +57,13 @@ std::string applyPreset(const Function &f, std::string_view text, std::vector<Ve
     else if (p.kind == ParamKind::Float && v.is_number())
       out[i] = {v.get<double>(), 0, 0};
     else
-      return fmt::format("the preset's '{}' is not {}", name,
+      return failure(fmt::format("the preset's '{}' is not {}", name,
                          p.kind == ParamKind::Color  ? "a colour: [r, g, b] or a number"
                          : p.kind == ParamKind::Bool ? "a bool: true or false"
-                                                     : "a number");
+                                                     : "a number"));
   }
   values = std::move(out);
-  return "";
+  return {};
 }
 
 StudioSession::StudioSession(std::string level) : level_(std::move(level)) {}

@@ -83,7 +83,7 @@ Comparison renderBoth(const Function &f, RenderSettings s, bool &finite) {
     s.lightIntensity = f.cosineIncluded ? 1.0f : 3.14159265f;
   Mesh mesh = makeSphere();
   LinearImage gl, cpu;
-  std::string e1 = renderWithGl(f, mesh, s, gl), e2 = renderWithCpu(f, mesh, s, cpu);
+  std::string e1 = renderWithGl(f, mesh, s, gl).error(), e2 = renderWithCpu(f, mesh, s, cpu).error();
   INFO(e1 << e2);
   REQUIRE(e1.empty());
   REQUIRE(e2.empty());
@@ -170,7 +170,7 @@ TEST_CASE("render: the paper's two models match their golden images", "[render][
     s.lightIntensity = 1;
     Mesh mesh = makeSphere();
     LinearImage image;
-    REQUIRE(renderWithCpu(*f, mesh, s, image).empty());
+    REQUIRE(renderWithCpu(*f, mesh, s, image).ok());
     std::vector<unsigned char> now = toneMap(image, s);
     std::string golden = std::string(BRDF_SOURCE_DIR "/test/render/golden/") + name + ".png";
     int w = 0, h = 0, n = 0;
@@ -201,10 +201,10 @@ TEST_CASE("render: a turned mesh and a grey background mean the same on GL and C
   s.background.fill(kNeutralGreyBackground);
   Mesh mesh = makeSphere();
   LinearImage still, turnedGl, turnedCpu;
-  REQUIRE(renderWithGl(*f, mesh, s, still).empty());
+  REQUIRE(renderWithGl(*f, mesh, s, still).ok());
   s.rotation = {0.9238795f, 0.0f, 0.0f, 0.3826834f}; // 45 degrees about +z
-  REQUIRE(renderWithGl(*f, mesh, s, turnedGl).empty());
-  REQUIRE(renderWithCpu(*f, mesh, s, turnedCpu).empty());
+  REQUIRE(renderWithGl(*f, mesh, s, turnedGl).ok());
+  REQUIRE(renderWithCpu(*f, mesh, s, turnedCpu).ok());
   Comparison agree = compare(toneMap(turnedGl, s), toneMap(turnedCpu, s), turnedGl, turnedCpu);
   INFO("turned: GL against CPU max " << agree.maxDifference << "/255, PSNR " << agree.psnr << " dB");
   CHECK(agree.maxDifference <= 2);

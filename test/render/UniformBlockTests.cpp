@@ -115,7 +115,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
   s.params = values;
   Mesh mesh = makeSphere();
   LinearImage cpu;
-  REQUIRE(renderWithCpu(*f, mesh, s, cpu).empty());
+  REQUIRE(renderWithCpu(*f, mesh, s, cpu).ok());
 
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                             OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -130,7 +130,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
     sources.fragment = emitUbo(*f, EmitKind::Shader, ShaderStage::Fragment);
     REQUIRE(sources.fragment.find("layout(std140) uniform BrdfParameters {") != std::string::npos);
     GlScene scene;
-    std::string error = scene.setProgram(sources);
+    std::string error = scene.setProgram(sources).error();
     INFO(sources.fragment << error);
     REQUIRE(error.empty());
     scene.setMesh(mesh);
@@ -140,7 +140,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo);
     for (auto [data, image] : {std::pair{&bytes, &gl}, std::pair{&hlslBytes, &control}}) {
       glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(data->size()), data->data(), GL_STATIC_DRAW);
-      error = scene.render(s, *image);
+      error = scene.render(s, *image).error();
       INFO(error);
       REQUIRE(error.empty());
     }
@@ -159,7 +159,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
   RenderSettings defaults = s;
   defaults.params = defaultParamValues(*f);
   LinearImage atDefaults;
-  REQUIRE(renderWithCpu(*f, mesh, defaults, atDefaults).empty());
+  REQUIRE(renderWithCpu(*f, mesh, defaults, atDefaults).ok());
   CHECK(interiorDifference(gl, atDefaults, s, compared) > 20);
   int misplaced = interiorDifference(control, cpu, s, compared);
   CHECK(misplaced > 20);

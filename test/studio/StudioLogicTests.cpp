@@ -127,17 +127,17 @@ TEST_CASE("presets: written as a scene material, read back all or nothing") {
   CHECK(json.find("\"brdf\": \"p.brdf\"") != std::string::npos);
   CHECK(json.find("\"metal\": true") != std::string::npos);
   std::vector<Vec3d> values = defaultParamValues(session.function());
-  CHECK(applyPreset(session.function(), json, values) == "");
+  CHECK(applyPreset(session.function(), json, values).error() == "");
   CHECK(values == session.values());
   std::vector<Vec3d> before = values;
-  CHECK(applyPreset(session.function(), R"({"bind": {"ks": 0.9, "rough": 1}})", values) ==
+  CHECK(applyPreset(session.function(), R"({"bind": {"ks": 0.9, "rough": 1}})", values).error() ==
         "the preset sets 'rough', which this BRDF does not declare");
-  CHECK(applyPreset(session.function(), R"({"bind": {"ks": [1, 2, 3]}})", values) == "the preset's 'ks' is not a number");
-  CHECK(applyPreset(session.function(), R"({"bind": {"metal": 2}})", values) ==
+  CHECK(applyPreset(session.function(), R"({"bind": {"ks": [1, 2, 3]}})", values).error() == "the preset's 'ks' is not a number");
+  CHECK(applyPreset(session.function(), R"({"bind": {"metal": 2}})", values).error() ==
         "the preset's 'metal' is not a bool: true or false");
-  CHECK(applyPreset(session.function(), "not json", values) == "the preset is not a JSON object");
+  CHECK(applyPreset(session.function(), "not json", values).error() == "the preset is not a JSON object");
   CHECK(values == before); // nothing applied
-  CHECK(applyPreset(session.function(), R"({"bind": {"kd": 0.5}})", values) == "");
+  CHECK(applyPreset(session.function(), R"({"bind": {"kd": 0.5}})", values).error() == "");
   CHECK(values[0] == Vec3d{0.5, 0.5, 0.5}); // a number is a grey, as in scene files
 }
 

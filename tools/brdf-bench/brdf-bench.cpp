@@ -40,12 +40,12 @@ static int toolMain(int argc, char **argv) {
   if (!cl)
     return status;
   BenchOptions options;
-  if (std::string e = benchOptionsFromCommandLine(*cl, options); !e.empty())
-    return fail("brdf-bench", e);
+  if (Status e = benchOptionsFromCommandLine(*cl, options); !e)
+    return fail("brdf-bench", e.error());
   options.progress = [](const std::string &s) { std::cerr << "brdf-bench: " << s << "\n"; };
   std::vector<BenchRow> rows;
-  if (std::string e = runBenchmarks(options, rows); !e.empty())
-    return fail("brdf-bench", e);
+  if (Status e = runBenchmarks(options, rows); !e)
+    return fail("brdf-bench", e.error());
 
   const std::string &flags = options.flagSets.front();
   BenchReport report = makeBenchReport(rows, flags);
@@ -59,7 +59,7 @@ static int toolMain(int argc, char **argv) {
       if (Status e = writeFileAtomically(*dir + "/" + name, text); !e)
         return fail("brdf-bench", e.error());
     for (const char *plot : {"pareto.svg", "pareto.png"})
-      if (std::string e = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")", *dir + "/" + plot);
+      if (std::string e = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")", *dir + "/" + plot).error();
           !e.empty())
         return fail("brdf-bench", e);
   }

@@ -44,11 +44,11 @@ static int toolMain(int argc, char **argv) {
   auto cl = parseToolCommandLine("brdf-check", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
   if (!cl)
     return status;
-  std::string input, error = singleInput(*cl, input);
+  std::string input, error = singleInput(*cl, input).error();
   CheckOptions options;
   PassOptions passOptions;
   if (error.empty())
-    error = checkOptionsFromCommandLine(*cl, options, passOptions);
+    error = checkOptionsFromCommandLine(*cl, options, passOptions).error();
   if (!error.empty())
     return fail("brdf-check", error);
   if (cl->has("--progress") || isatty(2))
@@ -64,13 +64,13 @@ static int toolMain(int argc, char **argv) {
   if (!source.function)
     return 1;
   std::vector<Vec3d> params;
-  if (error = applyChosenMeaning(*cl, *source.function); error.empty())
-    error = runPipelineFromCommandLine(*cl, *m.function);
+  if (error = applyChosenMeaning(*cl, *source.function).error(); error.empty())
+    error = runPipelineFromCommandLine(*cl, *m.function).error();
   if (error.empty() && against)
-    error = checkAgainstSource(*m.function, *source.function, input, *against);
+    error = checkAgainstSource(*m.function, *source.function, input, *against).error();
   if (error.empty()) {
     params = defaultParamValues(*m.function); // after --bind, which removes some
-    error = applyParamOverrides(*m.function, cl->values("--param"), params);
+    error = applyParamOverrides(*m.function, cl->values("--param"), params).error();
   }
   if (!error.empty())
     return fail("brdf-check", error);

@@ -47,8 +47,8 @@ static int emitScene(const CommandLine &cl, const std::string &scene) {
   SceneBuildOptions options;
   options.report = cl.has("--report");
   std::optional<unsigned> level;
-  if (std::string error = optimizationLevelFromCommandLine(cl, level); !error.empty())
-    return fail("brdf-emit", error);
+  if (Status status = optimizationLevelFromCommandLine(cl, level); !status)
+    return fail("brdf-emit", status.error());
   options.optimizationLevel = level.value_or(options.optimizationLevel);
   SceneBuildResult result;
   size_t written = writeScene(scene, *outDir, options, std::cerr, result);
@@ -108,16 +108,16 @@ static int toolMain(int argc, char **argv) {
                              cl->value("--params").value_or("uniforms"), options)
               .error();
   if (error.empty())
-    error = singleInput(*cl, input);
+    error = singleInput(*cl, input).error();
   std::string output = cl->value("-o").value_or("-");
   if (error.empty())
-    error = refuseOutputOverInput(output, input);
+    error = refuseOutputOverInput(output, input).error();
   if (!error.empty())
     return fail("brdf-emit", error);
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  if (error = runPipelineFromCommandLine(*cl, *m.function); !error.empty())
+  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); !error.empty())
     return fail("brdf-emit", error);
   Expected<std::string> text = target->emit(*m.function, options);
   Status written = text ? writeFileAtomically(output, *text) : forward(text);

@@ -40,7 +40,7 @@ static int toolMain(int argc, char **argv) {
   auto cl = parseToolCommandLine("brdf-eval", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
   if (!cl)
     return status;
-  std::string input, error = singleInput(*cl, input);
+  std::string input, error = singleInput(*cl, input).error();
   DirectionListOptions options;
   options.angles = cl->has("--angles");
   options.normalize = cl->has("--normalize");
@@ -57,11 +57,11 @@ static int toolMain(int argc, char **argv) {
     return 1;
   std::vector<Vec3d> params = defaultParamValues(*m.function);
   std::vector<DirectionPair> pairs;
-  if (error = runPipelineFromCommandLine(*cl, *m.function); error.empty())
-    error = applyParamOverrides(*m.function, cl->values("--param"), params);
+  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); error.empty())
+    error = applyParamOverrides(*m.function, cl->values("--param"), params).error();
   if (error.empty()) {
     Expected<std::string> dirs = readWholeFile(dirsPath.value_or("-"));
-    error = dirs ? parseDirectionList(*dirs, dirsPath.value_or("<stdin>"), options, pairs) : dirs.error();
+    error = dirs ? parseDirectionList(*dirs, dirsPath.value_or("<stdin>"), options, pairs).error() : dirs.error();
   }
   if (!error.empty())
     return fail("brdf-eval", error);

@@ -27,16 +27,16 @@ static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = {{"-o", true}, {"--ir", false}};
   addInfoOptionSpecs(specs);
   CommandLine cl(specs);
-  if (std::string error = cl.parse(argc, argv); !error.empty())
-    return fail("brdf-import", error);
+  if (Status status = cl.parse(argc, argv); !status)
+    return fail("brdf-import", status.error());
   if (handleInfoOptions(cl, "brdf-import", kUsage))
     return 0;
   if (cl.positional().size() != 1)
     return fail("brdf-import", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
   const std::string &input = cl.positional()[0];
   std::string output = cl.value("-o").value_or("-");
-  if (std::string error = refuseOutputOverInput(output, input); !error.empty())
-    return fail("brdf-import", error);
+  if (Status status = refuseOutputOverInput(output, input); !status)
+    return fail("brdf-import", status.error());
   Expected<std::string> text = readWholeFile(input);
   if (!text)
     return fail("brdf-import", text.error());

@@ -27,8 +27,8 @@ static int toolMain(int argc, char **argv) {
   specs.push_back({"--list-passes", false});
   addInfoOptionSpecs(specs);
   CommandLine cl(specs);
-  if (std::string error = cl.parse(argc, argv); !error.empty())
-    return fail("brdf-opt", error);
+  if (Status status = cl.parse(argc, argv); !status)
+    return fail("brdf-opt", status.error());
   if (handleInfoOptions(cl, "brdf-opt",
                         std::string(kUsage) + pipelineOptionHelp() +
                             "  --list-passes         list the passes and what each does\n"))
@@ -40,13 +40,13 @@ static int toolMain(int argc, char **argv) {
   }
   if (cl.positional().size() != 1)
     return fail("brdf-opt", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
-  if (std::string error = refuseOutputOverInput(cl.value("-o").value_or("-"), cl.positional()[0]); !error.empty())
-    return fail("brdf-opt", error);
+  if (Status status = refuseOutputOverInput(cl.value("-o").value_or("-"), cl.positional()[0]); !status)
+    return fail("brdf-opt", status.error());
   LoadedModule m = loadModule(cl.positional()[0], std::cerr);
   if (!m.function)
     return 1;
-  if (std::string error = runPipelineFromCommandLine(cl, *m.function); !error.empty())
-    return fail("brdf-opt", error);
+  if (Status status = runPipelineFromCommandLine(cl, *m.function); !status)
+    return fail("brdf-opt", status.error());
   if (Status status = writeFileAtomically(cl.value("-o").value_or("-"), printFunction(*m.function)); !status)
     return fail("brdf-opt", status.error());
   return 0;

@@ -34,7 +34,7 @@ static int toolMain(int argc, char **argv) {
   PlotSettings settings;
   std::string error = cl->positional().empty() ? "no input file (see --help)"
                       : !output                ? "give the plot's file with -o OUT.svg or -o OUT.png"
-                                               : plotSettingsFromCommandLine(*cl, settings);
+                                               : plotSettingsFromCommandLine(*cl, settings).error();
   if (!error.empty())
     return fail("brdf-plot", error);
   std::vector<LoadedModule> modules;
@@ -45,7 +45,7 @@ static int toolMain(int argc, char **argv) {
   }
   std::vector<PlotInput> inputs;
   for (LoadedModule &m : modules) {
-    if (error = runPipelineFromCommandLine(*cl, *m.function); !error.empty())
+    if (error = runPipelineFromCommandLine(*cl, *m.function).error(); !error.empty())
       return fail("brdf-plot", error);
     // --param applies to the inputs that have the parameter.
     std::vector<Vec3d> params = defaultParamValues(*m.function);
@@ -53,7 +53,7 @@ static int toolMain(int argc, char **argv) {
     for (const std::string &a : cl->values("--param"))
       if (m.function->findParam(a.substr(0, a.find('='))) >= 0)
         mine.push_back(a);
-    if (error = applyParamOverrides(*m.function, mine, params); !error.empty())
+    if (error = applyParamOverrides(*m.function, mine, params).error(); !error.empty())
       return fail("brdf-plot", error);
     inputs.push_back({m.function.get(), params, m.function->name});
   }
@@ -61,7 +61,7 @@ static int toolMain(int argc, char **argv) {
   if (auto data = cl->value("--data"))
     error = writeFileAtomically(*data, plotCsv(curves)).error();
   if (error.empty())
-    error = drawPlot(curves, settings, *output);
+    error = drawPlot(curves, settings, *output).error();
   return error.empty() ? 0 : fail("brdf-plot", error);
 }
 

@@ -46,25 +46,25 @@ static int toolMain(int argc, char **argv) {
   auto cl = parseToolCommandLine("brdf-render", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
   if (!cl)
     return status;
-  std::string input, error = singleInput(*cl, input);
+  std::string input, error = singleInput(*cl, input).error();
   auto output = cl->value("-o");
   if (error.empty() && !output)
     error = "give the image's file with -o OUT.png";
   RenderSettings settings;
   Mesh mesh;
   if (error.empty())
-    error = renderSettingsFromCommandLine(*cl, settings);
+    error = renderSettingsFromCommandLine(*cl, settings).error();
   if (error.empty())
-    error = meshNamed(cl->value("--mesh").value_or("sphere"), mesh);
+    error = meshNamed(cl->value("--mesh").value_or("sphere"), mesh).error();
   if (!error.empty())
     return fail("brdf-render", error);
 
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  if (error = runPipelineFromCommandLine(*cl, *m.function); error.empty()) {
+  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); error.empty()) {
     settings.params = defaultParamValues(*m.function); // after --bind, which removes some
-    error = applyParamOverrides(*m.function, cl->values("--param"), settings.params);
+    error = applyParamOverrides(*m.function, cl->values("--param"), settings.params).error();
   }
   if (!error.empty())
     return fail("brdf-render", error);
@@ -73,17 +73,18 @@ static int toolMain(int argc, char **argv) {
   std::string backend = cl->value("--backend").value_or("gl");
   LinearImage image;
   if (backend == "gl")
-    error = renderWithGl(*m.function, mesh, settings, image);
+    error = renderWithGl(*m.function, mesh, settings, image).error();
   else if (backend == "cpu") {
     if (settings.width * settings.height > 512 * 512)
       settings.progress = [](double done) { progressBar("brdf-render")(done, "shaded"); };
-    error = renderWithCpu(*m.function, mesh, settings, image);
+    error = renderWithCpu(*m.function, mesh, settings, image).error();
   } else
     error = "unknown backend '" + backend + "'; use gl or cpu";
   bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
   if (error.empty())
-    error = pfm ? writePfm(*output, image, settings)
-                : writePng(*output, image.width, image.height, toneMap(image, settings));
+    error = (pfm ? writePfm(*output, image, settings)
+                 : writePng(*output, image.width, image.height, toneMap(image, settings)))
+                .error();
   return error.empty() ? 0 : fail("brdf-render", error);
 }
 

@@ -279,8 +279,8 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
     std::vector<std::string> assignments;
     for (const QString &p : options_.params)
       assignments.push_back(p.toStdString());
-    if (std::string error = applyParamOverrides(session_.function(), assignments, session_.values()); !error.empty())
-      startupErrors_ << QString::fromStdString(error);
+    if (Status status = applyParamOverrides(session_.function(), assignments, session_.values()); !status)
+      startupErrors_ << QString::fromStdString(status.error());
     pushValues();
   }
   if (!options_.compare.isEmpty())
@@ -406,7 +406,7 @@ void StudioWindow::buildMenus() {
     QString text = path.isEmpty() ? QString() : readText(path, error);
     if (path.isEmpty())
       return;
-    std::string problem = error.isEmpty() ? applyPreset(session_.function(), text.toStdString(), session_.values())
+    std::string problem = error.isEmpty() ? applyPreset(session_.function(), text.toStdString(), session_.values()).error()
                                           : error.toStdString();
     if (!problem.empty())
       QMessageBox::warning(this, tr("Load preset"), QString::fromStdString(problem));
@@ -422,9 +422,9 @@ void StudioWindow::setMesh(const QString &name) {
     mesh = makeSphere();
   else if (name == "torus")
     mesh = makeTorus();
-  else if (std::string error = loadObj(name.toStdString(), mesh); !error.empty()) {
-    startupErrors_ << QString::fromStdString(error);
-    statusBar()->showMessage(QString::fromStdString(error), 8000);
+  else if (Status status = loadObj(name.toStdString(), mesh); !status) {
+    startupErrors_ << QString::fromStdString(status.error());
+    statusBar()->showMessage(QString::fromStdString(status.error()), 8000);
     return;
   }
   for (Viewport *view : {viewport_, compareViewport_})
@@ -587,7 +587,7 @@ void StudioWindow::refreshPlots() {
     settings.width = 480;
     settings.height = 360;
     std::string path = dir.filePath(QString("plot%1.png").arg(i)).toStdString();
-    std::string error = drawPlot(samplePlot(inputs, settings), settings, path);
+    std::string error = drawPlot(samplePlot(inputs, settings), settings, path).error();
     if (error.empty())
       plotLabels_[i]->setPixmap(QPixmap(QString::fromStdString(path)));
     else

@@ -58,7 +58,7 @@ void Viewport::initializeGL() { scene_ = std::make_unique<GlScene>(); }
 
 void Viewport::paintGL() {
   if (pendingProgram_) {
-    std::string error = scene_->setProgram(*pendingProgram_);
+    std::string error = scene_->setProgram(*pendingProgram_).error();
     glError_ = QString::fromStdString(error);
     pendingProgram_.reset();
   }
@@ -73,7 +73,7 @@ void Viewport::paintGL() {
   if (scene_->hasProgram()) {
     painter.beginNativePainting();
     LinearImage linear;
-    std::string error = scene_->render(settings_, linear);
+    std::string error = scene_->render(settings_, linear).error();
     painter.endNativePainting();
     if (error.empty()) {
       std::vector<unsigned char> bytes = toneMap(linear, settings_);
