@@ -38,9 +38,10 @@ Status runPipeline(Function &f, const Pipeline &pipeline) {
   // Specialisation is the explicit way to change the interface: a bound
   // parameter often switches a lobe off, and that lobe's parameters go too.
   if (pipeline.pruneInterface || !pipeline.bindings.empty())
-    pm.addPipeline("prune-interface");
-  if (Status error = applyBindings(pipeline.bindings, f); !error)
-    return error;
+    if (Status added = pm.addPipeline("prune-interface"); !added)
+      return added;
+  if (Status bound = applyBindings(pipeline.bindings, f); !bound)
+    return bound;
   std::vector<std::string> failures = pm.run(f, pipeline.runOptions);
   if (!failures.empty())
     return failure("the IR is invalid " + failures.front());

@@ -95,10 +95,10 @@ Status optimizationLevelFromCommandLine(const CommandLine &cl, std::optional<uns
 }
 
 Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
-  if (Status error = passOptionsFromCommandLine(cl, pipeline.passOptions); !error)
-    return error;
-  if (Status error = optimizationLevelFromCommandLine(cl, pipeline.level); !error)
-    return error;
+  if (Status status = passOptionsFromCommandLine(cl, pipeline.passOptions); !status)
+    return status;
+  if (Status status = optimizationLevelFromCommandLine(cl, pipeline.level); !status)
+    return status;
   for (const char *name : {"-passes", "--passes"})
     for (const std::string &passes : cl.values(name))
       pipeline.passes.push_back(passes);
@@ -116,8 +116,8 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
 
 Status runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
   Pipeline pipeline;
-  if (Status error = pipelineFromCommandLine(cl, pipeline); !error)
-    return error;
+  if (Status status = pipelineFromCommandLine(cl, pipeline); !status)
+    return status;
   std::vector<Remark> remarks;
   if (cl.has("--remarks"))
     pipeline.passOptions.remarks = &remarks;
@@ -129,10 +129,10 @@ Status runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
 
 Status applyChosenMeaning(const CommandLine &cl, Function &f) {
   PassOptions passOptions;
-  if (Status error = passOptionsFromCommandLine(cl, passOptions); !error)
-    return error;
-  if (Status error = applyBindings(cl.values("--bind"), f); !error)
-    return error;
+  if (Status status = passOptionsFromCommandLine(cl, passOptions); !status)
+    return status;
+  if (Status status = applyBindings(cl.values("--bind"), f); !status)
+    return status;
   if (passOptions.fresnel == FresnelExpansion::Schlick)
     return {}; // the language's own fresnel()
   PassManager pm;

@@ -25,8 +25,8 @@ Status renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s
   if (Status status = emitGlslProgram(f, sources); !status)
     return status;
   GlScene scene; // destroyed before the context
-  if (Status error = scene.setProgram(sources); !error)
-    return error;
+  if (Status status = scene.setProgram(sources); !status)
+    return status;
   scene.setMesh(mesh);
   return scene.render(s, out);
 }

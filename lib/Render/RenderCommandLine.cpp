@@ -36,8 +36,8 @@ Status sizeFromText(const std::string &text, RenderSettings &settings) {
 Status renderSettingsFromCommandLine(const CommandLine &cl, RenderSettings &settings) {
   std::vector<double> v;
   if (auto size = cl.value("--size"))
-    if (Status error = sizeFromText(*size, settings); !error)
-      return error;
+    if (Status status = sizeFromText(*size, settings); !status)
+      return status;
   for (auto [name, target] : {std::pair{"--light", &settings.light}, std::pair{"--camera", &settings.camera}})
     if (auto text = cl.value(name)) {
       if (!numbers(*text, 3, v))

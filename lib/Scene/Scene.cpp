@@ -343,7 +343,10 @@ private:
     passOptions.assumeFinite = true; // a bound 0 switches its lobe off (docs/scenes.md)
     pm.setPassOptions(passOptions);
     pm.addOptimizationLevel(options_.optimizationLevel);
-    pm.addPipeline("prune-interface"); // specialisation: unread parameters go
+    if (Status added = pm.addPipeline("prune-interface"); !added) { // specialisation: unread parameters go
+      fail(where, "internal error: " + added.error());
+      return nullptr;
+    }
     if (auto failures = pm.run(f); !failures.empty()) {
       fail(where, "internal error: " + failures.front());
       return nullptr;

@@ -90,17 +90,31 @@ static std::string printable(std::string_view line) {
 }
 
 // Columns count bytes inside the compiler; a person counts characters.
-static uint32_t displayColumn(std::string_view line, uint32_t byteColumn) {
-  uint32_t column = 1;
-  for (size_t i = 0; i + 1 < byteColumn && i < line.size(); ++i) {
-    if (isByteOrderMark(line, i)) {
-      i += 2;
-      continue;
+// Diagnostics print in source order, so the count goes on from where the
+// last one on the same line stopped: 20 000 warnings on one 250 kB line
+// cost one pass over it, not one each.
+struct ColumnCounter {
+  const char *line = nullptr; // the line counted so far
+  size_t bytes = 0;           // bytes of it counted
+  uint32_t characters = 0;    // characters in those bytes
+
+  uint32_t displayColumn(std::string_view text, uint32_t byteColumn) {
+    size_t want = std::min<size_t>(byteColumn - 1, text.size());
+    if (text.data() != line || want < bytes) {
+      line = text.data();
+      bytes = 0;
+      characters = 0;
     }
-    column += !isContinuationByte((unsigned char)line[i]);
+    for (; bytes < want; ++bytes) {
+      if (isByteOrderMark(text, bytes)) {
+        bytes += 2;
+        continue;
+      }
+      characters += !isContinuationByte((unsigned char)text[bytes]);
+    }
+    return 1 + characters + (byteColumn > text.size() + 1 ? byteColumn - uint32_t(text.size()) - 1 : 0);
   }
-  return column + (byteColumn > line.size() + 1 ? byteColumn - uint32_t(line.size()) - 1 : 0);
-}
+};
 
 // Spaces up to byte column `col` of `line`, one per character, keeping its
 // tabs so that what is printed under the line lines up whatever the tab
@@ -115,7 +129,8 @@ static std::string indentTo(std::string_view line, uint32_t col) {
   return indent;
 }
 
-static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d, bool echo = true) {
+static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnostic &d, ColumnCounter &columns,
+                     bool echo = true) {
   // A diagnostic about another file (or none) is not echoed from this buffer.
   if (buffer && !d.file.empty() && d.file != buffer->name())
     buffer = nullptr;
@@ -126,18 +141,20 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
     placed = true;
   }
   if (d.range.begin.valid()) {
-    os << d.range.begin.line << ':' << (buffer ? displayColumn(line, d.range.begin.column) : d.range.begin.column)
+    os << d.range.begin.line << ':' << (buffer ? columns.displayColumn(line, d.range.begin.column) : d.range.begin.column)
        << ':';
     placed = true;
   }
   os << (placed ? " " : "") << severityName(d.severity) << ": " << d.message << '\n';
   if (!buffer || !d.range.begin.valid() || !echo)
     return;
+  if (line.size() > 400)
+    return; // a 5 MB line is not worth echoing
   size_t unprintable = 0;
   for (unsigned char c : line)
     unprintable += !(c == '\t' || c >= 0x20) || c == 0x7f;
-  if (line.size() > 400 || unprintable * 4 > line.size())
-    return; // a 5 MB line or binary bytes are not worth echoing
+  if (unprintable * 4 > line.size())
+    return; // nor are binary bytes
   os << printable(line) << '\n';
   uint32_t col = d.range.begin.column;
   uint32_t endCol = d.range.end.line == d.range.begin.line ? d.range.end.column
@@ -170,12 +187,13 @@ void printDiagnostics(std::ostream &os, const std::vector<Diagnostic> &diagnosti
     };
     return key(a) < key(b);
   });
+  ColumnCounter columns;
   for (const Diagnostic *p : ordered) {
     const Diagnostic &d = *p;
-    printOne(os, buffer, d);
+    printOne(os, buffer, d, columns);
     // A note about the same place as its diagnostic needs no second caret.
     for (const Diagnostic &n : d.notes)
-      printOne(os, buffer, n, !(n.range.begin == d.range.begin));
+      printOne(os, buffer, n, columns, !(n.range.begin == d.range.begin));
   }
 }
 
