@@ -7,6 +7,8 @@ the g++-built one's (the IR must not depend on the compiler that built
 brdfc). Prints one line per harness: executions, coverage, crashes.
 
 usage: run-fuzzers.py SOURCE_DIR FUZZ_BUILD_DIR MAIN_BIN_DIR SECONDS_EACH
+(BRDF_FUZZ_WORK keeps the corpora in a folder; BRDF_FUZZ_HARNESSES runs only
+some of frontend, ir and scene.)
 """
 import glob, os, re, shutil, subprocess, sys, tempfile
 
@@ -66,8 +68,10 @@ scene_sources = sorted(glob.glob(os.path.join(here, 'seeds', 'scene', '*.json'))
 seeds = {'frontend': brdf_sources, 'ir': bir_sources, 'scene': scene_sources}
 dicts = {'frontend': 'brdf.dict', 'ir': 'bir.dict', 'scene': 'scene.dict'}
 
-# 3. Regressions first, then a slice of fuzzing each.
-for harness in ('frontend', 'ir', 'scene'):
+# 3. Regressions first, then a slice of fuzzing each (BRDF_FUZZ_HARNESSES
+# picks some: "frontend,ir").
+chosen = os.environ.get('BRDF_FUZZ_HARNESSES', 'frontend,ir,scene').split(',')
+for harness in [h for h in ('frontend', 'ir', 'scene') if h in chosen]:
     exe = os.path.join(bin_dir, 'fuzz-' + harness)
     regressions = sorted(glob.glob(os.path.join(here, 'regressions', harness, '*')))
     if regressions:
