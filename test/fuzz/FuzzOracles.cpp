@@ -13,7 +13,6 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
-#include <unordered_set>
 
 namespace brdf::fuzz {
 
@@ -90,21 +89,10 @@ void checkShader(const std::string &target, const TargetOptions &options, const 
   using namespace brdf::test;
   if (options.emit != EmitKind::Shader || (target != "glsl" && target != "hlsl"))
     return;
-  // glslang is most of an input's time, and mutants of one program often
-  // emit the same shader (at -O0 and -O2, or after a change the passes
-  // remove): a text glslang accepted once is accepted again, so it is not
-  // compiled twice. Bounded, so a long run does not grow without limit.
-  static std::unordered_set<std::string> accepted;
-  std::string key = target + '\n' + std::to_string(int(options.stage)) + '\n' + text;
-  if (accepted.count(key))
-    return;
   ShaderKind kind = options.stage == ShaderStage::Vertex ? ShaderKind::Vertex : ShaderKind::Fragment;
   ValidationResult r = validateShader(text, target == "glsl" ? ShaderLanguage::GLSL : ShaderLanguage::HLSL, kind);
   if (!r.ok)
     failOracle("glslang rejects a generated shader", r.log + "\n" + text);
-  if (accepted.size() > 20000)
-    accepted.clear();
-  accepted.insert(std::move(key));
 }
 
 void emitEverything(const Function &f) {
