@@ -31,22 +31,25 @@ struct Parameter {
   Type type() const { return kind == ParamKind::Color ? Type::Vec3 : Type::Float; }
 };
 
+// The fields are in an order that leaves no padding (104 bytes, not 120):
+// a million-instruction program's passes are bound by memory traffic.
 class Instruction {
 public:
   Opcode op;
   Type type;
-  std::array<Instruction *, 3> operands{};
   unsigned numOperands = 0;
-  // Const: the value ([0] for a float). Param: index into the function's
-  // parameters. Input: the Builtin. Extract: the component 0..2.
-  std::array<double, 3> constant{};
+  // Param: index into the function's parameters. Input: the Builtin.
+  // Extract: the component 0..2. Approximations: the degree.
   unsigned index = 0;
-  std::string name; // a hint for the printer: the source variable's name
-  SourceLocation loc;
   // A number unique in the function, given when the function creates the
   // instruction and never reused: the index of side tables
   // (brdf/InstructionMap.h), so an analysis costs a vector, not a hash map.
   unsigned id = 0;
+  std::array<Instruction *, 3> operands{};
+  // Const: the value ([0] for a float).
+  std::array<double, 3> constant{};
+  SourceLocation loc;
+  std::string name; // a hint for the printer: the source variable's name
 
   Instruction(Opcode op, Type type) : op(op), type(type) {}
   Instruction *operand(unsigned i) const { return operands[i]; }
