@@ -25,6 +25,7 @@ enum class ParameterPassing {
 std::optional<ParameterPassing> parameterPassingNamed(std::string_view name);
 
 struct TargetOptions;
+class OperationTable; // targets/Common/OperationTable.h
 
 // The spellings the tools (--emit, --stage, --params, --prefix) and the
 // Python module share: fills `options`, or fails naming the option as
@@ -56,6 +57,10 @@ class Target {
 public:
   virtual ~Target() = default;
   virtual std::string_view name() const = 0;
+  // How this target spells the call-like operations (its own table, or the
+  // language's it is written in): the unit tests check every registered
+  // target's table against Opcodes.def, so a new target is checked too.
+  virtual const OperationTable &operations() const = 0;
   // The generated text, or why this target cannot write it with these options.
   virtual Expected<std::string> emit(const Function &f, const TargetOptions &options) const = 0;
   // The files this target writes for one BRDF (a GLSL pair, an HLSL pair,

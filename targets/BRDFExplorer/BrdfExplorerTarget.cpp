@@ -25,6 +25,7 @@ const char *const kExplorerUniforms[] = {"incidentVector", "incidentTheta", "inc
 class BrdfExplorerTarget final : public Target {
 public:
   std::string_view name() const override { return "brdf-explorer"; }
+  const OperationTable &operations() const override { return glslOperations(); }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||

@@ -172,6 +172,7 @@ std::string floatInitializer(double v) {
 class CppTarget final : public Target {
 public:
   std::string_view name() const override { return "cpp"; }
+  const OperationTable &operations() const override { return cppOperations(); }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }

@@ -18,6 +18,7 @@ namespace {
 class HlslTarget final : public Target {
 public:
   std::string_view name() const override { return "hlsl"; }
+  const OperationTable &operations() const override { return hlslOperations(); }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".ps.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile),
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};

@@ -176,6 +176,7 @@ export default createMaterial;
 class ThreeJsTarget final : public Target {
 public:
   std::string_view name() const override { return "threejs"; }
+  const OperationTable &operations() const override { return glslOperations(); }
   // An ES module, which a page imports by file name.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};

@@ -4,6 +4,7 @@
 // (Unity owns the material's constant buffer), an include guard. The BRDF
 // itself is the HLSL function the HLSL target prints, with its parameters
 // as arguments (NodeFunction). Interface: docs/targets/unity.md.
+#include "HlslEmitter.h"
 #include "NodeFunction.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -16,6 +17,7 @@ namespace {
 class UnityTarget final : public Target {
 public:
   std::string_view name() const override { return "unity"; }
+  const OperationTable &operations() const override { return hlslOperations(); }
   // The Custom Function node's file.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};

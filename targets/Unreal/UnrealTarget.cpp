@@ -4,6 +4,7 @@
 // one `return` calling it with the node's inputs, named as the function's
 // arguments; the reflection lists those inputs (name, type) in order.
 // Interface: docs/targets/unreal.md.
+#include "HlslEmitter.h"
 #include "NodeFunction.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
@@ -16,6 +17,7 @@ namespace {
 class UnrealTarget final : public Target {
 public:
   std::string_view name() const override { return "unreal"; }
+  const OperationTable &operations() const override { return hlslOperations(); }
   // The .ush include the node's Include File Paths name, and the node's
   // Code, to paste (docs/targets/unreal.md).
   std::vector<TargetOutput> outputs(const std::string &profile) const override {

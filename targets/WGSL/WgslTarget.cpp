@@ -40,6 +40,7 @@ constexpr const char *kParameterBinding = "@group(0) @binding(0)", *kSceneBindin
 class WgslTarget final : public Target {
 public:
   std::string_view name() const override { return "wgsl"; }
+  const OperationTable &operations() const override { return wgslOperations(); }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty()) {

@@ -59,16 +59,19 @@ std::string explorerHost(const std::string &file) {
 } // namespace
 
 TEST_CASE("targets: every opcode is structural or has a spelling in every target's table", "[targets]") {
-  std::pair<const char *, const OperationTable *> tables[] = {
-      {"glsl", &glslOperations()}, {"hlsl", &hlslOperations()}, {"cpp", &cppOperations()}, {"wgsl", &wgslOperations()}};
-  for (unsigned i = 0; i < kOpcodeCount; ++i) {
-    Opcode op = Opcode(i);
-    INFO(opcodeName(op));
-    for (auto [target, table] : tables) {
-      INFO(target);
+  // Every registered target, through the registry: a target added later is
+  // checked without a line here.
+  REQUIRE(registeredTargets().size() >= 8);
+  for (const TargetInfo &info : registeredTargets()) {
+    INFO(info.name);
+    std::unique_ptr<Target> target = info.create();
+    const OperationTable &table = target->operations();
+    for (unsigned i = 0; i < kOpcodeCount; ++i) {
+      Opcode op = Opcode(i);
+      INFO(opcodeName(op));
       // Exactly one of the two: a structural opcode spelled as a call too
       // would have two meanings in one printer.
-      CHECK(isStructuralOpcode(op) == table->form(op).empty());
+      CHECK(isStructuralOpcode(op) == table.form(op).empty());
     }
   }
 }
