@@ -67,8 +67,8 @@ Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::st
     identifier &= std::isalnum((unsigned char)c) || c == '_';
   if (!identifier)
     return failure("--prefix " + quoted(prefix) +
-           " cannot start an identifier: use letters, digits and '_', not starting with a digit (such as "
-           "--prefix=ggx_)");
+                   " cannot start an identifier: use letters, digits and '_', not starting with a digit (such as "
+                   "--prefix=ggx_)");
   if (auto passing = parameterPassingNamed(parameters))
     options.parameters = *passing;
   else

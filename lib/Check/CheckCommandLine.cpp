@@ -20,10 +20,10 @@ Status checkAgainstSource(const Function &compiled, const Function &source, cons
     int j = source.findParam(p.name);
     if (j < 0)
       return failure("--against: " + sourcePath + " has no parameter '" + p.name + "' that " + compiledPath +
-             " has: is it the program's source?");
+                     " has: is it the program's source?");
     if (source.params[size_t(j)].kind != p.kind)
       return failure("--against: " + sourcePath + " declares '" + p.name + "' with another type than " + compiledPath +
-             " has: is it the program's source?");
+                     " has: is it the program's source?");
   }
   return {};
 }

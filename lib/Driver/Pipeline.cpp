@@ -48,7 +48,7 @@ Status runPipeline(Function &f, const Pipeline &pipeline) {
   if (pipeline.verify)
     for (const VerifierError &problem : verifyFunction(f))
       return failure("internal error: the pipeline produced invalid IR: " + problem.message +
-             " (--disable-verify skips this check)");
+                     " (--disable-verify skips this check)");
   return {};
 }
 

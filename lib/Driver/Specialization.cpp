@@ -33,7 +33,7 @@ Status parseParameterAssignment(const Function &f, const std::string &text, Para
     }
     std::string near = closestMatch(name, known);
     return failure("unknown parameter '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-           (list.empty() ? "; this BRDF has no parameters" : "; the parameters are: " + list));
+                   (list.empty() ? "; this BRDF has no parameters" : "; the parameters are: " + list));
   }
   const Parameter &p = f.params[size_t(index)];
   std::vector<double> numbers;

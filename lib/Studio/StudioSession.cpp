@@ -58,9 +58,9 @@ Status applyPreset(const Function &f, std::string_view text, std::vector<Vec3d> 
       out[i] = {v.get<double>(), 0, 0};
     else
       return failure(fmt::format("the preset's '{}' is not {}", name,
-                         p.kind == ParamKind::Color  ? "a colour: [r, g, b] or a number"
-                         : p.kind == ParamKind::Bool ? "a bool: true or false"
-                                                     : "a number"));
+                                 p.kind == ParamKind::Color  ? "a colour: [r, g, b] or a number"
+                                 : p.kind == ParamKind::Bool ? "a bool: true or false"
+                                                             : "a number"));
   }
   values = std::move(out);
   return {};

@@ -141,8 +141,8 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
     placed = true;
   }
   if (d.range.begin.valid()) {
-    os << d.range.begin.line << ':' << (buffer ? columns.displayColumn(line, d.range.begin.column) : d.range.begin.column)
-       << ':';
+    uint32_t column = buffer ? columns.displayColumn(line, d.range.begin.column) : d.range.begin.column;
+    os << d.range.begin.line << ':' << column << ':';
     placed = true;
   }
   os << (placed ? " " : "") << severityName(d.severity) << ": " << d.message << '\n';

@@ -29,10 +29,9 @@ public:
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||
-        !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms) {
+        !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms)
       return failure("the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
-              "--emit=function, --prefix or --params=struct|ubo");
-    }
+                     "--emit=function, --prefix or --params=struct|ubo");
     GlslEmitter emitter;
     for (const char *name : kExplorerUniforms)
       emitter.reserveName(name);

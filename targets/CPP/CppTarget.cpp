@@ -178,9 +178,8 @@ public:
   }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
-    if (!options.profile.empty() || options.stage == ShaderStage::Vertex) {
+    if (!options.profile.empty() || options.stage == ShaderStage::Vertex)
       return failure(options.profile.empty() ? "the C++ target has no vertex stage" : "the C++ target has no profiles");
-    }
     CppEmitter emitter;
     std::vector<std::string> members = emitter.assignParamNames(f);
     std::vector<std::string> references;

@@ -205,7 +205,8 @@ Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::s
   reserveName(entry);
   bool localFrame = dependsOnFrame(f);
   if (localFrame && !f.tangentFrame)
-    return failure("internal error: the optimised BRDF depends on the shading frame but its interface has no tangent frame");
+    return failure("internal error: the optimised BRDF depends on the shading frame but its interface has no "
+                   "tangent frame");
   // A language whose arguments are constants takes the directions under
   // other names when the prologue below rewrites them.
   bool renamed = localFrame && !argumentsAreMutable();

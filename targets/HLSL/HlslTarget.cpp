@@ -25,12 +25,11 @@ public:
   }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
-    if (!options.profile.empty()) {
+    if (!options.profile.empty())
       return failure("the HLSL target has no profiles (its output is Shader Model 4+ HLSL)");
-    }
     if (options.parameters == ParameterPassing::UniformBlock) {
       return failure("--params=ubo is GLSL's uniform block; HLSL's parameters already are a constant buffer, "
-              "with its offsets in the reflection");
+                     "with its offsets in the reflection");
     }
     HlslEmitter emitter;
     emitter.configure(options);

@@ -43,22 +43,20 @@ public:
   const OperationTable &operations() const override { return wgslOperations(); }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
-    if (!options.profile.empty()) {
+    if (!options.profile.empty())
       return failure("the WGSL target has no profiles (its output is WGSL for WebGPU)");
-    }
     if (options.parameters == ParameterPassing::UniformBlock) {
       return failure("--params=ubo is GLSL's uniform block; WGSL's parameters already are one uniform buffer, "
-              "with its offsets in the reflection");
+                     "with its offsets in the reflection");
     }
-    if (options.stage == ShaderStage::Vertex && options.emit == EmitKind::Shader) {
+    if (options.stage == ShaderStage::Vertex && options.emit == EmitKind::Shader)
       return failure("a WGSL module holds both stages (entry points brdf_vertex and brdf_fragment): drop --stage");
-    }
     for (const auto &inst : f.body)
       for (double c : inst->constant)
         if (inst->op == Opcode::Const && !std::isfinite(c)) {
           return failure("line " + std::to_string(inst->loc.line) +
-                  ": WGSL has no infinity or NaN (a constant expression that makes one is a shader-creation error); "
-                  "the WGSL target cannot print this constant");
+                         ": WGSL has no infinity or NaN (a constant expression that makes one is a "
+                         "shader-creation error); the WGSL target cannot print this constant");
         }
     WgslEmitter emitter;
     emitter.configure(options);

@@ -59,9 +59,10 @@ static int toolMain(int argc, char **argv) {
       if (Status e = writeFileAtomically(*dir + "/" + name, text); !e)
         return fail("brdf-bench", e.error());
     for (const char *plot : {"pareto.svg", "pareto.png"})
-      if (std::string e = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")", *dir + "/" + plot).error();
-          !e.empty())
-        return fail("brdf-bench", e);
+      if (Status drawn = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")",
+                                        *dir + "/" + plot);
+          !drawn)
+        return fail("brdf-bench", drawn.error());
   }
   return report.brokenClaims.empty() ? 0 : 1;
 }

@@ -406,8 +406,9 @@ void StudioWindow::buildMenus() {
     QString text = path.isEmpty() ? QString() : readText(path, error);
     if (path.isEmpty())
       return;
-    std::string problem = error.isEmpty() ? applyPreset(session_.function(), text.toStdString(), session_.values()).error()
-                                          : error.toStdString();
+    std::string problem = error.isEmpty()
+                              ? applyPreset(session_.function(), text.toStdString(), session_.values()).error()
+                              : error.toStdString();
     if (!problem.empty())
       QMessageBox::warning(this, tr("Load preset"), QString::fromStdString(problem));
     pushValues();
