@@ -16,9 +16,12 @@ namespace {
 template <class Real> Real dot3(const Vec3<Real> &a, const Vec3<Real> &b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
+// v times the reciprocal of its length: the one division the targets' own
+// normalize spends too (docs/numerics.md), so that float code can match
+// the float interpreter bit for bit.
 template <class Real> Vec3<Real> normalize3(const Vec3<Real> &v) {
-  Real length = std::sqrt(dot3(v, v));
-  return {v[0] / length, v[1] / length, v[2] / length};
+  Real reciprocal = Real(1) / std::sqrt(dot3(v, v));
+  return {v[0] * reciprocal, v[1] * reciprocal, v[2] * reciprocal};
 }
 template <class Real> Vec3<Real> splat(Real x) { return {x, x, x}; }
 template <class Real> Real truth(bool b) { return b ? Real(1) : Real(0); }

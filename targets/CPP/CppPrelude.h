@@ -76,7 +76,13 @@ BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 
 template <class R> R dot(Vec3<R> a, Vec3<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <class R> R length(Vec3<R> a) { return sqrt(dot(a, a)); }
-template <class R> Vec3<R> normalize(Vec3<R> a) { R l = length(a); return {a.x / l, a.y / l, a.z / l}; }
+// One division, not three: the components times the length's reciprocal
+// (within 1.5 ulp of a / |a|; 1 / |a| cannot overflow, since a nonzero
+// |a| is at least the square root of the least subnormal).
+template <class R> Vec3<R> normalize(Vec3<R> a) {
+  R r = R(1) / length(a);
+  return {a.x * r, a.y * r, a.z * r};
+}
 template <class R> Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }

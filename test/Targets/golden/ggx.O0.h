@@ -106,7 +106,13 @@ BRDF_DETAIL_LIFT3(clamp) BRDF_DETAIL_LIFT3(mix) BRDF_DETAIL_LIFT3(smoothstep)
 
 template <class R> R dot(Vec3<R> a, Vec3<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <class R> R length(Vec3<R> a) { return sqrt(dot(a, a)); }
-template <class R> Vec3<R> normalize(Vec3<R> a) { R l = length(a); return {a.x / l, a.y / l, a.z / l}; }
+// One division, not three: the components times the length's reciprocal
+// (within 1.5 ulp of a / |a|; 1 / |a| cannot overflow, since a nonzero
+// |a| is at least the square root of the least subnormal).
+template <class R> Vec3<R> normalize(Vec3<R> a) {
+  R r = R(1) / length(a);
+  return {a.x * r, a.y * r, a.z * r};
+}
 template <class R> Vec3<R> cross(Vec3<R> a, Vec3<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -151,8 +157,10 @@ typedef std::int64_t vl_t;
 #endif
 #if defined(__GNUC__)
 #define BRDF_DETAIL_INLINE inline __attribute__((always_inline))
+#define BRDF_DETAIL_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define BRDF_DETAIL_INLINE inline
+#define BRDF_DETAIL_LAMBDA_INLINE
 #endif
 inline constexpr std::size_t kLanes = BRDF_DETAIL_LANES;
 inline constexpr std::size_t kDoubleLanes = BRDF_DETAIL_LANES > 1 ? BRDF_DETAIL_LANES / 2 : 1;
@@ -220,21 +228,22 @@ BRDF_DETAIL_FLOAT_LANES(vdouble, vdmask, vd_t, double)
 // lanes (the whole of the one lane of the scalar path), the two calls
 // written out so that the compiler interleaves the two dependency chains.
 #if BRDF_DETAIL_LANES > 1
-BRDF_DETAIL_INLINE vdouble low_half(vfloat x) {
-  hf_t h;
-  std::memcpy(&h, &x.v, sizeof h);
-  return {__builtin_convertvector(h, vd_t), 0};
+// Halves and their join by shuffles, in registers: a join through memory
+// (two half-width stores, one full-width load) defeats store forwarding.
+template <std::size_t... I> BRDF_DETAIL_INLINE vdouble half(vfloat x, std::index_sequence<I...>) {
+  return {__builtin_convertvector(__builtin_shufflevector(x.v, x.v, I...), vd_t), 0};
 }
-BRDF_DETAIL_INLINE vdouble high_half(vfloat x) {
-  hf_t h;
-  std::memcpy(&h, reinterpret_cast<const char *>(&x.v) + sizeof h, sizeof h);
-  return {__builtin_convertvector(h, vd_t), 0};
+BRDF_DETAIL_INLINE vdouble low_half(vfloat x) { return half(x, std::make_index_sequence<kDoubleLanes>{}); }
+template <std::size_t... I> BRDF_DETAIL_INLINE vdouble high_half(vfloat x, std::index_sequence<I...>) {
+  return half(x, std::index_sequence<kDoubleLanes + I...>{});
+}
+BRDF_DETAIL_INLINE vdouble high_half(vfloat x) { return high_half(x, std::make_index_sequence<kDoubleLanes>{}); }
+template <std::size_t... I> BRDF_DETAIL_INLINE vfloat join(vdouble low, vdouble high, std::index_sequence<I...>) {
+  hf_t l = __builtin_convertvector(low.v, hf_t), h = __builtin_convertvector(high.v, hf_t);
+  return {__builtin_shufflevector(l, h, I...), 0};
 }
 BRDF_DETAIL_INLINE vfloat join(vdouble low, vdouble high) {
-  hf_t h[2] = {__builtin_convertvector(low.v, hf_t), __builtin_convertvector(high.v, hf_t)};
-  vfloat r;
-  std::memcpy(&r.v, h, sizeof r.v);
-  return r;
+  return join(low, high, std::make_index_sequence<kLanes>{});
 }
 template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) { return join(f(low_half(x)), f(high_half(x))); }
 template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
@@ -285,21 +294,32 @@ BRDF_DETAIL_INLINE vdouble mul_add(vdouble a, vdouble b, vdouble c) {
   return a * b + c;
 #endif
 }
-// c[0] + c[1] x + ... + c[n-1] x^(n-1) by Estrin's scheme: pairs c[k] +
-// c[k+1] x, then pairs of those with x^2, x^4, ...; a dependency chain of
-// log2 n steps rather than Horner's n (the interiors are latency-bound).
-BRDF_DETAIL_INLINE vdouble polynomial(vdouble x, const double *c, int n) {
-  vdouble t[16];
-  int m = 0;
-  for (int k = 0; k < n; k += 2)
-    t[m++] = k + 1 < n ? mul_add(vdouble(c[k + 1]), x, vdouble(c[k])) : vdouble(c[k]);
-  for (vdouble power = x * x; m > 1; power = power * power) {
-    int j = 0;
-    for (int k = 0; k < m; k += 2)
-      t[j++] = k + 1 < m ? mul_add(t[k + 1], power, t[k]) : t[k];
-    m = j;
+// c[0] + c[1] x + ... + c[N-1] x^(N-1) by Estrin's scheme: the low
+// half (the largest power of two below N coefficients) plus the rest
+// times x^that, recursively; a dependency chain of log2 N steps rather
+// than Horner's N (the interiors are latency-bound). `powers` holds x,
+// x^2, x^4, ...; the recursion is resolved at compile time, so the
+// whole tree is straight-line code in registers.
+constexpr std::size_t largest_power_of_two_below(std::size_t n, std::size_t p = 1) {
+  return 2 * p < n ? largest_power_of_two_below(n, 2 * p) : p;
+}
+constexpr std::size_t log2_of_power_of_two(std::size_t p) { return p > 1 ? 1 + log2_of_power_of_two(p / 2) : 0; }
+template <std::size_t N> BRDF_DETAIL_INLINE vdouble estrin(const vdouble *powers, const double *c) {
+  if constexpr (N == 1) {
+    return vdouble(c[0]);
+  } else if constexpr (N == 2) {
+    return mul_add(vdouble(c[1]), powers[0], vdouble(c[0]));
+  } else {
+    constexpr std::size_t low = largest_power_of_two_below(N), level = log2_of_power_of_two(low);
+    return mul_add(estrin<N - low>(powers, c + low), powers[level], estrin<low>(powers, c));
   }
-  return t[0];
+}
+template <std::size_t N> BRDF_DETAIL_INLINE vdouble polynomial(vdouble x, const double (&c)[N]) {
+  vdouble powers[4] = {x, x * x};
+  powers[2] = powers[1] * powers[1];
+  powers[3] = powers[2] * powers[2];
+  static_assert(N <= 16, "powers up to x^8");
+  return estrin<N>(powers, c);
 }
 
 // The hardware square root, through the intrinsic of the lane width.
@@ -394,7 +414,7 @@ BRDF_DETAIL_INLINE vdouble exp2_interior(vdouble x) {
   x = select(x < -200.0, vdouble(-200.0), select(x > 200.0, vdouble(200.0), x)); // beyond float's range either way
   vlong n;
   vdouble r = x - round_to_integer(x, n);
-  return polynomial(r, c, 12) * from_bits((n + 1023) << 52);
+  return polynomial(r, c) * from_bits((n + 1023) << 52);
 }
 // ln x for a positive finite x (every float is a normal double): x = m 2^e,
 // m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| <= 0.172,
@@ -411,7 +431,7 @@ BRDF_DETAIL_INLINE vdouble log_interior(vdouble x) {
   e = e + (high & 1);
   vdouble ed = from_bits(e + bits(vdouble(0x1.8p52))) - 0x1.8p52; // exact: |e| < 2^51
   vdouble s = (m - 1.0) / (m + 1.0);
-  return ed * kLn2Hi + (s * polynomial(s * s, c, 9) + ed * kLn2Lo);
+  return ed * kLn2Hi + (s * polynomial(s * s, c) + ed * kLn2Lo);
 }
 // ln x with C's special values: ln 0 = -inf, ln of a negative = NaN, ln inf = inf.
 BRDF_DETAIL_INLINE vdouble log_special(vdouble x, vdouble lnx) {
@@ -422,10 +442,18 @@ BRDF_DETAIL_INLINE vdouble log_special(vdouble x, vdouble lnx) {
 BRDF_DETAIL_INLINE vdouble log_any(vdouble x) {
   return log_special(x, log_interior(select(x > 0.0 && x < kInfinity, x, vdouble(1.0))));
 }
-BRDF_DETAIL_INLINE vfloat exp2(vfloat x) { return by_halves([](vdouble d) { return exp2_interior(d); }, x); }
-BRDF_DETAIL_INLINE vfloat exp(vfloat x) { return by_halves([](vdouble d) { return exp2_interior(d * kLog2e); }, x); }
-BRDF_DETAIL_INLINE vfloat log(vfloat x) { return by_halves([](vdouble d) { return log_any(d); }, x); }
-BRDF_DETAIL_INLINE vfloat log2(vfloat x) { return by_halves([](vdouble d) { return log_any(d) * kLog2e; }, x); }
+BRDF_DETAIL_INLINE vfloat exp2(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return exp2_interior(d); }, x);
+}
+BRDF_DETAIL_INLINE vfloat exp(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return exp2_interior(d * kLog2e); }, x);
+}
+BRDF_DETAIL_INLINE vfloat log(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return log_any(d); }, x);
+}
+BRDF_DETAIL_INLINE vfloat log2(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return log_any(d) * kLog2e; }, x);
+}
 // std::pow's values (C99 Annex F): 2^(y log2|x|), the sign of x for an odd
 // integer y, NaN for a negative finite x and a non-integer y, pow(x, 0) =
 // pow(1, y) = pow(-1, +-inf) = 1.
@@ -441,7 +469,7 @@ BRDF_DETAIL_INLINE vdouble pow_interior(vdouble x, vdouble y) {
   return select((ax == 1.0 && (x == 1.0 || ay == kInfinity)) || y == 0.0, vdouble(1.0), magnitude);
 }
 BRDF_DETAIL_INLINE vfloat pow(vfloat x, vfloat y) {
-  return by_halves([](vdouble a, vdouble b) { return pow_interior(a, b); }, x, y);
+  return by_halves([](vdouble a, vdouble b) BRDF_DETAIL_LAMBDA_INLINE { return pow_interior(a, b); }, x, y);
 }
 
 // ---- sin, cos, tan: Payne-Hanek reduction by a table, double interiors.
@@ -748,8 +776,8 @@ BRDF_DETAIL_INLINE void sin_cos_interior(vdouble r, vdouble &s, vdouble &c) { //
                                   -0x1.6c16c16c16c17p-10, 0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22,
                                   0x1.1eed8eff8d898p-29, -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45};
   vdouble z = r * r;
-  s = r * polynomial(z, sc, 8);
-  c = polynomial(z, cc, 9);
+  s = r * polynomial(z, sc);
+  c = polynomial(z, cc);
 }
 // NaN where x is infinite or NaN, else value.
 BRDF_DETAIL_INLINE vdouble finite_or_nan(vdouble x, vdouble value) {
@@ -778,9 +806,15 @@ BRDF_DETAIL_INLINE vdouble tan_interior(vdouble x) {
   vdouble v = select((q & 1) != 0, -c / s, s / c);
   return finite_or_nan(x, select(sign_bit_set(x), -v, v)); // tan is odd
 }
-BRDF_DETAIL_INLINE vfloat sin(vfloat x) { return by_halves([](vdouble d) { return sin_interior(d); }, x); }
-BRDF_DETAIL_INLINE vfloat cos(vfloat x) { return by_halves([](vdouble d) { return cos_interior(d); }, x); }
-BRDF_DETAIL_INLINE vfloat tan(vfloat x) { return by_halves([](vdouble d) { return tan_interior(d); }, x); }
+BRDF_DETAIL_INLINE vfloat sin(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return sin_interior(d); }, x);
+}
+BRDF_DETAIL_INLINE vfloat cos(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return cos_interior(d); }, x);
+}
+BRDF_DETAIL_INLINE vfloat tan(vfloat x) {
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return tan_interior(d); }, x);
+}
 
 // ---- atan, atan2, asin, acos: one double interior.
 inline constexpr double kPi = 0x1.921fb54442d18p+1, kHalfPi = 0x1.921fb54442d18p+0;
@@ -797,7 +831,7 @@ BRDF_DETAIL_INLINE vdouble atan_interior(vdouble t) {
   vdouble u = select(inverted, 1.0 / t, t);
   vdmask shifted = u > 0x1.126145e9ecd56p-2;
   vdouble w = select(shifted, (u * sqrt3 - 1.0) / (u + sqrt3), u);
-  vdouble a = w * polynomial(w * w, c, 12);
+  vdouble a = w * polynomial(w * w, c);
   a = select(shifted, a + 0x1.0c152382d7366p-1, a);
   return select(inverted, kHalfPi - a, a);
 }
@@ -814,19 +848,19 @@ BRDF_DETAIL_INLINE vdouble atan2_interior(vdouble y, vdouble x) {
   return select(is_nan(x) || is_nan(y), x + y, copysign(a, y));
 }
 BRDF_DETAIL_INLINE vfloat atan(vfloat x) {
-  return by_halves([](vdouble d) { return copysign(atan_interior(abs(d)), d); }, x);
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return copysign(atan_interior(abs(d)), d); }, x);
 }
 BRDF_DETAIL_INLINE vfloat atan2(vfloat y, vfloat x) {
-  return by_halves([](vdouble a, vdouble b) { return atan2_interior(a, b); }, y, x);
+  return by_halves([](vdouble a, vdouble b) BRDF_DETAIL_LAMBDA_INLINE { return atan2_interior(a, b); }, y, x);
 }
 // asin x = atan2(x, sqrt(1 - x^2)), acos x = atan2(sqrt(1 - x^2), x); 1 - x^2
 // as (1 - x)(1 + x), exact to a rounding, and NaN beyond [-1, 1].
 BRDF_DETAIL_INLINE vdouble cosine_of_arcsine(vdouble x) { return sqrt((1.0 - x) * (1.0 + x)); }
 BRDF_DETAIL_INLINE vfloat asin(vfloat x) {
-  return by_halves([](vdouble d) { return atan2_interior(d, cosine_of_arcsine(d)); }, x);
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return atan2_interior(d, cosine_of_arcsine(d)); }, x);
 }
 BRDF_DETAIL_INLINE vfloat acos(vfloat x) {
-  return by_halves([](vdouble d) { return atan2_interior(cosine_of_arcsine(d), d); }, x);
+  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return atan2_interior(cosine_of_arcsine(d), d); }, x);
 }
 
 // ---- The drivers of eval_batch (xyz triples) and eval_batch_soa (one
