@@ -942,9 +942,13 @@ BRDF_DETAIL_INLINE void batch(std::size_t n, const float *const wi[3], const flo
     else
       return {load_lanes(v[0] + k), load_lanes(v[1] + k), load_lanes(v[2] + k)};
   };
+  // A local copy: the stores to rgb could alias p, which would make the
+  // compiler reload the parameters and redo what depends on them only
+  // (GGX's kd / pi, three divisions) in every iteration.
+  const P params = p;
   std::size_t k = 0;
   for (; n - k >= kLanes; k += kLanes) {
-    Vec3<vfloat> value = Shade(load(wi, k), load(wo, k), p);
+    Vec3<vfloat> value = Shade(load(wi, k), load(wo, k), params);
     if constexpr (Triples) {
       store_triples(value, rgb[0] + 3 * k);
     } else {
@@ -963,7 +967,7 @@ BRDF_DETAIL_INLINE void batch(std::size_t n, const float *const wi[3], const flo
       in[0][3 * i + c] = Triples ? wi[0][3 * (k + i) + c] : wi[c][k + i];
       in[1][3 * i + c] = Triples ? wo[0][3 * (k + i) + c] : wo[c][k + i];
     }
-  store_triples(Shade(load_triples(in[0]), load_triples(in[1]), p), out);
+  store_triples(Shade(load_triples(in[0]), load_triples(in[1]), params), out);
   for (std::size_t i = 0; k + i < n; ++i)
     for (int c = 0; c < 3; ++c)
       (Triples ? rgb[0][3 * (k + i) + c] : rgb[c][k + i]) = out[3 * i + c];
