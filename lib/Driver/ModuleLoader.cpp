@@ -1,6 +1,7 @@
 #include "brdf/ModuleLoader.h"
 #include "brdf/TextLines.h"
 #include "brdf/Frontend.h"
+#include "brdf/FrameDependence.h"
 #include "brdf/IRParser.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/OutputFile.h"
@@ -39,6 +40,17 @@ static SourceRange brdfExplorerHeader(const SourceBuffer &source) {
   return SourceRange({1, 1});
 }
 
+// The `brdf "name"` line of a .bir file.
+static SourceRange irHeader(const SourceBuffer &source) {
+  for (uint32_t n = 1; n <= source.lineCount(); ++n) {
+    std::string_view line = source.lineText(n);
+    size_t first = line.find_first_not_of(" \t");
+    if (first != std::string_view::npos && line.compare(first, 4, "brdf") == 0)
+      return SourceRange({n, uint32_t(first + 1)}, {n, uint32_t(first + 5)});
+  }
+  return SourceRange({1, 1});
+}
+
 std::string fileStem(const std::string &path) {
   if (path == "-" || path == kStdinName)
     return "stdin";
@@ -64,6 +76,11 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
           where = positions[size_t(problem.instruction)];
         diags.error(where, "invalid IR: " + problem.message);
       }
+    // The verifier sees T and B read; a value that depends on the frame
+    // another way (a component of I) needs the analysis, so it is here.
+    if (m.function && !diags.hasErrors() && !m.function->tangentFrame && dependsOnFrame(*m.function))
+      diags.error(irHeader(*source), "invalid IR: the function depends on the shading frame (a component of a "
+                                     "direction), but its header does not declare it ('tangents' after its name)");
   } else if (looksLikeBrdfExplorer(source->text())) {
     SourceRange header = brdfExplorerHeader(*source);
     if (!brdfExplorerImporter) {

@@ -118,11 +118,11 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
                                    " (docs/reliability.md)");
     return nullptr;
   }
+  f->tangentFrame = needsTangentFrame(*f); // before the verifier, which checks reads of T and B against it
   for (const VerifierError &problem : verifyFunction(*f))
     diags.error(SourceRange(), "internal error: the frontend built invalid IR: " + problem.message);
   if (diags.hasErrors())
     return nullptr;
-  f->tangentFrame = needsTangentFrame(*f);
   return f;
 }
 

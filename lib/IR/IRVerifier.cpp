@@ -25,6 +25,7 @@ public:
       checkTypes(inst);
       defined_[&inst] = &inst;
     }
+    checkFrameInputs();
     current_ = -1;
     if (!f_.result)
       errors_.push_back({-1, "the function has no result (ret)"});
@@ -35,6 +36,27 @@ public:
 
 private:
   void fail(const std::string &what) { errors_.push_back({current_, where_ + ": " + what}); }
+
+  // T and B are arguments only of a function whose header says `tangents`:
+  // a target's signature has no T where it does not, so a live read of
+  // either would print a name that is not declared.
+  void checkFrameInputs() {
+    if (f_.tangentFrame || !f_.result)
+      return;
+    InstructionSet live = liveInstructions(f_);
+    for (size_t i = 0; i < f_.body.size(); ++i) {
+      const Instruction &inst = *f_.body[i];
+      if (inst.op != Opcode::Input || !live.contains(&inst) || inst.index >= kBuiltinCount)
+        continue;
+      Builtin b = inst.builtin();
+      if (b == Builtin::T || b == Builtin::B) {
+        where_ = "instruction " + std::to_string(i) + " (input)";
+        current_ = long(i);
+        fail(std::string("reads ") + builtinName(b) +
+             ", but the function's header does not declare the tangent frame ('tangents' after its name)");
+      }
+    }
+  }
 
   void checkParam(const Parameter &p) {
     where_ = "parameter @" + p.name;

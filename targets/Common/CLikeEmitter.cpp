@@ -204,9 +204,9 @@ std::optional<double> inlineWholeExponent(const Instruction *pow) {
 Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::string &entry) {
   reserveName(entry);
   bool localFrame = dependsOnFrame(f);
-  if (localFrame && !f.tangentFrame)
-    return failure("internal error: the optimised BRDF depends on the shading frame but its interface has no "
-                   "tangent frame");
+  if (!f.tangentFrame && (localFrame || needsTangentFrame(f)))
+    return failure("internal error: the optimised BRDF reads T or B or depends on the shading frame, but its "
+                   "interface has no tangent frame");
   // A language whose arguments are constants takes the directions under
   // other names when the prologue below rewrites them.
   bool renamed = localFrame && !argumentsAreMutable();

@@ -8,7 +8,8 @@ brdfc). Prints one line per harness: executions, coverage, crashes.
 
 usage: run-fuzzers.py SOURCE_DIR FUZZ_BUILD_DIR MAIN_BIN_DIR SECONDS_EACH
 (BRDF_FUZZ_WORK keeps the corpora in a folder; BRDF_FUZZ_HARNESSES runs only
-some of frontend, ir and scene.)
+some of frontend, ir and scene; BRDF_FUZZ_SANITIZERS=undefined configures a
+new tree with UBSan alone, for throughput, instead of ASan + UBSan.)
 """
 import glob, os, re, shutil, subprocess, sys, tempfile
 
@@ -27,9 +28,19 @@ env['LSAN_OPTIONS'] = 'suppressions=' + os.path.join(here, 'lsan.supp')
 # 1. The clang tree: configured once, rebuilt incrementally.
 if not os.path.exists(os.path.join(build, 'build.ninja')):
     launcher = ['-DCMAKE_CXX_COMPILER_LAUNCHER=ccache', '-DCMAKE_C_COMPILER_LAUNCHER=ccache'] if shutil.which('ccache') else []
+    if os.environ.get('BRDF_FUZZ_SANITIZERS', 'address') == 'undefined':
+        # UBSan alone, for throughput (docs/reliability.md compares the
+        # rates). UBSan's runtime also carries the coverage callbacks that
+        # the tools (brdf-opt) need to link without ASan's.
+        ubsan = '-fsanitize=undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined'
+        sanitizers = ['-DBRDF_SANITIZE=OFF', '-DCMAKE_C_FLAGS=' + ubsan, '-DCMAKE_CXX_FLAGS=' + ubsan,
+                      '-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=undefined',
+                      '-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=undefined']
+    else:
+        sanitizers = ['-DBRDF_SANITIZE=ON']
     p = run(['cmake', '-S', source, '-B', build, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
-             '-DCMAKE_C_COMPILER=clang', '-DCMAKE_CXX_COMPILER=clang++', '-DBRDF_SANITIZE=ON',
-             '-DBRDF_BUILD_FUZZERS=ON', '-DBRDF_BUILD_TESTS=OFF'] + launcher)
+             '-DCMAKE_C_COMPILER=clang', '-DCMAKE_CXX_COMPILER=clang++',
+             '-DBRDF_BUILD_FUZZERS=ON', '-DBRDF_BUILD_TESTS=OFF'] + sanitizers + launcher)
     if p.returncode:
         sys.exit('FAIL configure\n' + p.stdout[-3000:] + p.stderr[-3000:])
 p = run(['cmake', '--build', build, '-j2', '--target', 'fuzz-frontend', 'fuzz-ir', 'fuzz-scene', 'brdf-opt'])
