@@ -70,7 +70,7 @@ std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
   // interface's: a user name there moves aside.
   if (s.rfind("gl_", 0) == 0 || s.rfind("brdf_", 0) == 0)
     s = "u_" + s;
-  if (isReserved(s))
+  if (isReserved(s) || operations_.callsUnqualified(s))
     s += "_";
   return s;
 }

@@ -1,4 +1,5 @@
 #include "OperationTable.h"
+#include <cctype>
 
 namespace brdf {
 
@@ -17,6 +18,15 @@ std::string OperationTable::spell(Opcode op, const std::vector<std::string> &ope
     }
   }
   return out;
+}
+
+bool OperationTable::callsUnqualified(std::string_view name) const {
+  auto identifierByte = [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == ':' || c == '$'; };
+  for (std::string_view form : forms_)
+    for (size_t at = form.find(name); at != std::string_view::npos; at = form.find(name, at + 1))
+      if ((at == 0 || !identifierByte(form[at - 1])) && form.substr(at + name.size(), 1) == "(")
+        return true;
+  return false;
 }
 
 bool isStructuralOpcode(Opcode op) {

@@ -36,6 +36,11 @@ public:
   std::string_view form(Opcode op) const { return forms_[unsigned(op)]; }
   // The form with the operands (and the immediate) substituted.
   std::string spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate = 0) const;
+  // Whether some form calls `name(` unqualified: a parameter of that name
+  // would hide the function (a uniform `normalize` in GLSL), so the
+  // printer renames it. A qualified call (C++'s `detail::normalize`) and
+  // a placeholder (`$d(`) do not count.
+  bool callsUnqualified(std::string_view name) const;
 
 private:
   std::array<std::string_view, kOpcodeCount> forms_{};
