@@ -12,7 +12,11 @@
 #define BRDF_DETAIL_LANES 4
 #endif
 #endif
+#include <type_traits>
 #include <utility>
+#if !defined(BRDF_BATCH_KEEP_DENORMALS) && (defined(__SSE__) || defined(_M_X64))
+#include <xmmintrin.h> // eval_batch's flush-to-zero mode
+#endif
 #if BRDF_DETAIL_LANES > 1 && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
 #elif BRDF_DETAIL_LANES > 1 && defined(__aarch64__)

@@ -22,7 +22,11 @@
 #define BRDF_DETAIL_LANES 4
 #endif
 #endif
+#include <type_traits>
 #include <utility>
+#if !defined(BRDF_BATCH_KEEP_DENORMALS) && (defined(__SSE__) || defined(_M_X64))
+#include <xmmintrin.h> // eval_batch's flush-to-zero mode
+#endif
 #if BRDF_DETAIL_LANES > 1 && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
 #elif BRDF_DETAIL_LANES > 1 && defined(__aarch64__)
@@ -158,9 +162,15 @@ typedef std::int64_t vl_t;
 #if defined(__GNUC__)
 #define BRDF_DETAIL_INLINE inline __attribute__((always_inline))
 #define BRDF_DETAIL_LAMBDA_INLINE __attribute__((always_inline))
+#define BRDF_DETAIL_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define BRDF_DETAIL_INLINE inline
+#define BRDF_DETAIL_LAMBDA_INLINE
+#define BRDF_DETAIL_NOINLINE __declspec(noinline)
 #else
 #define BRDF_DETAIL_INLINE inline
 #define BRDF_DETAIL_LAMBDA_INLINE
+#define BRDF_DETAIL_NOINLINE
 #endif
 inline constexpr std::size_t kLanes = BRDF_DETAIL_LANES;
 inline constexpr std::size_t kDoubleLanes = BRDF_DETAIL_LANES > 1 ? BRDF_DETAIL_LANES / 2 : 1;
@@ -230,31 +240,53 @@ BRDF_DETAIL_FLOAT_LANES(vdouble, vdmask, vd_t, double)
 #if BRDF_DETAIL_LANES > 1
 // Halves and their join by shuffles, in registers: a join through memory
 // (two half-width stores, one full-width load) defeats store forwarding.
-template <std::size_t... I> BRDF_DETAIL_INLINE vdouble half(vfloat x, std::index_sequence<I...>) {
-  return {__builtin_convertvector(__builtin_shufflevector(x.v, x.v, I...), vd_t), 0};
+template <std::size_t Offset, std::size_t... I> constexpr auto offset_by(std::index_sequence<I...>) {
+  return std::index_sequence<Offset + I...>{};
 }
-BRDF_DETAIL_INLINE vdouble low_half(vfloat x) { return half(x, std::make_index_sequence<kDoubleLanes>{}); }
-template <std::size_t... I> BRDF_DETAIL_INLINE vdouble high_half(vfloat x, std::index_sequence<I...>) {
-  return half(x, std::index_sequence<kDoubleLanes + I...>{});
+template <class V, std::size_t... I> BRDF_DETAIL_INLINE auto shuffled(V v, std::index_sequence<I...>) {
+  return __builtin_shufflevector(v, v, I...);
 }
-BRDF_DETAIL_INLINE vdouble high_half(vfloat x) { return high_half(x, std::make_index_sequence<kDoubleLanes>{}); }
+template <bool High> using HalfLanes = decltype(offset_by<High ? kDoubleLanes : 0>(std::make_index_sequence<kDoubleLanes>{}));
+// The low (High false) or the high half of x's lanes, as To's lane type.
+#if BRDF_DETAIL_LANES == 16
+// GCC lowers a converting shuffle of 512-bit lanes to 128-bit pieces, five
+// instructions a half; the intrinsics take one or two (their masked forms:
+// the unmasked ones trip GCC 12's -Wuninitialized).
+template <class To, bool High, class From> BRDF_DETAIL_INLINE To half_of(From x, std::bool_constant<High>) {
+  __m256i h = (__m256i)shuffled(x.v, HalfLanes<High>{});
+  if constexpr (std::is_same_v<From, vfloat>)
+    return {(vd_t)_mm512_maskz_cvtps_pd(0xff, (__m256)h), 0};
+  else if constexpr (std::is_same_v<To, vdouble>)
+    return {(vd_t)_mm512_maskz_cvtepi32_pd(0xff, h), 0};
+  else
+    return {(vl_t)_mm512_maskz_cvtepi32_epi64(0xff, h), 0};
+}
+#else
+template <class To, bool High, class From> BRDF_DETAIL_INLINE To half_of(From x, std::bool_constant<High>) {
+  return {__builtin_convertvector(shuffled(x.v, HalfLanes<High>{}), decltype(To::v)), 0};
+}
+#endif
 template <std::size_t... I> BRDF_DETAIL_INLINE vfloat join(vdouble low, vdouble high, std::index_sequence<I...>) {
   hf_t l = __builtin_convertvector(low.v, hf_t), h = __builtin_convertvector(high.v, hf_t);
   return {__builtin_shufflevector(l, h, I...), 0};
 }
-BRDF_DETAIL_INLINE vfloat join(vdouble low, vdouble high) {
-  return join(low, high, std::make_index_sequence<kLanes>{});
-}
-template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) { return join(f(low_half(x)), f(high_half(x))); }
-template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
-  return join(f(low_half(x), low_half(y)), f(high_half(x), high_half(y)));
+// f(half) for the low and the high half, joined; f reads the halves of its
+// operands with half_of.
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f) {
+  return join(f(std::false_type{}), f(std::true_type{}), std::make_index_sequence<kLanes>{});
 }
 #else
-template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) { return {float(f(vdouble(double(x.v))).v), 0}; }
-template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
-  return {float(f(vdouble(double(x.v)), vdouble(double(y.v))).v), 0};
+template <class To, bool High, class From> BRDF_DETAIL_INLINE To half_of(From x, std::bool_constant<High>) {
+  return {decltype(To::v)(x.v), 0};
 }
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f) { return {float(f(std::false_type{}).v), 0}; }
 #endif
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x) {
+  return by_halves([&](auto h) BRDF_DETAIL_LAMBDA_INLINE { return f(half_of<vdouble>(x, h)); });
+}
+template <class F> BRDF_DETAIL_INLINE vfloat by_halves(F f, vfloat x, vfloat y) {
+  return by_halves([&](auto h) BRDF_DETAIL_LAMBDA_INLINE { return f(half_of<vdouble>(x, h), half_of<vdouble>(y, h)); });
+}
 #define BRDF_DETAIL_BIT_CAST(NAME, FROM, TO)                                                                \
   BRDF_DETAIL_INLINE TO NAME(FROM x) {                                                                    \
     TO r;                                                                                                 \
@@ -403,73 +435,114 @@ BRDF_DETAIL_INLINE vfloat split_exponent(vfloat x, vfloat &m) {
 }
 
 // ---- pow, exp, exp2, log, log2: double interiors, one rounding at the end.
-inline constexpr double kLn2Hi = 0x1.62e42fefa39efp-1, kLn2Lo = 0x1.abc9e3b39803fp-56, kLog2e = 0x1.71547652b82fep+0;
+// The tables and polynomials come from utils/make-pow-tables.py, which
+// prints them with their error bounds: log2's q 2^-50.7 relative, exp2's
+// p 2^-43.3 (fits at Chebyshev nodes, coefficients rounded to double).
+inline constexpr double kLog2e = 0x1.71547652b82fep+0, kLn2 = 0x1.62e42fefa39efp-1;
 inline constexpr double kInfinity = __builtin_huge_val(), kNaN = __builtin_nan("");
-// 2^x for any double x (NaN passes): x = n + r, |r| <= 1/2, 2^r by its
-// Taylor series to degree 11 (truncation 2e-16), 2^n through the bits.
+inline constexpr float kInfinityF = __builtin_huge_valf(), kNaNF = __builtin_nanf("");
+// 2^x for any double x (NaN passes): x = n + f, |f| <= 1/2, 2^f = 1 + f p(f),
+// 2^n through the bits.
 BRDF_DETAIL_INLINE vdouble exp2_interior(vdouble x) {
-  static constexpr double c[] = {0x1.0000000000000p+0, 0x1.62e42fefa39efp-1, 0x1.ebfbdff82c58fp-3, 0x1.c6b08d704a0c0p-5,
-                                 0x1.3b2ab6fba4e77p-7, 0x1.5d87fe78a6731p-10, 0x1.430912f86c787p-13, 0x1.ffcbfc588b0c7p-17,
-                                 0x1.62c0223a5c824p-20, 0x1.b5253d395e7c4p-24, 0x1.e4cf5158b8ecap-28, 0x1.e8cac7351bb25p-32};
+  static constexpr double p[] = {
+      0x1.62e42fefa39efp-1, 0x1.ebfbdff823cedp-3, 0x1.c6b08d7047e52p-5, 0x1.3b2ab7181b755p-7, 0x1.5d87fe86fe88ep-10,
+      0x1.4308ac85aa947p-13, 0x1.ffcb9515a8016p-17, 0x1.63d136366db24p-20, 0x1.b63880a30e9ffp-24};
   x = select(x < -200.0, vdouble(-200.0), select(x > 200.0, vdouble(200.0), x)); // beyond float's range either way
   vlong n;
-  vdouble r = x - round_to_integer(x, n);
-  return polynomial(r, c) * from_bits((n + 1023) << 52);
+  vdouble f = x - round_to_integer(x, n);
+  return mul_add(f, polynomial(f, p), vdouble(1.0)) * from_bits((n + 1023) << 52);
 }
-// ln x for a positive finite x (every float is a normal double): x = m 2^e,
-// m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| <= 0.172,
-// by its series to s^17 (truncation 1e-15).
-BRDF_DETAIL_INLINE vdouble log_interior(vdouble x) {
-  static constexpr double c[] = {0x1.0000000000000p+1, 0x1.5555555555555p-1, 0x1.999999999999ap-2,
-                                 0x1.2492492492492p-2, 0x1.c71c71c71c71cp-3, 0x1.745d1745d1746p-3,
-                                 0x1.3b13b13b13b14p-3, 0x1.1111111111111p-3, 0x1.e1e1e1e1e1e1ep-4};
-  vlong b = bits(x);
-  vlong e = (b >> 52) - 1023;
-  vdouble m = from_bits((b & std::int64_t(0xfffffffffffffLL)) | std::int64_t(0x3ff0000000000000LL));
-  vdmask high = m > 0x1.6a09e667f3bcdp+0;
-  m = select(high, m * 0.5, m);
-  e = e + (high & 1);
-  vdouble ed = from_bits(e + bits(vdouble(0x1.8p52))) - 0x1.8p52; // exact: |e| < 2^51
-  vdouble s = (m - 1.0) / (m + 1.0);
-  return ed * kLn2Hi + (s * polynomial(s * s, c) + ed * kLn2Lo);
+// log2 by a table of 16: a positive float x = 2^k z, z in [OFF, 2 OFF) with
+// OFF = 0x3f330000 (about 0.699), found in the float's bits; the top four
+// bits of z's mantissa above OFF pick the subinterval and its centre c,
+// whose reciprocal has 24 bits, so r = z/c - 1 = z invc - 1 is exact with
+// or without a fused multiply-add; the subinterval holding 1 has c = 1, so
+// that log2 is exact at 1 and relative near it. |r| < 0.0297.
+inline constexpr double kLog2InverseCentre[16] = {
+    0x1.661ec80000000p+0, 0x1.571ed40000000p+0, 0x1.4953a00000000p+0, 0x1.3c995c0000000p+0, 0x1.30d1900000000p+0,
+    0x1.25e2280000000p+0, 0x1.1bb4a40000000p+0, 0x1.1235900000000p+0, 0x1.0953f40000000p+0, 0x1.0000000000000p+0,
+    0x1.e573ae0000000p-1, 0x1.ca4b320000000p-1, 0x1.b203660000000p-1, 0x1.9c2d160000000p-1, 0x1.886e600000000p-1,
+    0x1.767dd00000000p-1};
+inline constexpr double kLog2Centre[16] = {
+    -0x1.efec674739402p-2, -0x1.b0b6804d30924p-2, -0x1.7418b4db0f9e4p-2, -0x1.39de961bbfc39p-2,
+    -0x1.01d9bb7350ffbp-2, -0x1.97c1d4d0c206ap-3, -0x1.2f9e32a7954e4p-3, -0x1.960cd0c952063p-4,
+    -0x1.a6f9d6f1d16afp-5, 0x0.0p+0, 0x1.3aa2ec545f082p-4, 0x1.476a94dd5b49dp-3, 0x1.e840b105841ecp-3,
+    0x1.40645fdca7eb9p-2, 0x1.88e9c392b7fbbp-2, 0x1.ce0a42495459dp-2};
+// table[index] in each lane, 0 <= index < 16: a two-register permute under
+// AVX-512, a gather under AVX2, lane by lane elsewhere.
+BRDF_DETAIL_INLINE vdouble lookup16(const double (&table)[16], vlong index) {
+#if BRDF_DETAIL_LANES == 16
+  return {(vd_t)_mm512_permutex2var_pd(_mm512_loadu_pd(table), (__m512i)index.v, _mm512_loadu_pd(table + 8)), 0};
+#elif BRDF_DETAIL_LANES == 8 && defined(__AVX2__)
+  return {(vd_t)_mm256_i64gather_pd(table, (__m256i)index.v, 8), 0};
+#elif BRDF_DETAIL_LANES == 1
+  return {table[index.v], 0};
+#else
+  vdouble r;
+  for (std::size_t i = 0; i < kDoubleLanes; ++i)
+    r.v[i] = table[index.v[i]];
+  return r;
+#endif
 }
-// ln x with C's special values: ln 0 = -inf, ln of a negative = NaN, ln inf = inf.
-BRDF_DETAIL_INLINE vdouble log_special(vdouble x, vdouble lnx) {
-  lnx = select(x == 0.0, vdouble(-kInfinity), lnx);
-  lnx = select(x < 0.0, vdouble(kNaN), lnx);
-  return select(x == kInfinity || is_nan(x), x, lnx);
+// x = 2^k z in float lanes, for x = abs(anything): a positive finite x,
+// a denormal too (scaled by 2^23, its exponent taken 23 lower), gives the
+// reduction above; 0, inf and NaN give finite values the callers replace.
+struct Log2Reduction {
+  vfloat z;
+  vmask k, index;
+};
+BRDF_DETAIL_INLINE Log2Reduction log2_reduce(vfloat ax) {
+  vmask ix = bits(ax);
+  ix = select(ix < 0x00800000, bits(ax * 0x1p23f) - (23 << 23), ix);
+  vmask t = ix - 0x3f330000;
+  return {from_bits(ix - (t & ~std::int32_t(0x7fffff))), t >> 23, (t >> 19) & 15};
 }
-BRDF_DETAIL_INLINE vdouble log_any(vdouble x) {
-  return log_special(x, log_interior(select(x > 0.0 && x < kInfinity, x, vdouble(1.0))));
+// log2 2^k z = k + log2 c + r q(r), on one half of the lanes.
+template <bool High> BRDF_DETAIL_INLINE vdouble log2_interior(const Log2Reduction &x, std::bool_constant<High> h) {
+  static constexpr double q[] = {
+      0x1.71547652b82fbp+0, -0x1.71547652b82f8p-1, 0x1.ec709dc417acep-2, -0x1.7154765323b44p-2, 0x1.2776baae61918p-2,
+      -0x1.ec708b14fb703p-3, 0x1.a6ab189652e04p-3, -0x1.71d96970bcaacp-3};
+  vlong index = half_of<vlong>(x.index, h);
+  vdouble r = mul_add(half_of<vdouble>(x.z, h), lookup16(kLog2InverseCentre, index), vdouble(-1.0));
+  return (half_of<vdouble>(x.k, h) + lookup16(kLog2Centre, index)) + r * polynomial(r, q);
 }
+// log2 or ln, with C's special values: log 0 = -inf, log of a negative = NaN, log inf = inf.
+BRDF_DETAIL_INLINE vfloat log_any(vfloat x, double scale) {
+  Log2Reduction reduced = log2_reduce(abs(x));
+  vfloat l = by_halves([&](auto h) BRDF_DETAIL_LAMBDA_INLINE { return log2_interior(reduced, h) * scale; });
+  l = select(x == 0.0f, vfloat(-kInfinityF), l);
+  l = select(x < 0.0f, vfloat(kNaNF), l);
+  return select(x == kInfinityF || x != x, x, l);
+}
+BRDF_DETAIL_INLINE vfloat log2(vfloat x) { return log_any(x, 1.0); }
+BRDF_DETAIL_INLINE vfloat log(vfloat x) { return log_any(x, kLn2); }
 BRDF_DETAIL_INLINE vfloat exp2(vfloat x) {
   return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return exp2_interior(d); }, x);
 }
 BRDF_DETAIL_INLINE vfloat exp(vfloat x) {
   return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return exp2_interior(d * kLog2e); }, x);
 }
-BRDF_DETAIL_INLINE vfloat log(vfloat x) {
-  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return log_any(d); }, x);
-}
-BRDF_DETAIL_INLINE vfloat log2(vfloat x) {
-  return by_halves([](vdouble d) BRDF_DETAIL_LAMBDA_INLINE { return log_any(d) * kLog2e; }, x);
-}
-// std::pow's values (C99 Annex F): 2^(y log2|x|), the sign of x for an odd
-// integer y, NaN for a negative finite x and a non-integer y, pow(x, 0) =
-// pow(1, y) = pow(-1, +-inf) = 1.
-BRDF_DETAIL_INLINE vdouble pow_interior(vdouble x, vdouble y) {
-  vdouble ax = abs(x), ay = abs(y);
-  vdouble magnitude = exp2_interior(y * (log_any(ax) * kLog2e));
-  vlong yInteger;
-  vdouble yRounded = round_to_integer(select(ay < 0x1p24, y, vdouble(0.0)), yInteger);
-  vdmask integral = ay >= 0x1p24 || yRounded == y; // floats from 2^24 on are even integers
-  vdmask odd = ay < 0x1p24 && integral && ((yInteger & 1) != 0);
-  magnitude = select(sign_bit_set(x) && odd, -magnitude, magnitude);
-  magnitude = select(x < 0.0 && x > -kInfinity && !integral, vdouble(kNaN), magnitude);
-  return select((ax == 1.0 && (x == 1.0 || ay == kInfinity)) || y == 0.0, vdouble(1.0), magnitude);
-}
+// std::pow's values (C99 Annex F): 2^(y log2 abs(x)) in double where x is
+// finite and non-zero, 0 or inf by the signs where x is 0 or inf (y log2
+// abs(x) is +-inf or NaN and rounds away otherwise), then in float lanes:
+// the sign of x for an odd integer y, NaN for a negative finite x and a
+// non-integer y or for a NaN operand, and pow(x, 0) = pow(1, y) =
+// pow(-1, +-inf) = 1.
 BRDF_DETAIL_INLINE vfloat pow(vfloat x, vfloat y) {
-  return by_halves([](vdouble a, vdouble b) BRDF_DETAIL_LAMBDA_INLINE { return pow_interior(a, b); }, x, y);
+  vfloat ax = abs(x), ay = abs(y);
+  Log2Reduction reduced = log2_reduce(ax);
+  vfloat magnitude = by_halves([&](auto h) BRDF_DETAIL_LAMBDA_INLINE {
+    return exp2_interior(half_of<vdouble>(y, h) * log2_interior(reduced, h));
+  });
+  vmask infinite = ax == kInfinityF;
+  magnitude = select(ax == 0.0f || infinite, select(infinite != (y < 0.0f), vfloat(kInfinityF), vfloat(0.0f)), magnitude);
+  vmask small = ay < 0x1p24f; // floats from 2^24 on are even integers
+  vmask whole = {BRDF_DETAIL_CONVERT(select(small, y, vfloat(0.0f)).v, vi_t), 0};
+  vmask integral = !small || vfloat{BRDF_DETAIL_CONVERT(whole.v, vf_t), 0} == y;
+  vmask odd = small && integral && ((whole & 1) != 0);
+  magnitude = select(bits(x) < 0 && odd, -magnitude, magnitude); // x's sign bit: -0 and -inf too
+  magnitude = select((x < 0.0f && x > -kInfinityF && !integral) || x != x || y != y, vfloat(kNaNF), magnitude);
+  return select((ax == 1.0f && (x == 1.0f || ay == kInfinityF)) || y == 0.0f, vfloat(1.0f), magnitude);
 }
 
 // ---- sin, cos, tan: Payne-Hanek reduction by a table, double interiors.
@@ -930,10 +1003,47 @@ BRDF_DETAIL_INLINE void store_triples(const Vec3<vfloat> &t, float *v) {
   v[2] = t.z.v;
 #endif
 }
+// Denormals flushed for the duration of a batch (x86: MXCSR's flush-to-zero
+// and denormals-are-zero), as GLSL, HLSL and WGSL allow GPUs to and as
+// renderers set: on Intel cores every vector operation with a denormal
+// operand or result costs a microcode assist, about half of Ward's and
+// normalized Blinn-Phong's eval_batch time where their exp and pow
+// underflow. The caller's mode comes back on return, with any exception
+// flags raised meanwhile. BRDF_BATCH_KEEP_DENORMALS keeps IEEE's gradual
+// underflow (and the assists).
+struct FlushDenormals {
+#if !defined(BRDF_BATCH_KEEP_DENORMALS) && (defined(__SSE__) || defined(_M_X64))
+  unsigned saved = _mm_getcsr();
+  FlushDenormals() {
+    _mm_setcsr(saved | 0x8040);
+    fence();
+  }
+  ~FlushDenormals() {
+    fence();
+    _mm_setcsr(saved | (_mm_getcsr() & 0x3f));
+  }
+  // Compilers move floating-point arithmetic across a mode change (they
+  // model no floating-point environment); a memory fence keeps every
+  // operation on a loaded direction between the two.
+  static void fence() {
+#if defined(__GNUC__)
+    __asm__ __volatile__("" ::: "memory");
+#endif
+  }
+#else
+  FlushDenormals() {}
+#endif
+  FlushDenormals(const FlushDenormals &) = delete;
+  FlushDenormals &operator=(const FlushDenormals &) = delete;
+};
+
 // Triples is true for eval_batch: wi[0], wo[0] and rgb[0] point at xyz
 // triples (wi[1], wi[2] are unused); false for eval_batch_soa.
+// Out of line, so that the caller's arithmetic is not scheduled into the
+// flushed region nor shared with it (compilers move and merge
+// floating-point operations across a mode change).
 template <auto Shade, bool Triples, class P>
-BRDF_DETAIL_INLINE void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
+BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
                               float *const rgb[3]) {
   auto load = [](const float *const v[3], std::size_t k) -> Vec3<vfloat> {
     if constexpr (Triples)
@@ -945,6 +1055,7 @@ BRDF_DETAIL_INLINE void batch(std::size_t n, const float *const wi[3], const flo
   // compiler reload the parameters and redo what depends on them only
   // (GGX's kd / pi, three divisions) in every iteration.
   const P params = p;
+  FlushDenormals flushed;
   std::size_t k = 0;
   for (; n - k >= kLanes; k += kLanes) {
     Vec3<vfloat> value = Shade(load(wi, k), load(wo, k), params);
