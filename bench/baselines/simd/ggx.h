@@ -18,14 +18,8 @@ inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Pa
     load_triples(a, k0, k1, k2, ix, iy, iz);
     load_triples(b, k0, k1, k2, ox, oy, oz);
     const __m512 one = _mm512_set1_ps(1.0f), pi = _mm512_set1_ps(3.14159265f);
-    // normalize(wi + wo), N where it vanishes.
-    __m512 hx = _mm512_add_ps(ix, ox), hy = _mm512_add_ps(iy, oy), hz = _mm512_add_ps(iz, oz);
-    __m512 l2 = _mm512_fmadd_ps(hx, hx, _mm512_fmadd_ps(hy, hy, _mm512_mul_ps(hz, hz)));
-    __mmask16 live = _mm512_cmp_ps_mask(l2, _mm512_set1_ps(1e-30f), _CMP_GT_OQ);
-    __m512 inv = _mm512_div_ps(one, sqrt(l2));
-    hx = _mm512_maskz_mul_ps(live, hx, inv);
-    hy = _mm512_maskz_mul_ps(live, hy, inv);
-    hz = _mm512_mask_mul_ps(one, live, hz, inv);
+    __m512 hx, hy, hz;
+    half_vector(ix, iy, iz, ox, oy, oz, hx, hy, hz);
     const __m512 a2 = _mm512_set1_ps(p.alpha * p.alpha);
     __m512 t = _mm512_fmadd_ps(_mm512_mul_ps(hz, hz), _mm512_sub_ps(a2, one), one);
     __m512 D = _mm512_div_ps(a2, _mm512_mul_ps(_mm512_mul_ps(pi, t), t));

@@ -2,9 +2,12 @@
 // scalar baselines: 61 random direction pairs (three full 16-lane blocks
 // and a masked tail of 13), within 1e-5 relative: a kernel fuses into FMAs
 // where clang++ leaves the scalar code unfused (measured up to 4e-6, GGX's
-// G1 and D amplify the rounding); and nothing is written past the end.
+// G1 and D amplify the rounding; Blinn-Phong's float pow, 2.6e-6 at
+// c = 32); and nothing is written past the end.
+#include "simd/blinn-phong-params.h"
 #include "simd/ggx.h"
 #include "simd/oren-nayar.h"
+#include "simd/ward-anisotropic.h"
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -38,5 +41,11 @@ int main() {
                                                 brdf::baseline_simd::ggx::eval_batch);
   ok &= agree<brdf::baseline::oren_nayar::Params>("oren-nayar", brdf::baseline::oren_nayar::eval_batch,
                                                    brdf::baseline_simd::oren_nayar::eval_batch);
+  ok &= agree<brdf::baseline::ward_anisotropic::Params>("ward-anisotropic",
+                                                        brdf::baseline::ward_anisotropic::eval_batch,
+                                                        brdf::baseline_simd::ward_anisotropic::eval_batch);
+  ok &= agree<brdf::baseline::blinn_phong_params::Params>("blinn-phong-params",
+                                                          brdf::baseline::blinn_phong_params::eval_batch,
+                                                          brdf::baseline_simd::blinn_phong_params::eval_batch);
   return ok ? 0 : 1;
 }
