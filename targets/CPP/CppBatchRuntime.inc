@@ -316,10 +316,22 @@ BRDF_DETAIL_INLINE vdouble exp2_interior(vdouble x) {
   static constexpr double p[] = {
       0x1.62e42fefa39efp-1, 0x1.ebfbdff823cedp-3, 0x1.c6b08d7047e52p-5, 0x1.3b2ab7181b755p-7, 0x1.5d87fe86fe88ep-10,
       0x1.4308ac85aa947p-13, 0x1.ffcb9515a8016p-17, 0x1.63d136366db24p-20, 0x1.b63880a30e9ffp-24};
+#if BRDF_DETAIL_LANES == 16
+  // The clamp by vmaxpd/vminpd (NaN is their second operand's: it passes),
+  // the rounding by vrndscalepd and 2^n by vscalefpd: a shorter dependency
+  // chain than compares, blends, the rounding shift and the exponent bits.
+  __m512d t = _mm512_mask_min_pd(_mm512_set1_pd(200.0), 0xff, _mm512_set1_pd(200.0),
+                                 _mm512_mask_max_pd(_mm512_set1_pd(-200.0), 0xff, _mm512_set1_pd(-200.0), (__m512d)x.v));
+  __m512d n = _mm512_maskz_roundscale_pd(0xff, t, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  vdouble f = {(vd_t)_mm512_sub_pd(t, n), 0};
+  vdouble q = mul_add(f, polynomial(f, p), vdouble(1.0));
+  return {(vd_t)_mm512_maskz_scalef_pd(0xff, (__m512d)q.v, n), 0};
+#else
   x = select(x < -200.0, vdouble(-200.0), select(x > 200.0, vdouble(200.0), x)); // beyond float's range either way
   vlong n;
   vdouble f = x - round_to_integer(x, n);
   return mul_add(f, polynomial(f, p), vdouble(1.0)) * from_bits((n + 1023) << 52);
+#endif
 }
 // log2 by a table of 16: a positive float x = 2^k z, z in [OFF, 2 OFF) with
 // OFF = 0x3f330000 (about 0.699), found in the float's bits; the top four
