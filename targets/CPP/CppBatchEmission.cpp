@@ -1,19 +1,21 @@
 #include "CppBatchEmission.h"
 #include "CppBatchRuntimeText.h"
-#include <algorithm>
 
 namespace brdf {
 
 const char *cppBatchIncludes() { return kCppBatchIncludes; }
 const char *cppBatchRuntime() { return kCppBatchRuntime; }
 
-std::string cppEntryPoints(const Function &f, const std::string &body) {
-  std::vector<Builtin> used = f.usedBuiltins();
-  auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
+std::string cppEntryPoints(const Function &f, const std::string &body, const std::vector<bool> &printed) {
+  auto uses = [&](Builtin b) { return printed[unsigned(b)]; };
   std::string out = "namespace detail {\n\n"
                     "// The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).\n"
                     "template <class Real>\nBRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, "
-                    "const Params &p) {\n  using V3 = Vec3<Real>;\n";
+                    "const Params &p) {\n";
+  // V3 names the vector type of the locals and the frame's constants below.
+  if (body.find("V3") != std::string::npos || uses(Builtin::N) || uses(Builtin::H) || uses(Builtin::R) ||
+      uses(Builtin::T) || uses(Builtin::B))
+    out += "  using V3 = Vec3<Real>;\n";
   if (!uses(Builtin::I) && !uses(Builtin::H) && !uses(Builtin::R))
     out += "  (void)I;\n";
   if (!uses(Builtin::O) && !uses(Builtin::H))

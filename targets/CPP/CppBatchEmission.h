@@ -5,6 +5,7 @@
 #pragma once
 #include "brdf/Function.h"
 #include <string>
+#include <vector>
 
 namespace brdf {
 
@@ -13,7 +14,8 @@ const char *cppBatchIncludes();
 // The lane types, their math and the batch drivers, inside namespace brdf::<name>.
 const char *cppBatchRuntime();
 // detail::shade, eval, eval_batch and eval_batch_soa around `body` (the
-// emitter's statements of f, indented four spaces).
-std::string cppEntryPoints(const Function &f, const std::string &body);
+// emitter's statements of f, indented four spaces), which refers to the
+// builtins `printed` holds (indexed by Builtin).
+std::string cppEntryPoints(const Function &f, const std::string &body, const std::vector<bool> &printed);
 
 } // namespace brdf

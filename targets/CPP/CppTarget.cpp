@@ -53,6 +53,12 @@ protected:
     return "Real(" + formatShortest(value) + ")";
   }
   std::string splat(const std::string &scalar) const override { return "V3(" + scalar + ")"; }
+  // The header works in the local shading frame: T, B, N are +x, +y, +z.
+  std::optional<unsigned> frameAxis(Builtin b) const override {
+    if (b == Builtin::T || b == Builtin::B || b == Builtin::N)
+      return b == Builtin::T ? 0u : b == Builtin::B ? 1u : 2u;
+    return std::nullopt;
+  }
   std::string makeVector(const std::string &x, const std::string &y, const std::string &z) const override {
     return "V3(" + x + ", " + y + ", " + z + ")";
   }
@@ -224,7 +230,10 @@ public:
     }
     out += "};\n\n" + std::string(kCppPrelude) + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n" +
            approximationHelpers(f);
-    out += cppEntryPoints(f, body);
+    std::vector<bool> printed;
+    for (unsigned b = 0; b < kBuiltinCount; ++b)
+      printed.push_back(emitter.printed(Builtin(b)));
+    out += cppEntryPoints(f, body, printed);
     out += "// Sets a parameter by its source name; a colour reads three floats.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";

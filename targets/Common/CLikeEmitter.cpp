@@ -331,7 +331,16 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   case Opcode::Param:
     return {paramNames_.at(inst->index), Primary};
   case Opcode::Input:
+    printedBuiltins_[unsigned(inst->builtin())] = true;
     return {builtinReference(inst->builtin()), Primary};
+  case Opcode::Dot:
+    for (unsigned k = 0; k < 2; ++k) {
+      const Instruction *axis = inst->operands[k], *v = inst->operands[1 - k];
+      if (axis->op == Opcode::Input && !isLocal(axis))
+        if (std::optional<unsigned> c = frameAxis(axis->builtin()))
+          return {component(operand(v, Primary), *c), Primary};
+    }
+    break;
   case Opcode::Neg:
     return {"-" + operand(inst->operands[0], Primary), Unary};
   case Opcode::Not:

@@ -9,6 +9,7 @@
 #include "brdf/InstructionMap.h"
 #include "brdf/Target.h"
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <set>
 #include <string>
@@ -33,6 +34,9 @@ public:
   // The function's statements, each on its own line after `indent`, ending
   // with "return ...;" of a vec3.
   std::string emitBody(const Function &f, const std::string &indent);
+  // Whether the text printed so far refers to builtin b (a frame axis a dot
+  // product picked a component of is not referred to).
+  bool printed(Builtin b) const { return printedBuiltins_[unsigned(b)]; }
 
   // The shading-language form of the BRDF: the helpers the function uses
   // (fresnel, the sign-correct pow), then `VEC3 entry(VEC3 I, VEC3 O,
@@ -100,6 +104,11 @@ protected:
   virtual std::string component(const std::string &vector, unsigned k) const;
   virtual std::string boolToFloat(const std::string &condition) const;
   virtual std::string builtinReference(Builtin b) const;
+  // The component that dot(b, v) picks out where the builtin b is an axis
+  // of the target's frame (the C++ header's local frame: T = x, B = y,
+  // N = z): dot(N, v) prints as v.z, the same value for a finite v up to
+  // the sign of a zero, without two products and two sums. None by default.
+  virtual std::optional<unsigned> frameAxis(Builtin) const { return std::nullopt; }
   // Whether `float op vec3` works as is for + - * / (so splats vanish).
   virtual bool scalarsBroadcastInArithmetic() const { return true; }
   virtual std::string declareLocal(Type t, const std::string &name, const std::string &value) const;
@@ -160,6 +169,7 @@ private:
   std::set<std::string> taken_;
   // The local variable holding each value; empty where it prints inline.
   InstructionMap<std::string> locals_;
+  mutable std::array<bool, kBuiltinCount> printedBuiltins_{};
   bool isLocal(const Instruction *inst) const { return !locals_[inst].empty(); }
 };
 

@@ -1103,12 +1103,11 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real ci = detail::dot(N, I);  // line 8
-  Real co = detail::dot(N, O);  // line 9
+  Real ci = I.z;  // line 8
+  Real co = O.z;  // line 9
   Real ih = detail::dot(I, H);  // line 10
-  Real spec = (Real(p.n_exp) + Real(1)) / (Real(8) * Real(3.141592653589793)) * detail::pow(detail::dot(N, H), Real(p.n_exp)) / (ih * detail::max(ci, co)) * detail::fresnel(Real(p.rs), ih);  // line 11
+  Real spec = (Real(p.n_exp) + Real(1)) / (Real(8) * Real(3.141592653589793)) * detail::pow(H.z, Real(p.n_exp)) / (ih * detail::max(ci, co)) * detail::fresnel(Real(p.rs), ih);  // line 11
   V3 diff = Real(28) * detail::load<Real>(p.rd) / (Real(23) * Real(3.141592653589793)) * (Real(1) - Real(p.rs)) * (Real(1) - detail::pow(Real(1) - ci / Real(2), Real(5))) * (Real(1) - detail::pow(Real(1) - co / Real(2), Real(5)));  // line 12
   return spec + diff;
 }

@@ -1104,12 +1104,12 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
-  Real ci = detail::dot(N, I);  // line 8
-  Real co = detail::dot(N, O);  // line 9
+  Real ci = I.z;  // line 8
+  Real co = O.z;  // line 9
   V3 v0 = I + O;  // line 10
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 10
   Real ih = detail::dot(I, H_);  // line 10
-  Real v1 = detail::dot(N, H_);  // line 11
+  Real v1 = H_.z;  // line 11
   Real v2 = ih * detail::max(ci, co);  // line 11
   Real v3 = Real(1) - ih;  // line 11
   Real v4 = v3 * v3;  // line 11

@@ -1103,9 +1103,8 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  return detail::load<Real>(p.kd) / Real(3.141592653589793) + Real(p.ks) * (Real(p.shininess) + Real(8)) / (Real(8) * Real(3.141592653589793)) * detail::pow(detail::max(Real(0), detail::dot(N, H)), Real(p.shininess));
+  return detail::load<Real>(p.kd) / Real(3.141592653589793) + Real(p.ks) * (Real(p.shininess) + Real(8)) / (Real(8) * Real(3.141592653589793)) * detail::pow(detail::max(Real(0), H.z), Real(p.shininess));
 }
 
 } // namespace detail

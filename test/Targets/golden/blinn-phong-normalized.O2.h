@@ -1106,7 +1106,7 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   const V3 N(Real(0), Real(0), Real(1));
   V3 v0 = I + O;  // line 7
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 7
-  return detail::load<Real>(p.kd) / Real(3.141592653589793) + Real(p.ks) * (Real(p.shininess) + Real(8)) / Real(25.132741228718345) * detail::pow(detail::max(Real(0), detail::dot(N, H_)), Real(p.shininess));
+  return detail::load<Real>(p.kd) / Real(3.141592653589793) + Real(p.ks) * (Real(p.shininess) + Real(8)) / Real(25.132741228718345) * detail::pow(detail::max(Real(0), H_.z), Real(p.shininess));
 }
 
 } // namespace detail

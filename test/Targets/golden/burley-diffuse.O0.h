@@ -1102,10 +1102,9 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
   Real fd90 = Real(0.5) + Real(2) * Real(p.roughness) * detail::pow(detail::dot(I, H), Real(2));  // line 7
-  return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + (fd90 - Real(1)) * detail::pow(Real(1) - detail::dot(N, I), Real(5))) * (Real(1) + (fd90 - Real(1)) * detail::pow(Real(1) - detail::dot(N, O), Real(5)));
+  return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + (fd90 - Real(1)) * detail::pow(Real(1) - I.z, Real(5))) * (Real(1) + (fd90 - Real(1)) * detail::pow(Real(1) - O.z, Real(5)));
 }
 
 } // namespace detail

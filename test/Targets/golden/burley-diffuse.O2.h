@@ -1108,9 +1108,9 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   Real v1 = detail::dot(I, H_);  // line 7
   Real fd90 = Real(0.5) + Real(2) * Real(p.roughness) * (v1 * v1);  // line 7
   Real v2 = fd90 - Real(1);  // line 8
-  Real v3 = Real(1) - detail::dot(N, I);  // line 8
+  Real v3 = Real(1) - I.z;  // line 8
   Real v4 = v3 * v3;  // line 8
-  Real v5 = Real(1) - detail::dot(N, O);  // line 8
+  Real v5 = Real(1) - O.z;  // line 8
   Real v6 = v5 * v5;  // line 8
   return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v2 * (v4 * v4 * v3)) * (Real(1) + v2 * (v6 * v6 * v5));
 }

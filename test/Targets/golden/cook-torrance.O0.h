@@ -1104,11 +1104,10 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real nh = detail::dot(N, H);  // line 9
-  Real nl = detail::dot(N, I);  // line 10
-  Real nv = detail::dot(N, O);  // line 11
+  Real nh = H.z;  // line 9
+  Real nl = I.z;  // line 10
+  Real nv = O.z;  // line 11
   Real t2 = (Real(1) - nh * nh) / (nh * nh);  // line 12
   Real D = detail::exp(-t2 / (Real(p.m) * Real(p.m))) / (Real(3.141592653589793) * Real(p.m) * Real(p.m) * detail::pow(nh, Real(4)));  // line 13
   Real G = detail::min(Real(1), detail::min(Real(2) * nh * nv / detail::dot(O, H), Real(2) * nh * nl / detail::dot(O, H)));  // line 14

@@ -1107,9 +1107,9 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   const V3 N(Real(0), Real(0), Real(1));
   V3 v0 = I + O;  // line 9
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 9
-  Real nh = detail::dot(N, H_);  // line 9
-  Real nl = detail::dot(N, I);  // line 10
-  Real nv = detail::dot(N, O);  // line 11
+  Real nh = H_.z;  // line 9
+  Real nl = I.z;  // line 10
+  Real nv = O.z;  // line 11
   Real v1 = nh * nh;  // line 12
   Real t2 = (Real(1) - v1) / detail::max(v1, Real(1e-20));  // line 12
   Real D = detail::exp(detail::min(-t2 / (Real(p.m) * Real(p.m)), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 13

@@ -1102,12 +1102,11 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
   Real a2 = Real(p.alpha) * Real(p.alpha);  // line 8
-  Real nl = detail::dot(N, I);  // line 9
-  Real nv = detail::dot(N, O);  // line 10
-  Real nh = detail::dot(N, H);  // line 11
+  Real nl = I.z;  // line 9
+  Real nv = O.z;  // line 10
+  Real nh = H.z;  // line 11
   Real D = a2 / (Real(3.141592653589793) * detail::pow(nh * nh * (a2 - Real(1)) + Real(1), Real(2)));  // line 12
   Real V = Real(0.5) / (nl * detail::sqrt(nv * nv * (Real(1) - a2) + a2) + nv * detail::sqrt(nl * nl * (Real(1) - a2) + a2));  // line 13
   return V3(D * V * detail::fresnel(Real(p.f0), detail::dot(O, H)));

@@ -1104,11 +1104,11 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
   Real a2 = Real(p.alpha) * Real(p.alpha);  // line 8
-  Real nl = detail::dot(N, I);  // line 9
-  Real nv = detail::dot(N, O);  // line 10
+  Real nl = I.z;  // line 9
+  Real nv = O.z;  // line 10
   V3 v0 = I + O;  // line 11
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 11
-  Real nh = detail::dot(N, H_);  // line 11
+  Real nh = H_.z;  // line 11
   Real v1 = nh * nh * (a2 - Real(1)) + Real(1);  // line 12
   Real D = a2 / (Real(3.141592653589793) * (v1 * v1));  // line 12
   Real v2 = Real(1) - a2;  // line 13

@@ -1103,15 +1103,14 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
   Real a2 = detail::pow(Real(p.alpha), Real(2));  // line 9
-  Real D = a2 / (Real(3.141592653589793) * detail::pow(detail::pow(detail::dot(N, H), Real(2)) * (a2 - Real(1)) + Real(1), Real(2)));  // line 10
+  Real D = a2 / (Real(3.141592653589793) * detail::pow(detail::pow(H.z, Real(2)) * (a2 - Real(1)) + Real(1), Real(2)));  // line 10
   Real F = detail::fresnel(Real(p.f0), detail::dot(O, H));  // line 12
-  Real v0 = detail::dot(N, I);  // line 13
-  Real v1 = detail::dot(N, O);  // line 13
+  Real v0 = I.z;  // line 13
+  Real v1 = O.z;  // line 13
   Real v2 = D * (Real(2) * v0 / (v0 + detail::sqrt(a2 + (Real(1) - a2) * v0 * v0))) * (Real(2) * v1 / (v1 + detail::sqrt(a2 + (Real(1) - a2) * v1 * v1)));  // line 13
-  return detail::load<Real>(p.kd) / Real(3.141592653589793) + v2 * F / (Real(4) * detail::dot(N, I) * detail::dot(N, O));
+  return detail::load<Real>(p.kd) / Real(3.141592653589793) + v2 * F / (Real(4) * I.z * O.z);
 }
 
 } // namespace detail

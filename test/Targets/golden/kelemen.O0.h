@@ -1103,9 +1103,8 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real nh = detail::dot(N, H);  // line 9
+  Real nh = H.z;  // line 9
   Real D = detail::exp((nh * nh - Real(1)) / (Real(p.m) * Real(p.m) * nh * nh)) / (Real(3.141592653589793) * Real(p.m) * Real(p.m) * detail::pow(nh, Real(4)));  // line 10
   return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * detail::fresnel(Real(p.f0), detail::dot(I, H)) / (Real(4) * detail::pow(detail::dot(I, H), Real(2)));
 }

@@ -1106,7 +1106,7 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   const V3 N(Real(0), Real(0), Real(1));
   V3 v0 = I + O;  // line 9
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 9
-  Real nh = detail::dot(N, H_);  // line 9
+  Real nh = H_.z;  // line 9
   Real v1 = nh * nh;  // line 10
   Real v2 = Real(p.m) * Real(p.m) * nh * nh;  // line 10
   Real D = detail::exp(detail::min((v1 - Real(1)) / detail::select(detail::abs(v2) < Real(1e-20), Real(1e-20), v2), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 10

@@ -1101,9 +1101,7 @@ namespace detail {
 // The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
-  using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
-  return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::dot(N, I) * detail::dot(N, O), Real(p.k) - Real(1));
+  return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(I.z * O.z, Real(p.k) - Real(1));
 }
 
 } // namespace detail

@@ -1101,9 +1101,7 @@ namespace detail {
 // The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
-  using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
-  Real v0 = detail::dot(N, I) * detail::dot(N, O);  // line 7
+  Real v0 = I.z * O.z;  // line 7
   Real v1 = Real(p.k) - Real(1);  // line 7
   return detail::load<Real>(p.rho) / Real(3.141592653589793) * detail::pow(detail::select(detail::floor(v1) == v1, detail::select(detail::abs(v0) < Real(1e-30), Real(1e-30), v0), detail::max(v0, Real(1e-30))), v1);
 }

@@ -1106,8 +1106,8 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   Real s2 = Real(p.sigma) * Real(p.sigma);  // line 8
   Real coef_a = Real(1) - Real(0.5) * s2 / (s2 + Real(0.33));  // line 9
   Real coef_b = Real(0.45) * s2 / (s2 + Real(0.09));  // line 10
-  Real ci = detail::dot(N, I);  // line 11
-  Real co = detail::dot(N, O);  // line 12
+  Real ci = I.z;  // line 11
+  Real co = O.z;  // line 12
   V3 pi_ = I - N * ci;  // line 13
   V3 po = O - N * co;  // line 14
   Real cosphi = detail::dot(pi_, po) / (detail::length(pi_) * detail::length(po));  // line 15

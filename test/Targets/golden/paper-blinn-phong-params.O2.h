@@ -1104,10 +1104,10 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
-  Real d = detail::max(Real(0), detail::dot(N, I));  // line 8
+  Real d = detail::max(Real(0), I.z);  // line 8
   V3 v0 = I + O;  // line 9
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 9
-  Real v1 = detail::dot(N, H_);  // line 9
+  Real v1 = H_.z;  // line 9
   Real s = detail::pow(detail::select(detail::floor(Real(p.c)) == Real(p.c), v1, detail::max(v1, Real(0))), Real(p.c));  // line 9
   return detail::load<Real>(p.kd) * d + Real(p.ks) * s;
 }

@@ -1103,10 +1103,9 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real d = detail::max(Real(0), detail::dot(N, I));  // line 7
-  Real s = detail::pow(detail::dot(N, H), Real(p.c));  // line 8
+  Real d = detail::max(Real(0), I.z);  // line 7
+  Real s = detail::pow(H.z, Real(p.c));  // line 8
   return V3(Real(p.kd) * d + Real(p.ks) * s);
 }
 

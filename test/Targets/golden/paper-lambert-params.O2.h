@@ -1102,8 +1102,7 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   (void)O;
-  const V3 N(Real(0), Real(0), Real(1));
-  V3 d = detail::load<Real>(p.L) * detail::dot(N, I);  // line 6
+  V3 d = detail::load<Real>(p.L) * I.z;  // line 6
   return d;
 }
 

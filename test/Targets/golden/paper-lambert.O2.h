@@ -1102,8 +1102,7 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   (void)O;
-  const V3 N(Real(0), Real(0), Real(1));
-  Real d = Real(p.L) * detail::dot(N, I);  // line 8
+  Real d = Real(p.L) * I.z;  // line 8
   return V3(d);
 }
 

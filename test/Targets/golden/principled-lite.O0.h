@@ -1107,9 +1107,9 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real nl = detail::dot(N, I);  // line 16
-  Real nv = detail::dot(N, O);  // line 17
-  Real nh = detail::dot(N, H);  // line 18
+  Real nl = I.z;  // line 16
+  Real nv = O.z;  // line 17
+  Real nh = H.z;  // line 18
   Real lh = detail::dot(I, H);  // line 19
   Real s2 = detail::dot(detail::cross(N, H), detail::cross(N, H));  // line 20
   Real fd90 = Real(0.5) + Real(2) * lh * lh * Real(p.roughness);  // line 22

@@ -1106,11 +1106,11 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
-  Real nl = detail::dot(N, I);  // line 16
-  Real nv = detail::dot(N, O);  // line 17
+  Real nl = I.z;  // line 16
+  Real nv = O.z;  // line 17
   V3 v0 = I + O;  // line 18
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 18
-  Real nh = detail::dot(N, H_);  // line 18
+  Real nh = H_.z;  // line 18
   Real lh = detail::dot(I, H_);  // line 19
   V3 v1 = detail::cross(N, H_);  // line 20
   Real s2 = detail::dot(v1, v1);  // line 20

@@ -1104,13 +1104,10 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  const V3 T(Real(1), Real(0), Real(0));
-  const V3 B(Real(0), Real(1), Real(0));
-  Real hx = detail::dot(H, T) / Real(p.ax);  // line 8
-  Real hy = detail::dot(H, B) / Real(p.ay);  // line 9
-  Real spec = Real(p.rho_s) * detail::exp(-(detail::pow(hx, Real(2)) + detail::pow(hy, Real(2))) / detail::pow(detail::dot(N, H), Real(2))) / (Real(4) * Real(3.141592653589793) * Real(p.ax) * Real(p.ay) * detail::sqrt(detail::dot(N, I) * detail::dot(N, O)));  // line 10
+  Real hx = H.x / Real(p.ax);  // line 8
+  Real hy = H.y / Real(p.ay);  // line 9
+  Real spec = Real(p.rho_s) * detail::exp(-(detail::pow(hx, Real(2)) + detail::pow(hy, Real(2))) / detail::pow(H.z, Real(2))) / (Real(4) * Real(3.141592653589793) * Real(p.ax) * Real(p.ay) * detail::sqrt(I.z * O.z));  // line 10
   return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + spec;
 }
 

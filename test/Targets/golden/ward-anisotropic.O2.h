@@ -1105,14 +1105,12 @@ template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
   const V3 N(Real(0), Real(0), Real(1));
-  const V3 T(Real(1), Real(0), Real(0));
-  const V3 B(Real(0), Real(1), Real(0));
   V3 v0 = I + O;  // line 8
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 8
-  Real hx = detail::dot(H_, T) / Real(p.ax);  // line 8
-  Real hy = detail::dot(H_, B) / Real(p.ay);  // line 9
-  Real v1 = detail::dot(N, H_);  // line 10
-  Real spec = Real(p.rho_s) * detail::exp(-(hx * hx + hy * hy) / detail::max(v1 * v1, Real(1e-20))) / detail::max(Real(12.566370614359172) * Real(p.ax) * Real(p.ay) * detail::sqrt(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));  // line 10
+  Real hx = H_.x / Real(p.ax);  // line 8
+  Real hy = H_.y / Real(p.ay);  // line 9
+  Real v1 = H_.z;  // line 10
+  Real spec = Real(p.rho_s) * detail::exp(-(hx * hx + hy * hy) / detail::max(v1 * v1, Real(1e-20))) / detail::max(Real(12.566370614359172) * Real(p.ax) * Real(p.ay) * detail::sqrt(detail::max(I.z * O.z, Real(0))), Real(1e-20));  // line 10
   return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + spec;
 }
 

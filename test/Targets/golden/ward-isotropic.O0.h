@@ -1103,10 +1103,9 @@ namespace detail {
 template <class Real>
 BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
   using V3 = Vec3<Real>;
-  const V3 N(Real(0), Real(0), Real(1));
   const V3 H = normalize(I + O);
-  Real t2 = (Real(1) - detail::pow(detail::dot(N, H), Real(2))) / detail::pow(detail::dot(N, H), Real(2));  // line 7
-  return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(-t2 / (Real(p.alpha) * Real(p.alpha))) / (Real(4) * Real(3.141592653589793) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::dot(N, I) * detail::dot(N, O)));
+  Real t2 = (Real(1) - detail::pow(H.z, Real(2))) / detail::pow(H.z, Real(2));  // line 7
+  return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(-t2 / (Real(p.alpha) * Real(p.alpha))) / (Real(4) * Real(3.141592653589793) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(I.z * O.z));
 }
 
 } // namespace detail

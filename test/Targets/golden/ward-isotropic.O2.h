@@ -1106,10 +1106,10 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   const V3 N(Real(0), Real(0), Real(1));
   V3 v0 = I + O;  // line 7
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 7
-  Real v1 = detail::dot(N, H_);  // line 7
+  Real v1 = H_.z;  // line 7
   Real v2 = v1 * v1;  // line 7
   Real t2 = (Real(1) - v2) / detail::max(v2, Real(1e-20));  // line 7
-  return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(detail::min(-t2 / (Real(p.alpha) * Real(p.alpha)), Real(88))) / detail::max(Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::max(detail::dot(N, I) * detail::dot(N, O), Real(0))), Real(1e-20));
+  return detail::load<Real>(p.rho_d) / Real(3.141592653589793) + Real(p.rho_s) * detail::exp(detail::min(-t2 / (Real(p.alpha) * Real(p.alpha)), Real(88))) / detail::max(Real(12.566370614359172) * Real(p.alpha) * Real(p.alpha) * detail::sqrt(detail::max(I.z * O.z, Real(0))), Real(1e-20));
 }
 
 } // namespace detail
