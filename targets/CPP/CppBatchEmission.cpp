@@ -1,10 +1,24 @@
 #include "CppBatchEmission.h"
 #include "CppBatchRuntimeText.h"
+#include <cctype>
 
 namespace brdf {
 
 const char *cppBatchIncludes() { return kCppBatchIncludes; }
 const char *cppBatchRuntime() { return kCppBatchRuntime; }
+
+namespace {
+// Whether the body reads a parameter (`p.name`): a program may declare
+// parameters that its result does not depend on.
+bool refersToParameters(const std::string &body) {
+  for (size_t at = body.find("p."); at != std::string::npos; at = body.find("p.", at + 1)) {
+    char before = at ? body[at - 1] : ' ';
+    if (!(std::isalnum(static_cast<unsigned char>(before)) || before == '_'))
+      return true;
+  }
+  return false;
+}
+} // namespace
 
 std::string cppEntryPoints(const Function &f, const std::string &body, const std::vector<bool> &printed) {
   auto uses = [&](Builtin b) { return printed[unsigned(b)]; };
@@ -20,7 +34,7 @@ std::string cppEntryPoints(const Function &f, const std::string &body, const std
     out += "  (void)I;\n";
   if (!uses(Builtin::O) && !uses(Builtin::H))
     out += "  (void)O;\n";
-  if (f.params.empty())
+  if (!refersToParameters(body))
     out += "  (void)p;\n";
   if (uses(Builtin::N))
     out += "  const V3 N(Real(0), Real(0), Real(1));\n";
