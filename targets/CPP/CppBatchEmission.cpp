@@ -20,7 +20,7 @@ bool refersToParameters(const std::string &body) {
 }
 } // namespace
 
-std::string cppEntryPoints(const Function &f, const std::string &body, const std::vector<bool> &printed) {
+std::string cppEntryPoints(const std::string &body, const std::vector<bool> &printed) {
   auto uses = [&](Builtin b) { return printed[unsigned(b)]; };
   std::string out = "namespace detail {\n\n"
                     "// The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).\n"

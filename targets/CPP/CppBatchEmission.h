@@ -16,6 +16,6 @@ const char *cppBatchRuntime();
 // detail::shade, eval, eval_batch and eval_batch_soa around `body` (the
 // emitter's statements of f, indented four spaces), which refers to the
 // builtins `printed` holds (indexed by Builtin).
-std::string cppEntryPoints(const Function &f, const std::string &body, const std::vector<bool> &printed);
+std::string cppEntryPoints(const std::string &body, const std::vector<bool> &printed);
 
 } // namespace brdf

@@ -233,7 +233,7 @@ public:
     std::vector<bool> printed;
     for (unsigned b = 0; b < kBuiltinCount; ++b)
       printed.push_back(emitter.printed(Builtin(b)));
-    out += cppEntryPoints(f, body, printed);
+    out += cppEntryPoints(body, printed);
     out += "// Sets a parameter by its source name; a colour reads three floats.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";

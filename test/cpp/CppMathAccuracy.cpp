@@ -3,7 +3,8 @@
 // over every float whose bit pattern is a multiple of --stride (1: all 2^32),
 // plus special values (zeros, denormals, infinities, NaN, range boundaries);
 // pow and atan2 over a grid of --grid^2 pairs, log-spaced in magnitude, both
-// signs, plus the special pairs. Exits 1 when a function exceeds its bound or
+// signs, plus the special pairs; "pown", pow with an exponent every lane
+// shares (whole ones take x^n by squaring), over the floats at --stride. Exits 1 when a function exceeds its bound or
 // gets a special value wrong (C99 Annex F: what std:: returns).
 //   brdf-cpp-math-accuracy [--stride N] [--grid N] [--bound ULP] [--only NAME,...]
 // (--only: those functions alone, so that an exhaustive run can be split
@@ -251,6 +252,42 @@ int main(int argc, char **argv) {
       }
     }
     std::printf("%-6s %14llu %12.4f  %.9g, %.9g\n", f.name, (unsigned long long)t.count, t.worst,
+                double(t.worstAt), double(t.worstAt2));
+    ok &= t.worst <= bound;
+  }
+  // pow with an exponent that every lane shares, as a parameter is: a whole
+  // one up to the squaring path's edge (+-2047) takes x^n by squaring, the
+  // rest pow's general path. Every float at --stride and the special values
+  // for each exponent below.
+  if (selected("pown")) {
+    Tally t;
+    std::vector<float> exponents;
+    for (int n = -64; n <= 64; ++n)
+      exponents.push_back(float(n));
+    for (float n : {100.0f, 127.0f, 128.0f, 255.0f, 256.0f, 1000.0f, 1023.0f, 1024.0f, 2046.0f, 2047.0f, 2048.0f,
+                    4097.0f, 16777216.0f, 1e30f, 0.5f, 32.5f, 1e-3f}) {
+      exponents.push_back(n);
+      exponents.push_back(-n);
+    }
+    exponents.insert(exponents.end(), {-0.0f, INFINITY, -INFINITY, NAN});
+    std::vector<float> xs;
+    for (std::uint64_t b = 0; b < (1ull << 32); b += stride)
+      xs.push_back(fromBits(std::uint32_t(b)));
+    xs.insert(xs.end(), special.begin(), special.end());
+    for (float y : exponents) {
+      for (std::size_t start = 0; start < xs.size(); start += kLanes) {
+        float lanes[kLanes], out[kLanes];
+        for (std::size_t i = 0; i < kLanes; ++i)
+          lanes[i] = xs[std::min(start + i, xs.size() - 1)];
+        vfloat v;
+        std::memcpy(&v.v, lanes, sizeof lanes);
+        vfloat r = runtime::detail::pow(v, vfloat(y));
+        std::memcpy(out, &r.v, sizeof out);
+        for (std::size_t i = 0; i < kLanes && start + i < xs.size(); ++i)
+          note(t, ulpError(out[i], powl(lanes[i], y)), lanes[i], y);
+      }
+    }
+    std::printf("%-6s %14llu %12.4f  %.9g, %.9g\n", "pown", (unsigned long long)t.count, t.worst,
                 double(t.worstAt), double(t.worstAt2));
     ok &= t.worst <= bound;
   }

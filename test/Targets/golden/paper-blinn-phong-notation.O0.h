@@ -540,7 +540,52 @@ BRDF_DETAIL_INLINE vfloat exp(vfloat x) {
 // the sign of x for an odd integer y, NaN for a negative finite x and a
 // non-integer y or for a NaN operand, and pow(x, 0) = pow(1, y) =
 // pow(-1, +-inf) = 1.
+//
+// A whole exponent n that every lane shares (mostly a parameter: Blinn-Phong's
+// c, Phong's shininess; constant exponents fold) takes x^n by squaring in
+// double instead: at most 2 log2|n| + 1 roundings of 2^-53, and x^n's
+// relative error grows n times a relative error in x, so the double value is
+// within (|n| + 2 log2|n| + 2) 2^-53 of x^n, 2^-41 for |n| < 2^11, and the
+// float within 0.5 + 2^-17 ulp; zeros, infinities, signs and NaN come out of
+// the products as C99 gives them. A branch on a value that is the same in
+// every lane and every block, so it predicts; the lanes stay branch-free.
+inline constexpr float kLargestSquaredExponent = 2047.0f;
+BRDF_DETAIL_INLINE bool shared_whole_exponent(vfloat y, int &n) {
+#if BRDF_DETAIL_LANES == 1
+  float first = y.v;
+#else
+  float first = y.v[0];
+#if BRDF_DETAIL_LANES == 16
+  if (_mm512_cmpneq_ps_mask((__m512)y.v, _mm512_set1_ps(first)) != 0)
+    return false;
+#else
+  vmask same = y == vfloat(first);
+  for (std::size_t i = 1; i < kLanes; ++i)
+    if (same.v[i] == 0)
+      return false;
+#endif
+#endif
+  if (!(first >= -kLargestSquaredExponent && first <= kLargestSquaredExponent) || float(int(first)) != first)
+    return false;
+  n = int(first);
+  return true;
+}
+BRDF_DETAIL_INLINE vfloat pow_by_squaring(vfloat x, int n) {
+  return by_halves([n](vdouble base) BRDF_DETAIL_LAMBDA_INLINE {
+    vdouble product(1.0);
+    for (unsigned m = unsigned(n < 0 ? -n : n); m != 0; m >>= 1) {
+      if (m & 1)
+        product = product * base;
+      if (m > 1)
+        base = base * base;
+    }
+    return n < 0 ? vdouble(1.0) / product : product;
+  }, x);
+}
 BRDF_DETAIL_INLINE vfloat pow(vfloat x, vfloat y) {
+  int n;
+  if (shared_whole_exponent(y, n))
+    return pow_by_squaring(x, n);
   vfloat ax = abs(x), ay = abs(y);
   Log2Reduction reduced = log2_reduce(ax);
   vfloat magnitude = by_halves([&](auto h) BRDF_DETAIL_LAMBDA_INLINE {
@@ -1068,9 +1113,7 @@ BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const f
   // (GGX's kd / pi, three divisions) in every iteration.
   const P params = p;
   FlushDenormals flushed;
-  std::size_t k = 0;
-  for (; n - k >= kLanes; k += kLanes) {
-    Vec3<vfloat> value = Shade(load(wi, k), load(wo, k), params);
+  auto store = [&](const Vec3<vfloat> &value, std::size_t k) BRDF_DETAIL_LAMBDA_INLINE {
     if constexpr (Triples) {
       store_triples(value, rgb[0] + 3 * k);
     } else {
@@ -1078,7 +1121,19 @@ BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const f
       store_lanes(value.y, rgb[1] + k);
       store_lanes(value.z, rgb[2] + k);
     }
+  };
+  std::size_t k = 0;
+  // Two blocks an iteration: a BRDF's evaluation is one long dependency
+  // chain (a pow is about 80 cycles of latency), longer than the core's
+  // out-of-order window reaches past, so the compiler interleaves two.
+  for (; n - k >= 2 * kLanes; k += 2 * kLanes) {
+    Vec3<vfloat> first = Shade(load(wi, k), load(wo, k), params);
+    Vec3<vfloat> second = Shade(load(wi, k + kLanes), load(wo, k + kLanes), params);
+    store(first, k);
+    store(second, k + kLanes);
   }
+  for (; n - k >= kLanes; k += kLanes)
+    store(Shade(load(wi, k), load(wo, k), params), k);
   if (k == n)
     return;
   float in[2][3 * kLanes], out[3 * kLanes];
