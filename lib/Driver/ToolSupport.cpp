@@ -1,4 +1,5 @@
 #include "brdf/ToolSupport.h"
+#include "brdf/LargeInputHeap.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/OutputFile.h"
 #include "brdf/PassManager.h"
@@ -179,6 +180,7 @@ int fail(const char *tool, const std::string &message) {
 }
 
 int runTool(const char *tool, int argc, char **argv, int (*body)(int, char **)) {
+  prepareHeapForLargeInputs();
   try {
     return body(argc, argv);
   } catch (const std::bad_alloc &) {

@@ -92,6 +92,11 @@ std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEn
     return nullptr;
   }
   ParseContext ctx(source, diags);
+  // A guess at the node count (a node takes at least a byte of source, a
+  // typical one three or four), so that a large source does not move every
+  // node each time the vector doubles; capped so that a hostile 64 MiB
+  // source reserves no more than the limits let it use.
+  ctx.program.nodes.reserve(std::min(text.size() / 3 + 16, kMaxInstructions));
   parseSource(ctx);
   auto f = std::make_unique<Function>();
   if (diags.tooManyErrors()) {

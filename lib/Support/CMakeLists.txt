@@ -1,6 +1,7 @@
 add_library(BRDFSupport STATIC
   Diagnostic.cpp
   Identifier.cpp
+  LargeInputHeap.cpp
   Limits.cpp
   Remark.cpp
   NumberFormat.cpp
