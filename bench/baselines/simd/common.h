@@ -10,11 +10,12 @@
 #include <immintrin.h>
 
 namespace brdf::baseline_simd {
-// The IEEE square root and max(a, b) (b where either is NaN, as maxps); the
-// masked forms because GCC 12's -Wuninitialized trips over the unmasked
-// ones' undefined pass-through operand.
+// The IEEE square root, max(a, b) and min(a, b) (b where either is NaN, as
+// maxps and minps); the masked forms because GCC 12's -Wuninitialized trips
+// over the unmasked ones' undefined pass-through operand.
 inline __m512 sqrt(__m512 x) { return _mm512_mask_sqrt_ps(x, 0xffff, x); }
 inline __m512 max(__m512 a, __m512 b) { return _mm512_mask_max_ps(a, 0xffff, a, b); }
+inline __m512 min(__m512 a, __m512 b) { return _mm512_mask_min_ps(a, 0xffff, a, b); }
 // Lane i of x, y, z is component 0, 1, 2 of triple i of the 48 floats a b c.
 inline void deinterleave(__m512 a, __m512 b, __m512 c, __m512 &x, __m512 &y, __m512 &z) {
   const __m512i xab = _mm512_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0);

@@ -5,6 +5,7 @@
 // G1 and D amplify the rounding; Blinn-Phong's float pow, 2.6e-6 at
 // c = 32); and nothing is written past the end.
 #include "simd/blinn-phong-params.h"
+#include "simd/cook-torrance.h"
 #include "simd/ggx.h"
 #include "simd/oren-nayar.h"
 #include "simd/ward-anisotropic.h"
@@ -47,5 +48,7 @@ int main() {
   ok &= agree<brdf::baseline::blinn_phong_params::Params>("blinn-phong-params",
                                                           brdf::baseline::blinn_phong_params::eval_batch,
                                                           brdf::baseline_simd::blinn_phong_params::eval_batch);
+  ok &= agree<brdf::baseline::cook_torrance::Params>("cook-torrance", brdf::baseline::cook_torrance::eval_batch,
+                                                     brdf::baseline_simd::cook_torrance::eval_batch);
   return ok ? 0 : 1;
 }
