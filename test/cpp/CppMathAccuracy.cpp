@@ -150,6 +150,22 @@ void note(Tally &t, double e, float x, float y = 0) {
   }
 }
 
+// f on the inputs, kLanes at a time (the last vector padded with the last
+// input), and check(input, result) for each.
+template <class F, class Check> void inLanes(const std::vector<float> &inputs, F f, Check check) {
+  for (std::size_t start = 0; start < inputs.size(); start += kLanes) {
+    float lanes[kLanes], out[kLanes];
+    for (std::size_t i = 0; i < kLanes; ++i)
+      lanes[i] = inputs[std::min(start + i, inputs.size() - 1)];
+    vfloat v;
+    std::memcpy(&v.v, lanes, sizeof lanes);
+    vfloat r = f(v);
+    std::memcpy(out, &r.v, sizeof out);
+    for (std::size_t i = 0; i < kLanes && start + i < inputs.size(); ++i)
+      check(lanes[i], out[i]);
+  }
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -188,17 +204,7 @@ int main(int argc, char **argv) {
     Tally t;
     std::vector<float> inputs;
     auto flush = [&]() {
-      for (std::size_t start = 0; start < inputs.size(); start += kLanes) {
-        float lanes[kLanes], out[kLanes];
-        for (std::size_t i = 0; i < kLanes; ++i)
-          lanes[i] = inputs[std::min(start + i, inputs.size() - 1)];
-        vfloat v;
-        std::memcpy(&v.v, lanes, sizeof lanes);
-        vfloat r = f.vector(v);
-        std::memcpy(out, &r.v, sizeof out);
-        for (std::size_t i = 0; i < kLanes && start + i < inputs.size(); ++i)
-          note(t, screenedError(f, out[i], lanes[i]), lanes[i]);
-      }
+      inLanes(inputs, f.vector, [&](float x, float got) { note(t, screenedError(f, got, x), x); });
       inputs.clear();
     };
     for (std::uint64_t b = 0; b < (1ull << 32); b += stride) {
@@ -274,19 +280,9 @@ int main(int argc, char **argv) {
     for (std::uint64_t b = 0; b < (1ull << 32); b += stride)
       xs.push_back(fromBits(std::uint32_t(b)));
     xs.insert(xs.end(), special.begin(), special.end());
-    for (float y : exponents) {
-      for (std::size_t start = 0; start < xs.size(); start += kLanes) {
-        float lanes[kLanes], out[kLanes];
-        for (std::size_t i = 0; i < kLanes; ++i)
-          lanes[i] = xs[std::min(start + i, xs.size() - 1)];
-        vfloat v;
-        std::memcpy(&v.v, lanes, sizeof lanes);
-        vfloat r = runtime::detail::pow(v, vfloat(y));
-        std::memcpy(out, &r.v, sizeof out);
-        for (std::size_t i = 0; i < kLanes && start + i < xs.size(); ++i)
-          note(t, ulpError(out[i], powl(lanes[i], y)), lanes[i], y);
-      }
-    }
+    for (float y : exponents)
+      inLanes(xs, [y](vfloat x) { return runtime::detail::pow(x, vfloat(y)); },
+              [&](float x, float got) { note(t, ulpError(got, powl(x, y)), x, y); });
     std::printf("%-6s %14llu %12.4f  %.9g, %.9g\n", "pown", (unsigned long long)t.count, t.worst,
                 double(t.worstAt), double(t.worstAt2));
     ok &= t.worst <= bound;
