@@ -55,10 +55,16 @@ add_executable(brdf-validate-shader support/brdf-validate-shader.cpp)
 target_link_libraries(brdf-validate-shader PRIVATE BRDFTestSupport)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+if(NOT TARGET BRDFBench) # brdf-bench's library is built with the plot part
+  list(REMOVE_ITEM UNIT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/IssueBoundTests.cpp)
+endif()
 add_executable(brdf-unit-tests ${UNIT_SOURCES})
 target_include_directories(brdf-unit-tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/Frontend ${PROJECT_BINARY_DIR}/lib/Frontend
                            ${PROJECT_SOURCE_DIR}/targets/Common)
 target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFTestSupport Catch2::Catch2)
+if(TARGET BRDFBench)
+  target_link_libraries(brdf-unit-tests PRIVATE BRDFBench)
+endif()
 target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")

@@ -41,6 +41,11 @@ struct BenchRow {
   double maxRelative = 0, meanRelative = 0;
   size_t instructions = 0; // IR instructions of the variant (0 for a baseline)
   double budget = 0;       // the variant's --max-rel-error
+  // eval_batch rows of generated variants: the issue bound of its loop's
+  // object code per evaluation (brdf/IssueBound.h); 0 when unknown or when
+  // the loop branches (loopJumps of them), where there is no bound.
+  double issueBoundCycles = 0;
+  size_t loopJumps = 0;
 };
 
 // Runs everything; fails with an error (a compiler failure says which file).

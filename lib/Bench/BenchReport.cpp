@@ -42,10 +42,14 @@ std::string headlines(const std::vector<BenchRow> &rows, const std::string &flag
   for (const BenchRow &r : rows)
     if (r.flags == flags && r.variant == "O2" && r.kind == "batch")
       if (const BenchRow *scalar = find(r.brdf, "O2", "float"))
-        summary += fmt::format("{}: eval_batch {:.3g} ns, {:.3g} cycles/eval; {:.2f}x eval<float>'s throughput; "
-                               "{:.0f}% of a 16-lane issue bound ({} IR ops)\n",
+        summary += fmt::format("{}: eval_batch {:.3g} ns, {:.3g} cycles/eval; {:.2f}x eval<float>'s throughput; {}\n",
                                r.brdf, r.nanoseconds, r.cycles, scalar->nanoseconds / r.nanoseconds,
-                               100 * (double(r.instructions) / 16.0) / r.cycles, r.instructions);
+                               r.issueBoundCycles > 0 ? fmt::format("issue bound {:.3g} cycles/eval (its loop's "
+                                                                    "object code), {:.0f}% of it",
+                                                                    r.issueBoundCycles, 100 * r.issueBoundCycles / r.cycles)
+                               : r.loopJumps > 0
+                                   ? fmt::format("no issue bound: its loop branches ({} jumps inside)", r.loopJumps)
+                                   : std::string("no issue bound: no objdump, or no loop found"));
   return summary;
 }
 
@@ -57,19 +61,20 @@ BenchReport makeBenchReport(const std::vector<BenchRow> &rows, const std::string
                     "error | IR instructions |\n"
                     "|---|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   report.csv = "brdf,flags,variant,kind,ns_per_eval,spread_ns,cycles_per_eval,max_rel_error,mean_rel_error,"
-               "instructions\n";
+               "instructions,issue_bound_cycles\n";
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   std::map<std::string, size_t> series;
   for (const BenchRow &r : rows) {
     report.markdown += fmt::format("| {} | `{}` | {} | {} | {:.3g} | {:.2g} | {:.3g} | {:.2g} | {:.2g} | {} |\n", r.brdf,
                                    r.flags, r.variant, r.kind, r.nanoseconds, r.spread, r.cycles, r.maxRelative,
                                    r.meanRelative, r.instructions ? std::to_string(r.instructions) : "-");
-    report.csv += fmt::format("{},\"{}\",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", r.brdf, r.flags, r.variant,
-                              r.kind, r.nanoseconds, r.spread, r.cycles, r.maxRelative, r.meanRelative, r.instructions);
+    report.csv += fmt::format("{},\"{}\",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g}\n", r.brdf, r.flags,
+                              r.variant, r.kind, r.nanoseconds, r.spread, r.cycles, r.maxRelative, r.meanRelative,
+                              r.instructions, r.issueBoundCycles);
     json.push_back({{"brdf", r.brdf}, {"flags", r.flags}, {"variant", r.variant}, {"kind", r.kind},
                     {"ns_per_eval", r.nanoseconds}, {"spread_ns", r.spread}, {"cycles_per_eval", r.cycles},
                     {"max_rel_error", r.maxRelative}, {"mean_rel_error", r.meanRelative},
-                    {"instructions", r.instructions}});
+                    {"instructions", r.instructions}, {"issue_bound_cycles", r.issueBoundCycles}});
     if (r.budget > 0 && r.kind == "double" && !(r.maxRelative <= r.budget))
       report.brokenClaims.push_back(fmt::format("{} {}: measured error {:g} exceeds the budget {:g}", r.brdf,
                                                 r.variant, r.maxRelative, r.budget));

@@ -1,5 +1,6 @@
 #include "brdf/Benchmark.h"
 #include "brdf/Interpreter.h"
+#include "brdf/IssueBound.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/NumericCheck.h"
 #include "brdf/OutputFile.h"
@@ -134,7 +135,12 @@ template <class Real> void values(const char *variant, const char *kind, const s
            R"((&twi[3 * k], &two[3 * k], &out[3 * k]); keep(out[0]); }, n));
   report(label, "double", measure([&] { for (std::size_t k = 0; k < n; ++k) scalarD)" + id +
            R"((&twiD[3 * k], &twoD[3 * k], &outD[3 * k]); keep(outD[0]); }, n));
-  report(label, "batch", measure([&] { )" + ns + R"(::eval_batch(n, twi.data(), two.data(), p, out.data()); keep(out[0]); }, n));
+  report(label, "batch", measure([&] { )" + ns + R"(::eval_batch(n, twi.data(), two.data(), p, out.data()); keep(out[0]); }, n));)" +
+           (ns.rfind("brdf::bench_v", 0) == 0 ? R"(
+  std::printf("lanes\t%s\tbatch\t%zu\n", label, )" + ns + "::detail::kLanes * " + ns +
+                                                   R"(::detail::kBlocksPerIteration);)"
+                                             : std::string()) +
+           R"(
   for (std::size_t k = 0; k < m; ++k) {
     )" + ns + R"(::eval<float>(&ewi[3 * k], &ewo[3 * k], p, &ef[3 * k]);
     )" + ns + R"(::eval<double>(&ewiD[3 * k], &ewoD[3 * k], p, &ed[3 * k]);
@@ -328,6 +334,11 @@ Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
                          std::to_string(options.repetitions),
                      output) != 0)
         return failure(binary.string() + " failed:\n" + output);
+      // The generated variants' eval_batch loops in the object code, for
+      // the issue bound (brdf/IssueBound.h); without objdump, none.
+      std::string disassembly;
+      if (runCommand("objdump -d -C --no-show-raw-insn " + quote(binary.string()), disassembly) != 0)
+        disassembly.clear();
       std::istringstream lines(output);
       std::string line;
       std::map<std::pair<std::string, std::string>, size_t> rowOf;
@@ -352,7 +363,18 @@ Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
           rows.push_back(row);
         }
         BenchRow &row = rows[rowOf[key]];
-        if (fields[0] == "time" && fields.size() == 6) {
+        if (fields[0] == "lanes" && fields.size() == 4) {
+          // Evaluations per loop iteration; the variant's namespace names its batch driver.
+          size_t v = 0;
+          while (v < entries.size() && entries[v].first != fields[1])
+            ++v;
+          if (v < entries.size())
+            if (auto loop = largestLoopIssueCount(disassembly, entries[v].second + "::detail::batch<")) {
+              row.loopJumps = loop->jumpsInside;
+              if (loop->jumpsInside == 0)
+                row.issueBoundCycles = loop->cycles() / std::stod(fields[3]);
+            }
+        } else if (fields[0] == "time" && fields.size() == 6) {
           row.nanoseconds = std::stod(fields[3]);
           row.spread = std::stod(fields[4]);
           row.cycles = std::stod(fields[5]);

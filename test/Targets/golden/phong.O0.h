@@ -1099,6 +1099,7 @@ struct FlushDenormals {
 // Out of line, so that the caller's arithmetic is not scheduled into the
 // flushed region nor shared with it (compilers move and merge
 // floating-point operations across a mode change).
+inline constexpr std::size_t kBlocksPerIteration = 2;
 template <auto Shade, bool Triples, class P>
 BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
                               float *const rgb[3]) {
@@ -1123,10 +1124,12 @@ BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const f
     }
   };
   std::size_t k = 0;
-  // Two blocks an iteration: a BRDF's evaluation is one long dependency
-  // chain (a pow is about 80 cycles of latency), longer than the core's
-  // out-of-order window reaches past, so the compiler interleaves two.
-  for (; n - k >= 2 * kLanes; k += 2 * kLanes) {
+  // Two blocks an iteration (kBlocksPerIteration): a BRDF's evaluation is
+  // one long dependency chain (a pow is about 80 cycles of latency), longer
+  // than the core's out-of-order window reaches past, so the compiler
+  // interleaves two.
+  static_assert(kBlocksPerIteration == 2, "the loop below writes out two blocks");
+  for (; n - k >= kBlocksPerIteration * kLanes; k += kBlocksPerIteration * kLanes) {
     Vec3<vfloat> first = Shade(load(wi, k), load(wo, k), params);
     Vec3<vfloat> second = Shade(load(wi, k + kLanes), load(wo, k + kLanes), params);
     store(first, k);
