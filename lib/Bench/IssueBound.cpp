@@ -15,6 +15,8 @@ namespace {
 struct Instruction {
   std::uint64_t address = 0;
   std::string mnemonic, operands;
+  bool jump = false;
+  std::uint64_t target = 0; // a jump's destination, where objdump gives one
 };
 
 bool startsWith(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
@@ -84,36 +86,31 @@ std::optional<LoopIssueCount> largestLoopIssueCount(const std::string &disassemb
     } catch (...) {
       continue;
     }
-    std::string rest = line.substr(colon + 2);
-    size_t space = rest.find_first_of(" \t");
-    i.mnemonic = rest.substr(0, space);
-    if (space != std::string::npos)
-      i.operands = rest.substr(rest.find_first_not_of(" \t", space) == std::string::npos
-                                   ? rest.size()
-                                   : rest.find_first_not_of(" \t", space));
+    std::istringstream fields(line.substr(colon + 2));
+    fields >> i.mnemonic;
+    std::getline(fields >> std::ws, i.operands);
+    i.jump = !i.mnemonic.empty() && i.mnemonic[0] == 'j';
+    if (i.jump) {
+      try {
+        i.target = std::stoull(i.operands, nullptr, 16);
+      } catch (...) {
+        i.target = 0; // an indirect jump
+      }
+    }
     body.push_back(i);
   }
   std::optional<LoopIssueCount> best;
   for (size_t j = 0; j < body.size(); ++j) {
-    const Instruction &jump = body[j];
-    if (jump.mnemonic.empty() || jump.mnemonic[0] != 'j')
-      continue;
-    std::uint64_t target = 0;
-    try {
-      target = std::stoull(jump.operands, nullptr, 16);
-    } catch (...) {
-      continue;
-    }
-    if (target >= jump.address)
+    const Instruction &back = body[j];
+    if (!back.jump || back.target == 0 || back.target >= back.address)
       continue;
     LoopIssueCount c;
     bool returns = false;
     for (size_t k = 0; k <= j; ++k)
-      if (body[k].address >= target) {
+      if (body[k].address >= back.target) {
         count(body[k], c);
         returns |= startsWith(body[k].mnemonic, "ret");
-        if (k < j && !body[k].mnemonic.empty() && body[k].mnemonic[0] == 'j')
-          ++c.jumpsInside;
+        c.jumpsInside += k < j && body[k].jump;
       }
     // A range holding the function's return is not a loop but a jump back
     // from code placed after it (a cold block).

@@ -3,16 +3,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define BRDF_FOREIGN_ALLOCATOR 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define BRDF_FOREIGN_ALLOCATOR 1
-#endif
-
-#if defined(__linux__) && defined(__GLIBC__) && !defined(BRDF_FOREIGN_ALLOCATOR)
+#if BRDF_LARGE_INPUT_HEAP
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>

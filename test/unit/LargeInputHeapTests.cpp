@@ -1,7 +1,8 @@
-// prepareHeapForLargeInputs: after it, a large block comes from a heap
-// range that the kernel holds eligible for transparent huge pages
-// (/proc/self/smaps says so), where the system has them; under the
-// sanitizers' allocators and off glibc/Linux it does nothing.
+// prepareHeapForLargeInputs, called first in a fresh process as the tools
+// do: after it, a large block comes from a heap range that the kernel holds
+// eligible for transparent huge pages (/proc/self/smaps says so), where the
+// system has them; under the sanitizers' allocators and off glibc/Linux it
+// does nothing.
 #include "brdf/LargeInputHeap.h"
 #include <catch2/catch.hpp>
 #include <cstdint>
@@ -9,15 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define SANITIZED_ALLOCATOR 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SANITIZED_ALLOCATOR 1
-#endif
+#include <unistd.h>
 
 // The smaps entry of the mapping that holds p: its "THPeligible" value.
 static int hugePageEligibility(const void *p) {
@@ -39,9 +32,26 @@ static int hugePageEligibility(const void *p) {
   return -1;
 }
 
+// The tools call it first thing in a fresh process. This process's heap
+// may already hold other test cases' blocks (when the whole binary runs in
+// one process), so the check runs in a new one: this binary, with the
+// hidden test case below alone.
 TEST_CASE("the tools' heap takes large blocks from huge-page memory", "[heap]") {
+#if defined(__linux__)
+  char self[4096];
+  ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  REQUIRE(length > 0);
+  self[length] = 0;
+  std::string command = std::string("'") + self + "' '[.heap-in-a-fresh-process]' > /dev/null 2>&1";
+  CHECK(std::system(command.c_str()) == 0);
+#else
+  CHECK_FALSE(brdf::prepareHeapForLargeInputs());
+#endif
+}
+
+TEST_CASE("the heap in a fresh process", "[.heap-in-a-fresh-process]") {
   bool marked = brdf::prepareHeapForLargeInputs();
-#if defined(__linux__) && defined(__GLIBC__) && !defined(SANITIZED_ALLOCATOR)
+#if BRDF_LARGE_INPUT_HEAP
   std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;
   std::getline(setting, modes);
