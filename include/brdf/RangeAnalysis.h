@@ -29,8 +29,9 @@ struct ValueRange {
   bool mayBeZero() const { return minMagnitude <= 0 && value.contains(0); }
 };
 
-// The range of `inst` from its operands' ranges (indexed like operands).
-ValueRange transferRange(const Instruction &inst, const Function &f, const ValueRange *operands);
+// The range of `inst` from the ranges already known of the values it reads
+// (its operands and, for a product such as (k * x) * x, theirs).
+ValueRange transferRange(const Instruction &inst, const Function &f, const InstructionMap<ValueRange> &ranges);
 
 // Every instruction's range, in one forward walk.
 InstructionMap<ValueRange> computeRanges(const Function &f);

@@ -120,11 +120,34 @@ double guardedSelectMagnitude(const Instruction &inst, const ValueRange *v) {
   return std::min(*c, magnitudeLowerBound(v[1].value));
 }
 
+// x * x, and (k * x) * x in any order of the factors, is k x^2: a
+// square is never negative, which the product of two independent
+// intervals loses (`(1 - a2) * x * x` is what Smith's G1 and most
+// microfacet denominators hold under a square root). In floats the
+// rounded product keeps the sign of k x^2 too.
+Interval productRange(const Instruction &inst, const InstructionMap<ValueRange> &ranges) {
+  const Instruction *a = inst.operands[0], *b = inst.operands[1];
+  Interval ra = ranges.at(a).value, rb = ranges.at(b).value;
+  if (a == b)
+    return square(ra);
+  for (int flip = 0; flip < 2; ++flip, std::swap(a, b), std::swap(ra, rb)) {
+    if (a->op != Opcode::Mul || a->type != inst.type)
+      continue;
+    for (unsigned k = 0; k < 2; ++k)
+      if (a->operands[k] == b)
+        return mul(ranges.at(a->operands[1 - k]).value, square(rb));
+  }
+  return mul(ra, rb);
+}
+
 } // namespace
 
 double Interval::maxMagnitude() const { return std::max(std::fabs(lo), std::fabs(hi)); }
 
-ValueRange transferRange(const Instruction &inst, const Function &f, const ValueRange *v) {
+ValueRange transferRange(const Instruction &inst, const Function &f, const InstructionMap<ValueRange> &ranges) {
+  ValueRange v[3];
+  for (unsigned k = 0; k < inst.numOperands; ++k)
+    v[k] = ranges.at(inst.operands[k]);
   ValueRange r;
   auto a = [&] { return v[0].value; };
   auto b = [&] { return v[1].value; };
@@ -170,7 +193,7 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
   case Opcode::Add: r.value = add(a(), b()); break;
   case Opcode::Sub: r.value = sub(a(), b()); break;
   case Opcode::Mul:
-    r.value = inst.operands[0] == inst.operands[1] ? square(a()) : mul(a(), b());
+    r.value = productRange(inst, ranges);
     r.minMagnitude = v[0].minMagnitude * v[1].minMagnitude;
     break;
   case Opcode::Div:
@@ -313,12 +336,8 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Value
 
 InstructionMap<ValueRange> computeRanges(const Function &f) {
   InstructionMap<ValueRange> ranges(f);
-  for (const auto &inst : f.body) {
-    ValueRange operands[3];
-    for (unsigned k = 0; k < inst->numOperands; ++k)
-      operands[k] = ranges.at(inst->operands[k]);
-    ranges[inst] = transferRange(*inst, f, operands);
-  }
+  for (const auto &inst : f.body)
+    ranges[inst] = transferRange(*inst, f, ranges);
   return ranges;
 }
 

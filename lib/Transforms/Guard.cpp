@@ -87,12 +87,7 @@ private:
     }
   }
 
-  ValueRange rangeOf(const Instruction &inst) {
-    ValueRange operands[3];
-    for (unsigned k = 0; k < inst.numOperands; ++k)
-      operands[k] = ranges_.at(inst.operands[k]);
-    return transferRange(inst, *f_, operands);
-  }
+  ValueRange rangeOf(const Instruction &inst) { return transferRange(inst, *f_, ranges_); }
   const ValueRange &range(Instruction *x) { return ranges_.at(x); }
 
   Instruction *make(Opcode op, Type type, std::initializer_list<Instruction *> operands) {

@@ -66,9 +66,10 @@ std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
     s = "v" + s;
   while (s.find("__") != std::string::npos)
     s.replace(s.find("__"), 2, "_");
-  // gl_ is the shading languages' own prefix and brdf_ the renderer
-  // interface's: a user name there moves aside.
-  if (s.rfind("gl_", 0) == 0 || s.rfind("brdf_", 0) == 0)
+  // gl_ is the shading languages' own prefix, GL_ their extension macros'
+  // (glslang defines GL_ARB_gpu_shader5 and the rest in HLSL too) and brdf_
+  // the renderer interface's: a user name there moves aside.
+  if (s.rfind("gl_", 0) == 0 || s.rfind("GL_", 0) == 0 || s.rfind("brdf_", 0) == 0)
     s = "u_" + s;
   if (isReserved(s) || operations_.callsUnqualified(s))
     s += "_";
@@ -282,13 +283,18 @@ std::string CLikeEmitter::powHelper(Type t) const {
   // (pow(-2, 3) = -8) and pow(0, 0) = 1, where this language's own pow is
   // undefined. At a negative base and a fractional power the reference is
   // NaN and any value will do.
+  // Every select's sides are names or literals, so that a front end that
+  // branches on `c ? t : f` with a call on a side (glslang) selects
+  // instead.
   std::string zero = floatLiteral(0), one = floatLiteral(1);
   std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {"x"}), "y"});
-  std::string oddWhole = "x < " + zero + " && " + operations_.spell(Opcode::Fract, {"y * " + floatLiteral(0.5)}) +
-                         " != " + zero;
+  std::string odd = operations_.spell(Opcode::Fract, {"y * " + floatLiteral(0.5)}) + " != " + zero;
+  auto local = [&](const char *name, const std::string &value) {
+    return "  " + declareLocal(Type::Float, name, value) + "\n";
+  };
   return functionHeader(Type::Float, name, {{"x", Type::Float}, {"y", Type::Float}}) + " {\n" +
-         "  " + declareLocal(Type::Float, "m", selectText("y == " + zero, one, magnitude)) + "\n" +
-         "  return " + selectText(oddWhole, "-m", "m") + ";\n}\n";
+         local("p", magnitude) + local("m", selectText("y == " + zero, one, "p")) + local("n", "-m") +
+         local("s", selectText(odd, "n", "m")) + "  return " + selectText("x < " + zero, "s", "m") + ";\n}\n";
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
@@ -462,6 +468,13 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
         signCorrectPow_.insert(inst);
     }
   }
+  InstructionSet selectSides(f);
+  if (hasConditionalOperator() && conditionalEvaluatesOneSide())
+    for (const Instruction *inst : f.body)
+      if (inst->op == Opcode::Select && uses[inst])
+        for (unsigned k : {1u, 2u})
+          if (!isCheap(*inst->operands[k]))
+            selectSides.insert(inst->operands[k]);
   std::string out;
   unsigned counter = 0;
   locals_ = InstructionMap<std::string>(f);
@@ -477,7 +490,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
         d = std::max(d, depth[inst->operands[k]] + 1);
     depth[inst] = d;
     bool named = !inst->name.empty();
-    if (n == 1 && !named && d <= kMaxInlineDepth)
+    if (n == 1 && !named && d <= kMaxInlineDepth && !selectSides.contains(inst))
       continue;
     // Print before naming it, so the value's own text does not refer to it.
     std::string value = print(inst).text;

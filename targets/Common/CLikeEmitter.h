@@ -119,6 +119,11 @@ protected:
   // WGSL's select(f, t, c) (both sides are evaluated either way: the IR's
   // values have no side effects).
   virtual bool hasConditionalOperator() const { return true; }
+  // Whether `c ? t : f` evaluates only one side, so that a front end must
+  // branch where a side is more than a name or a literal (glslang does, in
+  // GLSL): then every such side is printed into a local first, and the
+  // select stays one instruction (OpSelect) instead of a branch and a phi.
+  virtual bool conditionalEvaluatesOneSide() const { return false; }
   // Whether `a || b && c` needs parentheses around `b && c` (WGSL forbids
   // mixing the two without them).
   virtual bool logicalOperatorsNeedParentheses() const { return false; }

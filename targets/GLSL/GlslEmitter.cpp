@@ -2,6 +2,7 @@
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
 #include <cmath>
+#include <regex>
 #include <set>
 
 namespace brdf {
@@ -29,8 +30,25 @@ bool GlslEmitter::isReserved(const std::string &name) const {
       "texture", "buffer", "shared", "coherent", "volatile", "restrict", "readonly", "writeonly",
       "atomic_uint", "sampler2D", "sampler3D", "samplerCube", "distance", "refract", "faceforward",
       "radians", "degrees", "sinh", "cosh", "tanh", "mod", "modf", "trunc", "round", "isnan", "isinf",
-      "I", "O", "N", "H", "R", "T", "B"};
-  return words.count(name) != 0;
+      "I", "O", "N", "H", "R", "T", "B",
+      // The rest of what glslang rejects as a uniform's or a local's name
+      // (found by trying every identifier in its own tables; the families
+      // below cover the vector, matrix, sampler and image types).
+      "absoluteDifference", "acosh", "addSaturate", "all", "any", "asinh", "atanh", "average", "averageRounded",
+      "beginInvocationInterlockARB", "controlBarrier", "countLeadingZeros", "countTrailingZeros", "dFdx", "dFdy",
+      "debugPrintfEXT", "determinant", "devicecoherent", "endInvocationInterlockARB", "equal", "floatBitsToInt",
+      "floatBitsToUint", "fwidth", "greaterThan", "greaterThanEqual", "helperInvocationEXT", "intBitsToFloat",
+      "inverse", "lessThan", "lessThanEqual", "matrixCompMult", "memoryBarrier", "multiply32x16", "nonprivate",
+      "not", "notEqual", "outerProduct", "packHalf2x16", "packSnorm2x16", "packUnorm2x16", "queuefamilycoherent",
+      "roundEven", "shadercallcoherent", "shadow2DEXT", "shadow2DProjEXT", "subgroupcoherent", "subtractSaturate",
+      "texelFetch", "texelFetchOffset", "transpose", "uintBitsToFloat", "unpackHalf2x16", "unpackSnorm2x16",
+      "unpackUnorm2x16", "workgroupcoherent"};
+  // vec2 ... f64vec4, mat2 ... dmat4x4, sampler*, isampler*, image*,
+  // texture* (the type names of Vulkan GLSL, the built-in functions of
+  // every other).
+  static const std::regex families("(|[biudfh]|[iu](8|16|32|64)|f(16|32|64))vec[2-4]|(|d|f(16|32|64))mat[2-4](x[2-4])?|"
+                                   "[iu]?(sampler|image|texture)[0-9A-Z].*");
+  return words.count(name) != 0 || std::regex_match(name, families);
 }
 
 std::string GlslEmitter::floatLiteral(double value) const {

@@ -18,6 +18,7 @@ protected:
   std::string typeName(Type t) const override { return t == Type::Float ? "float" : "vec3"; }
   bool isReserved(const std::string &name) const override;
   std::string floatLiteral(double value) const override;
+  bool conditionalEvaluatesOneSide() const override { return true; }
 };
 
 // A parameter's default as a GLSL literal: `0.5`, `vec3(0.8, 0.3, 0.2)`.

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <regex>
 #include <set>
 
 namespace brdf {
@@ -25,8 +26,21 @@ bool HlslEmitter::isReserved(const std::string &name) const {
       "struct", "switch", "tbuffer", "technique", "texture", "Texture2D", "triangle", "triangleadj", "true",
       "typedef", "uint", "uniform", "unorm", "unsigned", "vector", "void", "volatile", "while", "main",
       "lerp", "frac", "rsqrt", "saturate", "mul", "asfloat", "fmod", "clip", "ddx", "ddy", "input", "output",
-      "I", "O", "N", "H", "R", "T", "B"};
-  return words.count(name) != 0;
+      "I", "O", "N", "H", "R", "T", "B",
+      // The rest of what glslang's HLSL front end rejects as a constant
+      // buffer member's or a local's name (found by trying every identifier
+      // in its tables), C++'s words among them; the families below cover
+      // the vector, matrix, buffer, texture and sampler types.
+      "InputPatch", "LineStream", "OutputPatch", "PointStream", "SamplerComparisonState", "SubpassInput",
+      "SubpassInputMS", "TriangleStream", "auto", "catch", "char", "const_cast", "enum", "explicit", "friend",
+      "globallycoherent", "goto", "long", "min16uint", "mutable", "new", "operator", "private", "protected",
+      "public", "reinterpret_cast", "short", "signed", "sizeof", "static_cast", "template", "throw", "try",
+      "typename", "uint64_t", "union", "using", "virtual", "layout", "ConstantBuffer", "this", "min10float",
+      "min16int", "min12int", "string"};
+  static const std::regex families("(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|"
+                                   "min16uint)[1-4](x[1-4])?|(RW|Append|Consume)?(Structured|ByteAddress)?Buffer|"
+                                   "(RW)?Texture[0-9A-Z].*|sampler[0-9A-Z_].*");
+  return words.count(name) != 0 || std::regex_match(name, families);
 }
 
 std::string HlslEmitter::floatLiteral(double value) const {

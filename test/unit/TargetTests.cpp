@@ -127,6 +127,37 @@ TEST_CASE("hlsl: pixel and vertex shaders through glslang's HLSL front end and s
     }
 }
 
+// A name the shading language reserves moves aside (`auto` becomes
+// `auto_`): every identifier that glslang rejects as a uniform or a local,
+// as a parameter's and as a local value's name (the fuzzer found `auto`
+// and `bool2` reaching the HLSL constant buffer as they were).
+TEST_CASE("targets: a name glslang reserves is renamed in GLSL and HLSL", "[targets][glsl][hlsl]") {
+  std::istringstream list(readFile(BRDF_SOURCE_DIR "/test/unit/Inputs/shader-reserved-words.txt"));
+  unsigned words = 0;
+  for (std::string word; std::getline(list, word);) {
+    if (word.empty() || word[0] == '#')
+      continue;
+    ++words;
+    for (const std::string &source : {"param " + word + " = 0.5 in [0, 1]\n" + word + " * N.I\n",
+                                      word + " = N.I * 0.5\n" + word + " * " + word + " + N.O\n"}) {
+      Compiled c = compile(source);
+      INFO(source << c.messages);
+      REQUIRE(c.function);
+      for (const char *profile : {"450", "es300"}) {
+        std::string fs = emitWith(*c.function, "glsl", EmitKind::Shader, ShaderStage::Fragment, profile);
+        ValidationResult r = validateShader(fs, ShaderLanguage::GLSL, ShaderKind::Fragment);
+        INFO(fs << r.log);
+        CHECK(r.ok);
+      }
+      std::string ps = emitWith(*c.function, "hlsl", EmitKind::Shader, ShaderStage::Fragment);
+      ValidationResult r = validateShader(ps, ShaderLanguage::HLSL, ShaderKind::Fragment);
+      INFO(ps << r.log);
+      CHECK(r.ok);
+    }
+  }
+  CHECK(words > 400);
+}
+
 TEST_CASE("brdf-explorer: the shader section is GLSL with no '#' line", "[targets][explorer]") {
   for (const std::string &path : corpus())
     for (unsigned level : {0u, 2u}) {

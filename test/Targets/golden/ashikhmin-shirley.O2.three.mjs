@@ -114,27 +114,32 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 float brdf_pow(float x, float y) {
-  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
-  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+  float p = pow(abs(x), y);
+  float m = y == 0.0 ? 1.0 : p;
+  float n = -m;
+  float s = fract(y * 0.5) != 0.0 ? n : m;
+  return x < 0.0 ? s : m;
 }
 
 vec3 brdf_ashikhmin_shirley(vec3 I, vec3 O, vec3 N) {
   float ci = dot(N, I);  // line 8
   float co = dot(N, O);  // line 9
   vec3 v0 = I + O;  // line 10
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
+  vec3 v1 = normalize(v0);  // line 10
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 10
   float ih = dot(I, H_);  // line 10
-  float v1 = dot(N, H_);  // line 11
-  float v2 = ih * max(ci, co);  // line 11
-  float v3 = 1.0 - ih;  // line 11
-  float v4 = v3 * v3;  // line 11
-  float v5 = 1.0 - rs;  // line 11
-  float spec = (n_exp + 1.0) / 25.132741228718345 * brdf_pow(floor(n_exp) == n_exp ? v1 : max(v1, 0.0), n_exp) / (abs(v2) < 1e-20 ? 1e-20 : v2) * (rs + v5 * (v4 * v4 * v3));  // line 11
-  float v6 = 1.0 - ci * 0.5;  // line 12
-  float v7 = v6 * v6;  // line 12
-  float v8 = 1.0 - co * 0.5;  // line 12
+  float v2 = dot(N, H_);  // line 11
+  float v3 = max(v2, 0.0);  // line 11
+  float v4 = ih * max(ci, co);  // line 11
+  float v5 = 1.0 - ih;  // line 11
+  float v6 = v5 * v5;  // line 11
+  float v7 = 1.0 - rs;  // line 11
+  float spec = (n_exp + 1.0) / 25.132741228718345 * brdf_pow(floor(n_exp) == n_exp ? v2 : v3, n_exp) / (abs(v4) < 1e-20 ? 1e-20 : v4) * (rs + v7 * (v6 * v6 * v5));  // line 11
+  float v8 = 1.0 - ci * 0.5;  // line 12
   float v9 = v8 * v8;  // line 12
-  vec3 diff = 28.0 * rd / 72.25663103256524 * v5 * (1.0 - v7 * v7 * v6) * (1.0 - v9 * v9 * v8);  // line 12
+  float v10 = 1.0 - co * 0.5;  // line 12
+  float v11 = v10 * v10;  // line 12
+  vec3 diff = 28.0 * rd / 72.25663103256524 * v7 * (1.0 - v9 * v9 * v8) * (1.0 - v11 * v11 * v10);  // line 12
   return spec + diff;
 }
 

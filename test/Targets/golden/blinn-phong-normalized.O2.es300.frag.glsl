@@ -18,7 +18,8 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_blinn_phong_normalised(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 7
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
+  vec3 v1 = normalize(v0);  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 7
   return kd / 3.141592653589793 + ks * (shininess + 8.0) / 25.132741228718345 * pow(max(0.0, dot(N, H_)), shininess);
 }
 

@@ -101,15 +101,16 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_burley_diffuse(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 7
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
-  float v1 = dot(I, H_);  // line 7
-  float fd90 = 0.5 + 2.0 * roughness * (v1 * v1);  // line 7
-  float v2 = fd90 - 1.0;  // line 8
-  float v3 = 1.0 - dot(N, I);  // line 8
-  float v4 = v3 * v3;  // line 8
-  float v5 = 1.0 - dot(N, O);  // line 8
-  float v6 = v5 * v5;  // line 8
-  return base_color / 3.141592653589793 * (1.0 + v2 * (v4 * v4 * v3)) * (1.0 + v2 * (v6 * v6 * v5));
+  vec3 v1 = normalize(v0);  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 7
+  float v2 = dot(I, H_);  // line 7
+  float fd90 = 0.5 + 2.0 * roughness * (v2 * v2);  // line 7
+  float v3 = fd90 - 1.0;  // line 8
+  float v4 = 1.0 - dot(N, I);  // line 8
+  float v5 = v4 * v4;  // line 8
+  float v6 = 1.0 - dot(N, O);  // line 8
+  float v7 = v6 * v6;  // line 8
+  return base_color / 3.141592653589793 * (1.0 + v3 * (v5 * v5 * v4)) * (1.0 + v3 * (v7 * v7 * v6));
 }
 
 void main() {

@@ -18,22 +18,23 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_cook_torrance(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 9
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
+  vec3 v1 = normalize(v0);  // line 9
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 9
   float nh = dot(N, H_);  // line 9
   float nl = dot(N, I);  // line 10
   float nv = dot(N, O);  // line 11
-  float v1 = nh * nh;  // line 12
-  float t2 = (1.0 - v1) / max(v1, 1e-20);  // line 12
-  float D = exp(min(-t2 / (m * m), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 13
-  float v2 = 2.0 * nh;  // line 14
-  float v3 = dot(O, H_);  // line 14
-  float v4 = abs(v3) < 1e-20 ? 1e-20 : v3;  // line 14
-  float G = min(1.0, min(v2 * nv / v4, v2 * nl / v4));  // line 14
-  float v5 = 1.0 - v3;  // line 15
-  float v6 = v5 * v5;  // line 15
-  float F = f0 + (1.0 - f0) * (v6 * v6 * v5);  // line 15
-  float v7 = 4.0 * nl * nv;  // line 16
-  return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (abs(v7) < 1e-20 ? 1e-20 : v7);
+  float v2 = nh * nh;  // line 12
+  float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 12
+  float D = exp(min(-t2 / (m * m), 88.0)) / max(3.141592653589793 * m * m * (v2 * v2), 1e-20);  // line 13
+  float v3 = 2.0 * nh;  // line 14
+  float v4 = dot(O, H_);  // line 14
+  float v5 = abs(v4) < 1e-20 ? 1e-20 : v4;  // line 14
+  float G = min(1.0, min(v3 * nv / v5, v3 * nl / v5));  // line 14
+  float v6 = 1.0 - v4;  // line 15
+  float v7 = v6 * v6;  // line 15
+  float F = f0 + (1.0 - f0) * (v7 * v7 * v6);  // line 15
+  float v8 = 4.0 * nl * nv;  // line 16
+  return kd * (1.0 - ks) / 3.141592653589793 + ks * D * G * F / (abs(v8) < 1e-20 ? 1e-20 : v8);
 }
 
 void main() {

@@ -104,16 +104,17 @@ vec3 brdf_ggx_height_correlated_smith(vec3 I, vec3 O, vec3 N) {
   float nl = dot(N, I);  // line 9
   float nv = dot(N, O);  // line 10
   vec3 v0 = I + O;  // line 11
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 11
+  vec3 v1 = normalize(v0);  // line 11
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 11
   float nh = dot(N, H_);  // line 11
-  float v1 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
-  float D = a2 / (3.141592653589793 * (v1 * v1));  // line 12
-  float v2 = 1.0 - a2;  // line 13
-  float v3 = nl * sqrt(nv * nv * v2 + a2) + nv * sqrt(nl * nl * v2 + a2);  // line 13
-  float V = 0.5 / (abs(v3) < 1e-20 ? 1e-20 : v3);  // line 13
-  float v4 = 1.0 - dot(O, H_);  // line 14
-  float v5 = v4 * v4;  // line 14
-  return vec3(D * V * (f0 + (1.0 - f0) * (v5 * v5 * v4)));
+  float v2 = nh * nh * (a2 - 1.0) + 1.0;  // line 12
+  float D = a2 / (3.141592653589793 * (v2 * v2));  // line 12
+  float v3 = 1.0 - a2;  // line 13
+  float v4 = nl * sqrt(nv * nv * v3 + a2) + nv * sqrt(nl * nl * v3 + a2);  // line 13
+  float V = 0.5 / (abs(v4) < 1e-20 ? 1e-20 : v4);  // line 13
+  float v5 = 1.0 - dot(O, H_);  // line 14
+  float v6 = v5 * v5;  // line 14
+  return vec3(D * V * (f0 + (1.0 - f0) * (v6 * v6 * v5)));
 }
 
 void main() {

@@ -19,20 +19,21 @@ layout(location = 0) out vec4 brdf_FragColor;
 vec3 brdf_ggx(vec3 I, vec3 O, vec3 N) {
   float a2 = alpha * alpha;  // line 9
   vec3 v0 = I + O;  // line 10
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 10
-  float v1 = dot(N, H_);  // line 10
-  float v2 = v1 * v1 * (a2 - 1.0) + 1.0;  // line 10
-  float D = a2 / (3.141592653589793 * (v2 * v2));  // line 10
-  float v3 = 1.0 - dot(O, H_);  // line 12
-  float v4 = v3 * v3;  // line 12
-  float F = f0 + (1.0 - f0) * (v4 * v4 * v3);  // line 12
-  float v5 = dot(N, I);  // line 13
-  float v6 = 1.0 - a2;  // line 11
-  float v7 = v5 + sqrt(max(a2 + v6 * v5 * v5, 0.0));  // line 11
-  float v8 = dot(N, O);  // line 13
-  float v9 = v8 + sqrt(max(a2 + v6 * v8 * v8, 0.0));  // line 11
-  float v10 = 4.0 * v5 * v8;  // line 13
-  return kd / 3.141592653589793 + D * (2.0 * v5 / (abs(v7) < 1e-20 ? 1e-20 : v7)) * (2.0 * v8 / (abs(v9) < 1e-20 ? 1e-20 : v9)) * F / (abs(v10) < 1e-20 ? 1e-20 : v10);
+  vec3 v1 = normalize(v0);  // line 10
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 10
+  float v2 = dot(N, H_);  // line 10
+  float v3 = v2 * v2 * (a2 - 1.0) + 1.0;  // line 10
+  float D = a2 / (3.141592653589793 * (v3 * v3));  // line 10
+  float v4 = 1.0 - dot(O, H_);  // line 12
+  float v5 = v4 * v4;  // line 12
+  float F = f0 + (1.0 - f0) * (v5 * v5 * v4);  // line 12
+  float v6 = dot(N, I);  // line 13
+  float v7 = 1.0 - a2;  // line 11
+  float v8 = v6 + sqrt(a2 + v7 * v6 * v6);  // line 11
+  float v9 = dot(N, O);  // line 13
+  float v10 = v9 + sqrt(a2 + v7 * v9 * v9);  // line 11
+  float v11 = 4.0 * v6 * v9;  // line 13
+  return kd / 3.141592653589793 + D * (2.0 * v6 / (abs(v8) < 1e-20 ? 1e-20 : v8)) * (2.0 * v9 / (abs(v10) < 1e-20 ? 1e-20 : v10)) * F / (abs(v11) < 1e-20 ? 1e-20 : v11);
 }
 
 void main() {

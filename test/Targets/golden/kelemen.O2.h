@@ -1166,12 +1166,11 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   V3 H_ = detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N);  // line 9
   Real nh = H_.z;  // line 9
   Real v1 = nh * nh;  // line 10
-  Real v2 = Real(p.m) * Real(p.m) * nh * nh;  // line 10
-  Real D = detail::exp(detail::min((v1 - Real(1)) / detail::select(detail::abs(v2) < Real(1e-20), Real(1e-20), v2), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 10
-  Real v3 = detail::dot(I, H_);  // line 11
-  Real v4 = Real(1) - v3;  // line 11
-  Real v5 = v4 * v4;  // line 11
-  return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v5 * v5 * v4)) / detail::max(Real(4) * (v3 * v3), Real(1e-20));
+  Real D = detail::exp(detail::min((v1 - Real(1)) / detail::max(Real(p.m) * Real(p.m) * nh * nh, Real(1e-20)), Real(88))) / detail::max(Real(3.141592653589793) * Real(p.m) * Real(p.m) * (v1 * v1), Real(1e-20));  // line 10
+  Real v2 = detail::dot(I, H_);  // line 11
+  Real v3 = Real(1) - v2;  // line 11
+  Real v4 = v3 * v3;  // line 11
+  return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v4 * v4 * v3)) / detail::max(Real(4) * (v2 * v2), Real(1e-20));
 }
 
 } // namespace detail

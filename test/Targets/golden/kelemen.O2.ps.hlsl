@@ -27,12 +27,11 @@ float3 brdf_kelemen_szirmay_kalos(float3 I, float3 O, float3 N) {
   float3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
   float nh = dot(N, H_);  // line 9
   float v1 = nh * nh;  // line 10
-  float v2 = m * m * nh * nh;  // line 10
-  float D = exp(min((v1 - 1.0) / (abs(v2) < 1e-20 ? 1e-20 : v2), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 10
-  float v3 = dot(I, H_);  // line 11
-  float v4 = 1.0 - v3;  // line 11
-  float v5 = v4 * v4;  // line 11
-  return kd / 3.141592653589793 + D * (f0 + (1.0 - f0) * (v5 * v5 * v4)) / max(4.0 * (v3 * v3), 1e-20);
+  float D = exp(min((v1 - 1.0) / max(m * m * nh * nh, 1e-20), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 10
+  float v2 = dot(I, H_);  // line 11
+  float v3 = 1.0 - v2;  // line 11
+  float v4 = v3 * v3;  // line 11
+  return kd / 3.141592653589793 + D * (f0 + (1.0 - f0) * (v4 * v4 * v3)) / max(4.0 * (v2 * v2), 1e-20);
 }
 
 float4 main(BrdfVaryings input) : SV_Target

@@ -19,11 +19,11 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_kelemen_szirmay_kalos(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 9
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
+  vec3 v1 = normalize(v0);  // line 9
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 9
   float nh = dot(N, H_);  // line 9
-  float v1 = nh * nh;  // line 10
-  float v2 = m * m * nh * nh;  // line 10
-  float D = exp(min((v1 - 1.0) / (abs(v2) < 1e-20 ? 1e-20 : v2), 88.0)) / max(3.141592653589793 * m * m * (v1 * v1), 1e-20);  // line 10
+  float v2 = nh * nh;  // line 10
+  float D = exp(min((v2 - 1.0) / max(m * m * nh * nh, 1e-20), 88.0)) / max(3.141592653589793 * m * m * (v2 * v2), 1e-20);  // line 10
   float v3 = dot(I, H_);  // line 11
   float v4 = 1.0 - v3;  // line 11
   float v5 = v4 * v4;  // line 11

@@ -46,12 +46,11 @@ fn brdf_kelemen_szirmay_kalos(I: vec3<f32>, O: vec3<f32>, N: vec3<f32>) -> vec3<
   let H_: vec3<f32> = select(N, normalize(v0), dot(v0, v0) > 1e-30);  // line 9
   let nh: f32 = dot(N, H_);  // line 9
   let v1: f32 = nh * nh;  // line 10
-  let v2: f32 = brdf_parameters.m * brdf_parameters.m * nh * nh;  // line 10
-  let D: f32 = exp(min((v1 - 1.0) / select(v2, 1e-20, abs(v2) < 1e-20), 88.0)) / max(3.141592653589793 * brdf_parameters.m * brdf_parameters.m * (v1 * v1), 1e-20);  // line 10
-  let v3: f32 = dot(I, H_);  // line 11
-  let v4: f32 = 1.0 - v3;  // line 11
-  let v5: f32 = v4 * v4;  // line 11
-  return brdf_parameters.kd / 3.141592653589793 + D * (brdf_parameters.f0 + (1.0 - brdf_parameters.f0) * (v5 * v5 * v4)) / max(4.0 * (v3 * v3), 1e-20);
+  let D: f32 = exp(min((v1 - 1.0) / max(brdf_parameters.m * brdf_parameters.m * nh * nh, 1e-20), 88.0)) / max(3.141592653589793 * brdf_parameters.m * brdf_parameters.m * (v1 * v1), 1e-20);  // line 10
+  let v2: f32 = dot(I, H_);  // line 11
+  let v3: f32 = 1.0 - v2;  // line 11
+  let v4: f32 = v3 * v3;  // line 11
+  return brdf_parameters.kd / 3.141592653589793 + D * (brdf_parameters.f0 + (1.0 - brdf_parameters.f0) * (v4 * v4 * v3)) / max(4.0 * (v2 * v2), 1e-20);
 }
 
 @fragment

@@ -41,8 +41,11 @@ fn brdf_vertex(v: BrdfVertex) -> BrdfVaryings {
 }
 
 fn brdf_pow(x: f32, y: f32) -> f32 {
-  let m: f32 = select(pow(abs(x), y), 1.0, y == 0.0);
-  return select(m, -m, x < 0.0 && fract(y * 0.5) != 0.0);
+  let p: f32 = pow(abs(x), y);
+  let m: f32 = select(p, 1.0, y == 0.0);
+  let n: f32 = -m;
+  let s: f32 = select(m, n, fract(y * 0.5) != 0.0);
+  return select(m, s, x < 0.0);
 }
 
 fn brdf_minnaert(I: vec3<f32>, O: vec3<f32>, N: vec3<f32>) -> vec3<f32> {

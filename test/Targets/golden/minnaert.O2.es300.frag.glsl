@@ -16,14 +16,19 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 float brdf_pow(float x, float y) {
-  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
-  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+  float p = pow(abs(x), y);
+  float m = y == 0.0 ? 1.0 : p;
+  float n = -m;
+  float s = fract(y * 0.5) != 0.0 ? n : m;
+  return x < 0.0 ? s : m;
 }
 
 vec3 brdf_minnaert(vec3 I, vec3 O, vec3 N) {
   float v0 = dot(N, I) * dot(N, O);  // line 7
   float v1 = k - 1.0;  // line 7
-  return rho / 3.141592653589793 * brdf_pow(floor(v1) == v1 ? (abs(v0) < 1e-30 ? 1e-30 : v0) : max(v0, 1e-30), v1);
+  float v2 = max(v0, 1e-30);  // line 7
+  float v3 = abs(v0) < 1e-30 ? 1e-30 : v0;  // line 7
+  return rho / 3.141592653589793 * brdf_pow(floor(v1) == v1 ? v3 : v2, v1);
 }
 
 void main() {

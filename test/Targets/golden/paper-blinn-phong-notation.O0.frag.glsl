@@ -16,8 +16,11 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 float brdf_pow(float x, float y) {
-  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
-  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+  float p = pow(abs(x), y);
+  float m = y == 0.0 ? 1.0 : p;
+  float n = -m;
+  float s = fract(y * 0.5) != 0.0 ? n : m;
+  return x < 0.0 ? s : m;
 }
 
 vec3 brdf_blinn_phong_paper_notation(vec3 I, vec3 O, vec3 N) {

@@ -16,16 +16,21 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 float brdf_pow(float x, float y) {
-  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
-  return x < 0.0 && fract(y * 0.5) != 0.0 ? -m : m;
+  float p = pow(abs(x), y);
+  float m = y == 0.0 ? 1.0 : p;
+  float n = -m;
+  float s = fract(y * 0.5) != 0.0 ? n : m;
+  return x < 0.0 ? s : m;
 }
 
 vec3 brdf_blinn_phong_paper_notation(vec3 I, vec3 O, vec3 N) {
   float d = max(0.0, dot(N, I));  // line 8
   vec3 v0 = I + O;  // line 9
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 9
-  float v1 = dot(N, H_);  // line 9
-  float s = brdf_pow(floor(c) == c ? v1 : max(v1, 0.0), c);  // line 9
+  vec3 v1 = normalize(v0);  // line 9
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 9
+  float v2 = dot(N, H_);  // line 9
+  float v3 = max(v2, 0.0);  // line 9
+  float s = brdf_pow(floor(c) == c ? v2 : v3, c);  // line 9
   return kd * d + ks * s;
 }
 

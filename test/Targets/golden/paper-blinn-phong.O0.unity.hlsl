@@ -6,8 +6,11 @@
 #ifndef BRDF_POW_FLOAT_DEFINED
 #define BRDF_POW_FLOAT_DEFINED
 float brdf_pow(float x, float y) {
-  float m = y == 0.0 ? 1.0 : pow(abs(x), y);
-  return x < 0.0 && frac(y * 0.5) != 0.0 ? -m : m;
+  float p = pow(abs(x), y);
+  float m = y == 0.0 ? 1.0 : p;
+  float n = -m;
+  float s = frac(y * 0.5) != 0.0 ? n : m;
+  return x < 0.0 ? s : m;
 }
 #endif
 

@@ -17,10 +17,11 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_schlick_fresnel(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 6
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 6
-  float v1 = 1.0 - dot(O, H_);  // line 6
-  float v2 = v1 * v1;  // line 6
-  return f0 + (1.0 - f0) * (v2 * v2 * v1);
+  vec3 v1 = normalize(v0);  // line 6
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 6
+  float v2 = 1.0 - dot(O, H_);  // line 6
+  float v3 = v2 * v2;  // line 6
+  return f0 + (1.0 - f0) * (v3 * v3 * v2);
 }
 
 void main() {

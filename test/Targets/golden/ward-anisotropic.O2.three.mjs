@@ -141,11 +141,12 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_ward_anisotropic(vec3 I, vec3 O, vec3 N, vec3 T, vec3 B) {
   vec3 v0 = I + O;  // line 8
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 8
+  vec3 v1 = normalize(v0);  // line 8
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 8
   float hx = dot(H_, T) / ax;  // line 8
   float hy = dot(H_, B) / ay;  // line 9
-  float v1 = dot(N, H_);  // line 10
-  float spec = rho_s * exp(-(hx * hx + hy * hy) / max(v1 * v1, 1e-20)) / max(12.566370614359172 * ax * ay * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);  // line 10
+  float v2 = dot(N, H_);  // line 10
+  float spec = rho_s * exp(-(hx * hx + hy * hy) / max(v2 * v2, 1e-20)) / max(12.566370614359172 * ax * ay * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);  // line 10
   return rho_d / 3.141592653589793 + spec;
 }
 

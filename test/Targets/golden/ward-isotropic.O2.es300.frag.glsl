@@ -18,10 +18,11 @@ layout(location = 0) out vec4 brdf_FragColor;
 
 vec3 brdf_ward_isotropic(vec3 I, vec3 O, vec3 N) {
   vec3 v0 = I + O;  // line 7
-  vec3 H_ = dot(v0, v0) > 1e-30 ? normalize(v0) : N;  // line 7
-  float v1 = dot(N, H_);  // line 7
-  float v2 = v1 * v1;  // line 7
-  float t2 = (1.0 - v2) / max(v2, 1e-20);  // line 7
+  vec3 v1 = normalize(v0);  // line 7
+  vec3 H_ = dot(v0, v0) > 1e-30 ? v1 : N;  // line 7
+  float v2 = dot(N, H_);  // line 7
+  float v3 = v2 * v2;  // line 7
+  float t2 = (1.0 - v3) / max(v3, 1e-20);  // line 7
   return rho_d / 3.141592653589793 + rho_s * exp(min(-t2 / (alpha * alpha), 88.0)) / max(12.566370614359172 * alpha * alpha * sqrt(max(dot(N, I) * dot(N, O), 0.0)), 1e-20);
 }
 
