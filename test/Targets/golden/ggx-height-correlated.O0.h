@@ -1098,9 +1098,21 @@ struct FlushDenormals {
 // Out of line, so that the caller's arithmetic is not scheduled into the
 // flushed region nor shared with it (compilers move and merge
 // floating-point operations across a mode change).
-inline constexpr std::size_t kBlocksPerIteration = 2;
+inline constexpr std::size_t kBlocksPerIteration = 4;
+// GCC does not schedule instructions before register allocation on x86
+// unless asked, so the blocks' chains stay one after the other in the
+// code, and the core's scheduler fills with one chain's waiting
+// operations (Ward's eval_batch took 1.52 ns an evaluation with four
+// blocks, 1.02 ns scheduled); Clang's machine scheduler interleaves them
+// anyway. Scheduling keeps every operation and its operands, so the
+// values do not change.
+#if defined(__GNUC__) && !defined(__clang__) && !defined(BRDF_BATCH_NO_SCHEDULING)
+#define BRDF_DETAIL_BATCH_DRIVER __attribute__((noinline, optimize("schedule-insns", "sched-pressure")))
+#else
+#define BRDF_DETAIL_BATCH_DRIVER BRDF_DETAIL_NOINLINE
+#endif
 template <auto Shade, bool Triples, class P>
-BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
+BRDF_DETAIL_BATCH_DRIVER void batch(std::size_t n, const float *const wi[3], const float *const wo[3], const P &p,
                               float *const rgb[3]) {
   auto load = [](const float *const v[3], std::size_t k) -> Vec3<vfloat> {
     if constexpr (Triples)
@@ -1123,16 +1135,20 @@ BRDF_DETAIL_NOINLINE void batch(std::size_t n, const float *const wi[3], const f
     }
   };
   std::size_t k = 0;
-  // Two blocks an iteration (kBlocksPerIteration): a BRDF's evaluation is
+  // Four blocks an iteration (kBlocksPerIteration): a BRDF's evaluation is
   // one long dependency chain (a pow is about 80 cycles of latency), longer
   // than the core's out-of-order window reaches past, so the compiler
-  // interleaves two.
-  static_assert(kBlocksPerIteration == 2, "the loop below writes out two blocks");
+  // interleaves four.
+  static_assert(kBlocksPerIteration == 4, "the loop below writes out four blocks");
   for (; n - k >= kBlocksPerIteration * kLanes; k += kBlocksPerIteration * kLanes) {
-    Vec3<vfloat> first = Shade(load(wi, k), load(wo, k), params);
-    Vec3<vfloat> second = Shade(load(wi, k + kLanes), load(wo, k + kLanes), params);
-    store(first, k);
-    store(second, k + kLanes);
+    Vec3<vfloat> a = Shade(load(wi, k), load(wo, k), params);
+    Vec3<vfloat> b = Shade(load(wi, k + kLanes), load(wo, k + kLanes), params);
+    Vec3<vfloat> c = Shade(load(wi, k + 2 * kLanes), load(wo, k + 2 * kLanes), params);
+    Vec3<vfloat> d = Shade(load(wi, k + 3 * kLanes), load(wo, k + 3 * kLanes), params);
+    store(a, k);
+    store(b, k + kLanes);
+    store(c, k + 2 * kLanes);
+    store(d, k + 3 * kLanes);
   }
   for (; n - k >= kLanes; k += kLanes)
     store(Shade(load(wi, k), load(wo, k), params), k);
