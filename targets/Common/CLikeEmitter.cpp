@@ -1,4 +1,5 @@
 #include "CLikeEmitter.h"
+#include <cstdint>
 #include <fmt/compile.h>
 #include <fmt/format.h>
 #include "brdf/FrameDependence.h"
@@ -40,6 +41,22 @@ int binaryPrecedence(Opcode op, const char *&spelling) {
 }
 } // namespace
 
+namespace {
+// glslang rejects an identifier over 1024 characters ("name too long"),
+// and a 1000-character name helps nobody: a longer one keeps its first 55
+// characters and a hash of the whole (FNV-1a), so distinct names stay
+// distinct and the same name gives the same identifier.
+constexpr size_t kMaxIdentifierLength = 64;
+std::string bounded(std::string s) {
+  if (s.size() <= kMaxIdentifierLength)
+    return s;
+  std::uint32_t hash = 2166136261u;
+  for (unsigned char c : s)
+    hash = (hash ^ c) * 16777619u;
+  return fmt::format(FMT_COMPILE("{}_{:08x}"), s.substr(0, kMaxIdentifierLength - 9), hash);
+}
+} // namespace
+
 std::string snakeCaseIdentifier(const std::string &name) {
   std::string out;
   bool pendingSeparator = false;
@@ -57,7 +74,7 @@ std::string snakeCaseIdentifier(const std::string &name) {
   }
   if (out.empty() || std::isdigit((unsigned char)out[0]))
     out = "brdf_" + out;
-  return out;
+  return bounded(out);
 }
 
 std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
@@ -71,6 +88,7 @@ std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
   // the renderer interface's: a user name there moves aside.
   if (s.rfind("gl_", 0) == 0 || s.rfind("GL_", 0) == 0 || s.rfind("brdf_", 0) == 0)
     s = "u_" + s;
+  s = bounded(s);
   if (isReserved(s) || operations_.callsUnqualified(s))
     s += "_";
   return s;
