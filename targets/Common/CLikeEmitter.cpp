@@ -39,9 +39,7 @@ int binaryPrecedence(Opcode op, const char *&spelling) {
   default: return 0;
   }
 }
-} // namespace
 
-namespace {
 // glslang rejects an identifier over 1024 characters ("name too long"),
 // and a 1000-character name helps nobody: a longer one keeps its first 55
 // characters and a hash of the whole (FNV-1a), so distinct names stay
