@@ -252,7 +252,14 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
   case Opcode::Ceil: r.value = {std::ceil(a().lo), std::ceil(a().hi)}; break;
   case Opcode::Fract: r.value = {0, 1}; break;
   case Opcode::Sign: r.value = {a().lo < 0 ? -1.0 : a().lo > 0 ? 1.0 : 0.0, a().hi > 0 ? 1.0 : a().hi < 0 ? -1.0 : 0.0}; break;
-  case Opcode::Mix: r.value = add(mul(a(), sub(point(1), c())), mul(b(), c())); break;
+  case Opcode::Mix:
+    r.value = add(mul(a(), sub(point(1), c())), mul(b(), c()));
+    // For t in [0, 1] the mix is a convex combination, between its ends:
+    // mix(0.1, 0.001, t) is in [0.001, 0.1], where the sum above loses that
+    // a and b are weighted by 1 - t and t, and gives [0, 0.101].
+    if (c().lo >= 0 && c().hi <= 1)
+      r.value = {std::max(r.value.lo, std::min(a().lo, b().lo)), std::min(r.value.hi, std::max(a().hi, b().hi))};
+    break;
   case Opcode::Step: case Opcode::Smoothstep: r.value = {0, 1}; break;
   case Opcode::Select:
     r.value = hull(b(), c());

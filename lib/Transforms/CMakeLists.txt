@@ -3,6 +3,7 @@ add_library(BRDFTransforms STATIC
   CommonSubexpressionElimination.cpp
   ConstantFolding.cpp
   DeadCodeElimination.cpp
+  FactorCancellation.cpp
   FresnelInline.cpp
   Guard.cpp
   InstSimplify.cpp

@@ -44,9 +44,12 @@ void PassManager::addOptimizationLevel(unsigned level) {
   Stage stage;
   stage.passes = {"constfold", "instsimplify", "cse", "dce"};
   if (level >= 2) {
-    stage.passes = {"constfold", "instsimplify", "fresnel-inline", "pow-reduce", "cse", "dce"};
+    // cancel after cse, which makes the two N.I of a quotient one value;
+    // guard after both: it sees x * x as a square, and no division that
+    // cancels keeps a guard.
+    stage.passes = {"constfold", "instsimplify", "fresnel-inline", "pow-reduce", "cse", "cancel", "dce"};
     if (passOptions_.guard)
-      stage.passes.insert(stage.passes.begin() + 5, "guard"); // after cse: it sees x * x as a square
+      stage.passes.insert(stage.passes.begin() + 6, "guard");
     stage.untilFixedPoint = true;
   }
   stages_.push_back(std::move(stage));

@@ -29,11 +29,9 @@ vec3 brdf_ggx(vec3 I, vec3 O, vec3 N) {
   float F = f0 + (1.0 - f0) * (v5 * v5 * v4);  // line 12
   float v6 = dot(N, I);  // line 13
   float v7 = 1.0 - a2;  // line 11
-  float v8 = v6 + sqrt(a2 + v7 * v6 * v6);  // line 11
-  float v9 = dot(N, O);  // line 13
-  float v10 = v9 + sqrt(a2 + v7 * v9 * v9);  // line 11
-  float v11 = 4.0 * v6 * v9;  // line 13
-  return kd / 3.141592653589793 + D * (2.0 * v6 / (abs(v8) < 1e-20 ? 1e-20 : v8)) * (2.0 * v9 / (abs(v10) < 1e-20 ? 1e-20 : v10)) * F / (abs(v11) < 1e-20 ? 1e-20 : v11);
+  float v8 = dot(N, O);  // line 13
+  float v9 = (v6 + sqrt(a2 + v7 * v6 * v6)) * (v8 + sqrt(a2 + v7 * v8 * v8));  // line 13
+  return kd / 3.141592653589793 + D * F / (abs(v9) < 1e-20 ? 1e-20 : v9);
 }
 
 void main() {

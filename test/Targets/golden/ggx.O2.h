@@ -1189,11 +1189,9 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   Real F = Real(p.f0) + (Real(1) - Real(p.f0)) * (v4 * v4 * v3);  // line 12
   Real v5 = I.z;  // line 13
   Real v6 = Real(1) - a2;  // line 11
-  Real v7 = v5 + detail::sqrt(a2 + v6 * v5 * v5);  // line 11
-  Real v8 = O.z;  // line 13
-  Real v9 = v8 + detail::sqrt(a2 + v6 * v8 * v8);  // line 11
-  Real v10 = Real(4) * v5 * v8;  // line 13
-  return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * (Real(2) * v5 / detail::select(detail::abs(v7) < Real(1e-20), Real(1e-20), v7)) * (Real(2) * v8 / detail::select(detail::abs(v9) < Real(1e-20), Real(1e-20), v9)) * F / detail::select(detail::abs(v10) < Real(1e-20), Real(1e-20), v10);
+  Real v7 = O.z;  // line 13
+  Real v8 = (v5 + detail::sqrt(a2 + v6 * v5 * v5)) * (v7 + detail::sqrt(a2 + v6 * v7 * v7));  // line 13
+  return detail::load<Real>(p.kd) / Real(3.141592653589793) + D * F / detail::select(detail::abs(v8) < Real(1e-20), Real(1e-20), v8);
 }
 
 } // namespace detail

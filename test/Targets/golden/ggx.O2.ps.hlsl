@@ -34,11 +34,9 @@ float3 brdf_ggx(float3 I, float3 O, float3 N) {
   float F = f0 + (1.0 - f0) * (v4 * v4 * v3);  // line 12
   float v5 = dot(N, I);  // line 13
   float v6 = 1.0 - a2;  // line 11
-  float v7 = v5 + sqrt(a2 + v6 * v5 * v5);  // line 11
-  float v8 = dot(N, O);  // line 13
-  float v9 = v8 + sqrt(a2 + v6 * v8 * v8);  // line 11
-  float v10 = 4.0 * v5 * v8;  // line 13
-  return kd / 3.141592653589793 + D * (2.0 * v5 / (abs(v7) < 1e-20 ? 1e-20 : v7)) * (2.0 * v8 / (abs(v9) < 1e-20 ? 1e-20 : v9)) * F / (abs(v10) < 1e-20 ? 1e-20 : v10);
+  float v7 = dot(N, O);  // line 13
+  float v8 = (v5 + sqrt(a2 + v6 * v5 * v5)) * (v7 + sqrt(a2 + v6 * v7 * v7));  // line 13
+  return kd / 3.141592653589793 + D * F / (abs(v8) < 1e-20 ? 1e-20 : v8);
 }
 
 float4 main(BrdfVaryings input) : SV_Target

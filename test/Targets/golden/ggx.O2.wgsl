@@ -53,11 +53,9 @@ fn brdf_ggx(I: vec3<f32>, O: vec3<f32>, N: vec3<f32>) -> vec3<f32> {
   let F: f32 = brdf_parameters.f0 + (1.0 - brdf_parameters.f0) * (v4 * v4 * v3);  // line 12
   let v5: f32 = dot(N, I);  // line 13
   let v6: f32 = 1.0 - a2;  // line 11
-  let v7: f32 = v5 + sqrt(a2 + v6 * v5 * v5);  // line 11
-  let v8: f32 = dot(N, O);  // line 13
-  let v9: f32 = v8 + sqrt(a2 + v6 * v8 * v8);  // line 11
-  let v10: f32 = 4.0 * v5 * v8;  // line 13
-  return brdf_parameters.kd / 3.141592653589793 + D * (2.0 * v5 / select(v7, 1e-20, abs(v7) < 1e-20)) * (2.0 * v8 / select(v9, 1e-20, abs(v9) < 1e-20)) * F / select(v10, 1e-20, abs(v10) < 1e-20);
+  let v7: f32 = dot(N, O);  // line 13
+  let v8: f32 = (v5 + sqrt(a2 + v6 * v5 * v5)) * (v7 + sqrt(a2 + v6 * v7 * v7));  // line 13
+  return brdf_parameters.kd / 3.141592653589793 + D * F / select(v8, 1e-20, abs(v8) < 1e-20);
 }
 
 @fragment

@@ -1198,25 +1198,17 @@ BRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, co
   Real a = Real(p.roughness) * Real(p.roughness);  // line 24
   Real a2 = a * a;  // line 25
   Real v7 = a2 * nh * nh + s2;  // line 26
-  Real Ds = a2 / detail::max(Real(3.141592653589793) * (v7 * v7), Real(1e-20));  // line 26
   V3 f0 = detail::mix(V3(Real(0.04)), detail::load<Real>(p.base_color), V3(Real(p.metallic)));  // line 28
   Real v8 = Real(1) - lh;  // line 29
   Real v9 = v8 * v8;  // line 29
   Real v10 = v9 * v9 * v8;  // line 29
-  Real v11 = Real(2) * nl;  // line 27
-  Real v12 = Real(1) - a2;  // line 27
-  Real v13 = nl + detail::sqrt(a2 + v12 * nl * nl);  // line 27
-  Real v14 = Real(2) * nv;  // line 27
-  Real v15 = nv + detail::sqrt(a2 + v12 * nv * nv);  // line 27
-  Real v16 = Real(4) * nl * nv;  // line 29
-  Real v17 = detail::select(detail::abs(v16) < Real(1e-20), Real(1e-20), v16);  // line 29
-  V3 specular = (f0 + (Real(1) - f0) * v10) * Ds * (v11 / detail::select(detail::abs(v13) < Real(1e-20), Real(1e-20), v13)) * (v14 / detail::select(detail::abs(v15) < Real(1e-20), Real(1e-20), v15)) / v17;  // line 29
+  Real v11 = Real(1) - a2;  // line 27
+  Real v12 = v7 * v7 * (nl + detail::sqrt(a2 + v11 * nl * nl)) * (nv + detail::sqrt(a2 + v11 * nv * nv));  // line 29
+  V3 specular = Real(0.3183098861837907) * (a * Real(p.roughness) * Real(p.roughness)) / detail::select(detail::abs(v12) < Real(1e-20), Real(1e-20), v12) * (f0 + (Real(1) - f0) * v10);  // line 29
   Real ac = detail::mix(Real(0.1), Real(0.001), Real(p.clearcoat_gloss));  // line 30
   Real ac2 = ac * ac;  // line 31
-  Real Dc = (ac2 - Real(1)) / detail::min(Real(3.141592653589793) * detail::log(detail::max(ac2, Real(1e-30))) * (ac2 * nh * nh + s2), Real(-1e-20));  // line 32
-  Real v18 = nl + detail::sqrt(Real(0.0625) + Real(0.9375) * nl * nl);  // line 27
-  Real v19 = nv + detail::sqrt(Real(0.0625) + Real(0.9375) * nv * nv);  // line 27
-  Real coat = Real(p.clearcoat) * Real(0.25) * (Real(0.04) + Real(0.96) * v10) * Dc * (v11 / detail::select(detail::abs(v18) < Real(1e-20), Real(1e-20), v18)) * (v14 / detail::select(detail::abs(v19) < Real(1e-20), Real(1e-20), v19)) / v17;  // line 33
+  Real v13 = detail::log(ac2) * (ac2 * nh * nh + s2) * (nl + detail::sqrt(Real(0.0625) + Real(0.9375) * nl * nl)) * (nv + detail::sqrt(Real(0.0625) + Real(0.9375) * nv * nv));  // line 33
+  Real coat = Real(0.07957747154594767) * (Real(p.clearcoat) * (Real(0.04) + Real(0.96) * v10) * (ac2 - Real(1))) / detail::select(detail::abs(v13) < Real(1e-20), Real(1e-20), v13);  // line 33
   return diffuse + specular + coat;
 }
 

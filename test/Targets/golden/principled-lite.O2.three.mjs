@@ -161,25 +161,17 @@ vec3 brdf_principled_lite(vec3 I, vec3 O, vec3 N) {
   float a = roughness * roughness;  // line 24
   float a2 = a * a;  // line 25
   float v8 = a2 * nh * nh + s2;  // line 26
-  float Ds = a2 / max(3.141592653589793 * (v8 * v8), 1e-20);  // line 26
   vec3 f0 = mix(vec3(0.04), base_color, vec3(metallic));  // line 28
   float v9 = 1.0 - lh;  // line 29
   float v10 = v9 * v9;  // line 29
   float v11 = v10 * v10 * v9;  // line 29
-  float v12 = 2.0 * nl;  // line 27
-  float v13 = 1.0 - a2;  // line 27
-  float v14 = nl + sqrt(a2 + v13 * nl * nl);  // line 27
-  float v15 = 2.0 * nv;  // line 27
-  float v16 = nv + sqrt(a2 + v13 * nv * nv);  // line 27
-  float v17 = 4.0 * nl * nv;  // line 29
-  float v18 = abs(v17) < 1e-20 ? 1e-20 : v17;  // line 29
-  vec3 specular = (f0 + (1.0 - f0) * v11) * Ds * (v12 / (abs(v14) < 1e-20 ? 1e-20 : v14)) * (v15 / (abs(v16) < 1e-20 ? 1e-20 : v16)) / v18;  // line 29
+  float v12 = 1.0 - a2;  // line 27
+  float v13 = v8 * v8 * (nl + sqrt(a2 + v12 * nl * nl)) * (nv + sqrt(a2 + v12 * nv * nv));  // line 29
+  vec3 specular = 0.3183098861837907 * (a * roughness * roughness) / (abs(v13) < 1e-20 ? 1e-20 : v13) * (f0 + (1.0 - f0) * v11);  // line 29
   float ac = mix(0.1, 0.001, clearcoat_gloss);  // line 30
   float ac2 = ac * ac;  // line 31
-  float Dc = (ac2 - 1.0) / min(3.141592653589793 * log(max(ac2, 1e-30)) * (ac2 * nh * nh + s2), -1e-20);  // line 32
-  float v19 = nl + sqrt(0.0625 + 0.9375 * nl * nl);  // line 27
-  float v20 = nv + sqrt(0.0625 + 0.9375 * nv * nv);  // line 27
-  float coat = clearcoat * 0.25 * (0.04 + 0.96 * v11) * Dc * (v12 / (abs(v19) < 1e-20 ? 1e-20 : v19)) * (v15 / (abs(v20) < 1e-20 ? 1e-20 : v20)) / v18;  // line 33
+  float v14 = log(ac2) * (ac2 * nh * nh + s2) * (nl + sqrt(0.0625 + 0.9375 * nl * nl)) * (nv + sqrt(0.0625 + 0.9375 * nv * nv));  // line 33
+  float coat = 0.07957747154594767 * (clearcoat * (0.04 + 0.96 * v11) * (ac2 - 1.0)) / (abs(v14) < 1e-20 ? 1e-20 : v14);  // line 33
   return diffuse + specular + coat;
 }
 

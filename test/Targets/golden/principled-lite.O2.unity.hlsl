@@ -22,25 +22,17 @@ float3 brdf_principled_lite(float3 I, float3 O, float3 N, float3 base_color, flo
   float a = roughness * roughness;  // line 24
   float a2 = a * a;  // line 25
   float v7 = a2 * nh * nh + s2;  // line 26
-  float Ds = a2 / max(3.141592653589793 * (v7 * v7), 1e-20);  // line 26
   float3 f0 = lerp(float3(0.04, 0.04, 0.04), base_color, float3(metallic, metallic, metallic));  // line 28
   float v8 = 1.0 - lh;  // line 29
   float v9 = v8 * v8;  // line 29
   float v10 = v9 * v9 * v8;  // line 29
-  float v11 = 2.0 * nl;  // line 27
-  float v12 = 1.0 - a2;  // line 27
-  float v13 = nl + sqrt(a2 + v12 * nl * nl);  // line 27
-  float v14 = 2.0 * nv;  // line 27
-  float v15 = nv + sqrt(a2 + v12 * nv * nv);  // line 27
-  float v16 = 4.0 * nl * nv;  // line 29
-  float v17 = abs(v16) < 1e-20 ? 1e-20 : v16;  // line 29
-  float3 specular = (f0 + (1.0 - f0) * v10) * Ds * (v11 / (abs(v13) < 1e-20 ? 1e-20 : v13)) * (v14 / (abs(v15) < 1e-20 ? 1e-20 : v15)) / v17;  // line 29
+  float v11 = 1.0 - a2;  // line 27
+  float v12 = v7 * v7 * (nl + sqrt(a2 + v11 * nl * nl)) * (nv + sqrt(a2 + v11 * nv * nv));  // line 29
+  float3 specular = 0.3183098861837907 * (a * roughness * roughness) / (abs(v12) < 1e-20 ? 1e-20 : v12) * (f0 + (1.0 - f0) * v10);  // line 29
   float ac = lerp(0.1, 0.001, clearcoat_gloss);  // line 30
   float ac2 = ac * ac;  // line 31
-  float Dc = (ac2 - 1.0) / min(3.141592653589793 * log(max(ac2, 1e-30)) * (ac2 * nh * nh + s2), -1e-20);  // line 32
-  float v18 = nl + sqrt(0.0625 + 0.9375 * nl * nl);  // line 27
-  float v19 = nv + sqrt(0.0625 + 0.9375 * nv * nv);  // line 27
-  float coat = clearcoat * 0.25 * (0.04 + 0.96 * v10) * Dc * (v11 / (abs(v18) < 1e-20 ? 1e-20 : v18)) * (v14 / (abs(v19) < 1e-20 ? 1e-20 : v19)) / v17;  // line 33
+  float v13 = log(ac2) * (ac2 * nh * nh + s2) * (nl + sqrt(0.0625 + 0.9375 * nl * nl)) * (nv + sqrt(0.0625 + 0.9375 * nv * nv));  // line 33
+  float coat = 0.07957747154594767 * (clearcoat * (0.04 + 0.96 * v10) * (ac2 - 1.0)) / (abs(v13) < 1e-20 ? 1e-20 : v13);  // line 33
   return diffuse + specular + coat;
 }
 

@@ -62,25 +62,17 @@ fn brdf_principled_lite(I: vec3<f32>, O: vec3<f32>, N: vec3<f32>) -> vec3<f32> {
   let a: f32 = brdf_parameters.roughness * brdf_parameters.roughness;  // line 24
   let a2: f32 = a * a;  // line 25
   let v7: f32 = a2 * nh * nh + s2;  // line 26
-  let Ds: f32 = a2 / max(3.141592653589793 * (v7 * v7), 1e-20);  // line 26
   let f0: vec3<f32> = mix(vec3<f32>(0.04), brdf_parameters.base_color, vec3<f32>(brdf_parameters.metallic));  // line 28
   let v8: f32 = 1.0 - lh;  // line 29
   let v9: f32 = v8 * v8;  // line 29
   let v10: f32 = v9 * v9 * v8;  // line 29
-  let v11: f32 = 2.0 * nl;  // line 27
-  let v12: f32 = 1.0 - a2;  // line 27
-  let v13: f32 = nl + sqrt(a2 + v12 * nl * nl);  // line 27
-  let v14: f32 = 2.0 * nv;  // line 27
-  let v15: f32 = nv + sqrt(a2 + v12 * nv * nv);  // line 27
-  let v16: f32 = 4.0 * nl * nv;  // line 29
-  let v17: f32 = select(v16, 1e-20, abs(v16) < 1e-20);  // line 29
-  let specular: vec3<f32> = (f0 + (1.0 - f0) * v10) * Ds * (v11 / select(v13, 1e-20, abs(v13) < 1e-20)) * (v14 / select(v15, 1e-20, abs(v15) < 1e-20)) / v17;  // line 29
+  let v11: f32 = 1.0 - a2;  // line 27
+  let v12: f32 = v7 * v7 * (nl + sqrt(a2 + v11 * nl * nl)) * (nv + sqrt(a2 + v11 * nv * nv));  // line 29
+  let specular: vec3<f32> = 0.3183098861837907 * (a * brdf_parameters.roughness * brdf_parameters.roughness) / select(v12, 1e-20, abs(v12) < 1e-20) * (f0 + (1.0 - f0) * v10);  // line 29
   let ac: f32 = mix(0.1, 0.001, brdf_parameters.clearcoat_gloss);  // line 30
   let ac2: f32 = ac * ac;  // line 31
-  let Dc: f32 = (ac2 - 1.0) / min(3.141592653589793 * log(max(ac2, 1e-30)) * (ac2 * nh * nh + s2), -1e-20);  // line 32
-  let v18: f32 = nl + sqrt(0.0625 + 0.9375 * nl * nl);  // line 27
-  let v19: f32 = nv + sqrt(0.0625 + 0.9375 * nv * nv);  // line 27
-  let coat: f32 = brdf_parameters.clearcoat * 0.25 * (0.04 + 0.96 * v10) * Dc * (v11 / select(v18, 1e-20, abs(v18) < 1e-20)) * (v14 / select(v19, 1e-20, abs(v19) < 1e-20)) / v17;  // line 33
+  let v13: f32 = log(ac2) * (ac2 * nh * nh + s2) * (nl + sqrt(0.0625 + 0.9375 * nl * nl)) * (nv + sqrt(0.0625 + 0.9375 * nv * nv));  // line 33
+  let coat: f32 = 0.07957747154594767 * (brdf_parameters.clearcoat * (0.04 + 0.96 * v10) * (ac2 - 1.0)) / select(v13, 1e-20, abs(v13) < 1e-20);  // line 33
   return diffuse + specular + coat;
 }
 
