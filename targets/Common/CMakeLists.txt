@@ -7,6 +7,7 @@ add_library(BRDFTargetCommon STATIC
   ParameterLayout.cpp
   Reflection.cpp
   ShaderInterface.cpp
-  TargetSupport.cpp)
+  TargetSupport.cpp
+  TypeNameFamily.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis nlohmann_json::nlohmann_json PRIVATE ${BRDF_FMT})

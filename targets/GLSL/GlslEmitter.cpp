@@ -1,8 +1,8 @@
 #include "GlslEmitter.h"
 #include "TargetSupport.h"
+#include "TypeNameFamily.h"
 #include "brdf/NumberFormat.h"
 #include <cmath>
-#include <regex>
 #include <set>
 
 namespace brdf {
@@ -43,12 +43,22 @@ bool GlslEmitter::isReserved(const std::string &name) const {
       "roundEven", "shadercallcoherent", "shadow2DEXT", "shadow2DProjEXT", "subgroupcoherent", "subtractSaturate",
       "texelFetch", "texelFetchOffset", "transpose", "uintBitsToFloat", "unpackHalf2x16", "unpackSnorm2x16",
       "unpackUnorm2x16", "workgroupcoherent"};
-  // vec2 ... f64vec4, mat2 ... dmat4x4, sampler*, isampler*, image*,
-  // texture* (the type names of Vulkan GLSL, the built-in functions of
-  // every other).
-  static const std::regex families("(|[biudfh]|[iu](8|16|32|64)|f(16|32|64))vec[2-4]|(|d|f(16|32|64))mat[2-4](x[2-4])?|"
-                                   "[iu]?(sampler|image|texture)[0-9A-Z].*");
-  return words.count(name) != 0 || std::regex_match(name, families);
+  return words.count(name) != 0 || isGlslTypeFamilyName(name);
+}
+
+// vec2 ... f64vec4, mat2 ... dmat4x4, sampler*, isampler*, image*,
+// texture* (the type names of Vulkan GLSL, the built-in functions of every
+// other). As a pattern: (|[biudfh]|[iu](8|16|32|64)|f(16|32|64))vec[2-4] |
+// (|d|f(16|32|64))mat[2-4](x[2-4])? | [iu]?(sampler|image|texture)[0-9A-Z].*
+bool isGlslTypeFamilyName(std::string_view name) {
+  using enum TypeNameShape;
+  return matchesTypeNameFamily(name, {"", "b", "i", "u", "d", "f", "h", "i8", "i16", "i32", "i64", "u8", "u16", "u32",
+                                      "u64", "f16", "f32", "f64"},
+                               "vec", Size2To4) ||
+         matchesTypeNameFamily(name, {"", "d", "f16", "f32", "f64"}, "mat", Size2To4Matrix) ||
+         matchesTypeNameFamily(name, {"", "i", "u"}, "sampler", UpperOrDigitThenAnything) ||
+         matchesTypeNameFamily(name, {"", "i", "u"}, "image", UpperOrDigitThenAnything) ||
+         matchesTypeNameFamily(name, {"", "i", "u"}, "texture", UpperOrDigitThenAnything);
 }
 
 std::string GlslEmitter::floatLiteral(double value) const {

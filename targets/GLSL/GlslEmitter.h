@@ -4,11 +4,16 @@
 // target its GLSL ES.
 #pragma once
 #include "CLikeEmitter.h"
+#include <string_view>
 
 namespace brdf {
 
 // GLSL's spelling of the call-like operations (GlslOperations.def).
 const OperationTable &glslOperations();
+
+// Whether `name` is one of the GLSL type names reserved as a family
+// (its vector, matrix, buffer, texture and sampler types).
+bool isGlslTypeFamilyName(std::string_view name);
 
 class GlslEmitter : public CLikeEmitter {
 public:

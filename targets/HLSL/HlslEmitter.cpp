@@ -1,8 +1,8 @@
 #include "HlslEmitter.h"
+#include "TypeNameFamily.h"
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <regex>
 #include <set>
 
 namespace brdf {
@@ -37,10 +37,25 @@ bool HlslEmitter::isReserved(const std::string &name) const {
       "public", "reinterpret_cast", "short", "signed", "sizeof", "static_cast", "template", "throw", "try",
       "typename", "uint64_t", "union", "using", "virtual", "layout", "ConstantBuffer", "this", "min10float",
       "min16int", "min12int", "string"};
-  static const std::regex families("(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|"
-                                   "min16uint)[1-4](x[1-4])?|(RW|Append|Consume)?(Structured|ByteAddress)?Buffer|"
-                                   "(RW)?Texture[0-9A-Z].*|sampler[0-9A-Z_].*");
-  return words.count(name) != 0 || std::regex_match(name, families);
+  return words.count(name) != 0 || isHlslTypeFamilyName(name);
+}
+
+// As a pattern: (bool|int|uint|dword|half|float|double|min16float|
+// min10float|min16int|min12int|min16uint)[1-4](x[1-4])? |
+// (RW|Append|Consume)?(Structured|ByteAddress)?Buffer |
+// (RW)?Texture[0-9A-Z].* | sampler[0-9A-Z_].*
+bool isHlslTypeFamilyName(std::string_view name) {
+  using enum TypeNameShape;
+  if (matchesTypeNameFamily(name, {"bool", "int", "uint", "dword", "half", "float", "double", "min16float", "min10float",
+                                   "min16int", "min12int", "min16uint"},
+                            "", Size1To4Matrix))
+    return true;
+  for (std::string_view access : {"", "RW", "Append", "Consume"})
+    if (name.substr(0, access.size()) == access &&
+        matchesTypeNameFamily(name.substr(access.size()), {"", "Structured", "ByteAddress"}, "Buffer", Nothing))
+      return true;
+  return matchesTypeNameFamily(name, {"", "RW"}, "Texture", UpperOrDigitThenAnything) ||
+         matchesTypeNameFamily(name, {""}, "sampler", UpperDigitOrUnderscoreThenAnything);
 }
 
 std::string HlslEmitter::floatLiteral(double value) const {

@@ -3,11 +3,16 @@
 // built on HLSL (Unity, Unreal) print with it.
 #pragma once
 #include "CLikeEmitter.h"
+#include <string_view>
 
 namespace brdf {
 
 // HLSL's spelling of the call-like operations (HlslOperations.def).
 const OperationTable &hlslOperations();
+
+// Whether `name` is one of the HLSL type names reserved as a family
+// (its vector, matrix, buffer, texture and sampler types).
+bool isHlslTypeFamilyName(std::string_view name);
 
 class HlslEmitter : public CLikeEmitter {
 public:

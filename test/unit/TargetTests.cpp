@@ -158,6 +158,41 @@ TEST_CASE("targets: a name glslang reserves is renamed in GLSL and HLSL", "[targ
   CHECK(words > 400);
 }
 
+// The reserved type families are matched by hand (std::regex took half a
+// millisecond to compile at every start): the same names as the patterns,
+// over every combination of the families' own pieces and near misses.
+TEST_CASE("targets: the reserved type families match what their patterns match", "[targets][glsl][hlsl]") {
+  const std::regex glsl("(|[biudfh]|[iu](8|16|32|64)|f(16|32|64))vec[2-4]|(|d|f(16|32|64))mat[2-4](x[2-4])?|"
+                        "[iu]?(sampler|image|texture)[0-9A-Z].*");
+  const std::regex hlsl("(bool|int|uint|dword|half|float|double|min16float|min10float|min16int|min12int|"
+                        "min16uint)[1-4](x[1-4])?|(RW|Append|Consume)?(Structured|ByteAddress)?Buffer|"
+                        "(RW)?Texture[0-9A-Z].*|sampler[0-9A-Z_].*");
+  const char *prefixes[] = {"", "b", "i", "u", "d", "f", "h", "i8", "i16", "i32", "i64", "u8", "u16", "u32", "u64",
+                            "f16", "f32", "f64", "f8", "x", "iu", "RW", "Append", "Consume", "RWStructured",
+                            "AppendByteAddress", "bool", "int", "uint", "dword", "half", "float", "double",
+                            "min16float", "min10float", "min16int", "min12int", "min16uint", "min8int"};
+  const char *stems[] = {"", "vec", "mat", "sampler", "image", "texture", "Buffer", "Texture", "Structured",
+                         "ByteAddress", "StructuredBuffer", "Vec"};
+  const char *shapes[] = {"", "1", "2", "3", "4", "5", "0", "2x3", "4x4", "4x5", "1x1", "1x4", "x2", "2x", "2D",
+                          "Cube", "_x", "A", "a", "3D_", "4x4x4"};
+  unsigned glslMatches = 0, hlslMatches = 0, names = 0;
+  for (const char *prefix : prefixes)
+    for (const char *stem : stems)
+      for (const char *shape : shapes) {
+        std::string name = std::string(prefix) + stem + shape;
+        INFO(name);
+        bool inGlsl = std::regex_match(name, glsl), inHlsl = std::regex_match(name, hlsl);
+        CHECK(isGlslTypeFamilyName(name) == inGlsl);
+        CHECK(isHlslTypeFamilyName(name) == inHlsl);
+        glslMatches += inGlsl;
+        hlslMatches += inHlsl;
+        ++names;
+      }
+  CHECK(glslMatches > 100);
+  CHECK(hlslMatches > 100);
+  CHECK(names > 9000);
+}
+
 TEST_CASE("brdf-explorer: the shader section is GLSL with no '#' line", "[targets][explorer]") {
   for (const std::string &path : corpus())
     for (unsigned level : {0u, 2u}) {
