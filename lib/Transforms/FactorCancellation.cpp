@@ -33,6 +33,7 @@
 #include "brdf/Rewriter.h"
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
 namespace brdf {
@@ -73,25 +74,28 @@ public:
     if (f.result)
       ++uses_[f.result];
     ranges_ = computeRanges(f);
+    // A product whose one user is a product is opened from the top of its
+    // tree, and is not a root itself: so each instruction is opened about
+    // once, and the pass stays linear on a long chain of products.
+    // Users come after their operands: a walk back sees whether a splat is
+    // itself inside a product before it looks at the splat's operand.
+    InstructionSet inner(f);
+    for (auto it = f.body.rbegin(); it != f.body.rend(); ++it) {
+      Instruction *inst = *it;
+      if (inst->op == Opcode::Mul || inst->op == Opcode::Div || (inst->op == Opcode::Splat && inner.contains(inst)))
+        for (unsigned i = 0; i < inst->numOperands; ++i)
+          if (Instruction *x = inst->operands[i]; uses_[x] == 1 && opens(x))
+            inner.insert(x);
+    }
     Rewriter rewriter(f);
     return rewriter.run([&](Instruction &inst) -> Instruction * {
-      if (inst.op != Opcode::Mul && inst.op != Opcode::Div)
+      if ((inst.op != Opcode::Mul && inst.op != Opcode::Div) || inner.contains(&inst))
         return nullptr;
       Factors factors;
       collect(&inst, false, factors, /*root=*/true);
       if (!factors.ok)
         return nullptr;
-      std::vector<Instruction *> cancelled;
-      for (auto n = factors.numerator.begin(); n != factors.numerator.end();) {
-        auto d = std::find(factors.denominator.begin(), factors.denominator.end(), *n);
-        if (d == factors.denominator.end()) {
-          ++n;
-          continue;
-        }
-        cancelled.push_back(*n);
-        factors.denominator.erase(d);
-        n = factors.numerator.erase(n);
-      }
+      std::vector<Instruction *> cancelled = cancelCommon(factors);
       if (cancelled.empty() || rebuiltCost(factors, inst.type) > dyingCount(factors, &inst))
         return nullptr;
       if (options_.remarks)
@@ -139,6 +143,29 @@ private:
       out.ok = false;
     }
     out.ok = out.ok && out.numeratorBound <= kLargestProduct && out.denominatorBound <= kLargestProduct;
+  }
+
+  // Takes each factor in both lists out of both, once per occurrence, and
+  // returns them in the order of their ids; the rest keep their source
+  // order. Sorted copies, so a quotient of many factors costs n log n.
+  static std::vector<Instruction *> cancelCommon(Factors &factors) {
+    auto byId = [](const Instruction *a, const Instruction *b) { return a->id < b->id; };
+    std::vector<Instruction *> up = factors.numerator, down = factors.denominator, common;
+    std::sort(up.begin(), up.end(), byId);
+    std::sort(down.begin(), down.end(), byId);
+    std::set_intersection(up.begin(), up.end(), down.begin(), down.end(), std::back_inserter(common), byId);
+    auto drop = [&](std::vector<Instruction *> &xs) {
+      std::vector<Instruction *> left = common, kept; // sorted: one match taken per occurrence
+      for (Instruction *x : xs)
+        if (auto at = std::lower_bound(left.begin(), left.end(), x, byId); at != left.end() && *at == x)
+          left.erase(at);
+        else
+          kept.push_back(x);
+      xs = std::move(kept);
+    };
+    drop(factors.numerator);
+    drop(factors.denominator);
+    return common;
   }
 
   // The opened products that nothing outside the tree reads: they go when
