@@ -19,14 +19,15 @@
 // read stays for them), with the float factors multiplied as floats before
 // one splat.
 //
-// Overflow: the products of the numerator's and of the denominator's
-// factors, each at its range's largest magnitude, must stay within 1e300
-// (a constant counts if it is at least 1e-30 in magnitude), so the rebuilt
-// products cannot overflow. One numerator factor may have no bound (a
-// colour parameter has none): it is multiplied in last, so it overflows
-// only where the value itself does. Underflow is not ruled out: a
-// denominator of factors each near 1e-160 could round to 0 where the
-// source's separate divisions did not (docs/passes.md).
+// Overflow: each constant is within [1e-30, 1e30] and their combination
+// within [1e-100, 1e100]; the products of the numerator's and of the
+// denominator's factors, each at its range's largest magnitude taken as at
+// least 1, the combined constant with the numerator, stay within 1e300, so
+// no partial product of the rebuilt quotient overflows. One numerator
+// factor may have no bound (a colour parameter has none) if the rest of
+// the numerator is within 1e8: it is multiplied in after the division.
+// Underflow is not ruled out, and the guard acts on the rebuilt divisor
+// (docs/passes.md, "cancel's rules", says where that changes a value).
 #include "brdf/ExpressionPrinter.h"
 #include "brdf/Pass.h"
 #include "brdf/RangeAnalysis.h"
@@ -34,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 #include <utility>
 
 namespace brdf {
@@ -41,6 +43,9 @@ namespace {
 
 constexpr double kLargestProduct = 1e300;
 constexpr double kSmallestConstant = 1e-30;
+// The combined constant stays a normal number far from overflow.
+constexpr double kLargestCombinedConstant = 1e100;
+constexpr double kLargestNumeratorBeforeUnbounded = 1e8;
 // The most products opened from one root: keeps the pass linear on a long
 // chain of products, where every `mul` is a root.
 constexpr size_t kMostOpened = 256;
@@ -54,6 +59,7 @@ struct Factors {
   double numeratorBound = 1, denominatorBound = 1;
   Instruction *unbounded = nullptr;
   std::vector<Instruction *> opened; // each product opened, once per path to it
+  std::vector<Instruction *> constants; // each constant factor, once per path to it
   bool ok = true;
 };
 
@@ -93,7 +99,7 @@ public:
         return nullptr;
       Factors factors;
       collect(&inst, false, factors, /*root=*/true);
-      if (!factors.ok)
+      if (!factors.ok || !constantFits(factors))
         return nullptr;
       std::vector<Instruction *> cancelled = cancelCommon(factors);
       if (cancelled.empty() || rebuiltCost(factors, inst.type) > dyingCount(factors, &inst))
@@ -129,13 +135,15 @@ private:
         collect(x->operands[1], x->op == Opcode::Div ? !inverted : inverted, out);
       return;
     }
+    // A partial product of factors is at most the product of their bounds
+    // that exceed 1.
     double &bound = inverted ? out.denominatorBound : out.numeratorBound;
     if (auto c = uniformConstantValue(x)) {
-      out.ok = std::fabs(*c) >= kSmallestConstant;
-      bound *= std::fabs(*c);
+      out.ok = std::fabs(*c) >= kSmallestConstant && std::fabs(*c) <= 1 / kSmallestConstant;
       out.constant = inverted ? out.constant / *c : out.constant * *c;
+      out.constants.push_back(x);
     } else if (double magnitude = std::as_const(ranges_)[x].value.maxMagnitude(); magnitude <= kLargestProduct) {
-      bound *= magnitude;
+      bound *= std::max(magnitude, 1.0);
       (inverted ? out.denominator : out.numerator).push_back(x);
     } else if (!inverted && !out.unbounded) {
       out.unbounded = x;
@@ -143,6 +151,18 @@ private:
       out.ok = false;
     }
     out.ok = out.ok && out.numeratorBound <= kLargestProduct && out.denominatorBound <= kLargestProduct;
+  }
+
+  // The combined constant is finite and normal, and multiplies a numerator
+  // whose partial products stay within the bound. With a factor without a
+  // bound, multiplied in after the division, the bounded numerator must be
+  // small: the quotient before that factor overflows only where its
+  // divisor is below 1e8 / DBL_MAX, which the guard keeps it from.
+  static bool constantFits(const Factors &factors) {
+    double c = std::fabs(factors.constant);
+    double numerator = std::max(c, 1.0) * factors.numeratorBound;
+    return c >= 1 / kLargestCombinedConstant && c <= kLargestCombinedConstant && numerator <= kLargestProduct &&
+           (!factors.unbounded || numerator <= kLargestNumeratorBeforeUnbounded);
   }
 
   // Takes each factor in both lists out of both, once per occurrence, and
@@ -185,12 +205,18 @@ private:
       for (unsigned i = 0; i < x->numOperands; ++i)
         ++readsFromDying[x->operands[i]];
     }
+    // A constant goes too where only the dying products read it.
+    std::vector<Instruction *> constants = factors.constants;
+    std::sort(constants.begin(), constants.end(), [](auto *a, auto *b) { return a->id < b->id; });
+    constants.erase(std::unique(constants.begin(), constants.end()), constants.end());
+    for (Instruction *c : constants)
+      dying += readsFromDying[c] == uses_[c];
     return dying;
   }
 
   // Builds the rebuilt product, or with `r` null only counts the
-  // instructions it would create (constants aside), so the cost test and the
-  // rebuild cannot disagree. A null value is the number 1.
+  // instructions it would create (constants included), so the cost test
+  // and the rebuild cannot disagree. A null value is the number 1.
   static Instruction *rebuild(Rewriter *r, const Factors &factors, Type type, unsigned *count = nullptr) {
     static Instruction counted(Opcode::Const, Type::Float); // stands for any value while counting
     auto make = [&](Opcode op, Type t, Instruction *a, Instruction *b) -> Instruction * {
@@ -200,7 +226,7 @@ private:
     };
     auto one = [&](Type t) -> Instruction * {
       if (!r)
-        return &counted;
+        return ++*count, &counted;
       return t == Type::Float ? r->constFloat(1) : r->constVec3(1, 1, 1);
     };
     auto mul = [&](Instruction *a, Instruction *b, Type t) { return !a ? b : !b ? a : make(Opcode::Mul, t, a, b); };
@@ -215,7 +241,7 @@ private:
     Instruction *unboundedFloat = factors.unbounded && factors.unbounded->type == Type::Float ? factors.unbounded : nullptr;
     Instruction *unboundedVector = factors.unbounded && factors.unbounded->type == Type::Vec3 ? factors.unbounded : nullptr;
 
-    Instruction *constant = factors.constant == 1 ? nullptr : r ? r->constFloat(factors.constant) : &counted;
+    Instruction *constant = factors.constant == 1 ? nullptr : r ? r->constFloat(factors.constant) : (++*count, &counted);
     Instruction *scalar = mul(constant, product(factors.numerator, Type::Float), Type::Float);
     scalar = mul(divide(scalar, product(factors.denominator, Type::Float), Type::Float), unboundedFloat, Type::Float);
     if (type == Type::Float)
@@ -233,10 +259,19 @@ private:
   }
 
   void remark(const Function &f, const Instruction &at, const std::vector<Instruction *> &cancelled) {
+    // `cancelled` is sorted by id: a repeated factor is a run, named once
+    // with its count ("`k` (2 times)").
+    std::vector<std::string> names;
+    for (size_t k = 0; k < cancelled.size();) {
+      size_t run = 1;
+      while (k + run < cancelled.size() && cancelled[k + run] == cancelled[k])
+        ++run;
+      names.push_back("`" + describeExpression(f, cancelled[k]) + "`" + (run > 1 ? " (" + std::to_string(run) + " times)" : ""));
+      k += run;
+    }
     std::string list;
-    for (size_t k = 0; k < cancelled.size(); ++k)
-      list += std::string(k == 0 ? "" : k + 1 == cancelled.size() ? " and " : ", ") + "`" +
-              describeExpression(f, cancelled[k]) + "`";
+    for (size_t k = 0; k < names.size(); ++k)
+      list += std::string(k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
     options_.remarks->push_back({"cancel", at.loc,
                                  list + (cancelled.size() == 1 ? " cancels" : " cancel") + " in `" +
                                      describeExpression(f, &at) + "`"});
