@@ -26,6 +26,7 @@
 #include "brdf/RangeAnalysis.h"
 #include "brdf/Rewriter.h"
 #include <map>
+#include <tuple>
 
 namespace brdf {
 
@@ -69,7 +70,9 @@ private:
   Function *f_ = nullptr;
   Rewriter *r_ = nullptr;
   InstructionMap<ValueRange> ranges_;
-  std::map<std::pair<Instruction *, int>, Instruction *> guarded_; // one guard per value and rule
+  // One guard per value, rule and, where the guard reads it too, the
+  // operation's other operand (pow's exponent).
+  std::map<std::tuple<Instruction *, int, Instruction *>, Instruction *> guarded_;
   InstructionSet guardedNormalizes_;
 
   // normalize(v) already under select(dot(v, v) > c, normalize(v), 0):
@@ -220,10 +223,15 @@ private:
     return true;
   }
 
-  // Replaces operand k of `inst` by fix(operand), once per value and rule.
-  template <class Fix> void guardOperand(Instruction &inst, unsigned k, int rule, Fix fix, const std::string &why) {
+  // Replaces operand k of `inst` by fix(operand), once per value and rule
+  // (and per `alsoReads`, the other value the fix reads, if any: pow's
+  // guarded base depends on its exponent, so two pows of one base with
+  // different exponents need two guards).
+  template <class Fix>
+  void guardOperand(Instruction &inst, unsigned k, int rule, Fix fix, const std::string &why,
+                    Instruction *alsoReads = nullptr) {
     Instruction *x = inst.operands[k];
-    auto [it, fresh] = guarded_.try_emplace({x, rule}, nullptr);
+    auto [it, fresh] = guarded_.try_emplace({x, rule, alsoReads}, nullptr);
     if (fresh) {
       it->second = fix(x);
       remark(inst, why);
@@ -322,7 +330,8 @@ private:
                      "pow of " + describe(inst.operands[0]) + " (range " + rangeText(base) + ") to the power " +
                          describe(inst.operands[1]) + " (range " + rangeText(exponent) + "): pow(max(x, " +
                          formatShortest(floor) + "), y)" + (fractionalExponent ? "" : " where y is fractional") +
-                         " (Filament clamps NoH to [0, 1] before pow)");
+                         " (Filament clamps NoH to [0, 1] before pow)",
+                     fractionalExponent ? nullptr : y);
       }
       return nullptr;
     }
