@@ -17,6 +17,9 @@
 #if !defined(BRDF_BATCH_KEEP_DENORMALS) && (defined(__SSE__) || defined(_M_X64))
 #include <xmmintrin.h> // eval_batch's flush-to-zero mode
 #endif
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h> // the scalar square root without errno
+#endif
 #if BRDF_DETAIL_LANES > 1 && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
 #elif BRDF_DETAIL_LANES > 1 && defined(__aarch64__)

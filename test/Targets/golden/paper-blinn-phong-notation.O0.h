@@ -27,6 +27,9 @@
 #if !defined(BRDF_BATCH_KEEP_DENORMALS) && (defined(__SSE__) || defined(_M_X64))
 #include <xmmintrin.h> // eval_batch's flush-to-zero mode
 #endif
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h> // the scalar square root without errno
+#endif
 #if BRDF_DETAIL_LANES > 1 && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
 #elif BRDF_DETAIL_LANES > 1 && defined(__aarch64__)
@@ -79,13 +82,25 @@ template <class R> R smoothstep(R e0, R e1, R x) {
 }
 template <class R> R sign(R x) { return x > R(0) ? R(1) : x < R(0) ? R(-1) : R(0); }
 template <class R> R fract(R x) { return x - std::floor(x); }
-template <class R> R inversesqrt(R x) { return R(1) / std::sqrt(x); }
+// The square root as one instruction where the target has it as an
+// intrinsic (x86's SSE2): std::sqrt may set errno, so without
+// -fno-math-errno compilers keep a compare and a call into libm beside the
+// instruction, which costs registers and scheduling around every sqrt
+// (Oren-Nayar's four: eval<float> 6.9 -> 5.8 ns under clang++ 14). IEEE's
+// square root is correctly rounded, so the value is std::sqrt's; a
+// negative input gives NaN without setting errno.
+#if defined(__SSE2__) || defined(_M_X64)
+inline float sqrt(float x) { return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x))); }
+inline double sqrt(double x) { return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(x))); }
+#endif
+template <class R> R sqrt(R x) { return std::sqrt(x); }
+template <class R> R inversesqrt(R x) { return R(1) / sqrt(x); }
 template <class R> R pow(R a, R b) { return std::pow(a, b); }
 template <class R> R atan2(R y, R x) { return std::atan2(y, x); }
 #define BRDF_DETAIL_STD(NAME) template <class R> R NAME(R x) { return std::NAME(x); }
 BRDF_DETAIL_STD(sin) BRDF_DETAIL_STD(cos) BRDF_DETAIL_STD(tan) BRDF_DETAIL_STD(asin) BRDF_DETAIL_STD(acos)
 BRDF_DETAIL_STD(atan) BRDF_DETAIL_STD(exp) BRDF_DETAIL_STD(log) BRDF_DETAIL_STD(exp2) BRDF_DETAIL_STD(log2)
-BRDF_DETAIL_STD(sqrt) BRDF_DETAIL_STD(floor) BRDF_DETAIL_STD(ceil)
+BRDF_DETAIL_STD(floor) BRDF_DETAIL_STD(ceil)
 #undef BRDF_DETAIL_STD
 template <class R> R abs(R x) { return std::fabs(x); }
 
