@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The summary of docs/performance.md from one fresh run (bench/fresh-run.sh):
 issue #14's targets with the figure each reached and whether it is met, and
-the per-BRDF table of both compilers.
+the per-BRDF table of both compilers, then the run's SPIR-V, compile-time
+and scaling tables.
 
 usage: utils/performance-summary.py RUN_DIR [--update FILE]
 
@@ -141,6 +142,10 @@ def summarise(run_dir):
             hand, simd = b.get((k, 'baseline', 'float')), b.get((k, 'simd', 'batch'))
             cells += [ns(f), ns(batch), x(f / batch), x(f / hand) if hand else '-', x(batch / simd) if simd else '-']
         out.append('| %s | %s |' % (k, ' | '.join(cells)))
+    # The GPU-side and compile-speed tables as the run wrote them, one
+    # heading level down.
+    gpu = open(os.path.join(run_dir, 'gpu-and-compile.md')).read()
+    out += ['', re.sub(r'^## ', '### ', gpu, flags=re.M).strip()]
     return '\n'.join(out) + '\n'
 
 
