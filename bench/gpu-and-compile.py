@@ -120,7 +120,7 @@ def main():
         open(src, 'w').write('\n'.join(lines) + '\n')
         nodes = sum(1 for l in run([opt, '-O0', src]).stdout.splitlines() if l.startswith('  %'))
         big = os.path.join(tmp, 'big.frag')
-        repeats = 1 if n > 100000 else 3
+        repeats = 3  # best of 3 at every size: the first run after a pause pays for huge-page compaction
         t_ours = best_time([emit, '-O2', '--target=glsl', src, '-o', big], repeats)
         passes = run([opt, '-O2', '--time-passes', src, '-o', os.devnull]).stderr
         t_passes = float(re.search(r'time-passes: total ([0-9.]+) ms', passes).group(1)) / 1e3
