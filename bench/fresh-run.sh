@@ -8,7 +8,7 @@
 #                            scaling to 10^6 IR nodes
 #   OUT/machine.txt          the CPU, the compilers and the commit
 # then utils/performance-summary.py OUT prints the targets table.
-# Run it on a quiet machine: about 6 minutes on two cores. BUILD (default
+# Run it on a quiet machine: under 4 minutes on two cores. BUILD (default
 # build) is a configured and built tree.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
