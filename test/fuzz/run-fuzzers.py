@@ -92,6 +92,7 @@ for harness in [h for h in ('frontend', 'ir', 'scene') if h in chosen]:
     corpus = seed_dir(harness, seeds[harness])
     artifacts = os.path.join(work, harness + '-artifacts') + '/'
     os.makedirs(artifacts, exist_ok=True)
+    before = set(os.listdir(artifacts)) # a kept corpus keeps the artifacts of earlier runs too
     p = run([exe, corpus, '-max_total_time=%d' % seconds, '-timeout=20', '-rss_limit_mb=2560',
              '-dict=' + os.path.join(here, dicts[harness]), '-artifact_prefix=' + artifacts, '-print_final_stats=1'],
             env=env, timeout=seconds + 600)
@@ -100,9 +101,12 @@ for harness in [h for h in ('frontend', 'ir', 'scene') if h in chosen]:
     print('%s: %s executions, cov %s ft %s, %d seeds, exit %d' % (
         harness, runs[-1] if runs else '?', cov[-1][0] if cov else '?', cov[-1][1] if cov else '?',
         len(seeds[harness]), p.returncode))
-    if p.returncode:
-        kept = os.listdir(artifacts)
-        failures.append('%s: the fuzzer stopped (%s)\n%s' % (harness, ' '.join(kept), p.stderr[-4000:]))
+    found = sorted(set(os.listdir(artifacts)) - before)
+    if p.returncode == 72 and not found: # libFuzzer's -interrupted_exitcode: stopped by SIGINT, found nothing
+        print('%s: interrupted (SIGINT) after those executions; no new artifact' % harness)
+    elif p.returncode:
+        failures.append('%s: the fuzzer stopped (%s)\n%s' % (harness, ' '.join(found) or 'no new artifact',
+                                                            p.stderr[-4000:]))
 
 # 4. The IR does not depend on the compiler that built brdfc.
 examples = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True))
