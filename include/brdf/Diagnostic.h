@@ -2,8 +2,10 @@
 // tool decides how to print them (file:line:col, the line, a caret).
 #pragma once
 #include "brdf/SourceBuffer.h"
+#include "brdf/WarningPolicy.h"
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,10 @@ struct Diagnostic {
   std::vector<Diagnostic> notes; // printed after the diagnostic, in order
   std::vector<FixIt> fixIts;
   std::string file; // the source's display name; "" when there is none
+  // A warning's name (Warnings.def), also on a warning -Werror made an
+  // error; printed after the message as clang does: "[-Wshadow-builtin]",
+  // "[-Werror,-Wshadow-builtin]".
+  std::optional<Warning> warning;
 
   uint32_t line() const { return range.begin.line; }
   uint32_t column() const { return range.begin.column; }
@@ -47,9 +53,19 @@ public:
   void setBuffer(const SourceBuffer *buffer) { buffer_ = buffer; }
   const SourceBuffer *buffer() const { return buffer_; }
 
-  // Each returns the diagnostic so the caller can attach notes.
+  // Each returns the diagnostic so the caller can attach notes. A warning
+  // the policy turns off still returns one, which nothing prints.
   Diagnostic &error(SourceRange range, std::string message);
-  Diagnostic &warning(SourceRange range, std::string message);
+  Diagnostic &warning(Warning which, SourceRange range, std::string message);
+
+  // What the command line or the API asked for; applies to the warnings
+  // given after it is set.
+  void setWarningPolicy(const WarningPolicy &policy) { policy_ = policy; }
+  const WarningPolicy &warningPolicy() const { return policy_; }
+  // A file's `@allow NAME`: turns the warning off for this source, and
+  // drops those given already (the scanner's, which run before the
+  // directives are read).
+  void allow(Warning which);
   static void addNote(Diagnostic &d, SourceRange range, std::string message);
   static void addFixIt(Diagnostic &d, SourceRange range, std::string replacement);
 
@@ -71,6 +87,8 @@ private:
   Diagnostic &add(Severity s, SourceRange range, std::string message);
 
   const SourceBuffer *buffer_;
+  WarningPolicy policy_;
+  Diagnostic discarded_; // what a turned-off warning returns
   std::vector<Diagnostic> diagnostics_;
   unsigned errorCount_ = 0;
   unsigned warningCount_ = 0;

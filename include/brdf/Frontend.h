@@ -15,6 +15,8 @@ struct FrontendOptions {
   // harness lowers it: a 4 KiB input that copies a body a million times
   // spends its time copying, not finding defects.
   size_t maxExpandedOperations = 1000000;
+  // -Wno-NAME, -Werror, ...: which warnings are reported, and which are errors.
+  WarningPolicy warnings = {};
 };
 
 // Returns null when the source has errors; warnings and errors go to diags.

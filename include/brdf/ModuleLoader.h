@@ -16,10 +16,17 @@ struct LoadedModule {
   std::vector<Diagnostic> diagnostics;        // warnings, and errors when function is null
 };
 
+// The warning policy of a tool's command line (-Wno-NAME, -Werror, ...),
+// which parseToolCommandLine sets once before the tool loads anything;
+// loading without a policy of its own uses it.
+const WarningPolicy &toolWarningPolicy();
+void setToolWarningPolicy(const WarningPolicy &policy);
+
 // Compiles `text` (a .brdf source or .bir IR, told apart by content) that
 // diagnostics call `displayName`, and verifies it. Prints nothing. The
 // BRDF is named after the display name's stem unless the source has @name.
-LoadedModule loadModuleFromText(const std::string &displayName, std::string text);
+LoadedModule loadModuleFromText(const std::string &displayName, std::string text,
+                                const WarningPolicy &warnings = toolWarningPolicy());
 
 // Reads `path` ("-" is standard input), compiles or parses it, verifies it,
 // and prints every diagnostic to `errors`.

@@ -44,8 +44,12 @@ Status runPipelineFromCommandLine(const CommandLine &cl, Function &f);
 Status applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,
                                 std::vector<Vec3d> &values);
 
-// --help, -h and --version, which every tool accepts.
+// --help, -h, --version and the warning options (-Wno-NAME, -Werror, ...),
+// which every tool accepts.
 void addInfoOptionSpecs(std::vector<OptionSpec> &specs);
+// Makes the -W options of `cl` the tool's warning policy (toolWarningPolicy);
+// fails on an unknown warning name.
+Status applyWarningOptions(const CommandLine &cl);
 // Prints the help or the version line when the command line asks for one:
 // returns true when the tool should then exit 0.
 bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::string &help);

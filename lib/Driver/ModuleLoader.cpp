@@ -15,6 +15,13 @@ static BrdfExplorerImporter brdfExplorerImporter = nullptr;
 
 void setBrdfExplorerImporter(BrdfExplorerImporter importer) { brdfExplorerImporter = importer; }
 
+static WarningPolicy &toolPolicy() {
+  static WarningPolicy policy;
+  return policy;
+}
+const WarningPolicy &toolWarningPolicy() { return toolPolicy(); }
+void setToolWarningPolicy(const WarningPolicy &policy) { toolPolicy() = policy; }
+
 bool looksLikeBrdfExplorer(std::string_view text) {
   bool header = false, parameters = false;
   forEachContentLine(text, [&](unsigned, std::string_view line) {
@@ -60,12 +67,13 @@ std::string fileStem(const std::string &path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-LoadedModule loadModuleFromText(const std::string &displayName, std::string text) {
+LoadedModule loadModuleFromText(const std::string &displayName, std::string text, const WarningPolicy &warnings) {
   LoadedModule m;
   std::optional<Diagnostic> importNote;
   auto source = std::make_shared<SourceBuffer>(displayName, std::move(text));
   m.source = source;
   DiagnosticEngine diags(source.get());
+  diags.setWarningPolicy(warnings);
   if (looksLikeIR(source->text())) {
     std::vector<SourceLocation> positions;
     m.function = parseIR(*source, diags, &positions);
@@ -89,6 +97,7 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
     } else {
       FrontendOptions options;
       options.defaultName = fileStem(displayName);
+      options.warnings = warnings;
       m.function = brdfExplorerImporter(*source, diags, options);
       if (m.function) {
         Diagnostic note;
@@ -102,6 +111,7 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
   } else {
     FrontendOptions options;
     options.defaultName = fileStem(displayName);
+    options.warnings = warnings;
     m.function = compileSource(*source, diags, options);
   }
   if (m.function && m.function->sourceFile.empty()) {

@@ -1,4 +1,5 @@
 #include "brdf/ToolSupport.h"
+#include "brdf/ModuleLoader.h"
 #include "brdf/LargeInputHeap.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/OutputFile.h"
@@ -160,11 +161,20 @@ Status applyParamOverrides(const Function &f, const std::vector<std::string> &as
 void addInfoOptionSpecs(std::vector<OptionSpec> &specs) {
   for (const char *name : {"--help", "-h", "--version"})
     specs.push_back({name, false});
+  specs.push_back({"-W", true, true, true});
+}
+
+Status applyWarningOptions(const CommandLine &cl) {
+  WarningPolicy policy;
+  if (Status s = policy.applyAll(cl.values("-W")); !s)
+    return s;
+  setToolWarningPolicy(policy);
+  return {};
 }
 
 bool handleInfoOptions(const CommandLine &cl, const char *tool, const std::string &help) {
   if (cl.has("--help") || cl.has("-h")) {
-    std::cout << help << "  --help, --version\n";
+    std::cout << help << "  --help, --version\n" << warningOptionHelp();
     return true;
   }
   if (cl.has("--version")) {
@@ -209,6 +219,10 @@ std::optional<CommandLine> parseToolCommandLine(const char *tool, int argc, char
   }
   if (handleInfoOptions(cl, tool, help))
     return std::nullopt;
+  if (Status warnings = applyWarningOptions(cl); !warnings) {
+    status = fail(tool, warnings.error());
+    return std::nullopt;
+  }
   return cl;
 }
 

@@ -8,7 +8,10 @@
 
 namespace brdf::ast {
 
-enum class NodeKind { Number, Name, Pi, Bool, Call, Unary, Binary, Select, Index };
+// Magnitude is |e| and ‖e‖ (abs of a float, length of a vec3); Shared is
+// the middle operand of a chain `a < b < c` read a second time, the value
+// already computed for its one child (which lowering does not visit again).
+enum class NodeKind { Number, Name, Bool, Call, Unary, Binary, Select, Index, Magnitude, Shared };
 
 // Operators, named by what they do rather than by token.
 enum class Op { Neg, Not, Add, Sub, Mul, Div, Pow, DotProduct, Lt, Le, Gt, Ge, Eq, Ne, And, Or };
@@ -22,6 +25,8 @@ struct Node {
   std::vector<int> children;
   SourceRange range;        // the whole expression
   SourceLocation opLoc;     // the operator or the called name
+  bool parenthesized = false; // written in ( ): `(a < b) < c` is no chain
+  bool chain = false;         // the && a comparison chain builds
 };
 
 enum class StmtKind { Assign, Expression, Param, FunctionDef, Directive };
@@ -37,7 +42,7 @@ struct Stmt {
   int rangeMin = -1, rangeMax = -1;
   std::string text;            // Directive: its string argument
   bool hasText = false;
-  std::vector<std::string> functionParams;
+  std::vector<std::string> functionParams;   // FunctionDef; Directive: @allow's names
   std::vector<SourceRange> functionParamRanges;
   SourceRange range;
 };

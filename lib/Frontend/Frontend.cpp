@@ -67,6 +67,7 @@ void parseSource(ParseContext &ctx) {
 
 std::unique_ptr<Function> compileSource(const SourceBuffer &source, DiagnosticEngine &diags,
                                         const FrontendOptions &options) {
+  diags.setWarningPolicy(options.warnings);
   if (!checkSourceLimits(source, diags))
     return nullptr;
   // The source is UTF-8 (language.md): a NUL byte says it is a binary

@@ -23,6 +23,8 @@ struct ParseContext {
   std::vector<SourceLocation> openBrackets;
   uint32_t line = 1, column = 1;
   bool sentFinalNewline = false;
+  int previousToken = 0;      // the last token returned, for the bars of |x|
+  std::vector<int> openBars;  // |x| and ‖x‖ not yet closed: 1 for |, 2 for ‖
   double pendingExponent = 0; // after `x²` returned '^': the 2 to return next
   bool lexerReportedError = false; // the next syntax error repeats it: skip
   // Lines with a syntax error: Sema skips statements that start there, so a
@@ -33,6 +35,7 @@ struct ParseContext {
   int pendingType = -1; // index into strings
   SourceRange pendingTypeRange;
   int pendingRangeMin = -1, pendingRangeMax = -1;
+  std::vector<SourceRange> pendingWordRanges; // @allow's names, as they are read
 
   int addNode(ast::Node node) {
     program.nodes.push_back(std::move(node));

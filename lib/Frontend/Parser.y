@@ -74,6 +74,33 @@ static int binary(brdf::ParseContext &ctx, Op op, int lhs, const BRDFYYLTYPE &op
   return ctx.addNode(std::move(n));
 }
 
+static bool isComparison(Op op) {
+  return op == Op::Lt || op == Op::Le || op == Op::Gt || op == Op::Ge || op == Op::Eq || op == Op::Ne;
+}
+
+// `a < b <= c` means `a < b && b <= c` with b computed once (language.md
+// v1.2): a comparison whose left side is an unparenthesised comparison (or
+// chain) compares that comparison's right operand.
+static int comparison(brdf::ParseContext &ctx, Op op, int lhs, const BRDFYYLTYPE &opLoc, int rhs) {
+  const Node &l = ctx.program.nodes[lhs];
+  bool chains = !l.parenthesized && l.kind == NodeKind::Binary && (isComparison(l.op) || l.chain);
+  if (!chains)
+    return binary(ctx, op, lhs, opLoc, rhs);
+  int lastComparison = l.chain ? l.children[1] : lhs;
+  int middle = ctx.program.nodes[lastComparison].children[1];
+  if (ctx.program.nodes[middle].kind == NodeKind::Shared)
+    middle = ctx.program.nodes[middle].children[0];
+  Node shared{NodeKind::Shared};
+  shared.children = {middle};
+  shared.range = ctx.program.nodes[middle].range;
+  shared.opLoc = ctx.program.nodes[middle].opLoc;
+  int again = ctx.addNode(std::move(shared));
+  int next = binary(ctx, op, again, opLoc, rhs);
+  int both = binary(ctx, Op::And, lhs, opLoc, next);
+  ctx.program.nodes[both].chain = true;
+  return both;
+}
+
 static void addStmt(brdf::ParseContext &ctx, Stmt s) { ctx.program.stmts.push_back(std::move(s)); }
 }
 
@@ -89,19 +116,22 @@ static void addStmt(brdf::ParseContext &ctx, Stmt s) { ctx.program.stmts.push_ba
 %token <string> DIRECTIVE "directive"
 %token <string> STRING "string"
 %token PARAM "'param'" COLOR "'color'" BOOL "'bool'" TRUE "'true'" FALSE "'false'"
-%token IN "'in'" PI "'pi'"
+%token IN "'in'" IF "'if'" THEN "'then'" ELSE "'else'"
+%token BAR_OPEN "'|'" BAR_CLOSE "closing '|'"
+%token <string> WARNING_NAME "warning name"
 %token LE "'<='" GE "'>='" EQ "'=='" NE "'!='" ANDAND "'&&'" OROR "'||'"
 %token NEWLINE "end of line" SEMICOLON "';'" END_OF_INPUT_LINE "end of file"
 %token BAD_TOKEN "invalid token"
 %token SQRT_SIGN "'√'"
 
 %type <node> expr primary
-%type <list> args
+%type <list> args warning_names
 
+%precedence ELSE   /* if c then a else b + d: the else branch takes the rest */
 %right '?' ':'
 %left OROR
 %left ANDAND
-%nonassoc '<' LE '>' GE EQ NE
+%left '<' LE '>' GE EQ NE
 %left '+' '-'
 %left '*' '/'
 %precedence UNARY
@@ -138,6 +168,17 @@ statement
       Stmt s{StmtKind::Directive};
       s.name = ctx.strings[$1];
       s.nameRange = s.range = rangeOf(@1);
+      addStmt(ctx, std::move(s));
+    }
+  | DIRECTIVE warning_names {
+      Stmt s{StmtKind::Directive};
+      s.name = ctx.strings[$1];
+      s.nameRange = rangeOf(@1);
+      s.range = {beginOf(@1), endOf(@2)};
+      for (int word : ctx.lists[$2])
+        s.functionParams.push_back(ctx.strings[size_t(word)]);
+      s.functionParamRanges = std::move(ctx.pendingWordRanges);
+      ctx.pendingWordRanges.clear();
       addStmt(ctx, std::move(s));
     }
   | DIRECTIVE STRING {
@@ -189,9 +230,6 @@ statement
         }
         if (!ok)
           YYERROR;
-      } else if (lhs.kind == NodeKind::Pi) {
-        ctx.diags.error(lhs.range, "cannot assign to 'pi', the constant 3.14159...; choose another name");
-        YYERROR;
       } else {
         ctx.diags.error(lhs.range, "the left side of '=' must be a variable name, or "
                                    "a function name with parameters as in 'G1(x) = ...'");
@@ -204,6 +242,19 @@ statement
       s.expr = $1;
       s.range = ctx.program.nodes[$1].range;
       addStmt(ctx, std::move(s));
+    }
+  ;
+
+warning_names
+  : WARNING_NAME {
+      ctx.lists.push_back({$1});
+      ctx.pendingWordRanges.push_back(rangeOf(@1));
+      $$ = int(ctx.lists.size()) - 1;
+    }
+  | warning_names ',' WARNING_NAME {
+      ctx.lists[$1].push_back($3);
+      ctx.pendingWordRanges.push_back(rangeOf(@3));
+      $$ = $1;
     }
   ;
 
@@ -227,12 +278,12 @@ expr
   | expr '/' expr   { $$ = binary(ctx, Op::Div, $1, @2, $3); }
   | expr '^' expr   { $$ = binary(ctx, Op::Pow, $1, @2, $3); }
   | expr '.' expr   { $$ = binary(ctx, Op::DotProduct, $1, @2, $3); }
-  | expr '<' expr   { $$ = binary(ctx, Op::Lt, $1, @2, $3); }
-  | expr LE expr    { $$ = binary(ctx, Op::Le, $1, @2, $3); }
-  | expr '>' expr   { $$ = binary(ctx, Op::Gt, $1, @2, $3); }
-  | expr GE expr    { $$ = binary(ctx, Op::Ge, $1, @2, $3); }
-  | expr EQ expr    { $$ = binary(ctx, Op::Eq, $1, @2, $3); }
-  | expr NE expr    { $$ = binary(ctx, Op::Ne, $1, @2, $3); }
+  | expr '<' expr   { $$ = comparison(ctx, Op::Lt, $1, @2, $3); }
+  | expr LE expr    { $$ = comparison(ctx, Op::Le, $1, @2, $3); }
+  | expr '>' expr   { $$ = comparison(ctx, Op::Gt, $1, @2, $3); }
+  | expr GE expr    { $$ = comparison(ctx, Op::Ge, $1, @2, $3); }
+  | expr EQ expr    { $$ = comparison(ctx, Op::Eq, $1, @2, $3); }
+  | expr NE expr    { $$ = comparison(ctx, Op::Ne, $1, @2, $3); }
   | expr ANDAND expr { $$ = binary(ctx, Op::And, $1, @2, $3); }
   | expr OROR expr  { $$ = binary(ctx, Op::Or, $1, @2, $3); }
   | '-' expr %prec UNARY { $$ = unary(ctx, Op::Neg, @1, $2); }
@@ -244,11 +295,18 @@ expr
       n.range = spanOf(ctx, $1, $5);
       $$ = ctx.addNode(std::move(n));
     }
+  | IF expr THEN expr ELSE expr {
+      // The same select as c ? a : b, worded as mathematics is.
+      Node n{NodeKind::Select};
+      n.children = {$2, $4, $6};
+      n.opLoc = beginOf(@1);
+      n.range = {beginOf(@1), ctx.program.nodes[$6].range.end};
+      $$ = ctx.addNode(std::move(n));
+    }
   ;
 
 primary
   : NUMBER  { $$ = leaf(ctx, NodeKind::Number, @1); ctx.program.nodes[$$].number = $1; }
-  | PI      { $$ = leaf(ctx, NodeKind::Pi, @1); }
   | TRUE    { $$ = leaf(ctx, NodeKind::Bool, @1); ctx.program.nodes[$$].number = 1; }
   | FALSE   { $$ = leaf(ctx, NodeKind::Bool, @1); ctx.program.nodes[$$].number = 0; }
   | IDENT   { $$ = leaf(ctx, NodeKind::Name, @1); ctx.program.nodes[$$].name = ctx.strings[$1]; }
@@ -256,6 +314,14 @@ primary
       $$ = $2;
       // The parentheses belong to the expression's extent, for carets.
       ctx.program.nodes[$$].range = {beginOf(@1), endOf(@3)};
+      ctx.program.nodes[$$].parenthesized = true;
+    }
+  | BAR_OPEN expr BAR_CLOSE {
+      Node n{NodeKind::Magnitude};
+      n.children = {$2};
+      n.opLoc = beginOf(@1);
+      n.range = {beginOf(@1), endOf(@3)};
+      $$ = ctx.addNode(std::move(n));
     }
   | IDENT '(' args ')' {
       Node n{NodeKind::Call};

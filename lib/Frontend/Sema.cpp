@@ -5,6 +5,7 @@
 #include "brdf/IRBuilder.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Spelling.h"
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <cctype>
@@ -99,6 +100,52 @@ std::optional<Builtin> builtinVector(std::string_view name) {
   return parseBuiltinName(std::string_view(&c, 1));
 }
 
+// L and V, the light and view vectors of many papers, are ordinary names
+// here (the seed paper's L is the light's intensity): the builtin each means
+// when it is used as a vector, or null.
+const char *lightOrViewVector(std::string_view name) {
+  if (name == "L")
+    return "I";
+  if (name == "V")
+    return "O";
+  return nullptr;
+}
+
+// pi and e (language.md v1.2: e is Euler's number); nullopt for any other name.
+std::optional<double> builtinConstant(std::string_view name) {
+  if (name == "pi")
+    return std::numbers::pi;
+  if (name == "e")
+    return std::numbers::e;
+  return std::nullopt;
+}
+
+// Every builtin but N, I and O may be taken by a parameter or a variable
+// (language.md v1.2): papers name parameters A, B, C, R, n, h.
+bool isShadowableBuiltin(std::string_view name) {
+  if (builtinConstant(name))
+    return true;
+  return builtinVector(name) && name != "N" && name != "I" && name != "O";
+}
+
+// What a taken builtin name still means, for the shadowing warning's note.
+std::string stillAvailableAs(std::string_view name) {
+  if (name == "pi")
+    return "'\xCF\x80' is the same name; the constant is still acos(-1)";
+  if (name == "e")
+    return "Euler's number is still exp(1)";
+  char upper = name[0] >= 'a' && name[0] <= 'z' ? char(name[0] - 'a' + 'A') : name[0];
+  if (upper != name[0])
+    return std::string("the vector is still '") + upper + "'";
+  switch (upper) {
+  case 'H': return "the half vector is still normalize(I + O)";
+  case 'R': return "the mirror direction is still reflect(-I, N)";
+  case 'T': return "the tangent has no other name; v[0] is still a direction's tangent component";
+  case 'B': return "the bitangent has no other name; v[1] is still a direction's bitangent component";
+  default: return "";
+  }
+}
+
 // theta_i, θh, cos_theta_o, phi_d...: the angles papers name, written
 // with the builtins; "" for any other name.
 std::string angleSpelling(const std::string &name) {
@@ -184,27 +231,27 @@ std::string Sema::describe(int node) const {
 }
 
 bool Sema::checkNewName(const std::string &name, SourceRange where, const char *what) {
-  bool lowercaseAlias = name.size() == 1 && name[0] >= 'a' && name[0] <= 'z' && builtinVector(name);
   bool mayShadow = std::string_view(what) == "parameter name" || std::string_view(what) == "variable";
-  if (lowercaseAlias && mayShadow) {
-    // The paper's grammar makes n the normal; Phong's exponent and Hapke's
-    // h are older: the declaration wins from here on, with a word.
+  if (mayShadow && isShadowableBuiltin(name)) {
+    // Phong's exponent n, Hapke's h, Löw's A B C: the declaration wins from
+    // here on, with a word (language.md v1.2).
     if (shadowedAliases_.insert(name).second) {
-      std::string upper(1, char(name[0] - 'a' + 'A'));
-      auto &d = diags_.warning(where, "'" + name + "' names this " + (what[0] == 'p' ? "parameter" : "variable") +
-                                          " from here on, not the builtin vector");
-      DiagnosticEngine::addNote(d, where, "the vector is still '" + upper + "'");
+      bool constant = builtinConstant(name).has_value();
+      auto &d = diags_.warning(Warning::ShadowBuiltin, where,
+                               "'" + name + "' names this " + (what[0] == 'p' ? "parameter" : "variable") +
+                                   " from here on, not the builtin " + (constant ? "constant" : "vector"));
+      DiagnosticEngine::addNote(d, where, stillAvailableAs(name));
     }
     return true;
   }
   if (shadowedAliases_.count(name))
     return true;
-  if (builtinVector(name)) {
-    auto &d = diags_.error(where, "cannot use the builtin vector '" + name + "' as a " + what);
-    DiagnosticEngine::addNote(d, where, lowercaseAlias ? "I, O, N, H, R (any case), T and B are the shading vectors; "
-                                                         "a parameter or a variable may take a lowercase one's name"
-                                                       : "I, O, N, H, R (any case), T and B are the shading vectors; "
-                                                         "choose another name");
+  if (builtinVector(name) || builtinConstant(name)) {
+    auto &d = diags_.error(where, "cannot use the builtin " + std::string(builtinConstant(name) ? "constant" : "vector") +
+                                      " '" + name + "' as a " + what);
+    DiagnosticEngine::addNote(d, where, mayShadow ? "N, I and O are the shading frame's vectors and cannot be rebound; choose another name"
+                                                  : "a function's parameter cannot take a builtin's name; "
+                                                    "choose another name");
     return false;
   }
   if (findFunction(name)) {
@@ -245,10 +292,12 @@ void Sema::run(const FrontendOptions &options) {
         if (s.hasText)
           diags_.error(s.range, "'@cosine' takes no argument");
         f_.cosineIncluded = true;
+      } else if (s.name == "allow") {
+        allowWarnings(s);
       } else {
         auto &d = diags_.error(s.nameRange, "unknown directive '@" + s.name + "'");
-        std::string near = closestMatch(s.name, {"name", "cosine"});
-        DiagnosticEngine::addNote(d, s.nameRange, near.empty() ? "the directives are @name and @cosine"
+        std::string near = closestMatch(s.name, {"name", "cosine", "allow"});
+        DiagnosticEngine::addNote(d, s.nameRange, near.empty() ? "the directives are @name, @cosine and @allow"
                                                                : "did you mean '@" + near + "'?");
       }
       continue;
@@ -291,6 +340,31 @@ void Sema::run(const FrontendOptions &options) {
   }
 }
 
+void Sema::allowWarnings(const Stmt &s) {
+  if (s.functionParams.empty()) {
+    diags_.error(s.nameRange, "'@allow' needs the names of the warnings the file means, as in "
+                              "'@allow shadow-builtin'");
+    return;
+  }
+  std::vector<std::string> names;
+  for (const WarningInfo &info : allWarnings())
+    names.push_back(info.name);
+  for (size_t i = 0; i < s.functionParams.size(); ++i) {
+    const std::string &name = s.functionParams[i];
+    SourceRange where = i < s.functionParamRanges.size() ? s.functionParamRanges[i] : s.nameRange;
+    std::string bare = name.rfind("-W", 0) == 0 ? name.substr(2) : name;
+    if (std::optional<Warning> w = findWarning(bare)) {
+      diags_.allow(*w);
+      continue;
+    }
+    auto &d = diags_.error(where, "unknown warning '" + name + "' in '@allow'");
+    if (std::string near = closestMatch(bare, names); !near.empty()) {
+      DiagnosticEngine::addNote(d, where, "did you mean '" + near + "'?");
+      DiagnosticEngine::addFixIt(d, where, near);
+    }
+  }
+}
+
 std::optional<Sema::Constant> Sema::evaluateConstant(int node, unsigned depth) {
   const Node &n = program_.nodes[node];
   if (depth > 64) {
@@ -306,8 +380,12 @@ std::optional<Sema::Constant> Sema::evaluateConstant(int node, unsigned depth) {
   case NodeKind::Number:
   case NodeKind::Bool:
     return Constant{Type::Float, {n.number, n.number, n.number}};
-  case NodeKind::Pi:
-    return Constant{Type::Float, {std::numbers::pi, std::numbers::pi, std::numbers::pi}};
+  case NodeKind::Name: {
+    std::optional<double> c = builtinConstant(n.name);
+    if (!c || shadowedAliases_.count(n.name))
+      return fail();
+    return Constant{Type::Float, {*c, *c, *c}};
+  }
   case NodeKind::Unary: {
     if (n.op != Op::Neg)
       return fail();
@@ -510,6 +588,8 @@ Instruction *Sema::assign(const Stmt &s) {
 Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
   if (auto b = builtinVector(n.name); b && !shadowedAliases_.count(n.name))
     return builder_.input(*b);
+  if (auto c = builtinConstant(n.name); c && !shadowedAliases_.count(n.name))
+    return builder_.constFloat(*c);
   if (locals)
     if (auto it = locals->values.find(n.name); it != locals->values.end())
       return it->second;
@@ -527,7 +607,8 @@ Instruction *Sema::resolveName(const Node &n, const Locals *locals) {
   // Paper compatibility: an unknown name is an implicit float parameter.
   if (!quietImplicitParams_) {
     std::string near = suggestionsLeft_ ? suggest(n.name, suggestionCandidates(locals)) : "";
-    auto &d = diags_.warning(n.range, "'" + n.name + "' is not defined; it becomes a parameter with default 1");
+    auto &d = diags_.warning(Warning::ImplicitParameter, n.range,
+                             "'" + n.name + "' is not defined; it becomes a parameter with default 1");
     if (std::string angle = angleSpelling(n.name); !angle.empty())
       DiagnosticEngine::addNote(d, n.range, "there are no angle builtins: the angle is '" + angle +
                                                 "' (the builtins are the vectors I, O, N, H, R, T, B)");
@@ -568,9 +649,118 @@ bool Sema::expectType(int node, Type want, const std::string &context) {
   Instruction *v = nodeValues_[size_t(node)];
   if (v->type == want)
     return true;
+  if (want == Type::Vec3 && reportLightOrViewAsVector(node))
+    return false;
   diags_.error(program_.nodes[node].range, context + " needs a " + typeName(want) + ", but " + describe(node) +
                                                " is a " + typeName(v->type));
   return false;
+}
+
+bool Sema::reportLightOrViewAsVector(int node) {
+  // The names L and V in the operand (a few dozen nodes at most) that
+  // became implicit float parameters.
+  std::vector<int> pending{node}, found;
+  for (unsigned visited = 0; !pending.empty() && visited < 64; ++visited) {
+    int at = pending.back();
+    pending.pop_back();
+    const Node &n = program_.nodes[size_t(at)];
+    Instruction *value = nodeValues_[size_t(at)];
+    if (n.kind == NodeKind::Name && lightOrViewVector(n.name) && value && value->op == Opcode::Param &&
+        f_.params[value->index].implicit)
+      found.push_back(at);
+    if (n.kind != NodeKind::Shared)
+      for (int child : n.children)
+        pending.push_back(child);
+  }
+  if (found.empty())
+    return false;
+  std::sort(found.begin(), found.end(), [&](int a, int b) {
+    const SourceLocation &x = program_.nodes[size_t(a)].range.begin, &y = program_.nodes[size_t(b)].range.begin;
+    return std::make_pair(x.line, x.column) < std::make_pair(y.line, y.column);
+  });
+  const Node &first = program_.nodes[size_t(found.front())];
+  const char *vector = lightOrViewVector(first.name);
+  auto &d = diags_.error(first.range, "'" + first.name + "' is used as a vector, but it is not defined: the " +
+                                          (vector[0] == 'I' ? "light" : "view") + " direction is '" + vector + "'");
+  DiagnosticEngine::addNote(d, first.range, "the builtins are I (toward the light), O (toward the observer), N, "
+                                            "H, R, T, B; an undeclared 'L' or 'V' is a float parameter");
+  for (int at : found) {
+    const Node &n = program_.nodes[size_t(at)];
+    DiagnosticEngine::addFixIt(d, n.range, lightOrViewVector(n.name));
+  }
+  return true;
+}
+
+bool Sema::isDirectionValued(Instruction *value) {
+  // By definition order, so every operand is decided before its users: a
+  // vec3 is direction-valued when it is a builtin vector, or an operation
+  // on direction-valued vectors and floats (a colour anywhere makes it a
+  // colour).
+  directionValued_.resize(f_.instructionLimit(), -1);
+  for (Instruction *inst : f_.body) {
+    signed char &known = directionValued_[inst->id];
+    if (known >= 0)
+      continue;
+    bool direction = false;
+    if (inst->type == Type::Vec3) {
+      switch (inst->op) {
+      case Opcode::Input: direction = true; break;
+      case Opcode::Const:
+      case Opcode::Param:
+      case Opcode::MakeVec3:
+      case Opcode::Splat: direction = false; break;
+      default: {
+        bool anyDirection = false, anyColour = false;
+        for (unsigned k = 0; k < inst->numOperands; ++k) {
+          Instruction *o = inst->operand(k);
+          if (o->type != Type::Vec3 || o->op == Opcode::Splat)
+            continue;
+          (directionValued_[o->id] == 1 ? anyDirection : anyColour) = true;
+        }
+        direction = anyDirection && !anyColour;
+      }
+      }
+    }
+    known = direction ? 1 : 0;
+  }
+  return value->id < directionValued_.size() && directionValued_[value->id] == 1;
+}
+
+Instruction *Sema::lowerPower(const Node &power, int baseNode, int exponentNode) {
+  Instruction *base = nodeValues_[size_t(baseNode)], *exponent = nodeValues_[size_t(exponentNode)];
+  const Node &b = program_.nodes[size_t(baseNode)];
+  // e^x is exp(x), exactly (language.md v1.2).
+  if (b.kind == NodeKind::Name && b.name == "e" && base->op == Opcode::Const && base->constant[0] == std::numbers::e)
+    return builder_.elementwise(Opcode::Exp, {exponent});
+  if (base->type == Type::Vec3 && isDirectionValued(base)) {
+    auto text = [&](const Node &n) -> std::string {
+      if (n.range.begin.line != n.range.end.line || n.range.end.column <= n.range.begin.column)
+        return "";
+      std::string_view line = source_.lineText(n.range.begin.line);
+      size_t from = n.range.begin.column - 1, length = n.range.end.column - n.range.begin.column;
+      if (from + length > line.size())
+        return "";
+      std::string_view t = line.substr(from, length);
+      if (n.parenthesized && t.size() >= 2 && t.front() == '(' && t.back() == ')')
+        t = t.substr(1, t.size() - 2);
+      return std::string(t);
+    };
+    std::optional<double> k = uniformConstantValue(exponent);
+    std::string v = text(b), kText = k ? formatShortest(*k) : text(program_.nodes[size_t(exponentNode)]);
+    auto &d = diags_.warning(Warning::DirectionPower, power.range,
+                             "a direction raised to a power is component-wise (each of x, y, z to the power), "
+                             "which is almost never what a paper's (L + V)\xC2\xB2 means");
+    if (!v.empty() && k && *k == 2) {
+      DiagnosticEngine::addNote(d, power.range, "for the squared length, write 'dot(" + v + ", " + v + ")'");
+      if (power.range.begin.line == power.range.end.line)
+        DiagnosticEngine::addFixIt(d, power.range, "dot(" + v + ", " + v + ")");
+    } else if (!v.empty() && !kText.empty()) {
+      DiagnosticEngine::addNote(d, power.range, "for a power of the length, write 'pow(length(" + v + "), " + kText + ")'");
+      if (power.range.begin.line == power.range.end.line)
+        DiagnosticEngine::addFixIt(d, power.range, "pow(length(" + v + "), " + kText + ")");
+    }
+  }
+  return builder_.elementwise(Opcode::Pow, {base, exponent});
 }
 
 Instruction *Sema::lowerCall(const Node &n) {
@@ -612,6 +802,8 @@ Instruction *Sema::lowerCall(const Node &n) {
   builder_.setLocation(n.opLoc);
   switch (fn->signature) {
   case Signature::Elementwise:
+    if (fn->op == Opcode::Pow)
+      return lowerPower(n, args[0], args[1]);
     if (fn->arity == 1)
       return builder_.elementwise(fn->op, {v[0]});
     if (fn->arity == 2)
@@ -731,7 +923,7 @@ Instruction *Sema::lower(int root, const Locals *locals) {
       int index = top.node;
       // Push children in reverse so they are lowered left to right; an
       // index's component is a constant, never lowered.
-      size_t count = n.kind == NodeKind::Index ? 1 : n.children.size();
+      size_t count = n.kind == NodeKind::Index ? 1 : n.kind == NodeKind::Shared ? 0 : n.children.size();
       for (size_t i = count; i-- > 0;)
         stack.push_back({program_.nodes[size_t(index)].children[i], false});
       continue;
@@ -747,6 +939,8 @@ Instruction *Sema::lower(int root, const Locals *locals) {
 
 Instruction *Sema::finishNode(int index, const Locals *locals) {
   const Node &n = program_.nodes[size_t(index)];
+  if (n.kind == NodeKind::Shared)
+    return nodeValues_[size_t(n.children[0])]; // computed once, by its first comparison
   size_t lowered = n.kind == NodeKind::Index ? 1 : n.children.size();
   for (size_t i = 0; i < lowered; ++i)
     if (!nodeValues_[size_t(n.children[i])])
@@ -757,8 +951,13 @@ Instruction *Sema::finishNode(int index, const Locals *locals) {
   case NodeKind::Number:
   case NodeKind::Bool:
     return builder_.constFloat(n.number);
-  case NodeKind::Pi:
-    return builder_.constFloat(std::numbers::pi);
+  case NodeKind::Magnitude:
+    // |x| as papers write it: abs of a float, the length of a vector.
+    if (child(0)->type == Type::Vec3)
+      return builder_.create(Opcode::Length, Type::Float, {child(0)});
+    return builder_.elementwise(Opcode::Abs, {child(0)});
+  case NodeKind::Shared:
+    return nullptr; // handled above
   case NodeKind::Name:
     return resolveName(n, locals);
   case NodeKind::Call:
@@ -792,7 +991,7 @@ Instruction *Sema::finishNode(int index, const Locals *locals) {
   case Op::Sub: return builder_.elementwise(Opcode::Sub, {a, b});
   case Op::Mul: return builder_.elementwise(Opcode::Mul, {a, b});
   case Op::Div: return builder_.elementwise(Opcode::Div, {a, b});
-  case Op::Pow: return builder_.elementwise(Opcode::Pow, {a, b});
+  case Op::Pow: return lowerPower(n, n.children[0], n.children[1]);
   case Op::DotProduct: {
     bool ok = expectType(n.children[0], Type::Vec3, "the dot product '.'");
     ok &= expectType(n.children[1], Type::Vec3, "the dot product '.'");

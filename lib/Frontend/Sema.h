@@ -42,6 +42,7 @@ private:
   };
 
   void declareParam(const ast::Stmt &s);
+  void allowWarnings(const ast::Stmt &s);
   void defineFunction(const ast::Stmt &s);
   Instruction *assign(const ast::Stmt &s);
   bool checkNewName(const std::string &name, SourceRange where, const char *what);
@@ -53,6 +54,14 @@ private:
   Instruction *lowerCall(const ast::Node &n);
   Instruction *expandUserFunction(const ast::Node &call, size_t index);
   bool expectType(int node, Type want, const std::string &context);
+  // An error for an undeclared L or V used as a vector (they are float
+  // parameters): true when `node` holds one and the error was given.
+  bool reportLightOrViewAsVector(int node);
+  // The power `base ^ exponent` (also pow() and ², ³): e^x is exp(x), and a
+  // direction to a power warns (language.md v1.2).
+  Instruction *lowerPower(const ast::Node &power, int baseNode, int exponentNode);
+  bool isDirectionValued(Instruction *value);
+  std::vector<signed char> directionValued_; // by instruction id: 1, 0, or -1 not known yet
   std::string describe(int node) const;
 
   const ast::Program &program_;

@@ -228,7 +228,7 @@ BrdfExplorerTranslation translateBrdfExplorer(const SourceBuffer &file, Diagnost
     p.emittedName = p.name;
     if (reservedInLanguage(p.name)) {
       p.emittedName = p.name + "_";
-      diags.warning(p.loc, "parameter '" + p.name + "' is named '" + p.emittedName + "': the language reserves '" +
+      diags.warning(Warning::ImportRenamed, p.loc, "parameter '" + p.name + "' is named '" + p.emittedName + "': the language reserves '" +
                                p.name + "'");
     }
     reserved.push_back(p.emittedName);
@@ -261,7 +261,11 @@ std::unique_ptr<Function> importBrdfExplorer(const SourceBuffer &file, Diagnosti
     return nullptr;
   SourceBuffer source(file.name() + " (translated)", translation.source);
   DiagnosticEngine frontend(&source);
-  std::unique_ptr<Function> function = compileSource(source, frontend, options);
+  // The translation's own warnings are dropped below: -Werror must not
+  // make them errors either.
+  FrontendOptions translationOptions = options;
+  translationOptions.warnings = WarningPolicy();
+  std::unique_ptr<Function> function = compileSource(source, frontend, translationOptions);
   auto origin = [&](SourceLocation loc) {
     return loc.line >= 1 && loc.line <= translation.origins.size() ? translation.origins[loc.line - 1]
                                                                      : SourceLocation();

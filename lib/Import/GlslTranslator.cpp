@@ -341,7 +341,7 @@ void Translator::visitSymbol(TIntermSymbol *node) {
     unsupported(node->getLoc(), "'" + name + "' is not supported: a BRDF reads only its parameters and L, V, N, X, Y");
   } else {
     // Declared without a value: GLSL leaves it undefined; 0 is as good.
-    diags_.warning(constructRange(node->getLoc()), "'" + name + "' is read before it is assigned; it reads as 0");
+    diags_.warning(Warning::ImportUninitialized, constructRange(node->getLoc()), "'" + name + "' is read before it is assigned; it reads as 0");
     Value zero = *kind == Kind::Vec3 ? expression("rgb(0, 0, 0)", Kind::Vec3) : number(0);
     env_[node->getId()] = zero;
     stack_.push_back(zero);

@@ -9,5 +9,6 @@ add_library(BRDFSupport STATIC
   ParameterHints.cpp
   SourceBuffer.cpp
   Spelling.cpp
-  Utf8.cpp)
+  Utf8.cpp
+  WarningPolicy.cpp)
 target_include_directories(BRDFSupport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

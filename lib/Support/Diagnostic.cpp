@@ -27,8 +27,24 @@ Diagnostic &DiagnosticEngine::error(SourceRange range, std::string message) {
   return add(Severity::Error, range, std::move(message));
 }
 
-Diagnostic &DiagnosticEngine::warning(SourceRange range, std::string message) {
-  return add(Severity::Warning, range, std::move(message));
+Diagnostic &DiagnosticEngine::warning(Warning which, SourceRange range, std::string message) {
+  if (!policy_.enabled(which)) {
+    discarded_ = Diagnostic();
+    return discarded_;
+  }
+  Diagnostic &d = add(policy_.isError(which) ? Severity::Error : Severity::Warning, range, std::move(message));
+  d.warning = which;
+  return d;
+}
+
+void DiagnosticEngine::allow(Warning which) {
+  policy_.disable(which);
+  std::erase_if(diagnostics_, [&](const Diagnostic &d) {
+    if (d.warning != which)
+      return false;
+    --(d.severity == Severity::Error ? errorCount_ : warningCount_);
+    return true;
+  });
 }
 
 void DiagnosticEngine::addNote(Diagnostic &d, SourceRange range, std::string message) {
@@ -145,7 +161,10 @@ static void printOne(std::ostream &os, const SourceBuffer *buffer, const Diagnos
     os << d.range.begin.line << ':' << column << ':';
     placed = true;
   }
-  os << (placed ? " " : "") << severityName(d.severity) << ": " << d.message << '\n';
+  os << (placed ? " " : "") << severityName(d.severity) << ": " << d.message;
+  if (d.warning)
+    os << (d.severity == Severity::Error ? " [-Werror,-W" : " [-W") << warningName(*d.warning) << ']';
+  os << '\n';
   if (!buffer || !d.range.begin.valid() || !echo)
     return;
   if (line.size() > 400)

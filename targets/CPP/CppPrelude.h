@@ -105,7 +105,7 @@ template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
   R m = pow(R(1) - c, R(5));
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
-template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
+template <class R> Vec3<R> load(const double (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
 )PRELUDE";
 
 } // namespace brdf

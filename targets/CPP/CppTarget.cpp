@@ -166,13 +166,14 @@ std::string approximationHelpers(const Function &f) {
   return out + "\n} // namespace detail\n\n";
 }
 
-// Defaults are finite (Sema checks): "0.8f", "32.0f", "1e-07f".
-// A parameter's default (finite in verified IR; "inff" is not C++ either way).
-std::string floatInitializer(double v) {
+// A parameter's default as a double literal: finite in verified IR (Sema
+// checks), so "0.8", "32.0", "1e-07". Params hold doubles, so eval<double>
+// computes with the very values brdf-eval does (docs/targets/cpp.md).
+std::string doubleInitializer(double v) {
   if (!std::isfinite(v))
-    return std::isnan(v) ? "std::numeric_limits<float>::quiet_NaN()"
-                         : std::string(v < 0 ? "-" : "") + "std::numeric_limits<float>::infinity()";
-  return formatFloatLiteral(v) + "f";
+    return std::isnan(v) ? "std::numeric_limits<double>::quiet_NaN()"
+                         : std::string(v < 0 ? "-" : "") + "std::numeric_limits<double>::infinity()";
+  return formatFloatLiteral(v);
 }
 
 class CppTarget final : public Target {
@@ -221,12 +222,13 @@ public:
       std::string comment = describeParameter(p, members[i]);
       comment = comment.empty() ? "" : "  // " + comment;
       if (p.kind == ParamKind::Color)
-        out += "  float " + members[i] + "[3] = {" + floatInitializer(p.defaultValue[0]) + ", " +
-               floatInitializer(p.defaultValue[1]) + ", " + floatInitializer(p.defaultValue[2]) + "};" + comment + "\n";
+        out += "  double " + members[i] + "[3] = {" + doubleInitializer(p.defaultValue[0]) + ", " +
+               doubleInitializer(p.defaultValue[1]) + ", " + doubleInitializer(p.defaultValue[2]) + "};" + comment +
+               "\n";
       else if (p.kind == ParamKind::Bool)
         out += "  bool " + members[i] + " = " + (p.defaultValue[0] != 0 ? "true" : "false") + ";" + comment + "\n";
       else
-        out += "  float " + members[i] + " = " + floatInitializer(p.defaultValue[0]) + ";" + comment + "\n";
+        out += "  double " + members[i] + " = " + doubleInitializer(p.defaultValue[0]) + ";" + comment + "\n";
     }
     out += "};\n\n" + std::string(kCppPrelude) + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n" +
            approximationHelpers(f);
@@ -234,9 +236,9 @@ public:
     for (unsigned b = 0; b < kBuiltinCount; ++b)
       printed.push_back(emitter.printed(Builtin(b)));
     out += cppEntryPoints(body, printed);
-    out += "// Sets a parameter by its source name; a colour reads three floats.\n"
+    out += "// Sets a parameter by its source name; a colour reads three values.\n"
            "// Returns false for an unknown name.\n";
-    out += "inline bool set_param(Params &p, const char *name, const float *value) {\n";
+    out += "inline bool set_param(Params &p, const char *name, const double *value) {\n";
     for (size_t i = 0; i < f.params.size(); ++i) {
       const Parameter &q = f.params[i];
       out += "  if (std::strcmp(name, \"" + sanitizedForComment(q.name) + "\") == 0) {\n";
@@ -244,14 +246,29 @@ public:
         out += "    p." + members[i] + "[0] = value[0];\n    p." + members[i] + "[1] = value[1];\n    p." +
                members[i] + "[2] = value[2];\n";
       else if (q.kind == ParamKind::Bool)
-        out += "    p." + members[i] + " = value[0] != 0.0f;\n";
+        out += "    p." + members[i] + " = value[0] != 0.0;\n";
       else
         out += "    p." + members[i] + " = value[0];\n";
       out += "    return true;\n  }\n";
     }
     if (f.params.empty())
       out += "  (void)p;\n  (void)name;\n  (void)value;\n";
-    out += "  return false;\n}\n\n} // namespace brdf::" + ns + "\n";
+    out += "  return false;\n}\n\n";
+    // The same from floats: a colour reads three, any other parameter one.
+    std::string colourTest;
+    for (size_t i = 0; i < f.params.size(); ++i)
+      if (f.params[i].kind == ParamKind::Color)
+        colourTest += std::string(colourTest.empty() ? "" : " ||\n                      ") + "std::strcmp(name, \"" +
+                      sanitizedForComment(f.params[i].name) + "\") == 0";
+    out += "// The same from floats (a colour reads three).\n"
+           "inline bool set_param(Params &p, const char *name, const float *value) {\n";
+    if (colourTest.empty())
+      out += "  const double wide[3] = {value[0], 0.0, 0.0};\n";
+    else
+      out += "  const bool colour = " + colourTest + ";\n"
+             "  const double wide[3] = {value[0], colour ? value[1] : 0.0, colour ? value[2] : 0.0};\n";
+    out += "  return set_param(p, name, wide);\n}\n\n";
+    out += "} // namespace brdf::" + ns + "\n";
     return out;
   }
 };

@@ -16,8 +16,12 @@ ShaderBody shaderBody(const Function &f, const ShaderInputNames &n, const std::s
   if (s.usesViewDirection)
     out += "  " + v + " O = normalize(" + n.cameraPosition + " - " + n.position + ");\n";
   if (s.tangentFrame) {
-    out += "  " + v + " T = normalize(" + n.tangent + ");\n";
-    out += "  " + v + " B = normalize(" + n.bitangent + ");\n";
+    // The interpolated tangent is no longer orthogonal to the interpolated
+    // normal: Gram-Schmidt against N, and B from N x T with the
+    // bitangent's sign, as brdf-render's CPU backend builds the frame (a
+    // strongly anisotropic BRDF showed the triangles otherwise).
+    out += "  " + v + " T = normalize(" + n.tangent + " - N * dot(N, " + n.tangent + "));\n";
+    out += "  " + v + " B = cross(N, T) * (step(0.0, dot(cross(N, T), " + n.bitangent + ")) * 2.0 - 1.0);\n";
   }
   out += "  " + v + " value = " + entry + "(" + CLikeEmitter::builtinArguments(f) +
          (parameters.empty() ? "" : ", " + parameters) + ");\n";

@@ -31,7 +31,7 @@ std::unique_ptr<Function> reference(const std::string &path, std::unique_ptr<Sou
   text << in.rdbuf();
   buffer = std::make_unique<SourceBuffer>(path, text.str());
   DiagnosticEngine diags(buffer.get());
-  auto f = compileSource(*buffer, diags, {"x"});
+  auto f = compileSource(*buffer, diags, FrontendOptions{.defaultName = "x"});
   INFO(diags.str());
   REQUIRE(f);
   PassManager pm;
@@ -176,6 +176,54 @@ TEST_CASE("cpp: at the default parameters eval<float> is within 1e-5 of the doub
     // Level 3 spends up to 1e-3 on the approx pass's polynomials.
     CHECK(worst <= (model.level == 3 ? 1e-3 : illConditioned ? 1e-4 : 1e-5));
     WARN(model.source << " -O" << model.level << ": eval<float> vs double reference at the defaults " << worst);
+  }
+}
+
+// Params hold doubles (language.md v1.2's contract item 6): eval<double>
+// at parameter values no float holds (the defaults, 0.3 and the like, and
+// random doubles in range) reproduces brdf-eval to 1e-12, as
+// docs/targets/cpp.md promises. With float members it was 2.5e-7 off.
+TEST_CASE("cpp: eval<double> with double parameters agrees with the interpreter to 1e-12", "[cpp][agreement]") {
+  REQUIRE(!test::cppModels().empty());
+  for (const test::CppModel &model : test::cppModels()) {
+    std::unique_ptr<SourceBuffer> buffer, sameBuffer;
+    auto f = reference(model.source, buffer);
+    auto same = reference(model.source, sameBuffer, model.level);
+    const Function &ir = model.level == 3 ? *same : *f; // level 3's approximations: the same IR
+    Interpreter<double> interpreter(ir);
+    std::mt19937_64 rng(9012 + model.level);
+    std::uniform_real_distribution<double> unit(0, 1);
+    unsigned bad = 0, compared = 0;
+    double worst = 0;
+    for (unsigned s = 0; s < 2000; ++s) {
+      std::vector<Vec3d> params;
+      test::DoubleParamValues values;
+      for (const Parameter &p : ir.params) {
+        std::array<double, 3> v = p.defaultValue;
+        if (s > 0 && p.kind != ParamKind::Bool)
+          for (double &x : v)
+            x = p.range ? p.range->first + (p.range->second - p.range->first) * unit(rng)
+                        : p.defaultValue[0] * (0.5 + unit(rng));
+        if (p.kind != ParamKind::Color)
+          v[1] = v[2] = v[0];
+        values.push_back({p.name, v});
+        params.push_back({v[0], v[1], v[2]});
+      }
+      Vec3<float> wi = randomDirection(rng), wo = randomDirection(rng);
+      double wid[3] = {wi[0], wi[1], wi[2]}, wod[3] = {wo[0], wo[1], wo[2]}, d[3];
+      Vec3d expected = interpreter.evaluate({wid[0], wid[1], wid[2]}, {wod[0], wod[1], wod[2]}, params);
+      model.evalDoubleParams(values, wid, wod, d);
+      for (int k = 0; k < 3; ++k) {
+        double e = expected[size_t(k)];
+        bad += !close(d[k], e, 1e-12);
+        ++compared;
+        if (std::isfinite(e) && e != 0)
+          worst = std::max(worst, std::fabs(d[k] - e) / std::fabs(e));
+      }
+    }
+    INFO(model.source << " -O" << model.level << ": worst relative difference " << worst);
+    CHECK(compared > 0);
+    CHECK(bad == 0);
   }
 }
 

@@ -161,6 +161,28 @@ TEST_CASE("render: components and negative bases mean the same on GL and CPU", "
     }
 }
 
+TEST_CASE("render: strongly anisotropic BRDFs see the same tangent frame on GL and CPU", "[render][frame]") {
+  // Ashikhmin-Shirley at n_u = 10, n_v = 1000 and Schlick's anisotropic
+  // factor at p = 0.15: with the interpolated T and B only normalised (not
+  // made orthogonal to the interpolated N) the GL image differed from the
+  // CPU one by 9/255 and 15/255, in a pattern of the mesh's triangles.
+  for (const char *name : {"ashikhmin-shirley-anisotropic.brdf", "schlick-anisotropic.brdf"})
+    for (unsigned level : {0u, 2u}) {
+      std::unique_ptr<SourceBuffer> buffer;
+      auto f = load(std::string(BRDF_SOURCE_DIR "/test/render/Inputs/") + name, buffer, level);
+      REQUIRE(f->tangentFrame);
+      RenderSettings s;
+      s.width = s.height = 160;
+      s.params = defaultParamValues(*f);
+      bool finite = false;
+      Comparison c = renderBoth(*f, s, finite);
+      INFO(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+      CHECK(c.maxDifference <= 2);
+      CHECK(c.psnr >= 45);
+      WARN(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
+    }
+}
+
 TEST_CASE("render: the paper's two models match their golden images", "[render][golden]") {
   for (const char *name : {"lambert", "blinn-phong"}) {
     std::unique_ptr<SourceBuffer> buffer;

@@ -71,7 +71,7 @@ TEST_CASE("render: a --params=ubo shader reads the values written at the reflect
   text << in.rdbuf();
   SourceBuffer buffer("mixed-parameters.brdf", text.str());
   DiagnosticEngine diags(&buffer);
-  auto f = compileSource(buffer, diags, {"x"});
+  auto f = compileSource(buffer, diags, FrontendOptions{.defaultName = "x"});
   REQUIRE(f);
   PassManager pm;
   pm.addOptimizationLevel(2);

@@ -12,11 +12,15 @@ namespace brdf::test {
 
 // Parameter values by source name; a float uses [0].
 using ParamValues = std::vector<std::pair<std::string, std::array<float, 3>>>;
+// The same in double precision, for set_param's double overload.
+using DoubleParamValues = std::vector<std::pair<std::string, std::array<double, 3>>>;
 
 struct CppModel {
   std::string source; // the .brdf the header came from
   unsigned level;     // the -O level it was compiled at
   std::function<void(const ParamValues &, const double *, const double *, double *)> evalDouble;
+  // eval<double> with parameters set in double precision (Params hold doubles).
+  std::function<void(const DoubleParamValues &, const double *, const double *, double *)> evalDoubleParams;
   std::function<void(const ParamValues &, const float *, const float *, float *)> evalFloat;
   std::function<void(const ParamValues &, std::size_t, const float *, const float *, float *)> evalBatch;
   // eval_batch_soa: one array per component.

@@ -26,7 +26,7 @@ namespace {
 using namespace brdf::%(ns)s;
 using brdf::test::ParamValues;
 
-Params makeParams(const ParamValues &values) {
+template <class Values> Params makeParams(const Values &values) {
   Params p;
   for (const auto &[name, v] : values)
     set_param(p, name.c_str(), v.data());
@@ -36,6 +36,9 @@ Params makeParams(const ParamValues &values) {
 [[maybe_unused]] const bool registered = brdf::test::registerCppModel(
     {"%(source)s", %(level)s,
      [](const ParamValues &v, const double *wi, const double *wo, double *rgb) { eval<double>(wi, wo, makeParams(v), rgb); },
+     [](const brdf::test::DoubleParamValues &v, const double *wi, const double *wo, double *rgb) {
+       eval<double>(wi, wo, makeParams(v), rgb);
+     },
      [](const ParamValues &v, const float *wi, const float *wo, float *rgb) { eval<float>(wi, wo, makeParams(v), rgb); },
      [](const ParamValues &v, std::size_t n, const float *wi, const float *wo, float *rgb) {
        eval_batch(n, wi, wo, makeParams(v), rgb);

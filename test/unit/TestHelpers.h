@@ -28,7 +28,7 @@ inline Compiled compile(const std::string &text, const std::string &name = "test
   Compiled c;
   c.source = std::make_unique<SourceBuffer>(name, text);
   c.diags = std::make_unique<DiagnosticEngine>(c.source.get());
-  c.function = compileSource(*c.source, *c.diags, {"test"});
+  c.function = compileSource(*c.source, *c.diags, FrontendOptions{.defaultName = "test"});
   c.messages = c.diags->str();
   return c;
 }

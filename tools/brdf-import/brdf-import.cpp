@@ -31,6 +31,8 @@ static int toolMain(int argc, char **argv) {
     return fail("brdf-import", status.error());
   if (handleInfoOptions(cl, "brdf-import", kUsage))
     return 0;
+  if (Status status = applyWarningOptions(cl); !status)
+    return fail("brdf-import", status.error());
   if (cl.positional().size() != 1)
     return fail("brdf-import", cl.positional().empty() ? "no input file (see --help)" : "more than one input file");
   const std::string &input = cl.positional()[0];
@@ -42,6 +44,7 @@ static int toolMain(int argc, char **argv) {
     return fail("brdf-import", text.error());
   SourceBuffer file(input == "-" ? "<stdin>" : input, std::move(*text));
   DiagnosticEngine diags(&file);
+  diags.setWarningPolicy(toolWarningPolicy());
   FrontendOptions options;
   options.defaultName = fileStem(input);
   BrdfExplorerTranslation translation;

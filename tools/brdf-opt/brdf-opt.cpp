@@ -33,6 +33,8 @@ static int toolMain(int argc, char **argv) {
                         std::string(kUsage) + pipelineOptionHelp() +
                             "  --list-passes         list the passes and what each does\n"))
     return 0;
+  if (Status status = applyWarningOptions(cl); !status)
+    return fail("brdf-opt", status.error());
   if (cl.has("--list-passes")) {
     for (const PassInfo &p : registeredPasses())
       std::cout << p.name << "\t" << p.description << "\n";

@@ -39,10 +39,10 @@
 namespace brdf::cook_torrance {
 
 struct Params {
-  float kd[3] = {0.6f, 0.4f, 0.3f};  // colour
-  float ks = 0.5f;  // range [0, 1]
-  float m = 0.3f;  // range [0.05, 1]
-  float f0 = 0.04f;  // range [0, 1]
+  double kd[3] = {0.6, 0.4, 0.3};  // colour
+  double ks = 0.5;  // range [0, 1]
+  double m = 0.3;  // range [0.05, 1]
+  double f0 = 0.04;  // range [0, 1]
 };
 
 namespace detail {
@@ -143,7 +143,7 @@ template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
   R m = pow(R(1) - c, R(5));
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
-template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
+template <class R> Vec3<R> load(const double (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
 
 // The vector half of the support code: a float type of BRDF_DETAIL_LANES
 // lanes (vfloat) with its mask (vmask), the language's functions on it,
@@ -1238,9 +1238,9 @@ inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float 
   detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
 }
 
-// Sets a parameter by its source name; a colour reads three floats.
+// Sets a parameter by its source name; a colour reads three values.
 // Returns false for an unknown name.
-inline bool set_param(Params &p, const char *name, const float *value) {
+inline bool set_param(Params &p, const char *name, const double *value) {
   if (std::strcmp(name, "kd") == 0) {
     p.kd[0] = value[0];
     p.kd[1] = value[1];
@@ -1260,6 +1260,13 @@ inline bool set_param(Params &p, const char *name, const float *value) {
     return true;
   }
   return false;
+}
+
+// The same from floats (a colour reads three).
+inline bool set_param(Params &p, const char *name, const float *value) {
+  const bool colour = std::strcmp(name, "kd") == 0;
+  const double wide[3] = {value[0], colour ? value[1] : 0.0, colour ? value[2] : 0.0};
+  return set_param(p, name, wide);
 }
 
 } // namespace brdf::cook_torrance

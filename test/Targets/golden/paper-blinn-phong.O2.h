@@ -39,9 +39,9 @@
 namespace brdf::blinn_phong_paper {
 
 struct Params {
-  float c = 1.0f;  // implicit
-  float kd = 1.0f;  // implicit
-  float ks = 1.0f;  // implicit
+  double c = 1.0;  // implicit
+  double kd = 1.0;  // implicit
+  double ks = 1.0;  // implicit
 };
 
 namespace detail {
@@ -142,7 +142,7 @@ template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
   R m = pow(R(1) - c, R(5));
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
-template <class R> Vec3<R> load(const float (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
+template <class R> Vec3<R> load(const double (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
 
 // The vector half of the support code: a float type of BRDF_DETAIL_LANES
 // lanes (vfloat) with its mask (vmask), the language's functions on it,
@@ -1226,9 +1226,9 @@ inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float 
   detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
 }
 
-// Sets a parameter by its source name; a colour reads three floats.
+// Sets a parameter by its source name; a colour reads three values.
 // Returns false for an unknown name.
-inline bool set_param(Params &p, const char *name, const float *value) {
+inline bool set_param(Params &p, const char *name, const double *value) {
   if (std::strcmp(name, "c") == 0) {
     p.c = value[0];
     return true;
@@ -1242,6 +1242,12 @@ inline bool set_param(Params &p, const char *name, const float *value) {
     return true;
   }
   return false;
+}
+
+// The same from floats (a colour reads three).
+inline bool set_param(Params &p, const char *name, const float *value) {
+  const double wide[3] = {value[0], 0.0, 0.0};
+  return set_param(p, name, wide);
 }
 
 } // namespace brdf::blinn_phong_paper

@@ -38,8 +38,8 @@ float4 main(BrdfVaryings input) : SV_Target
   float3 N = normalize(input.normal);
   float3 I = normalize(brdf_LightPosition - input.worldPosition);
   float3 O = normalize(brdf_CameraPosition - input.worldPosition);
-  float3 T = normalize(input.tangent);
-  float3 B = normalize(input.bitangent);
+  float3 T = normalize(input.tangent - N * dot(N, input.tangent));
+  float3 B = cross(N, T) * (step(0.0, dot(cross(N, T), input.bitangent)) * 2.0 - 1.0);
   float3 value = brdf_ward_anisotropic(I, O, N, T, B);
   return float4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }

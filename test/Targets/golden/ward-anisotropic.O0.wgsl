@@ -60,8 +60,8 @@ fn brdf_fragment(varyings: BrdfVaryings) -> @location(0) vec4<f32> {
   let N = normalize(varyings.normal);
   let I = normalize(brdf_scene.light_position - varyings.world_position);
   let O = normalize(brdf_scene.camera_position - varyings.world_position);
-  let T = normalize(varyings.tangent);
-  let B = normalize(varyings.bitangent);
+  let T = normalize(varyings.tangent - N * dot(N, varyings.tangent));
+  let B = cross(N, T) * (step(0.0, dot(cross(N, T), varyings.bitangent)) * 2.0 - 1.0);
   let value = brdf_ward_anisotropic(I, O, N, T, B);
   return vec4<f32>(value * max(dot(N, I), 0.0) * brdf_scene.light_intensity, 1.0);
 }

@@ -35,8 +35,8 @@ void main() {
   vec3 N = normalize(brdf_vNormal);
   vec3 I = normalize(brdf_LightPosition - brdf_vWorldPosition);
   vec3 O = normalize(brdf_CameraPosition - brdf_vWorldPosition);
-  vec3 T = normalize(brdf_vTangent);
-  vec3 B = normalize(brdf_vBitangent);
+  vec3 T = normalize(brdf_vTangent - N * dot(N, brdf_vTangent));
+  vec3 B = cross(N, T) * (step(0.0, dot(cross(N, T), brdf_vBitangent)) * 2.0 - 1.0);
   vec3 value = brdf_ward_anisotropic(I, O, N, T, B);
   brdf_FragColor = vec4(value * max(dot(N, I), 0.0) * brdf_LightIntensity, 1.0);
 }
