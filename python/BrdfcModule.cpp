@@ -43,8 +43,11 @@ void raiseOnError(Diagnostics d) {
 EmitOptions emitOptions(const std::string &emit, const std::string &stage, const std::string &profile,
                         const std::string &prefix = "", const std::string &params = "uniforms") {
   EmitOptions o;
-  if (brdf::Status named = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !named)
-    throw py::value_error(named.error());
+  if (brdf::Status named = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !named) {
+    Diagnostics d;
+    d.addError(named.error());
+    throw DiagnosticsError{std::move(d)}; // brdfc.Error, as every other failure
+  }
   return o;
 }
 
@@ -98,6 +101,12 @@ PYBIND11_MODULE(brdfc, m) {
       .def_property_readonly("column", &Diagnostic::column)
       .def_property_readonly("end_line", [](const Diagnostic &d) { return d.range.end.line; })
       .def_property_readonly("end_column", [](const Diagnostic &d) { return d.range.end.column; })
+      .def_property_readonly("warning",
+                             [](const Diagnostic &d) -> py::object {
+                               if (!d.warning)
+                                 return py::none();
+                               return py::str(brdf::warningName(*d.warning));
+                             })
       .def_readonly("message", &Diagnostic::message)
       .def_readonly("notes", &Diagnostic::notes)
       .def_readonly("fixits", &Diagnostic::fixIts)
@@ -177,21 +186,23 @@ PYBIND11_MODULE(brdfc, m) {
       .def(py::init<>())
       .def(
           "compile",
-          [](const Compiler &c, const std::string &source, const std::string &name) {
-            Result<Module> r = c.compile(source, name);
+          [](const Compiler &c, const std::string &source, const std::string &name,
+             const std::vector<std::string> &warnings) {
+            Result<Module> r = c.compile(source, name, CompileOptions{warnings});
             Diagnostics d = r.diagnostics;
             return PyModule{valueOrRaise(std::move(r)), std::move(d)};
           },
-          py::arg("source"), py::arg("name") = "<memory>",
-          "Compiles a .brdf source (or .bir IR) held in a string; raises brdfc.Error.")
+          py::arg("source"), py::arg("name") = "<memory>", py::arg("warnings") = std::vector<std::string>(),
+          "Compiles a .brdf source (or .bir IR) held in a string; raises brdfc.Error. warnings=['no-shadow-builtin', "
+          "'error'] are the tools' -W options without '-W'.")
       .def(
           "compile_file",
-          [](const Compiler &c, const std::string &path) {
-            Result<Module> r = c.compileFile(path);
+          [](const Compiler &c, const std::string &path, const std::vector<std::string> &warnings) {
+            Result<Module> r = c.compileFile(path, CompileOptions{warnings});
             Diagnostics d = r.diagnostics;
             return PyModule{valueOrRaise(std::move(r)), std::move(d)};
           },
-          py::arg("path"))
+          py::arg("path"), py::arg("warnings") = std::vector<std::string>())
       .def(
           "optimize",
           [](const Compiler &c, PyModule &p, const std::string &pipeline, const py::dict &bind, bool fastMath,
@@ -235,15 +246,17 @@ PYBIND11_MODULE(brdfc, m) {
       .def(
           "evaluate",
           [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 3>> &wi,
-             const std::vector<std::array<double, 3>> &wo, const py::dict &params) {
-            std::vector<double> rgb = valueOrRaise(c.evaluate(p.module, flatten(wi), flatten(wo), assignments(params)));
+             const std::vector<std::array<double, 3>> &wo, const py::dict &params, bool normalize) {
+            std::vector<double> rgb = valueOrRaise(
+                c.evaluate(p.module, flatten(wi), flatten(wo), assignments(params), EvaluateOptions{normalize}));
             py::list out;
             for (size_t i = 0; i < rgb.size(); i += 3)
               out.append(py::make_tuple(rgb[i], rgb[i + 1], rgb[i + 2]));
             return out;
           },
-          py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(),
-          "The reference interpreter (double) at pairs of directions in the local frame: a list of (r, g, b).")
+          py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(), py::arg("normalize") = false,
+          "The reference interpreter (double) at pairs of unit directions in the local frame: a list of (r, g, b); "
+          "normalize=True scales other lengths to 1, as brdf-eval --normalize.")
       .def("targets", [](const Compiler &c) {
         std::vector<std::string> names;
         for (const RegistryEntry &t : c.targets())

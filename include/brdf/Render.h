@@ -7,6 +7,8 @@
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
 #include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +54,13 @@ struct RenderSettings {
   // Called now and then by the CPU backend with the fraction done.
   void (*progress)(double fraction) = nullptr;
   std::vector<Vec3d> params; // values per parameter of the BRDF
+  // The CPU backend calls `probe` with the local-frame directions (I, O) it
+  // shades pixel `probePixel` (x, y; row 0 at the top) with, if it covers it:
+  // what brdf-render reports for a NaN pixel.
+  std::optional<std::array<unsigned, 2>> probePixel;
+  std::function<void(const Vec3d &wi, const Vec3d &wo)> probe;
 };
+
 
 // Linear radiance per pixel, RGB, row 0 at the top; alpha 0 where no
 // triangle covers the pixel.
@@ -60,6 +68,14 @@ struct LinearImage {
   unsigned width = 0, height = 0;
   std::vector<float> rgba;
 };
+
+// The covered pixels whose radiance is NaN or infinite, and the first of
+// them in reading order.
+struct NonFinitePixels {
+  size_t count = 0;
+  unsigned x = 0, y = 0;
+};
+NonFinitePixels findNonFinitePixels(const LinearImage &image);
 
 // Fails with an error (no GL context, a shader that fails with its log).
 Status renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);

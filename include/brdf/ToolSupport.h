@@ -36,9 +36,11 @@ Status passOptionsFromCommandLine(const CommandLine &cl, PassOptions &options);
 // that choice). What brdf-check compares the compiled program with.
 Status applyChosenMeaning(const CommandLine &cl, Function &f);
 
-// Applies --bind, then runs the pipeline the command line asks for on `f`.
-// Fails with an error.
-Status runPipelineFromCommandLine(const CommandLine &cl, Function &f);
+// Applies --bind, then runs the pipeline the command line asks for on `f`;
+// `defaultLevel` when it names neither -O nor -passes (the tools that show
+// a picture default to -O2, as brdf-studio does). Fails with an error.
+Status runPipelineFromCommandLine(const CommandLine &cl, Function &f,
+                                  std::optional<unsigned> defaultLevel = std::nullopt);
 
 // Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; fails with an error.
 Status applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,

@@ -56,6 +56,19 @@ struct RegistryEntry {
   std::string description;
 };
 
+// How to compile a source. `warnings` are the tools' -W options without
+// the "-W": "no-shadow-builtin", "error", "error=direction-power",
+// "no-everything" (language.md v1.2; an unknown name is an error).
+struct CompileOptions {
+  std::vector<std::string> warnings;
+};
+
+// How to evaluate: a direction whose length is not 1 within 1e-6 is an
+// error, as in brdf-eval, unless `normalize` is set.
+struct EvaluateOptions {
+  bool normalize = false;
+};
+
 // "-O2" (a level) or "constfold,cse,dce" (a pass list) as a Pipeline; the
 // pass names are checked when it runs.
 Result<Pipeline> parsePipeline(std::string_view levelOrPasses);
@@ -70,9 +83,10 @@ public:
   // A .brdf source or textual IR (.bir), told apart by content.
   // `displayName` is what diagnostics call it; its stem names the BRDF
   // unless the source has @name.
-  Result<Module> compile(std::string_view source, std::string_view displayName = "<memory>") const;
+  Result<Module> compile(std::string_view source, std::string_view displayName = "<memory>",
+                         const CompileOptions &options = {}) const;
   // Reads `path` and compiles it; a file that cannot be read is an error.
-  Result<Module> compileFile(const std::string &path) const;
+  Result<Module> compileFile(const std::string &path, const CompileOptions &options = {}) const;
 
   // Runs a pipeline on `module` in place. The returned diagnostics hold an
   // error when a pass name, option or binding is wrong.
@@ -97,7 +111,8 @@ public:
   // pair. `parameters` are brdf-eval's --param assignments: "ks=0.5",
   // "albedo=1,0.5,0"; the others take their defaults.
   Result<std::vector<double>> evaluate(const Module &module, std::span<const double> wi, std::span<const double> wo,
-                                       const std::vector<std::string> &parameters = {}) const;
+                                       const std::vector<std::string> &parameters = {},
+                                       const EvaluateOptions &options = {}) const;
 
   // The registered targets and passes.
   std::vector<RegistryEntry> targets() const;

@@ -1,3 +1,6 @@
+#include "brdf/Specialization.h"
+#include "brdf/NumberFormat.h"
+#include <cmath>
 #include "brdfc/Compiler.h"
 #include "brdf/Interpreter.h"
 #include "brdf/ModuleLoader.h"
@@ -36,8 +39,12 @@ template <class T> static Result<T> failure(std::string message) {
   return r;
 }
 
-Result<Module> Compiler::compile(std::string_view source, std::string_view displayName) const {
-  brdf::LoadedModule loaded = brdf::loadModuleFromText(std::string(displayName), std::string(source));
+Result<Module> Compiler::compile(std::string_view source, std::string_view displayName,
+                                 const CompileOptions &options) const {
+  brdf::WarningPolicy warnings;
+  if (brdf::Status s = warnings.applyAll(options.warnings); !s)
+    return failure<Module>(s.error());
+  brdf::LoadedModule loaded = brdf::loadModuleFromText(std::string(displayName), std::string(source), warnings);
   Result<Module> r;
   r.diagnostics = Diagnostics(std::move(loaded.diagnostics), loaded.source);
   if (loaded.function)
@@ -45,11 +52,14 @@ Result<Module> Compiler::compile(std::string_view source, std::string_view displ
   return r;
 }
 
-Result<Module> Compiler::compileFile(const std::string &path) const {
+Result<Module> Compiler::compileFile(const std::string &path, const CompileOptions &options) const {
+  // A C string would stop at the NUL and open another file than the one named.
+  if (path.find('\0') != std::string::npos)
+    return failure<Module>("the path '" + path.substr(0, path.find('\0')) + "\\0...' contains a NUL character");
   brdf::Expected<std::string> text = brdf::readWholeFile(path);
   if (!text)
     return failure<Module>(text.error());
-  return compile(*text, path == "-" ? "<stdin>" : path);
+  return compile(*text, path == "-" ? "<stdin>" : path, options);
 }
 
 Diagnostics Compiler::optimize(Module &module, const Pipeline &pipeline) const {
@@ -173,20 +183,48 @@ Result<Reflection> Compiler::reflect(const Module &module, std::string_view targ
 
 Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<const double> wi,
                                                std::span<const double> wo,
-                                               const std::vector<std::string> &parameters) const {
+                                               const std::vector<std::string> &parameters,
+                                               const EvaluateOptions &options) const {
   if (wi.size() != wo.size() || wi.size() % 3 != 0)
     return failure<std::vector<double>>("evaluate wants as many incident as outgoing directions, each three numbers; got " +
                                         std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
   const brdf::Function &f = module.function();
   std::vector<brdf::Vec3d> values = brdf::defaultParamValues(f);
-  if (brdf::Status applied = brdf::applyParamOverrides(f, parameters, values); !applied)
-    return failure<std::vector<double>>(applied.error());
+  for (const std::string &assignment : parameters) {
+    brdf::ParameterBinding binding;
+    if (brdf::Status parsed = brdf::parseParameterAssignment(f, assignment, binding); !parsed)
+      return failure<std::vector<double>>(parsed.error());
+    values[binding.index] = binding.value;
+  }
   brdf::Interpreter<double> interpreter(f);
   Result<std::vector<double>> r;
   r.value.emplace();
   r.value->reserve(wi.size());
+  // What brdf-eval checks: unit directions (language.md's I and O are unit
+  // vectors; elsewhere the formula's value means nothing).
+  auto direction = [&](const char *name, size_t i, std::span<const double> v, brdf::Vec3d &out) -> brdf::Status {
+    out = {v[i], v[i + 1], v[i + 2]};
+    double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+    if (std::fabs(length - 1) <= 1e-6)
+      return {};
+    std::string shown = std::string(name) + "[" + std::to_string(i / 3) + "] = (" + brdf::formatShortest(out[0]) +
+                        ", " + brdf::formatShortest(out[1]) + ", " + brdf::formatShortest(out[2]) + ")";
+    if (!options.normalize || !(length > 0) || !std::isfinite(length))
+      return brdf::failure(shown + (options.normalize ? " has no direction to normalise"
+                                                      : " is not a unit vector (length " +
+                                                            brdf::formatShortest(length) +
+                                                            "); give unit vectors, or evaluate with normalize"));
+    for (double &x : out)
+      x /= length;
+    return {};
+  };
   for (size_t i = 0; i < wi.size(); i += 3) {
-    brdf::Vec3d rgb = interpreter.evaluate({wi[i], wi[i + 1], wi[i + 2]}, {wo[i], wo[i + 1], wo[i + 2]}, values);
+    brdf::Vec3d in, out;
+    if (brdf::Status s = direction("wi", i, wi, in); !s)
+      return failure<std::vector<double>>(s.error());
+    if (brdf::Status s = direction("wo", i, wo, out); !s)
+      return failure<std::vector<double>>(s.error());
+    brdf::Vec3d rgb = interpreter.evaluate(in, out, values);
     r.value->insert(r.value->end(), rgb.begin(), rgb.end());
   }
   return r;

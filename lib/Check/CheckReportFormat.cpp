@@ -88,6 +88,12 @@ void verdictLine(TextReport &t, const CheckReport &r, const CheckReportContext &
     t.line("verdict: PASS: no NaN or Inf in {} evaluations{}{}", r.stress.evaluations,
            r.comparedWithSource ? fmt::format(", within {:.3g} of the source", r.againstSourceBound) : "",
            r.physics.energyGain ? "; albedo exceeds 1 (reported above)" : "");
+  // A PASS under a large float or fp16 error reads like a contradiction:
+  // say which figures the verdict stands on.
+  t.line("  (the verdict judges NaN and Inf on the stress set{}{}; the float, long double and fp16 errors, "
+         "reciprocity and albedo are measurements)",
+         r.comparedWithSource ? " and the compiled program against the source" : "",
+         c.strictEnergy ? " and energy (--strict-energy)" : "");
 }
 
 } // namespace
@@ -110,7 +116,8 @@ std::string formatCheckReportText(const CheckReport &r, const CheckReportContext
          r.stress.negativeInf, r.stress.negative, r.stress.huge);
   for (const ProblemOrigin &o : r.stress.origins)
     t.origin(o);
-  t.line("precision (relative; values below 1e-6 of the peak count against that floor):");
+  t.line("precision (relative; values below 1e-6 of the peak count against that floor; measured, not judged, "
+         "but for the line against the source):");
   t.error("float vs double:       ", r.floatVsDouble);
   t.error("  ...non-degenerate:   ", r.floatVsDoubleNonDegenerate);
   t.error("float vs long double:  ", r.floatVsLongDouble);
@@ -126,7 +133,7 @@ std::string formatCheckReportText(const CheckReport &r, const CheckReportContext
          r.physics.reciprocityMax > 0 ? ", at " + r.physics.reciprocityWorst : "");
   albedoLines(t, r, c);
   if (c.halfPrecision) {
-    t.line("fp16 (mediump) simulation:");
+    t.line("fp16 (mediump) simulation (measured, not judged):");
     t.error("fp16 vs double (non-degenerate points): ", r.half.error);
     t.line("  {} of {} evaluations non-finite in fp16 where double is finite", r.half.nonFinite, r.half.evaluations);
     for (const ProblemOrigin &o : r.half.breaks)

@@ -116,10 +116,12 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   return {};
 }
 
-Status runPipelineFromCommandLine(const CommandLine &cl, Function &f) {
+Status runPipelineFromCommandLine(const CommandLine &cl, Function &f, std::optional<unsigned> defaultLevel) {
   Pipeline pipeline;
   if (Status status = pipelineFromCommandLine(cl, pipeline); !status)
     return status;
+  if (!pipeline.level && pipeline.passes.empty())
+    pipeline.level = defaultLevel;
   std::vector<Remark> remarks;
   if (cl.has("--remarks"))
     pipeline.passOptions.remarks = &remarks;

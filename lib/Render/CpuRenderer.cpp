@@ -132,6 +132,8 @@ Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSett
         if (dot(B, bit) < 0)
           B = {-B[0], -B[1], -B[2]};
         Vec3d wi{dot(I, T), dot(I, B), dot(I, N)}, wo{dot(O, T), dot(O, B), dot(O, N)};
+        if (s.probe && s.probePixel && (*s.probePixel)[0] == unsigned(x) && (*s.probePixel)[1] == unsigned(y))
+          s.probe(wi, wo);
         Vec3d value = interpreter.evaluate(wi, wo, s.params);
         double cosine = f.cosineIncluded ? 1.0 : std::max(dot(N, I), 0.0);
         for (int c = 0; c < 3; ++c)

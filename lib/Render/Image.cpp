@@ -23,6 +23,20 @@ std::vector<unsigned char> toneMap(const LinearImage &image, const RenderSetting
   return out;
 }
 
+NonFinitePixels findNonFinitePixels(const LinearImage &image) {
+  NonFinitePixels found;
+  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
+    const float *p = &image.rgba[i * 4];
+    if (p[3] == 0 || (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+      continue;
+    if (found.count++ == 0) {
+      found.x = unsigned(i % image.width);
+      found.y = unsigned(i / image.width);
+    }
+  }
+  return found;
+}
+
 Status writePfm(const std::string &path, const LinearImage &image, const RenderSettings &s) {
   std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
   // PFM stores rows bottom to top, little-endian floats (scale -1).

@@ -158,9 +158,54 @@ class Api(unittest.TestCase):
         plain = self.compiler.reflect(module, 'glsl')
         self.assertIsNone(plain.buffer)
         self.assertEqual([p.offset for p in plain.parameters], [None] * 4)
-        with self.assertRaisesRegex(ValueError, 'uniforms, struct or ubo'):
+        with self.assertRaisesRegex(brdfc.Error, 'uniforms, struct or ubo'):
             self.compiler.reflect(module, 'glsl', params='block')
 
+
+
+class ChecksAsTheTools(unittest.TestCase):
+    """The module checks what the tools check, with messages in its own
+    terms (language.md v1.2, issue #31 item 9), and takes the -W options."""
+    compiler = brdfc.Compiler()
+
+    def test_directions_must_be_unit_vectors(self):
+        module = self.compiler.compile('param ks = 0.5\nks * max(0, dot(N, H))^10\n')
+        for wi in [(0.0, 0.0, 2.0), (0.0, 0.0, 0.0), (0.3, 0.3, 0.3)]:
+            with self.subTest(wi=wi):
+                with self.assertRaisesRegex(brdfc.Error, r'wi\[0\] = .* is not a unit vector .*normalize'):
+                    self.compiler.evaluate(module, [wi], [WO[0]])
+        scaled = self.compiler.evaluate(module, [(0.0, 0.0, 2.0)], [WO[1]], normalize=True)
+        self.assertEqual(scaled, self.compiler.evaluate(module, [(0.0, 0.0, 1.0)], [WO[1]]))
+        with self.assertRaisesRegex(brdfc.Error, 'no direction to normalise'):
+            self.compiler.evaluate(module, [(0.0, 0.0, 0.0)], [WO[1]], normalize=True)
+
+    def test_parameter_errors_do_not_name_command_line_options(self):
+        module = self.compiler.compile('param ks = 0.5\nks\n')
+        with self.assertRaises(brdfc.Error) as caught:
+            self.compiler.evaluate(module, WI[:1], WO[:1], params={'kss': 1})
+        self.assertIn("unknown parameter 'kss' (did you mean 'ks'?)", str(caught.exception))
+        self.assertNotIn('--param', str(caught.exception))
+
+    def test_a_bad_emit_option_is_a_brdfc_error(self):
+        module = self.compiler.compile('1\n')
+        with self.assertRaisesRegex(brdfc.Error, "emit"):
+            self.compiler.emit(module, 'glsl', emit='shaders')
+
+    def test_a_path_with_nul_is_an_error(self):
+        with self.assertRaisesRegex(brdfc.Error, 'NUL'):
+            self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'ggx.brdf') + '\0.png')
+
+    def test_warnings_have_names_and_options(self):
+        source = 'param n = 2\nks * N.H^n\n'
+        module = self.compiler.compile(source)
+        self.assertEqual(sorted(d.warning for d in module.warnings), ['implicit-parameter', 'shadow-builtin'])
+        quiet = self.compiler.compile(source, warnings=['no-shadow-builtin'])
+        self.assertEqual([d.warning for d in quiet.warnings], ['implicit-parameter'])
+        with self.assertRaises(brdfc.Error) as caught:
+            self.compiler.compile(source, warnings=['error=implicit-parameter'])
+        self.assertIn('[-Werror,-Wimplicit-parameter]', str(caught.exception))
+        with self.assertRaisesRegex(brdfc.Error, "unknown warning option '-Wno-shadow'"):
+            self.compiler.compile(source, warnings=['no-shadow'])
 
 if __name__ == '__main__':
     unittest.main(verbosity=1)

@@ -45,7 +45,7 @@ static int toolMain(int argc, char **argv) {
   }
   std::vector<PlotInput> inputs;
   for (LoadedModule &m : modules) {
-    if (error = runPipelineFromCommandLine(*cl, *m.function).error(); !error.empty())
+    if (error = runPipelineFromCommandLine(*cl, *m.function, 2).error(); !error.empty())
       return fail("brdf-plot", error);
     // --param applies to the inputs that have the parameter.
     std::vector<Vec3d> params = defaultParamValues(*m.function);

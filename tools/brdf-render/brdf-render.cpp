@@ -3,6 +3,7 @@
 // (the interpreter). The seed paper's Figure 2. See docs/tools/brdf-render.md.
 #include "brdf/ModuleLoader.h"
 #include "brdf/RenderCommandLine.h"
+#include "brdf/NumberFormat.h"
 #include "brdf/ToolSupport.h"
 #include <iostream>
 
@@ -13,6 +14,10 @@ static const char *kUsage =
     "                   [--light-intensity=I] [--camera=x,y,z] [--param NAME=VALUE]... [--exposure=E]\n"
     "                   [--gamma=G|srgb] [--rotation=w,x,y,z] [--background=black|grey|r,g,b]\n"
     "                   [-O...] INPUT -o OUT.png\n"
+    "\n"
+    "The pipeline is -O2 unless -O or -passes says otherwise (as brdf-studio's). A pixel\n"
+    "that comes out NaN or infinite is written black, with a warning that gives the\n"
+    "first one's position and directions.\n"
     "\n"
     "Renders a unit sphere (or an OBJ mesh) at the origin, seen from the camera, lit by a\n"
     "point light, with the BRDF of INPUT (.brdf or .bir), to an 8-bit PNG.\n"
@@ -34,6 +39,33 @@ static const char *kUsage =
     "                        r,g,b where no triangle covers a pixel (PNG only)\n"
     "  -o OUT.png|OUT.pfm    the image (required): 8-bit sRGB PNG, or linear float PFM;\n"
     "                        written only when the run succeeds\n";
+
+// A NaN or infinite pixel is never written silently: how many, the first
+// one, and the directions the CPU backend shades it with (a pixel it does
+// not cover has none).
+static void reportNonFinitePixels(const Function &f, const Mesh &mesh, RenderSettings settings,
+                                  const LinearImage &image) {
+  NonFinitePixels bad = findNonFinitePixels(image);
+  if (bad.count == 0)
+    return;
+  std::optional<std::pair<Vec3d, Vec3d>> directions;
+  settings.probePixel = {bad.x, bad.y};
+  settings.probe = [&](const Vec3d &wi, const Vec3d &wo) { directions = {wi, wo}; };
+  settings.progress = nullptr;
+  LinearImage ignored;
+  (void)renderWithCpu(f, mesh, settings, ignored);
+  std::string where = "(" + std::to_string(bad.x) + ", " + std::to_string(bad.y) + ")";
+  if (directions) {
+    auto text = [](const Vec3d &v) {
+      return formatShortest(v[0]) + " " + formatShortest(v[1]) + " " + formatShortest(v[2]);
+    };
+    where += ", at I = " + text(directions->first) + ", O = " + text(directions->second) +
+             " in the local frame (brdf-eval reads these six numbers)";
+  }
+  std::cerr << "brdf-render: warning: " << bad.count << (bad.count == 1 ? " pixel is" : " pixels are")
+            << " NaN or infinite, written as black; the first is " << where
+            << "; brdf-check finds where the formula is undefined, and -O2's guards remove it\n";
+}
 
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
@@ -62,7 +94,7 @@ static int toolMain(int argc, char **argv) {
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); error.empty()) {
+  if (error = runPipelineFromCommandLine(*cl, *m.function, 2).error(); error.empty()) {
     settings.params = defaultParamValues(*m.function); // after --bind, which removes some
     error = applyParamOverrides(*m.function, cl->values("--param"), settings.params).error();
   }
@@ -80,6 +112,8 @@ static int toolMain(int argc, char **argv) {
     error = renderWithCpu(*m.function, mesh, settings, image).error();
   } else
     error = "unknown backend '" + backend + "'; use gl or cpu";
+  if (error.empty())
+    reportNonFinitePixels(*m.function, mesh, settings, image);
   bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
   if (error.empty())
     error = (pfm ? writePfm(*output, image, settings)
