@@ -26,6 +26,13 @@ Expected<std::string> readWholeFile(const std::string &path);
 // and different spellings): a tool refuses to write its output over its input.
 bool isSameRegularFile(const std::string &a, const std::string &b);
 
+// The one rule for the name of a file written for a BRDF (emitAll, scenes,
+// brdf_add_shaders): the stem of its source file ("ggx.brdf" -> "ggx"),
+// or `fallback` (the BRDF's name) when it has none, sanitised so that it
+// is one path component: anything but letters, digits, '-', '_' and '.'
+// becomes '_', and it never starts with '.' ("../../etc/x" -> "_._.._etc_x").
+std::string outputFileStem(std::string_view sourceFile, std::string_view fallback);
+
 // Writes a set of files into `directory` (created when missing) all or
 // nothing: every file is first written into a fresh temporary folder inside
 // it, and only when all of them are written are they renamed into place, in

@@ -115,7 +115,7 @@ Result<std::vector<Output>> Compiler::emitAll(const Module &module, std::string_
     Result<std::string> text = emit(module, target, each);
     if (!text)
       return {std::nullopt, text.diagnostics};
-    r.value->push_back({module.name() + o.suffix, std::move(*text)});
+    r.value->push_back({brdf::outputFileStem(module.function().sourceFile, module.name()) + o.suffix, std::move(*text)});
   }
   return r;
 }

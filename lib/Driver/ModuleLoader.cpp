@@ -104,7 +104,7 @@ LoadedModule loadModuleFromText(const std::string &displayName, std::string text
         note.severity = Severity::Note;
         note.range = header;
         note.file = displayName;
-        note.message = "a BRDF Explorer file: imported as 'brdf-import' translates it (docs/tools/brdf-import.md)";
+        note.message = "a BRDF Explorer file, read as 'brdf-import' translates it (docs/tools/brdf-import.md)";
         importNote = note;
       }
     }

@@ -1,3 +1,4 @@
+#include <cctype>
 #include "brdf/OutputFile.h"
 #include <cerrno>
 #include <climits>
@@ -202,6 +203,24 @@ Status writeFilesAtomically(const std::string &directory,
   }
   fs::remove(temp, ec);
   return {};
+}
+
+std::string outputFileStem(std::string_view sourceFile, std::string_view fallback) {
+  std::string_view name = sourceFile.substr(sourceFile.find_last_of('/') == std::string_view::npos
+                                                ? 0
+                                                : sourceFile.find_last_of('/') + 1);
+  if (size_t dot = name.find_last_of('.'); dot != std::string_view::npos && dot > 0)
+    name = name.substr(0, dot);
+  if (name.empty() || name.front() == '<') // "<memory>", "<stdin>": no file
+    name = fallback;
+  std::string stem;
+  for (unsigned char c : name)
+    stem += std::isalnum(c) || c == '-' || c == '_' || c == '.' ? char(c) : '_';
+  if (stem.empty())
+    stem = "brdf";
+  if (stem.front() == '.')
+    stem.front() = '_';
+  return stem;
 }
 
 } // namespace brdf

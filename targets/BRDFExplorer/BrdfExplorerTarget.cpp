@@ -26,6 +26,11 @@ class BrdfExplorerTarget final : public Target {
 public:
   std::string_view name() const override { return "brdf-explorer"; }
   const OperationTable &operations() const override { return glslOperations(); }
+  // BRDF Explorer opens .brdf files; ".explorer" keeps the file from taking
+  // the name of the source it is generated from.
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(".explorer.brdf", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||

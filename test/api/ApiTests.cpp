@@ -1,6 +1,7 @@
 // The public API as a user sees it: only include/brdfc, only libbrdfc.
 #include "brdfc/Compiler.h"
 #include <catch2/catch.hpp>
+#include <tuple>
 #include <fstream>
 #include <sstream>
 
@@ -125,8 +126,8 @@ TEST_CASE("emit returns the target's text, emitAll names every file, an unknown 
   Result<std::vector<Output>> all = compiler.emitAll(*m, "glsl", vertex);
   REQUIRE(all);
   REQUIRE(all->size() == 2);
-  CHECK((*all)[0].name == "Phong.450.frag");
-  CHECK((*all)[1].name == "Phong.450.vert");
+  CHECK((*all)[0].name == "phong.450.frag");
+  CHECK((*all)[1].name == "phong.450.vert");
   CHECK((*all)[1].text == *compiler.emit(*m, "glsl", vertex));
   size_t files = 0; // a temporary Result's value outlives the loop over it
   for (const Output &o : *compiler.emitAll(*m, "glsl"))
@@ -134,17 +135,32 @@ TEST_CASE("emit returns the target's text, emitAll names every file, an unknown 
   CHECK(files == 2);
   Result<std::vector<Output>> cpp = compiler.emitAll(*m, "cpp");
   REQUIRE(cpp);
-  CHECK((*cpp)[0].name == "Phong.h");
+  CHECK((*cpp)[0].name == "phong.h");
   // Unreal: the .ush the node includes, then the node's Code.
   Result<std::vector<Output>> unreal = compiler.emitAll(*m, "unreal");
   REQUIRE(unreal);
   REQUIRE(unreal->size() == 2);
-  CHECK((*unreal)[0].name == "Phong.ush");
-  CHECK((*unreal)[1].name == "Phong.custom-node.hlsl");
+  CHECK((*unreal)[0].name == "phong.ush");
+  CHECK((*unreal)[1].name == "phong.custom-node.hlsl");
   CHECK((*unreal)[1].text.find("return brdf_phong(I, O, N") != std::string::npos);
   Result<std::vector<Output>> unity = compiler.emitAll(*m, "unity");
   REQUIRE(unity);
-  CHECK((*unity)[0].name == "Phong.hlsl");
+  CHECK((*unity)[0].name == "phong.hlsl");
+  // One rule for every output name: the source file's stem, sanitised to
+  // one path component; the BRDF's @name (spaces, slashes) never is one.
+  for (const auto &[source, display, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"@name \"../../etc/x\"\n1\n", "materials/rough metal.brdf", "rough_metal.frag"},
+           {"@name \"Blinn Phong\"\n1\n", "<memory>", "Blinn_Phong.frag"},
+           {"@name \"../../etc/x\"\n1\n", "<memory>", "_._.._etc_x.frag"},
+           {"@name \".hidden\"\n1\n", "<memory>", "_hidden.frag"}}) {
+    Result<Module> named = compiler.compile(source, display);
+    REQUIRE(named);
+    Result<std::vector<Output>> out = compiler.emitAll(*named, "glsl");
+    REQUIRE(out);
+    CHECK((*out)[0].name == expected);
+    CHECK((*out)[0].name.find('/') == std::string::npos);
+  }
   Result<std::string> unknown = compiler.emit(*m, "metal");
   REQUIRE_FALSE(unknown);
   CHECK(unknown.diagnostics.format() == "error: unknown target 'metal'; the targets are: glsl, hlsl, cpp, brdf-explorer, unity, unreal, threejs, wgsl\n");
