@@ -142,7 +142,7 @@ endif()
 # its CMakeLists.txt, which must be the one tested).
 add_test(NAME package
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package/package-test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/package-work)
+          ${CMAKE_CURRENT_BINARY_DIR}/package-work ${Python3_EXECUTABLE})
 add_test(NAME cmake-doc-example
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py same
           ${PROJECT_SOURCE_DIR}/docs/cmake.md cmake 0 ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)

@@ -3,13 +3,21 @@
 # consumer project against it with Ninja and with Make; the tools must run
 # from the prefix alone, and touching one .brdf must rebuild only what
 # depends on it.
-#   package-test.sh BUILD_DIR SOURCE_DIR WORK_DIR
+#   package-test.sh BUILD_DIR SOURCE_DIR WORK_DIR [PYTHON]
+# PYTHON is the interpreter the module was configured for.
 set -eu
-build=$1 source=$2 work=$3
+build=$1 source=$2 work=$3 python=${4:-python3}
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
-cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+# The prefix is the user base of the configured interpreter, as with the
+# README's --prefix "$HOME/.local": the module must land in its user site.
+PYTHONUSERBASE="$prefix" cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+# Installed files are stripped by default (docs/cmake.md).
+if readelf -S "$prefix/bin/brdf-emit" | grep -q '[.]symtab'; then
+  echo "brdf-emit is installed with its symbols: stripping is the default"
+  exit 1
+fi
 
 # The tools from the prefix, with nothing of the build tree on the path.
 env -i PATH=/usr/bin:/bin "$prefix/bin/brdf-emit" --target=cpp -O2 "$prefix/share/brdfc/examples/ggx.brdf" > "$work/ggx.h"
@@ -25,7 +33,9 @@ fi
 # The installed Python module, when it was built.
 module=$(find "$prefix" -name 'brdfc.cpython*' | head -n 1)
 if [ -n "$module" ]; then
-  env -i PATH=/usr/bin:/bin PYTHONPATH="$(dirname "$module")" python3 -c \
+  # The configured interpreter finds it with no PYTHONPATH (docs/python.md).
+  interpreter=$("$python" -c 'import sys; print(sys.executable)')
+  env -i PATH=/usr/bin:/bin PYTHONUSERBASE="$prefix" "$interpreter" -c \
     "import brdfc; c = brdfc.Compiler(); m = c.compile_file('$prefix/share/brdfc/examples/ggx.brdf'); print('python:', m.name, sorted(c.emit_all(m, 'glsl')))"
 fi
 
