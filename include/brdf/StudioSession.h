@@ -36,6 +36,9 @@ Status applyPreset(const Function &f, std::string_view json, std::vector<Vec3d> 
 class StudioSession {
 public:
   explicit StudioSession(std::string level = "-O2");
+  // The -W options every compile takes ("no-shadow-builtin", "error").
+  void setWarnings(std::vector<std::string> warnings) { compileOptions_.warnings = std::move(warnings); }
+  const std::vector<std::string> &warnings() const { return compileOptions_.warnings; }
 
   // Compiles `text`; on success it becomes the current build and the
   // parameter values carry over. On failure the last good build stays.
@@ -74,6 +77,7 @@ public:
 
 private:
   brdfc::Compiler compiler_;
+  brdfc::CompileOptions compileOptions_;
   std::string level_, text_, displayName_, buildText_, buildName_;
   std::optional<brdfc::Module> module_;
   GlslProgramSources glsl_;

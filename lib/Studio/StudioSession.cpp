@@ -73,7 +73,7 @@ StudioAttempt StudioSession::compile(std::string_view text, std::string_view dis
   text_ = text;
   displayName_ = displayName;
   StudioAttempt attempt;
-  brdfc::Result<brdfc::Module> compiled = compiler_.compile(text, displayName);
+  brdfc::Result<brdfc::Module> compiled = compiler_.compile(text, displayName, compileOptions_);
   attempt.diagnostics = compiled.diagnostics;
   GlslProgramSources glsl;
   if (compiled) {

@@ -1,3 +1,4 @@
+#include "brdf/WarningPolicy.h"
 #include "StudioLaunch.h"
 #include "Viewport.h"
 #include "brdf/Version.h"
@@ -81,7 +82,8 @@ std::optional<StudioLaunch> parseStudioCommandLine(const QApplication &app) {
   QCommandLineOption tab("tab", "the panel to show: parameters, code, plots or view", "TAB");
   QCommandLineOption screenshot("screenshot", "render the whole window once to a PNG and exit", "OUT.png");
   QCommandLineOption size("size", "the window's size for --screenshot (default 1400x820)", "WxH");
-  cl.addOptions({mesh, param, level, compare, tab, screenshot, size});
+  QCommandLineOption warning("W", "a warning option, as every tool's: -Wno-NAME, -Werror, -Werror=NAME", "NAME");
+  cl.addOptions({mesh, param, level, compare, tab, screenshot, size, warning});
   auto error = [](const QString &message) {
     std::fprintf(stderr, "brdf-studio: error: %s\n", qPrintable(message));
     return std::nullopt;
@@ -98,6 +100,11 @@ std::optional<StudioLaunch> parseStudioCommandLine(const QApplication &app) {
   options.level = "-O" + cl.value(level);
   options.compare = cl.value(compare);
   options.tab = cl.value(tab);
+  brdf::WarningPolicy policy;
+  for (const QString &w : cl.values(warning))
+    options.warnings.push_back(w.toStdString());
+  if (brdf::Status known = policy.applyAll(options.warnings); !known)
+    return error(QString::fromStdString(known.error()));
   if (!QStringList{"-O0", "-O1", "-O2", "-O3"}.contains(options.level))
     return error("unknown optimisation level '" + options.level + "'; use -O0 to -O3");
   launch.screenshot = cl.value(screenshot);

@@ -97,6 +97,7 @@ private:
 StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
     : QMainWindow(parent), options_(options), session_(options.level.toStdString()), debouncer_(options.debounce) {
   setWindowTitle("brdf-studio");
+  session_.setWarnings(options.warnings);
   editor_ = new FormulaEditor;
   diagnosticList_ = new QListWidget;
   diagnosticList_->setObjectName("diagnostics");
@@ -634,6 +635,7 @@ void StudioWindow::loadCompare(const QString &path) {
     return;
   }
   compareSession_ = std::make_unique<StudioSession>(session_.level());
+  compareSession_->setWarnings(options_.warnings);
   StudioAttempt attempt = compareSession_->compile(text.toStdString(), path.toStdString());
   if (!attempt.ok) {
     startupErrors_ << QString::fromStdString(attempt.diagnostics.format());

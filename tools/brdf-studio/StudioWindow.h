@@ -34,6 +34,7 @@ struct StudioOptions {
   QString level = "-O2";
   QString compare;         // a second BRDF for the split view
   QString tab;             // parameters, code, plots, view
+  std::vector<std::string> warnings; // -W options without the -W
   std::chrono::milliseconds debounce{250};
 };
 
