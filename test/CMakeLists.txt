@@ -114,7 +114,7 @@ if(BRDF_HAVE_RENDER)
   # Unity and Unreal HLSL's values on Mesa through spirv-cross.
   add_executable(brdf-render-tests render/RenderTests.cpp render/UniformBlockTests.cpp render/EngineValueTests.cpp
                  unit/main.cpp)
-  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms BRDFTestSupport ${BRDF_FMT}
+  target_link_libraries(brdf-render-tests PRIVATE BRDFRender BRDFFrontend BRDFTransforms BRDFCheck BRDFTestSupport ${BRDF_FMT}
                         Catch2::Catch2)
   target_compile_definitions(brdf-render-tests PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_source_files_properties(render/RenderTests.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-sign-compare;-Wno-unused-function")

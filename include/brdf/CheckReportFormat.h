@@ -18,6 +18,7 @@ struct CheckReportContext {
   // Why the bound against the source is what it is ("no approximation asked
   // for", "the --max-rel-error budget").
   std::string boundReason;
+  unsigned gpuTrials = 8; // CheckOptions::gpuTrials, for the GPU section's heading
 };
 
 struct CheckVerdict {

@@ -22,6 +22,9 @@ struct CheckOptions {
   unsigned albedoSamples = 4096; // per incident angle (a square number is stratified exactly)
   std::vector<double> albedoAnglesDegrees = {0, 10, 20, 30, 40, 50, 60, 70, 80, 85, 89};
   bool halfPrecision = true;
+  // --precision=gpu: the GPU specifications' builtin accuracy (GpuPrecision.h).
+  bool gpuPrecision = false;
+  unsigned gpuTrials = 8; // sign patterns per point
   // How far (relative, with the peak floor) the compiled program may be
   // from the source at a non-degenerate point (docs/numerics.md).
   double sourceBound = kSourceAgreementBound;
@@ -96,6 +99,10 @@ struct CheckReport {
   }
   PhysicsReport physics;
   HalfReport half;
+  // --precision=gpu: the worst value over the trials at each non-degenerate
+  // point against double; whether acos/asin/atan/atan2 are in the program.
+  ErrorStats gpu;
+  bool gpuChecked = false, gpuCoarseBuiltins = false;
   bool hasNonFinite() const { return stress.nan + stress.positiveInf + stress.negativeInf > 0; }
 };
 

@@ -21,6 +21,9 @@ struct Pipeline {
   // --prune-interface: drop what the program no longer reads, after the
   // passes (bindings imply it: specialisation changes the interface).
   bool pruneInterface = false;
+  // --precise-math: after the passes, precise-math (and cse, dce) gives
+  // acos, asin, atan and atan2 the project's own expansions, for GPUs.
+  bool preciseMath = false;
   // Verify the result (--disable-verify turns it off).
   bool verify = true;
 };

@@ -8,6 +8,7 @@ Status checkOptionsFromCommandLine(const CommandLine &cl, CheckOptions &options,
   if (auto samples = cl.value("--samples"); samples && !parseWholeNumber(*samples, 4, 100000000, options.albedoSamples))
     return failure("--samples wants a whole number from 4 to 100000000, not '" + *samples + "'");
   options.halfPrecision = !cl.has("--no-fp16");
+  options.gpuPrecision = cl.value("--precision") == "gpu";
   if (Status status = passOptionsFromCommandLine(cl, passOptions); !status)
     return status;
   options.sourceBound = std::max(kSourceAgreementBound, passOptions.maxRelativeError);

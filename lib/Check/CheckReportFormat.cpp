@@ -143,6 +143,14 @@ std::string formatCheckReportText(const CheckReport &r, const CheckReportContext
     if (!r.half.breaks.empty())
       t.line("  (brdf-opt --precision=fp16 -O2 rewrites 1 - dot(u,v)^2 as |u x v|^2 and sizes the guards for fp16)");
   }
+  if (r.gpuChecked) {
+    t.line("GPU builtins (each operation off by what the GLSL 4.60/Vulkan and WGSL precision tables allow, "
+           "{} sign patterns a point; measured, not judged):", c.gpuTrials);
+    t.error("GPU vs double (non-degenerate points): ", r.gpu);
+    if (r.gpuCoarseBuiltins)
+      t.line("  acos, asin, atan and atan2 may be 4096 ulp off on a GPU, sin and cos 4.9e-4; --precise-math "
+             "replaces them by the project's expansions (within 2.2e-8)");
+  }
   verdictLine(t, r, c, v);
   return t.take();
 }
@@ -202,6 +210,8 @@ std::string formatCheckReportJson(const CheckReport &r, const CheckReportContext
   if (c.halfPrecision)
     j["fp16"] = {{"error", error(r.half.error)}, {"non_finite", r.half.nonFinite}, {"evaluations", r.half.evaluations},
                  {"breaks", origins(r.half.breaks)}, {"parameter_floors", r.half.parameterFloors}};
+  if (r.gpuChecked)
+    j["gpu"] = {{"error", error(r.gpu)}, {"trials", c.gpuTrials}, {"coarse_builtins", r.gpuCoarseBuiltins}};
   j["verdict"] = v.failed() ? "fail" : "pass";
   return jsonText(j);
 }

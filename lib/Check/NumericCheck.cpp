@@ -1,4 +1,5 @@
 #include "brdf/NumericCheck.h"
+#include "brdf/GpuPrecision.h"
 #include "brdf/Albedo.h"
 #include "brdf/ExpressionPrinter.h"
 #include "brdf/NumberFormat.h"
@@ -459,6 +460,33 @@ CheckReport runNumericCheck(const Function &f, const std::vector<Vec3d> &params,
   report.physics = physics(f, set, params, options);
   if (options.halfPrecision)
     report.half = halfPrecision(f, set, doubles, peaks, params);
+  if (options.gpuPrecision) {
+    GpuErrorSimulator gpu(f);
+    ErrorAccumulator acc;
+    for (size_t c = 0; c < set.configurations.size(); ++c)
+      for (size_t p = 0; p < set.pairs.size(); ++p) {
+        const DirectionPair &pair = set.pairs[p];
+        if (!isNonDegenerate(pair.wi, pair.wo))
+          continue;
+        size_t n = c * set.pairs.size() + p;
+        double floor = kPeakFloor * peaks[c];
+        for (int k = 0; k < 3; ++k) {
+          if (!std::isfinite(doubles[n][k]))
+            continue;
+          double worst = doubles[n][k], worstError = -1;
+          for (uint32_t t = 0; t < options.gpuTrials; ++t) {
+            double v = gpu.evaluate(pair.wi, pair.wo, set.configurations[c].values, t)[k];
+            double e = std::isfinite(v) ? relativeErrorWithFloor(v, doubles[n][k], floor) : INFINITY;
+            if (e > worstError)
+              worst = v, worstError = e;
+          }
+          acc.add(worst, doubles[n][k], floor, inputText(pair, set.configurations[c].label));
+        }
+      }
+    report.gpu = acc.result();
+    report.gpuChecked = true;
+    report.gpuCoarseBuiltins = usesCoarseGpuBuiltins(f);
+  }
   return report;
 }
 

@@ -35,6 +35,9 @@ Status runPipeline(Function &f, const Pipeline &pipeline) {
   for (const std::string &passes : pipeline.passes)
     if (Status status = pm.addPipeline(passes); !status)
       return status;
+  if (pipeline.preciseMath)
+    if (Status added = pm.addPipeline("precise-math,cse,dce"); !added)
+      return added;
   // Specialisation is the explicit way to change the interface: a bound
   // parameter often switches a lobe off, and that lobe's parameters go too.
   if (pipeline.pruneInterface || !pipeline.bindings.empty())

@@ -32,6 +32,7 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--max-rel-error", true},
           {"--bind", true, true},
           {"--prune-interface", false},
+          {"--precise-math", false},
           {"--disable-verify", false}};
 }
 
@@ -48,13 +49,16 @@ const char *pipelineOptionHelp() {
          "  --assume-finite       treat every value as finite: x*0 -> 0 removes a switched-off lobe\n"
          "  --no-guard            leave guard out of -O2/-O3: NaN and Inf stay where the\n"
          "                        formula has them (docs/numerics.md)\n"
-         "  --precision=P         what the guards are sized for: float (default) or fp16\n"
+         "  --precision=P         what the guards are sized for: float (default), gpu (float;\n"
+         "                        brdf-check also models the GPU builtins' allowed error) or fp16\n"
          "                        (GLSL ES mediump; also rewrites 1 - dot(u,v)^2 as |u x v|^2)\n"
          "  --max-rel-error=E     at -O2/-O3, let approx replace pow/exp/exp2 by polynomials\n"
          "                        while the predicted relative error stays under E\n"
          "  --remarks             print what passes changed and why (every guard), with its line\n"
          "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
          "                        --assume-finite and --prune-interface); repeatable\n"
+         "  --precise-math        after the passes, replace acos, asin, atan, atan2 by the\n"
+         "                        project's expansions (within 2e-8): GPUs may be 4096 ulp off\n"
          "  --prune-interface     after the pipeline, drop the parameters (and the tangent\n"
          "                        frame) the program no longer reads: changes the interface\n"
          "  --disable-verify      do not verify the IR the pipeline produced (it is verified\n"
@@ -68,8 +72,8 @@ Status passOptionsFromCommandLine(const CommandLine &cl, PassOptions &passOption
   std::string precision = cl.value("--precision").value_or("float");
   if (precision == "fp16")
     passOptions.precision = PassOptions::Precision::Half;
-  else if (precision != "float")
-    return failure("unknown --precision '" + precision + "'; use float or fp16");
+  else if (precision != "float" && precision != "gpu") // gpu: float, as GPUs compute it
+    return failure("unknown --precision '" + precision + "'; use float, gpu or fp16");
   if (auto e = cl.value("--max-rel-error")) {
     char *end = nullptr;
     double value = std::strtod(e->c_str(), &end);
@@ -106,6 +110,7 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
       pipeline.passes.push_back(passes);
   pipeline.bindings = cl.values("--bind");
   pipeline.pruneInterface = cl.has("--prune-interface");
+  pipeline.preciseMath = cl.has("--precise-math");
   pipeline.verify = !cl.has("--disable-verify");
   PassRunOptions &options = pipeline.runOptions;
   options.printAfterAll = cl.has("--print-after-all");

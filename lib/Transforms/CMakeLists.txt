@@ -9,6 +9,7 @@ add_library(BRDFTransforms STATIC
   InstSimplify.cpp
   PassManager.cpp
   PowerReduction.cpp
+  PreciseMath.cpp
   PruneInterface.cpp
   PassRegistry.cpp)
 target_link_libraries(BRDFTransforms PUBLIC BRDFIR BRDFEval BRDFAnalysis)

@@ -13,6 +13,7 @@
 #include "ShaderValidation.h"
 #include "brdf/Frontend.h"
 #include "brdf/Interpreter.h"
+#include "brdf/NumericCheck.h"
 #include "brdf/PassManager.h"
 #include "brdf/Target.h"
 #include <catch2/catch.hpp>
@@ -234,25 +235,11 @@ struct Measured {
   std::string where; // the sample it was at, with both values
 };
 
-// Runs `hlsl` on Mesa (glslang → SPIR-V → spirv-cross → GLSL) and
-// compares every pixel with the interpreter at its sample. The bound is
-// float against double where the BRDF is defined, as docs/numerics.md
-// measures it (at most 3.3e-4 on the corpus), floored at 1e-6 of the
-// program's peak over these samples.
-Measured measure(const Function &f, const std::string &hlsl, const std::vector<Sample> &samples, FloatProbe &probe) {
-  std::vector<unsigned> spirv;
-  test::ValidationResult compiled =
-      test::compileToSpirv(hlsl, test::ShaderLanguage::HLSL, test::ShaderKind::Fragment, "main", spirv);
-  INFO(hlsl << compiled.log);
-  REQUIRE(compiled.ok);
-  std::string error;
-  std::string glsl = crossCompile(spirv, error);
-  INFO(error);
-  REQUIRE(error.empty());
-  std::vector<float> pixels = probe.run(glsl, samples, error);
-  INFO(glsl << error);
-  REQUIRE(error.empty());
-
+// Every pixel's value against the interpreter (double) at its sample. The
+// bound is float against double where the BRDF is defined, as
+// docs/numerics.md measures it (at most 3.3e-4 on the corpus), floored at
+// 1e-6 of the program's peak over these samples.
+Measured comparePixels(const Function &f, const std::vector<float> &pixels, const std::vector<Sample> &samples) {
   std::vector<Vec3d> params = defaultParamValues(f);
   Interpreter<double> reference(f);
   std::vector<Vec3d> expected;
@@ -276,6 +263,49 @@ Measured measure(const Function &f, const std::string &hlsl, const std::vector<S
                         fmt::join(samples[worstAt].wi, ", "), fmt::join(samples[worstAt].wo, ", "), got[0], got[1],
                         got[2], fmt::join(expected[worstAt], " "));
   return m;
+}
+
+// Runs `hlsl` on Mesa (glslang → SPIR-V → spirv-cross → GLSL) and
+// compares every pixel with the interpreter at its sample.
+Measured measure(const Function &f, const std::string &hlsl, const std::vector<Sample> &samples, FloatProbe &probe) {
+  std::vector<unsigned> spirv;
+  test::ValidationResult compiled =
+      test::compileToSpirv(hlsl, test::ShaderLanguage::HLSL, test::ShaderKind::Fragment, "main", spirv);
+  INFO(hlsl << compiled.log);
+  REQUIRE(compiled.ok);
+  std::string error;
+  std::string glsl = crossCompile(spirv, error);
+  INFO(error);
+  REQUIRE(error.empty());
+  std::vector<float> pixels = probe.run(glsl, samples, error);
+  INFO(glsl << error);
+  REQUIRE(error.empty());
+  return comparePixels(f, pixels, samples);
+}
+
+// The GLSL target's --emit=function text, called once per pixel with the
+// directions of its sample, run by Mesa itself.
+Measured measureGlsl(const Function &f, const Function &reference, const std::vector<Sample> &samples,
+                     FloatProbe &probe) {
+  TargetOptions options;
+  options.emit = EmitKind::Function;
+  Expected<std::string> emitted = createTarget("glsl")->emit(f, options);
+  REQUIRE(emitted);
+  std::smatch match;
+  REQUIRE(std::regex_search(*emitted, match, std::regex(R"(vec3 (\w+)\(vec3 I, vec3 O, vec3 N)")));
+  std::string shader = "#version 330 core\n" + *emitted +
+                       "\nuniform sampler2D brdf_directions;\nout vec4 brdf_value;\nvoid main() {\n"
+                       "  ivec2 p = ivec2(gl_FragCoord.xy);\n";
+  const char *names[kColumns] = {"I", "O", "N", "T", "B"};
+  for (unsigned k = 0; k < kColumns; ++k)
+    shader += fmt::format("  vec3 {} = texelFetch(brdf_directions, ivec2({} * p.x + {}, p.y), 0).xyz;\n", names[k],
+                          kColumns, k);
+  shader += fmt::format("  brdf_value = vec4({}(I, O, N{}), 1.0);\n}}\n", match[1].str(), f.tangentFrame ? ", T, B" : "");
+  std::string error;
+  std::vector<float> pixels = probe.run(shader, samples, error);
+  INFO(shader << error);
+  REQUIRE(error.empty());
+  return comparePixels(reference, pixels, samples);
 }
 
 struct Engine {
@@ -336,4 +366,51 @@ TEST_CASE("render: the Unity and Unreal HLSL, run through glslang, spirv-cross a
       }
   WARN(fmt::format("Unity and Unreal on Mesa: {} programs, max relative error {:.2g} over {} evaluations each",
                    programs, overall, samples.size()));
+}
+
+// brdf-check --precision=gpu against a real GPU driver, and --precise-math:
+// the full Oren-Nayar model takes its angles by acos, which GPUs may compute
+// 4096 ulp off (Mesa's is 2e-4 off at some arguments). The GPU simulation's
+// worst case must not be below what Mesa does, and with --precise-math the
+// shader must be within 1e-4 of the interpreter (the reference is the
+// program without precise-math: the expansion is held to the formula).
+TEST_CASE("render: GPU builtins on Mesa stay within brdf-check's GPU bound; --precise-math within 1e-4",
+          "[render][precision]") {
+  const std::string path = BRDF_SOURCE_DIR "/test/render/Inputs/oren-nayar-full.brdf";
+  auto load = [&](bool precise) {
+    SourceBuffer buffer(path, test::readFile(path));
+    DiagnosticEngine diags(&buffer);
+    FrontendOptions frontend;
+    frontend.defaultName = "oren-nayar-full";
+    auto f = compileSource(buffer, diags, frontend);
+    REQUIRE(f);
+    PassManager pm;
+    pm.addOptimizationLevel(2);
+    if (precise)
+      REQUIRE(pm.addPipeline("precise-math,cse,dce"));
+    REQUIRE(pm.run(*f).empty());
+    return f;
+  };
+  std::unique_ptr<Function> plain = load(false), precise = load(true);
+  std::vector<Sample> samples = makeSamples();
+  FloatProbe probe;
+  Measured mesa = measureGlsl(*plain, *plain, samples, probe);
+  Measured mesaPrecise = measureGlsl(*precise, *plain, samples, probe);
+
+  CheckOptions options;
+  options.halfPrecision = false;
+  options.gpuPrecision = true;
+  options.albedoSamples = 16;
+  CheckReport bound = runNumericCheck(*plain, defaultParamValues(*plain), options);
+  CheckReport boundPrecise = runNumericCheck(*precise, defaultParamValues(*precise), options);
+  INFO("Mesa: " << mesa.where << "; with --precise-math: " << mesaPrecise.where << "; brdf-check's GPU worst case "
+                << bound.gpu.maxRelative << ", with --precise-math " << boundPrecise.gpu.maxRelative);
+  CHECK(bound.gpuCoarseBuiltins);
+  CHECK_FALSE(boundPrecise.gpuCoarseBuiltins);
+  CHECK(mesa.worst <= bound.gpu.maxRelative);
+  CHECK(mesaPrecise.worst <= boundPrecise.gpu.maxRelative);
+  CHECK(mesaPrecise.worst <= 1e-4);
+  WARN(fmt::format("full Oren-Nayar on Mesa: {:.3g} ({:.3g} with --precise-math); brdf-check --precision=gpu's "
+                   "worst case {:.3g} ({:.3g})",
+                   mesa.worst, mesaPrecise.worst, bound.gpu.maxRelative, boundPrecise.gpu.maxRelative));
 }
