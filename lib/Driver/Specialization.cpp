@@ -1,11 +1,15 @@
 #include "brdf/Specialization.h"
+#include "brdf/CommandLine.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Spelling.h"
 #include <charconv>
 
 namespace brdf {
 
-static bool parseNumber(std::string_view text, double &out) {
+// A parameter's value: true, false, or what every option's number is
+// (brdf/CommandLine.h: finite, the whole text). One parser for --param,
+// --bind, scene bindings and the API, so NaN and Inf are refused everywhere.
+static bool parseParameterValue(std::string_view text, double &out) {
   if (text == "true") {
     out = 1;
     return true;
@@ -14,8 +18,7 @@ static bool parseNumber(std::string_view text, double &out) {
     out = 0;
     return true;
   }
-  auto result = std::from_chars(text.data(), text.data() + text.size(), out);
-  return result.ec == std::errc() && result.ptr == text.data() + text.size();
+  return parseNumber(text, out);
 }
 
 Status parseParameterAssignment(const Function &f, const std::string &text, ParameterBinding &binding) {
@@ -42,8 +45,8 @@ Status parseParameterAssignment(const Function &f, const std::string &text, Para
     size_t comma = rest.find(',');
     double v;
     std::string_view piece = rest.substr(0, comma);
-    if (!parseNumber(piece, v))
-      return failure("the value of parameter '" + name + "' is not a number: '" + std::string(piece) + "'");
+    if (!parseParameterValue(piece, v))
+      return failure("the value of parameter '" + name + "' is not a finite number: '" + std::string(piece) + "'");
     numbers.push_back(v);
     if (comma == std::string_view::npos)
       break;

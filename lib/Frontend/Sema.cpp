@@ -515,6 +515,11 @@ void Sema::declareParam(const Stmt &s) {
       return;
     }
     double a = lo->value[0], b = hi->value[0];
+    if (!std::isfinite(a) || !std::isfinite(b)) {
+      diags_.error(rangeRange, "a range's ends are finite numbers; [" + formatShortest(a) + ", " + formatShortest(b) +
+                                   "] is not (leave the range out for an unbounded parameter)");
+      return;
+    }
     if (!(a <= b)) {
       diags_.error(rangeRange, "the range [" + formatShortest(a) + ", " + formatShortest(b) +
                                    "] is empty: its minimum is greater than its maximum");
