@@ -140,47 +140,45 @@ TEST_CASE("render: edge cases agree too and stay finite", "[render]") {
   }
 }
 
-TEST_CASE("render: components and negative bases mean the same on GL and CPU", "[render]") {
-  // v[0] is dot(v, T) in every target, and pow(-0.5, 2) = 0.25: the GL
-  // image would lose the anisotropic highlight, or shade the sphere NaN,
-  // if the GLSL read world-space components or used GLSL's bare pow.
-  for (const char *name : {"lafortune-components.brdf", "negative-base.brdf"})
+// Each of test/render/Inputs' `names` at -O0 and -O2, GL against CPU at the
+// bound of every example: at most 2/255 outside the silhouette, 45 dB; a
+// finite CPU image where `finiteEverywhere` (a formula undefined at the
+// horizon is not, at -O0).
+void checkInputsAgree(std::initializer_list<const char *> names, unsigned size, bool needsFrame,
+                      bool finiteEverywhere) {
+  for (const char *name : names)
     for (unsigned level : {0u, 2u}) {
       std::unique_ptr<SourceBuffer> buffer;
       auto f = load(std::string(BRDF_SOURCE_DIR "/test/render/Inputs/") + name, buffer, level);
+      if (needsFrame)
+        REQUIRE(f->tangentFrame);
       RenderSettings s;
-      s.width = s.height = 128;
+      s.width = s.height = size;
       s.params = defaultParamValues(*f);
       bool finite = false;
       Comparison c = renderBoth(*f, s, finite);
       INFO(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
-      CHECK(finite);
+      CHECK((finite || !finiteEverywhere));
       CHECK(c.maxDifference <= 2);
       CHECK(c.psnr >= 45);
       WARN(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
     }
 }
 
+TEST_CASE("render: components and negative bases mean the same on GL and CPU", "[render]") {
+  // v[0] is dot(v, T) in every target, and pow(-0.5, 2) = 0.25: the GL
+  // image would lose the anisotropic highlight, or shade the sphere NaN,
+  // if the GLSL read world-space components or used GLSL's bare pow.
+  checkInputsAgree({"lafortune-components.brdf", "negative-base.brdf"}, 128, false, true);
+}
+
 TEST_CASE("render: strongly anisotropic BRDFs see the same tangent frame on GL and CPU", "[render][frame]") {
   // Ashikhmin-Shirley at n_u = 10, n_v = 1000 and Schlick's anisotropic
   // factor at p = 0.15: with the interpolated T and B only normalised (not
   // made orthogonal to the interpolated N) the GL image differed from the
-  // CPU one by 9/255 and 15/255, in a pattern of the mesh's triangles.
-  for (const char *name : {"ashikhmin-shirley-anisotropic.brdf", "schlick-anisotropic.brdf"})
-    for (unsigned level : {0u, 2u}) {
-      std::unique_ptr<SourceBuffer> buffer;
-      auto f = load(std::string(BRDF_SOURCE_DIR "/test/render/Inputs/") + name, buffer, level);
-      REQUIRE(f->tangentFrame);
-      RenderSettings s;
-      s.width = s.height = 160;
-      s.params = defaultParamValues(*f);
-      bool finite = false;
-      Comparison c = renderBoth(*f, s, finite);
-      INFO(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
-      CHECK(c.maxDifference <= 2);
-      CHECK(c.psnr >= 45);
-      WARN(name << " -O" << level << ": max difference " << c.maxDifference << "/255, PSNR " << c.psnr << " dB");
-    }
+  // CPU one by 7/255 and 3/255 (56 and 66 dB), in a pattern of the mesh's
+  // triangles; now 1/255 and 75-77 dB.
+  checkInputsAgree({"ashikhmin-shirley-anisotropic.brdf", "schlick-anisotropic.brdf"}, 160, true, false);
 }
 
 TEST_CASE("render: the paper's two models match their golden images", "[render][golden]") {
