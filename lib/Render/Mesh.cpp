@@ -56,14 +56,32 @@ Status loadObj(const std::string &path, Mesh &mesh) {
     return failure("cannot read the OBJ file '" + path + "': " + (reader.Error().empty() ? "unreadable" : reader.Error()));
   const auto &attrib = reader.GetAttrib();
   mesh = Mesh();
+  // Every index is checked against what the file declares (tinyobjloader
+  // has already turned relative, negative ones into absolute ones, and
+  // leaves an index it could not resolve out of range), and every number
+  // must be finite: a face may not send the renderer outside the arrays.
+  size_t vertices = attrib.vertices.size() / 3, normals = attrib.normals.size() / 3, corner = 0;
+  auto finite = [](const float *v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
   for (const auto &shape : reader.GetShapes())
     for (const auto &index : shape.mesh.indices) {
-      if (index.vertex_index < 0)
-        return failure("'" + path + "' has a face with a missing vertex");
+      size_t face = corner++ / 3 + 1;
+      if (index.vertex_index < 0 || size_t(index.vertex_index) >= vertices)
+        return failure("'" + path + "': face " + std::to_string(face) + " refers to vertex " +
+                       std::to_string(long(index.vertex_index) + 1) + ", but the file has " + std::to_string(vertices) +
+                       (vertices == 1 ? " vertex" : " vertices"));
       const float *p = &attrib.vertices[size_t(3 * index.vertex_index)];
+      if (!finite(p))
+        return failure("'" + path + "': vertex " + std::to_string(index.vertex_index + 1) +
+                       " has a coordinate that is not a finite number");
       mesh.positions.push_back({p[0], p[1], p[2]});
       if (index.normal_index >= 0) {
+        if (size_t(index.normal_index) >= normals)
+          return failure("'" + path + "': face " + std::to_string(face) + " refers to normal " +
+                         std::to_string(index.normal_index + 1) + ", but the file has " + std::to_string(normals));
         const float *n = &attrib.normals[size_t(3 * index.normal_index)];
+        if (!finite(n))
+          return failure("'" + path + "': normal " + std::to_string(index.normal_index + 1) +
+                         " has a component that is not a finite number");
         mesh.normals.push_back({n[0], n[1], n[2]});
       }
       mesh.indices.push_back(unsigned(mesh.indices.size()));
