@@ -294,10 +294,14 @@ void Sema::run(const FrontendOptions &options) {
         f_.cosineIncluded = true;
       } else if (s.name == "allow") {
         allowWarnings(s);
+      } else if (s.name == "hemisphere") {
+        if (s.hasText || !s.functionParams.empty())
+          diags_.error(s.range, "'@hemisphere' takes no argument");
+        hemisphere_ = true;
       } else {
         auto &d = diags_.error(s.nameRange, "unknown directive '@" + s.name + "'");
-        std::string near = closestMatch(s.name, {"name", "cosine", "allow"});
-        DiagnosticEngine::addNote(d, s.nameRange, near.empty() ? "the directives are @name, @cosine and @allow"
+        std::string near = closestMatch(s.name, {"name", "cosine", "allow", "hemisphere"});
+        DiagnosticEngine::addNote(d, s.nameRange, near.empty() ? "the directives are @name, @cosine, @hemisphere and @allow"
                                                                : "did you mean '@" + near + "'?");
       }
       continue;
@@ -335,6 +339,17 @@ void Sema::run(const FrontendOptions &options) {
     return;
   }
   if (lastValue) {
+    if (hemisphere_) {
+      // @hemisphere (language.md v1.2): 0 wherever N.I <= 0 or N.O <= 0,
+      // part of the formula, so every target and the interpreter agree.
+      builder_.setLocation(last->range.begin);
+      Instruction *n = builder_.input(Builtin::N), *zero = builder_.constFloat(0);
+      Instruction *lit = builder_.create(Opcode::Gt, Type::Float,
+                                         {builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::I)}), zero});
+      Instruction *seen = builder_.create(Opcode::Gt, Type::Float,
+                                          {builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::O)}), zero});
+      lastValue = builder_.select(builder_.create(Opcode::And, Type::Float, {lit, seen}), lastValue, zero);
+    }
     f_.result = lastValue;
     f_.resultLoc = last->range.begin;
   }

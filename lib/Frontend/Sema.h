@@ -100,6 +100,7 @@ private:
   std::unordered_set<std::string> failedNames_; // bindings whose statement had an error
   // Lowercase builtin aliases (n, h, ...) a parameter or binding took over.
   std::unordered_set<std::string> shadowedAliases_;
+  bool hemisphere_ = false; // @hemisphere
 };
 
 } // namespace brdf

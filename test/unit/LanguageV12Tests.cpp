@@ -191,3 +191,20 @@ TEST_CASE("v1.2: every warning has a name; -Wno, -Werror, -Werror= and @allow", 
   CHECK(bad.error() == "unknown warning option '-Wno-shadow-bultin'; did you mean '-Wno-shadow-builtin'?");
   CHECK_FALSE(policy.apply("error=nothing-like-it"));
 }
+
+TEST_CASE("v1.2: @hemisphere makes the BRDF 0 below either horizon", "[sema][v1.2]") {
+  Compiled c = compile("@hemisphere\nparam k = 0.5\nk * (2 - N.O) / max(N.I, 1e-3)\n");
+  REQUIRE(c.function);
+  Compiled plain = compile("param k = 0.5\nk * (2 - N.O) / max(N.I, 1e-3)\n");
+  REQUIRE(plain.function);
+  const Vec3d up = unitVector(30, 0), view = unitVector(40, 120), below = unitVector(100, 40);
+  CHECK(evaluateAt(*c.function, up, view)[0] == evaluateAt(*plain.function, up, view)[0]);
+  CHECK(evaluateAt(*c.function, below, view)[0] == 0);
+  CHECK(evaluateAt(*c.function, up, below)[0] == 0);
+  CHECK(evaluateAt(*c.function, Vec3d{1, 0, 0}, view)[0] == 0); // N.I = 0 is outside too
+  CHECK(evaluateAt(*plain.function, below, view)[0] != 0);
+  for (const char *target : {"glsl", "hlsl", "cpp", "wgsl"})
+    CHECK_FALSE(emitWith(*c.function, target, EmitKind::Function, ShaderStage::Fragment).empty());
+  Compiled argument = compile("@hemisphere \"yes\"\n1\n");
+  CHECK_FALSE(argument.function);
+}
