@@ -136,6 +136,8 @@ int takeScreenshotWhenReady(QApplication &app, StudioWindow &window, const QStri
       std::fprintf(stderr, "brdf-studio: error: cannot write %s\n", qPrintable(path));
     else if (!window.viewport()->glError().isEmpty())
       std::fprintf(stderr, "brdf-studio: error: %s\n", qPrintable(window.viewport()->glError()));
+    else if (window.buildFailed())
+      std::fprintf(stderr, "brdf-studio: error: the BRDF does not compile (the screenshot shows its diagnostics)\n");
     else
       status = waited < 60000 ? 0 : 1;
     app.quit();

@@ -47,6 +47,9 @@ public:
   // Errors from the command line (an unreadable file, a bad --param), to
   // print before the window opens.
   const QStringList &startupErrors() const { return startupErrors_; }
+  // The editor's text does not compile now (no build, or the last good one
+  // is shown stale): --screenshot then exits 1, as docs/studio.md says.
+  bool buildFailed() const { return !session_.hasBuild() || session_.stale(); }
 
   // For tests and --screenshot.
   FormulaEditor *editor() const { return editor_; }
