@@ -94,12 +94,41 @@ Status writeThroughTemporary(const std::string &shown, const std::string &path, 
 
 } // namespace
 
+// The descriptor a path names when it names one of this process's own:
+// /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N; -1 otherwise.
+// Writing through the descriptor keeps the caller's file description, its
+// offset and append mode: reopening /dev/stdout would start at offset 0 of
+// the shell's file (`{ echo a; tool -o /dev/stdout; } > log` lost "a"),
+// and renaming over its target replaced the file (issue #34, G05).
+static int ownDescriptor(const std::string &path) {
+  if (path == "/dev/stdout")
+    return STDOUT_FILENO;
+  if (path == "/dev/stderr")
+    return STDERR_FILENO;
+  for (const char *prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    std::string_view p(prefix);
+    if (path.rfind(p, 0) != 0 || path.size() == p.size() || path.size() > p.size() + 9)
+      continue;
+    int fd = 0;
+    for (size_t i = p.size(); i < path.size(); ++i) {
+      if (path[i] < '0' || path[i] > '9')
+        return -1;
+      fd = fd * 10 + (path[i] - '0');
+    }
+    return fd;
+  }
+  return -1;
+}
+
 Status writeFileAtomically(const std::string &path, std::string_view contents) {
-  if (path == "-") {
+  int own = path == "-" ? STDOUT_FILENO : ownDescriptor(path);
+  if (own >= 0) {
     std::fflush(stdout);
-    std::string why = writeAll(STDOUT_FILENO, contents);
+    std::fflush(stderr);
+    std::string why = writeAll(own, contents);
     if (!why.empty())
-      return failure("cannot write to standard output: " + why);
+      return failure("cannot write to " + (path == "-" ? std::string("standard output") : "'" + path + "'") + ": " +
+                     why);
     return {};
   }
   std::string target;
