@@ -42,7 +42,7 @@ protected:
     static const std::set<std::string> words = {"std", "detail", "Real", "V3", "p", "wi", "wo", "rgb", "value",
                                                 "n", "k", "eval", "eval_batch", "set_param", "Params",
                                                 "I", "O", "N", "H", "R", "T", "B"};
-    return isKeyword(name) || words.count(name) != 0;
+    return isKeyword(name) || isMacro(name) || words.count(name) != 0;
   }
   std::string floatLiteral(double value) const override {
     if (std::isinf(value))
@@ -69,10 +69,8 @@ protected:
   // p.NAME, so no local can clash with them. Only a C++ keyword, or a macro
   // of the headers the file includes, moves aside.
   std::string parameterName(const std::string &sourceName) const override {
-    static const std::set<std::string> macros = {"NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "NULL",
-                                                 "EOF", "errno", "assert", "offsetof", "math_errhandling"};
     std::string s = asciiIdentifier(sourceName);
-    if (isKeyword(s) || macros.count(s))
+    while (isKeyword(s) || isMacro(s))
       s += "_";
     return s;
   }
@@ -86,6 +84,14 @@ protected:
   }
 
 private:
+  // The macros of the header's own includes (CppReservedMacros.inc), plus
+  // those of the C library a program may pull in first.
+  static bool isMacro(const std::string &name) {
+    static const std::set<std::string> macros = {
+#include "CppReservedMacros.inc"
+        "NULL", "EOF", "errno", "assert", "offsetof", "math_errhandling"};
+    return macros.count(name) != 0;
+  }
   static bool isKeyword(const std::string &name) {
     static const std::set<std::string> keywords = {
         "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
