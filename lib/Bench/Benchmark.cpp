@@ -1,3 +1,6 @@
+#include <stdlib.h>
+#include <cstring>
+#include <cerrno>
 #include "brdf/Benchmark.h"
 #include "brdf/Interpreter.h"
 #include "brdf/IssueBound.h"
@@ -209,12 +212,54 @@ std::string hexFloat(float x) {
 
 } // namespace
 
-Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
-  fs::path work = options.workDir.empty() ? fs::temp_directory_path() / "brdf-bench" : fs::path(options.workDir);
+// The folder the headers, harnesses and binaries go to: --work-dir (made
+// absolute, since the harness includes the headers by path; never a
+// symbolic link, which would send the compiled binary elsewhere), or a new
+// private folder under the temporary directory, made by mkdtemp (mode
+// 0700, a fresh name: never one another user planted) and removed after
+// the run (issue #34, G09, G16, G17).
+struct WorkFolder {
+  fs::path path;
+  bool temporary = false;
+  ~WorkFolder() {
+    if (temporary) {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  }
+};
+
+static Status makeWorkFolder(const std::string &requested, WorkFolder &work) {
   std::error_code ec;
-  fs::create_directories(work, ec);
-  if (ec)
-    return failure("cannot create " + work.string() + ": " + ec.message());
+  if (!requested.empty()) {
+    work.path = fs::absolute(requested, ec);
+    if (ec)
+      return failure("--work-dir '" + requested + "': " + ec.message());
+    if (fs::is_symlink(fs::symlink_status(work.path, ec)))
+      return failure("--work-dir '" + requested + "' is a symbolic link; name the folder itself");
+    fs::create_directories(work.path, ec);
+    if (ec)
+      return failure("cannot create the work folder '" + requested + "': " + ec.message());
+    return {};
+  }
+  const char *tmpdir = std::getenv("TMPDIR");
+  std::string base = tmpdir && *tmpdir ? tmpdir : "/tmp";
+  std::string pattern = (fs::path(base) / "brdf-bench.XXXXXX").string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  if (!::mkdtemp(name.data()))
+    return failure("cannot make a work folder in '" + base + "'" + (tmpdir && *tmpdir ? " (TMPDIR)" : "") + ": " +
+                   std::strerror(errno) + "; set TMPDIR to a writable folder, or give --work-dir");
+  work.path = name.data();
+  work.temporary = true;
+  return {};
+}
+
+Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
+  WorkFolder folder;
+  if (Status made = makeWorkFolder(options.workDir, folder); !made)
+    return made;
+  const fs::path &work = folder.path;
   auto target = createTarget("cpp");
   size_t step = 0, steps = options.inputs.size() * options.flagSets.size();
   for (const std::string &input : options.inputs) {
