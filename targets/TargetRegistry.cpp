@@ -69,6 +69,26 @@ Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::st
     return failure("--prefix " + quoted(prefix) +
                    " cannot start an identifier: use letters, digits and '_', not starting with a digit (such as "
                    "--prefix=ggx_)");
+  // What some target reserves at the start of a name (GLSL: gl_, and __
+  // anywhere; WGSL: __; C and C++: _ and a capital), and a length that
+  // leaves room for the name it starts (the C-like targets shorten
+  // identifiers past 64 characters, glslang stops at 1024): refused, so no
+  // target is handed a prefix its front end rejects (issue #34, G12).
+  std::string lower;
+  for (char c : prefix)
+    lower += char(std::tolower((unsigned char)c));
+  const char *why = nullptr;
+  if (lower.rfind("gl_", 0) == 0)
+    why = "GLSL reserves names that start with gl_";
+  else if (prefix.find("__") != std::string_view::npos)
+    why = "GLSL reserves names with '__' and WGSL names that start with it";
+  else if (prefix.size() >= 2 && prefix[0] == '_' && std::isupper((unsigned char)prefix[1]))
+    why = "C and C++ reserve names that start with '_' and a capital";
+  else if (prefix.size() > 32)
+    why = "a prefix is at most 32 characters";
+  if (why)
+    return failure("--prefix " + quoted(prefix.size() > 40 ? prefix.substr(0, 40) : prefix) +
+                   (prefix.size() > 40 ? "..." : "") + " cannot be used: " + why);
   if (auto passing = parameterPassingNamed(parameters))
     options.parameters = *passing;
   else
