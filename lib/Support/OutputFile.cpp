@@ -1,5 +1,6 @@
 #include <cctype>
 #include "brdf/OutputFile.h"
+#include "brdf/Limits.h"
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -173,6 +174,14 @@ Expected<std::string> readWholeFile(const std::string &path) {
     if (n == 0)
       break;
     contents.append(buffer, size_t(n));
+    // The limit holds while reading: `yes | brdf-opt -` or /dev/zero would
+    // otherwise read until memory runs out (issue #34, G08).
+    if (contents.size() > kMaxSourceBytes) {
+      if (fd != STDIN_FILENO)
+        ::close(fd);
+      return failure("cannot read " + shown + ": it is over " + std::to_string(kMaxSourceBytes >> 20) +
+                     " MiB, the limit for an input (docs/reliability.md)");
+    }
   }
   if (fd != STDIN_FILENO)
     ::close(fd);
