@@ -1,3 +1,5 @@
+#include <cstdint>
+#include <cstdio>
 #include "brdf/Identifier.h"
 #include <cctype>
 
@@ -42,7 +44,33 @@ std::string asciiIdentifier(std::string_view name) {
       continue;
     }
     unsigned char c = (unsigned char)name[i];
-    out += std::isalnum(c) || c == '_' ? char(c) : '_';
+    if (c < 0x80) {
+      out += std::isalnum(c) || c == '_' ? char(c) : '_';
+      ++i;
+      continue;
+    }
+    // Any other character as its code point, "u00e9" for é, so that two
+    // names stay two (é and ü were both "__", which WGSL and GLSL reject);
+    // a byte that does not start a UTF-8 character as "x" and its value.
+    size_t length = (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    char text[16];
+    if (length && i + length <= name.size()) {
+      uint32_t code = c & (0x7F >> length);
+      bool ok = true;
+      for (size_t k = 1; k < length; ++k) {
+        unsigned char t = (unsigned char)name[i + k];
+        ok &= (t & 0xC0) == 0x80;
+        code = (code << 6) | (t & 0x3F);
+      }
+      if (ok) {
+        std::snprintf(text, sizeof text, "u%04x", unsigned(code));
+        out += text;
+        i += length;
+        continue;
+      }
+    }
+    std::snprintf(text, sizeof text, "x%02x", unsigned(c));
+    out += text;
     ++i;
   }
   return out;

@@ -81,6 +81,8 @@ std::string CLikeEmitter::legalIdentifier(const std::string &hint) const {
     s = "v" + s;
   while (s.find("__") != std::string::npos)
     s.replace(s.find("__"), 2, "_");
+  if (s == "_") // WGSL's placeholder, not a name
+    s = "u_";
   // gl_ is the shading languages' own prefix, GL_ their extension macros'
   // (glslang defines GL_ARB_gpu_shader5 and the rest in HLSL too) and brdf_
   // the renderer interface's: a user name there moves aside.
