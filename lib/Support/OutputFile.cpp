@@ -159,6 +159,14 @@ Expected<std::string> readWholeFile(const std::string &path) {
       ::close(fd);
     return failure("cannot read " + shown + ": " + std::strerror(EISDIR));
   }
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && size_t(st.st_size) > kMaxSourceBytes) {
+    if (fd != STDIN_FILENO)
+      ::close(fd);
+    char size[32];
+    std::snprintf(size, sizeof size, "%.1f", double(st.st_size) / double(1 << 20));
+    return failure(shown + " is " + size + " MiB; the limit for an input is " +
+                   std::to_string(kMaxSourceBytes >> 20) + " MiB (docs/reliability.md)");
+  }
   std::string contents;
   char buffer[65536];
   for (;;) {
