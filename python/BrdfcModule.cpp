@@ -206,15 +206,16 @@ PYBIND11_MODULE(brdfc, m) {
       .def(
           "optimize",
           [](const Compiler &c, PyModule &p, const std::string &pipeline, const py::dict &bind, bool fastMath,
-             bool guard) {
+             bool guard, bool preciseMath) {
             Pipeline spec = valueOrRaise(parsePipeline(pipeline));
             spec.bindings = assignments(bind);
             spec.passOptions.fastMath = fastMath;
             spec.passOptions.guard = guard;
+            spec.preciseMath = preciseMath;
             raiseOnError(c.optimize(p.module, spec));
           },
           py::arg("module"), py::arg("pipeline") = "-O2", py::arg("bind") = py::dict(), py::arg("fast_math") = false,
-          py::arg("guard") = true,
+          py::arg("guard") = true, py::arg("precise_math") = false,
           "Runs '-O0'..'-O3' or a pass list 'constfold,cse' on the module in place; bind={'ks': 0} specialises.")
       .def(
           "emit",

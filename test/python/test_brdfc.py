@@ -195,6 +195,17 @@ class ChecksAsTheTools(unittest.TestCase):
         with self.assertRaisesRegex(brdfc.Error, 'NUL'):
             self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'ggx.brdf') + '\0.png')
 
+    def test_precise_math_is_an_option_of_optimize(self):
+        source = 'param x = 0.3\nacos(x) + sin(x)\n'
+        exact, precise = self.compiler.compile(source), self.compiler.compile(source)
+        self.compiler.optimize(exact, '-O2')
+        self.compiler.optimize(precise, '-O2', precise_math=True)
+        self.assertIn('acos', exact.ir)
+        self.assertNotIn('acos', precise.ir)
+        a = self.compiler.evaluate(exact, WI[:1], WO[:1])[0][0]
+        b = self.compiler.evaluate(precise, WI[:1], WO[:1])[0][0]
+        self.assertLess(abs(a - b), 5e-8)
+
     def test_warnings_have_names_and_options(self):
         source = 'param n = 2\nks * N.H^n\n'
         module = self.compiler.compile(source)
