@@ -1,6 +1,7 @@
 // A BRDF Explorer "analytic" file: the header line, the parameters block
 // (read here, a line at a time) and the shader section (GlslTranslator.cpp),
 // put together as a source of this language and compiled by the frontend.
+#include "brdf/Utf8.h"
 #include "brdf/BrdfExplorerImport.h"
 #include "GlslTranslator.h"
 #include "brdf/ModuleLoader.h"
@@ -234,11 +235,31 @@ BrdfExplorerTranslation translateBrdfExplorer(const SourceBuffer &file, Diagnost
     reserved.push_back(p.emittedName);
   }
   std::vector<import::TranslatedLine> lines;
-  std::string base = file.name().substr(file.name().find_last_of('/') + 1);
+  // The file's name goes into a comment and @name: a newline or a byte that
+  // is not UTF-8 in it would break the translation (issue #34, G22), so
+  // either becomes '?'.
+  auto lineSafe = [](std::string_view text) {
+    std::string out;
+    for (size_t i = 0; i < text.size();) {
+      unsigned char c = (unsigned char)text[i];
+      size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+      if (n == 1 && c >= 0x20 && c != 0x7f) {
+        out += char(c);
+      } else if (n > 1 && i + n <= text.size() && isValidUtf8(text.substr(i, n))) {
+        out += text.substr(i, n);
+      } else {
+        out += '?';
+        n = 1;
+      }
+      i += n ? n : 1;
+    }
+    return out;
+  };
+  std::string base = lineSafe(file.name().substr(file.name().find_last_of('/') + 1));
   lines.push_back({"# Imported by brdf-import from " + base + ", a BRDF Explorer analytic BRDF.", {}});
   std::string quotedName;
-  for (char c : name)
-    if (c != '"' && c != '\\' && (unsigned char)c >= 0x20)
+  for (char c : lineSafe(name))
+    if (c != '"' && c != '\\')
       quotedName += c;
   lines.push_back({"@name \"" + quotedName + "\"", {}});
   for (const ExplorerParameter &p : parameters)
