@@ -135,4 +135,25 @@ async function load(url, label = url) {
 }
 
 addEventListener('resize', () => { if (!fixedSize) render(); });
-viewer.ready = query.get('module') ? load(query.get('module')) : Promise.resolve(render());
+// ?module= names a module on this server (a path, relative or absolute):
+// a data: URL or another origin's script would run as the page (issue #34,
+// G24), so it is refused before it is imported; the Content-Security-Policy
+// of index.html refuses it again.
+function sameOriginModule(spec) {
+  const url = new URL(spec, location.href);
+  if (url.origin !== location.origin || !['http:', 'https:'].includes(url.protocol))
+    throw new Error(`only a module on this server loads (a path such as ?module=out/ggx.mjs), not ${spec}`);
+  return url.href;
+}
+
+function loadFromQuery(spec) {
+  try {
+    return load(sameOriginModule(spec), spec);
+  } catch (e) {
+    status.className = 'error';
+    status.textContent = `cannot load ${spec}: ${e.message}`;
+    return Promise.reject(e);
+  }
+}
+
+viewer.ready = query.get('module') ? loadFromQuery(query.get('module')) : Promise.resolve(render());

@@ -89,6 +89,27 @@ try {
     before = after;
     expectedBefore = expected;
   }
+  // ?module= loads only a module of this server: a data: URL or another
+  // origin's script never runs (issue #34, G24).
+  for (const hostile of ['data:text/javascript,window.pwned=1', 'http://127.0.0.1:9/evil.mjs',
+                         '//example.invalid/evil.mjs']) {
+    const attacked = await browser.newPage();
+    attacked.on('pageerror', () => {});
+    await attacked.goto(`${server.url}/index.html?module=${encodeURIComponent(hostile)}`);
+    await attacked.waitForFunction(() => window.viewer !== undefined);
+    const outcome = await attacked.evaluate(() => window.viewer.ready.then(() => 'loaded', (e) => e.message));
+    const pwned = await attacked.evaluate(() => window.pwned);
+    const text = await attacked.evaluate(() => document.getElementById('status').textContent);
+    check(pwned === undefined && outcome.includes('only a module on this server loads') &&
+          text.includes('only a module on this server loads'),
+          `?module=${hostile} is refused: ${text}`);
+    await attacked.close();
+  }
+  // And the Content-Security-Policy stops a data: module even if the check
+  // were gone: import() of one is refused by the browser.
+  const blocked = await page.evaluate(() => import('data:text/javascript,window.pwned=1').then(() => 'ran', (e) => e.message));
+  check(blocked !== 'ran' && (await page.evaluate(() => window.pwned)) === undefined,
+        `the page's policy refuses a data: module: ${blocked}`);
   if (screenshot) {
     await page.goto(`${server.url}/index.html?module=/out/blinn-phong.mjs&background=grey`);
     await page.waitForFunction(() => window.viewer !== undefined);
