@@ -21,5 +21,9 @@ struct ParetoSeries {
 
 // SVG or PNG by the extension; errors below 1e-9 are drawn at 1e-9.
 Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path);
+// The plot as drawParetoPlot would write it to a file named `path` (.svg or
+// .png), in memory: for a set of files written all or nothing.
+Expected<std::string> paretoPlotBytes(const std::vector<ParetoSeries> &series, const std::string &title,
+                                      const std::string &path);
 
 } // namespace brdf

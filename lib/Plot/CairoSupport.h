@@ -1,6 +1,7 @@
 // Drawing helpers the plots share (cairo): the palette, aligned text,
 // axis numbers.
 #pragma once
+#include "brdf/Expected.h"
 #include <cairo.h>
 #include <cmath>
 #include <cstdio>
@@ -38,5 +39,8 @@ inline std::string number(double v) {
 // Paints an SVG or a PNG (by the extension) and writes it atomically.
 Status drawToFile(const std::string &path, unsigned width, unsigned height,
                        const std::function<void(cairo_t *)> &paint);
+// The same file's bytes, in memory (for outputs written all or nothing).
+Expected<std::string> drawToBytes(const std::string &path, unsigned width, unsigned height,
+                                  const std::function<void(cairo_t *)> &paint);
 
 } // namespace brdf::plot

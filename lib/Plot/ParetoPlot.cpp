@@ -1,3 +1,4 @@
+#include "brdf/OutputFile.h"
 #include "brdf/ParetoPlot.h"
 #include "CairoSupport.h"
 #include <algorithm>
@@ -25,7 +26,8 @@ std::vector<size_t> paretoFront(const std::vector<ParetoPoint> &points) {
 }
 } // namespace
 
-Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path) {
+Expected<std::string> paretoPlotBytes(const std::vector<ParetoSeries> &series, const std::string &title,
+                                      const std::string &path) {
   const unsigned W = 900, H = 620;
   double tmin = INFINITY, tmax = 0, emin = INFINITY, emax = 0;
   for (const ParetoSeries &s : series)
@@ -43,7 +45,7 @@ Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string
     x1 = x0 + 1;
   if (y1 <= y0)
     y1 = y0 + 1;
-  return drawToFile(path, W, H, [&](cairo_t *cr) {
+  return drawToBytes(path, W, H, [&](cairo_t *cr) {
     double left = 80, right = W - 200, top = 50, bottom = H - 60;
     auto sx = [&](double seconds) { return left + (right - left) * (std::log10(seconds * 1e9) - x0) / (x1 - x0); };
     auto sy = [&](double error) {
@@ -106,6 +108,13 @@ Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string
       text(cr, right + 38, top + 20 * double(i) + 6, s.name, 0, 0.5);
     }
   });
+}
+
+Status drawParetoPlot(const std::vector<ParetoSeries> &series, const std::string &title, const std::string &path) {
+  Expected<std::string> bytes = paretoPlotBytes(series, title, path);
+  if (!bytes)
+    return forward(bytes);
+  return writeFileAtomically(path, *bytes);
 }
 
 } // namespace brdf

@@ -201,7 +201,15 @@ cairo_status_t appendBytes(void *closure, const unsigned char *data, unsigned in
 } // namespace
 
 Status plot::drawToFile(const std::string &path, unsigned width, unsigned height,
-                             const std::function<void(cairo_t *)> &paint) {
+                        const std::function<void(cairo_t *)> &paint) {
+  Expected<std::string> bytes = drawToBytes(path, width, height, paint);
+  if (!bytes)
+    return forward(bytes);
+  return writeFileAtomically(path, *bytes);
+}
+
+Expected<std::string> plot::drawToBytes(const std::string &path, unsigned width, unsigned height,
+                                        const std::function<void(cairo_t *)> &paint) {
   bool svg = path.size() >= 4 && path.substr(path.size() - 4) == ".svg";
   bool png = path.size() >= 4 && path.substr(path.size() - 4) == ".png";
   if (!svg && !png)
@@ -219,7 +227,7 @@ Status plot::drawToFile(const std::string &path, unsigned width, unsigned height
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS)
     return failure(std::string("cairo: ") + cairo_status_to_string(status));
-  return writeFileAtomically(path, bytes);
+  return bytes;
 }
 
 Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, const std::string &path) {

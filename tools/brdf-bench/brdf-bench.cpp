@@ -53,16 +53,17 @@ static int toolMain(int argc, char **argv) {
     std::cerr << "brdf-bench: " << claim << "\n";
   std::cout << report.markdown << "\n" << report.summary;
   if (auto dir = cl->value("--out-dir")) {
-    std::filesystem::create_directories(*dir);
-    for (auto [name, text] : {std::pair{"bench.md", report.markdown + "\n" + report.summary},
-                              std::pair{"bench.csv", report.csv}, std::pair{"bench.json", report.json}})
-      if (Status e = writeFileAtomically(*dir + "/" + name, text); !e)
-        return fail("brdf-bench", e.error());
-    for (const char *plot : {"pareto.svg", "pareto.png"})
-      if (Status drawn = drawParetoPlot(report.pareto, "eval_batch time against error (" + flags + ")",
-                                        *dir + "/" + plot);
-          !drawn)
+    // All five files or none (issue #34, G18: a full disk left some).
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"bench.md", report.markdown + "\n" + report.summary}, {"bench.csv", report.csv}, {"bench.json", report.json}};
+    for (const char *plot : {"pareto.svg", "pareto.png"}) {
+      Expected<std::string> drawn = paretoPlotBytes(report.pareto, "eval_batch time against error (" + flags + ")", plot);
+      if (!drawn)
         return fail("brdf-bench", drawn.error());
+      files.push_back({plot, std::move(*drawn)});
+    }
+    if (Status e = writeFilesAtomically(*dir, files); !e)
+      return fail("brdf-bench", e.error());
   }
   return report.brokenClaims.empty() ? 0 : 1;
 }

@@ -132,8 +132,8 @@ int takeScreenshotWhenReady(QApplication &app, StudioWindow &window, const QStri
     poll.stop();
     window.viewport()->update();
     QApplication::processEvents();
-    if (!window.grab().save(path))
-      std::fprintf(stderr, "brdf-studio: error: cannot write %s\n", qPrintable(path));
+    if (Status saved = saveImageAtomically(window.grab().toImage(), path); !saved)
+      std::fprintf(stderr, "brdf-studio: error: %s\n", saved.error().c_str());
     else if (!window.viewport()->glError().isEmpty())
       std::fprintf(stderr, "brdf-studio: error: %s\n", qPrintable(window.viewport()->glError()));
     else if (window.buildFailed())

@@ -9,6 +9,7 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QBuffer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -29,6 +30,15 @@
 #include <QtConcurrent/QtConcurrent>
 
 namespace brdf::studio {
+
+Status saveImageAtomically(const QImage &image, const QString &path) {
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG"))
+    return failure("cannot encode the image as PNG");
+  return writeFileAtomically(path.toStdString(), std::string_view(png.constData(), size_t(png.size())));
+}
 namespace {
 
 // The code view's panes, in tab order (StudioSession::code's names).
@@ -384,8 +394,10 @@ void StudioWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("Save &image\u2026"), this, [this] {
     QString path = QFileDialog::getSaveFileName(this, tr("Save image"), {}, tr("PNG (*.png)"));
-    if (!path.isEmpty() && !viewport_->frame().save(path))
-      QMessageBox::warning(this, tr("Save image"), tr("cannot write %1").arg(path));
+    if (path.isEmpty())
+      return;
+    if (Status saved = saveImageAtomically(viewport_->frame(), path); !saved)
+      QMessageBox::warning(this, tr("Save image"), QString::fromStdString(saved.error()));
   });
   file->addAction(tr("Copy the brdf-render &command"), this,
                   [this] { QApplication::clipboard()->setText(renderCommand("out.png")); });

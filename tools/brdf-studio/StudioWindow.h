@@ -23,6 +23,11 @@ class QDoubleSpinBox;
 
 namespace brdf::studio {
 
+// Writes `image` as a PNG through the tools' atomic writer: the whole file
+// or, on an error (a full disk), the old one untouched (issue #34, G06:
+// QImage::save truncated an existing screenshot to a partial PNG).
+Status saveImageAtomically(const QImage &image, const QString &path);
+
 class FormulaEditor;
 class ParameterPanel;
 class Viewport;
