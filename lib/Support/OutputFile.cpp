@@ -2,6 +2,7 @@
 #include "brdf/OutputFile.h"
 #include "brdf/Limits.h"
 #include <cerrno>
+#include <sys/file.h>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -237,16 +238,29 @@ Status writeFilesAtomically(const std::string &directory,
     }
   }
   // Renames within one folder need no space: once every file is written,
-  // they all land.
+  // they all land. The folder is locked while they do (flock on the
+  // folder itself: no lock file is left behind), so two runs into one
+  // folder land one after the other, never interleaved: the folder ends
+  // with one run's files and its manifest (issue #34, G20).
+  int folder = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (folder >= 0)
+    while (::flock(folder, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  auto unlock = [&] {
+    if (folder >= 0)
+      ::close(folder); // releases the lock
+  };
   for (const auto &[name, text] : files) {
     (void)text;
     std::string from = (fs::path(temp) / name).string(), to = (fs::path(directory) / name).string();
     if (std::rename(from.c_str(), to.c_str()) != 0) {
       std::string why = errnoText();
+      unlock();
       undo();
       return failure("cannot write '" + to + "': " + why);
     }
   }
+  unlock();
   fs::remove(temp, ec);
   return {};
 }
