@@ -140,6 +140,10 @@ Status writeFileAtomically(const std::string &path, std::string_view contents) {
   if (::stat(target.c_str(), &st) != 0) {
     if (errno != ENOENT)
       return failure("cannot write '" + path + "': " + errnoText());
+    // /dev holds devices: a missing one is a typo, never a file to create
+    // there (as root, a rename would put a regular file in /dev).
+    if (target.rfind("/dev/", 0) == 0)
+      return failure("cannot write '" + path + "': there is no such device (a file is never created in /dev)");
     return writeThroughTemporary(path, target, contents, nullptr);
   }
   if (S_ISDIR(st.st_mode))
