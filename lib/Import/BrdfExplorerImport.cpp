@@ -1,6 +1,8 @@
 // A BRDF Explorer "analytic" file: the header line, the parameters block
 // (read here, a line at a time) and the shader section (GlslTranslator.cpp),
 // put together as a source of this language and compiled by the frontend.
+#include <unordered_set>
+#include "brdf/Limits.h"
 #include "brdf/Utf8.h"
 #include "brdf/BrdfExplorerImport.h"
 #include "GlslTranslator.h"
@@ -142,6 +144,7 @@ BrdfExplorerTranslation translateBrdfExplorer(const SourceBuffer &file, Diagnost
                                               const std::string &name) {
   BrdfExplorerTranslation result;
   std::vector<ExplorerParameter> parameters;
+  std::unordered_set<std::string> declaredNames;
   import::ShaderSection shader;
   bool sawHeader = false, sawShader = false, ok = true;
   enum class Section { None, Parameters, Shader } section = Section::None;
@@ -179,8 +182,16 @@ BrdfExplorerTranslation translateBrdfExplorer(const SourceBuffer &file, Diagnost
         ok = false;
         continue;
       }
-      if (std::any_of(parameters.begin(), parameters.end(), [&](const ExplorerParameter &q) { return q.name == p.name; })) {
+      if (!declaredNames.insert(p.name).second) { // a set: 100 000 parameters must not be quadratic (G23)
         diags.error(p.loc, "parameter '" + p.name + "' is declared twice");
+        ok = false;
+        continue;
+      }
+      if (parameters.size() >= kMaxParameters) { // the language's limit, said once, here
+        if (parameters.size() == kMaxParameters)
+          diags.error(p.loc, "this is parameter number " + std::to_string(kMaxParameters + 1) + "; the limit is " +
+                                 std::to_string(kMaxParameters) + " (docs/reliability.md)");
+        parameters.push_back(p);
         ok = false;
         continue;
       }

@@ -11,6 +11,7 @@
 // against, and a call to a helper function walks its body with the
 // parameters bound to the arguments (inlining it). glslang folds `const`
 // variables and #define constants into literals itself.
+#include <unordered_map>
 #include "GlslTranslator.h"
 #include "brdf/Frontend.h"
 #include "brdf/NumberFormat.h"
@@ -188,6 +189,7 @@ private:
   std::map<long long, Value> env_; // GLSL variable id -> its value now
   std::map<long long, std::string> names_; // GLSL variable id -> its name
   std::set<std::string> used_;
+  std::unordered_map<std::string, unsigned> nextSuffix_; // freshName's last suffix per base
   std::vector<Value> stack_;
   Frame frame_;
   bool failed_ = false;
@@ -284,7 +286,11 @@ std::string Translator::freshName(std::string base) {
     used_.insert(base);
     return base;
   }
-  for (unsigned k = 1;; ++k) {
+  // The next suffix to try for this base: a loop that assigns `s` 100 000
+  // times must not search s_1, s_2, ... from 1 each time (issue #34, G23:
+  // importing was quadratic).
+  unsigned &k = nextSuffix_[base];
+  for (++k;; ++k) {
     std::string name = base + "_" + std::to_string(k);
     if (!used_.count(name)) {
       used_.insert(name);
