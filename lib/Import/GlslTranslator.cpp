@@ -189,6 +189,10 @@ private:
   std::map<long long, Value> env_; // GLSL variable id -> its value now
   std::map<long long, std::string> names_; // GLSL variable id -> its name
   std::set<std::string> used_;
+  // The most statements a translation may write (the frontend's own
+  // expansion limit is 1 000 000 operations); said once.
+  static constexpr size_t kMaxTranslatedStatements = 250000;
+  bool expansionReported_ = false;
   std::unordered_map<std::string, unsigned> nextSuffix_; // freshName's last suffix per base
   std::vector<Value> stack_;
   Frame frame_;
@@ -720,6 +724,19 @@ Value Translator::call(TIntermAggregate *node) {
   }
   if (std::find(callStack_.begin(), callStack_.end(), mangled) != callStack_.end()) {
     unsupported(node->getLoc(), "'" + name + "' calls itself: recursion is not supported");
+    return Value();
+  }
+  // Each call is a copy of the body: helpers that call themselves twice, 22
+  // levels deep, wrote 379 MiB in 32 s before the frontend refused it
+  // (issue #34, G04). Past the budget, the first call that would grow the
+  // translation is the error, and the rest return at once.
+  if (out_.size() > kMaxTranslatedStatements) {
+    if (!expansionReported_)
+      unsupported(node->getLoc(), "inlining the shader's functions writes more than " +
+                                      std::to_string(kMaxTranslatedStatements) +
+                                      " statements (each call is a copy of the function's body); compute a value "
+                                      "once and reuse it");
+    expansionReported_ = true;
     return Value();
   }
   TIntermAggregate *function = definition->second;
