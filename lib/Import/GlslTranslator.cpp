@@ -11,6 +11,7 @@
 // against, and a call to a helper function walks its body with the
 // parameters bound to the arguments (inlining it). glslang folds `const`
 // variables and #define constants into literals itself.
+#include <cstring>
 #include <unordered_map>
 #include "GlslTranslator.h"
 #include "brdf/Frontend.h"
@@ -982,9 +983,52 @@ void reportGlslangLog(const std::string &log, const SourceBuffer &file, const Sh
 
 } // namespace
 
+// glslang's parser and its tree walk recurse once per operator and per
+// bracket: a statement of 200 000 `+ 0.0` terms overflowed the native stack
+// (issue #34, G02). Before glslang sees the shader, a statement with more
+// operators, or brackets nested deeper, than these is an error at its line.
+constexpr size_t kMaxOperatorsPerStatement = 10000, kMaxBracketDepth = 1000;
+
+bool checkExpressionSize(const SourceBuffer &file, const ShaderSection &shader, DiagnosticEngine &diags) {
+  size_t operators = 0, depth = 0;
+  uint32_t line = shader.firstLine, statementLine = shader.firstLine;
+  for (char c : shader.text) {
+    if (c == '\n') {
+      ++line;
+      continue;
+    }
+    if (c == ';' || c == '{' || c == '}') {
+      operators = 0;
+      statementLine = line;
+      continue;
+    }
+    if (c == '(' || c == '[')
+      ++depth;
+    else if ((c == ')' || c == ']') && depth > 0)
+      --depth;
+    else if (std::strchr("+-*/<>=!&|?:^%", c))
+      ++operators;
+    if (operators == 0)
+      statementLine = line;
+    const char *what = operators > kMaxOperatorsPerStatement ? "has more than 10000 operators"
+                       : depth > kMaxBracketDepth              ? "nests brackets more than 1000 deep"
+                                                               : nullptr;
+    if (what) {
+      uint32_t at = std::min(statementLine, file.lineCount());
+      diags.error(SourceLocation{at, 1}, std::string("this statement ") + what +
+                                             ", the importer's limit (docs/reliability.md): glslang recurses once "
+                                             "per operator; split it into statements");
+      return false;
+    }
+  }
+  return true;
+}
+
 bool translateShader(const SourceBuffer &file, const ShaderSection &shader,
                      const std::vector<ExplorerParameter> &parameters, const std::vector<std::string> &reserved,
                      DiagnosticEngine &diags, std::vector<TranslatedLine> &out) {
+  if (!checkExpressionSize(file, shader, diags))
+    return false;
   initializeGlslangOnce();
   // String 0: the host's declarations (the #version line, BRDF Explorer's
   // uniforms, the parameters); string 1: the shader section as written, so
