@@ -11,6 +11,7 @@
 // against, and a call to a helper function walks its body with the
 // parameters bound to the arguments (inlining it). glslang folds `const`
 // variables and #define constants into literals itself.
+#include <cctype>
 #include <cstring>
 #include <unordered_map>
 #include "GlslTranslator.h"
@@ -1024,10 +1025,67 @@ bool checkExpressionSize(const SourceBuffer &file, const ShaderSection &shader, 
   return true;
 }
 
+// A #define that expands to an exponential number of tokens (each macro
+// twice its predecessor: 26 lines made 2^26, 10 s and 2 GB in glslang's
+// preprocessor before "out of memory"; issue #34, G03) is an error at its
+// line: the expansion size of each object- or function-like macro is
+// counted from its body, a macro in the body counting as its own size.
+constexpr double kMaxMacroExpansion = 100000;
+
+bool checkMacroExpansion(const SourceBuffer &file, const ShaderSection &shader, DiagnosticEngine &diags) {
+  std::unordered_map<std::string, double> size; // tokens a macro expands to
+  std::istringstream in(shader.text);
+  std::string text;
+  for (uint32_t line = shader.firstLine; std::getline(in, text); ++line) {
+    size_t at = text.find_first_not_of(" \t");
+    if (at == std::string::npos || text[at] != '#')
+      continue;
+    size_t word = text.find_first_not_of(" \t", at + 1);
+    if (word == std::string::npos || text.compare(word, 6, "define") != 0)
+      continue;
+    size_t nameBegin = text.find_first_not_of(" \t", word + 6), nameEnd = nameBegin;
+    while (nameEnd < text.size() && (std::isalnum((unsigned char)text[nameEnd]) || text[nameEnd] == '_'))
+      ++nameEnd;
+    if (nameBegin == std::string::npos || nameEnd == nameBegin)
+      continue;
+    std::string name = text.substr(nameBegin, nameEnd - nameBegin);
+    size_t body = nameEnd;
+    if (body < text.size() && text[body] == '(') // a function-like macro: the body after its parameters
+      body = text.find(')', body) == std::string::npos ? text.size() : text.find(')', body) + 1;
+    double total = 0;
+    for (size_t i = body; i < text.size();) {
+      unsigned char c = (unsigned char)text[i];
+      if (std::isspace(c)) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      if (std::isalpha(c) || c == '_') {
+        while (j < text.size() && (std::isalnum((unsigned char)text[j]) || text[j] == '_'))
+          ++j;
+        auto known = size.find(text.substr(i, j - i));
+        total += known == size.end() ? 1 : known->second;
+      } else {
+        j = i + 1;
+        total += 1;
+      }
+      i = j;
+    }
+    size[name] = total;
+    if (total > kMaxMacroExpansion) {
+      diags.error(SourceLocation{std::min(line, file.lineCount()), uint32_t(at + 1)},
+                  "the macro '" + name + "' expands to more than 100000 tokens, the importer's limit "
+                  "(docs/reliability.md)");
+      return false;
+    }
+  }
+  return true;
+}
+
 bool translateShader(const SourceBuffer &file, const ShaderSection &shader,
                      const std::vector<ExplorerParameter> &parameters, const std::vector<std::string> &reserved,
                      DiagnosticEngine &diags, std::vector<TranslatedLine> &out) {
-  if (!checkExpressionSize(file, shader, diags))
+  if (!checkExpressionSize(file, shader, diags) || !checkMacroExpansion(file, shader, diags))
     return false;
   initializeGlslangOnce();
   // String 0: the host's declarations (the #version line, BRDF Explorer's
