@@ -84,10 +84,33 @@ function addFloat(folder, p, set) {
   const [lo, hi] = p.range;
   if (p.scale !== 'log')
     return folder.add(state, 'value', lo, hi, (hi - lo) / 1000).name(p.name).onChange(set);
+  // The slider moves over log10 of the value; its number box shows and
+  // takes the value itself (issue #37: `c = 32` read 1.505149).
   const log = { exponent: Math.log10(state.value) };
-  const label = () => `${p.name} = ${Number((10 ** log.exponent).toPrecision(4))}`;
-  const controller = folder.add(log, 'exponent', Math.log10(lo), Math.log10(hi), (Math.log10(hi) - Math.log10(lo)) / 1000)
-    .name(label()).onChange(() => { controller.name(label()); set(10 ** log.exponent); });
+  const [a, b] = [Math.log10(lo), Math.log10(hi)];
+  const controller = folder.add(log, 'exponent', a, b, (b - a) / 1000).name(p.name)
+    .onChange(() => set(10 ** log.exponent));
+  const shown = () => String(Number((10 ** log.exponent).toPrecision(6)));
+  const display = controller.updateDisplay.bind(controller);
+  controller.updateDisplay = () => {
+    display();
+    if (!controller._inputFocused)
+      controller.$input.value = shown();
+    return controller;
+  };
+  const input = controller.$input;
+  input.addEventListener('input', (e) => {
+    e.stopImmediatePropagation(); // lil-gui would read the typed value as the exponent
+    const value = parseFloat(input.value);
+    if (value > 0)
+      controller.setValue(Math.min(Math.max(Math.log10(value), a), b));
+  }, { capture: true });
+  for (const type of ['keydown', 'wheel']) // lil-gui's arrow keys and wheel step the box's number
+    input.addEventListener(type, (e) => {
+      if (type === 'wheel' || e.code === 'ArrowUp' || e.code === 'ArrowDown')
+        e.stopImmediatePropagation();
+    }, { capture: true });
+  controller.updateDisplay();
   return controller;
 }
 

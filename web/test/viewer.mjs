@@ -89,6 +89,20 @@ try {
     before = after;
     expectedBefore = expected;
   }
+  // The logarithmic slider's number box shows the value, not its log10,
+  // and a typed value sets the value (issue #37).
+  const box = async () => page.evaluate(() => document.querySelector('[data-parameter="c"] input').value);
+  const uniformOf = async (n) => page.evaluate((name) => {
+    const p = window.viewer.module.reflection.parameters.find((q) => q.name === name);
+    return window.viewer.material.uniforms[p.uniform].value;
+  }, n);
+  const shownBefore = Number(await box()), held = await uniformOf('c');
+  check(Math.abs(shownBefore - held) <= 1e-4 * held, `the log slider's box shows the value ${shownBefore} (uniform ${held})`);
+  await page.click('[data-parameter="c"] input', { clickCount: 3 });
+  await page.keyboard.type('64');
+  await page.keyboard.press('Enter');
+  const typed = await uniformOf('c');
+  check(Math.abs(typed - 64) <= 1e-6 * 64 && Number(await box()) === 64, `typing 64 in the box sets c = ${typed}, shown ${await box()}`);
   // ?module= loads only a module of this server: a data: URL or another
   // origin's script never runs (issue #34, G24).
   for (const hostile of ['data:text/javascript,window.pwned=1', 'http://127.0.0.1:9/evil.mjs',
