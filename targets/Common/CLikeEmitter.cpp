@@ -131,7 +131,17 @@ void CLikeEmitter::configure(const TargetOptions &options) {
     reserveName(parameterStruct_);
 }
 
-std::string CLikeEmitter::entryName(const Function &f) const { return prefix_ + "brdf_" + snakeCaseIdentifier(f.name); }
+std::string CLikeEmitter::entryName(const Function &f) const {
+  // The names the targets' helpers and glue take after "brdf_": a BRDF
+  // named like one (@name "fresnel", "pow", "vertex") would define it
+  // twice, which WGSL, with no overloading, rejects (issue #30).
+  static const std::set<std::string> helpers = {"fresnel", "fresnel_vec3", "pow",        "pow_vec3",
+                                                "fragment", "vertex",      "parameters", "scene"};
+  std::string name = snakeCaseIdentifier(f.name);
+  if (helpers.count(name))
+    name += "_brdf";
+  return prefix_ + "brdf_" + name;
+}
 
 std::string CLikeEmitter::parameterName(const std::string &sourceName) const {
   bool global = parameterStruct_.empty() && !parameterArguments_;
