@@ -218,15 +218,18 @@ Sema::Sema(const ast::Program &program, const SourceBuffer &source, DiagnosticEn
     : program_(program), source_(source), diags_(diags), f_(function), builder_(function),
       nodeValues_(program.nodes.size(), nullptr) {}
 
+std::string_view Sema::sourceText(const Node &n) const {
+  if (n.range.begin.line != n.range.end.line || n.range.end.column <= n.range.begin.column)
+    return {};
+  std::string_view line = source_.lineText(n.range.begin.line);
+  size_t begin = n.range.begin.column - 1, length = n.range.end.column - n.range.begin.column;
+  return begin + length <= line.size() ? line.substr(begin, length) : std::string_view();
+}
+
 std::string Sema::describe(int node) const {
-  const Node &n = program_.nodes[node];
-  if (n.range.begin.line == n.range.end.line && n.range.end.column > n.range.begin.column &&
-      n.range.end.column - n.range.begin.column <= 32) {
-    std::string_view line = source_.lineText(n.range.begin.line);
-    size_t begin = n.range.begin.column - 1, length = n.range.end.column - n.range.begin.column;
-    if (begin + length <= line.size())
-      return "'" + std::string(line.substr(begin, length)) + "'";
-  }
+  std::string_view text = sourceText(program_.nodes[node]);
+  if (!text.empty() && text.size() <= 32)
+    return "'" + std::string(text) + "'";
   return "this operand";
 }
 
@@ -753,14 +756,8 @@ Instruction *Sema::lowerPower(const Node &power, int baseNode, int exponentNode)
   if (b.kind == NodeKind::Name && b.name == "e" && base->op == Opcode::Const && base->constant[0] == std::numbers::e)
     return builder_.elementwise(Opcode::Exp, {exponent});
   if (base->type == Type::Vec3 && isDirectionValued(base)) {
-    auto text = [&](const Node &n) -> std::string {
-      if (n.range.begin.line != n.range.end.line || n.range.end.column <= n.range.begin.column)
-        return "";
-      std::string_view line = source_.lineText(n.range.begin.line);
-      size_t from = n.range.begin.column - 1, length = n.range.end.column - n.range.begin.column;
-      if (from + length > line.size())
-        return "";
-      std::string_view t = line.substr(from, length);
+    auto text = [&](const Node &n) {
+      std::string_view t = sourceText(n);
       if (n.parenthesized && t.size() >= 2 && t.front() == '(' && t.back() == ')')
         t = t.substr(1, t.size() - 2);
       return std::string(t);

@@ -63,6 +63,8 @@ private:
   bool isDirectionValued(Instruction *value);
   std::vector<signed char> directionValued_; // by instruction id: 1, 0, or -1 not known yet
   std::string describe(int node) const;
+  // The source text of a one-line node; empty for a node over several lines.
+  std::string_view sourceText(const ast::Node &n) const;
 
   const ast::Program &program_;
   const SourceBuffer &source_;
