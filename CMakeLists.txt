@@ -8,6 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# A switch over an enum that names its cases and has no `default:` is
+# checked by the compiler: a new opcode (Opcodes.def), builtin or kind it
+# forgets is a build error, with both compilers (docs/design.md).
+add_compile_options(-Werror=switch)
 # Every library is also linked into the shared libbrdfc and the Python
 # module, so all code is position-independent.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -4,7 +4,9 @@
 # Compiles each BRDF for each target with brdf-emit at build time (again
 # whenever that .brdf or brdf-emit changes, and only for that .brdf), adds
 # the generated files to <target> as sources so they are made before it,
-# puts OUTPUT_DIR on its include path (#include "a.h" for the C++ header),
+# puts OUTPUT_DIR on its include path (#include "a.h" for the C++ header;
+# for cpp also brdfc::runtime, the path of <brdfc/runtime/cpp.h> that a
+# --runtime=include header needs),
 # and sets <target>_BRDF_SHADERS in the caller's scope to every generated
 # file, for install() or embedding. Each target writes what a scene writes
 # per material, as brdf-emit --list-outputs --target=T says: glsl a.frag
@@ -74,5 +76,8 @@ function(brdf_add_shaders target)
   target_sources(${target} PRIVATE ${generated})
   set_source_files_properties(${generated} PROPERTIES HEADER_FILE_ONLY ON)
   target_include_directories(${target} PRIVATE ${ARG_OUTPUT_DIR})
+  if("cpp" IN_LIST ARG_TARGETS) # for headers made with --runtime=include
+    target_link_libraries(${target} PRIVATE brdfc::runtime)
+  endif()
   set(${target}_BRDF_SHADERS ${generated} PARENT_SCOPE)
 endfunction()

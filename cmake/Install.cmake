@@ -28,6 +28,7 @@ install(TARGETS brdfc_shared EXPORT brdfcTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library)
 install(TARGETS brdfc ${BRDF_INTERNAL_LIBRARIES} EXPORT brdfcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/brdfc COMPONENT library)
+install(TARGETS brdfc_runtime EXPORT brdfcTargets COMPONENT library)
 # CMake strips executables and shared libraries, not archives: their debug
 # sections are 95 of the install's 135 MB.
 install(CODE "
@@ -38,6 +39,9 @@ install(CODE "
     endforeach()
   endif()" COMPONENT library)
 install(DIRECTORY include/brdf include/brdfc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
+# The C++ runtime header, made from targets/CPP/*.inc at configure time.
+install(FILES ${PROJECT_BINARY_DIR}/include/brdfc/runtime/cpp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brdfc/runtime
+        COMPONENT library)
 if(BRDF_HAVE_PYTHON AND BRDF_PYTHON_INSTALL_DIR)
   install(TARGETS brdfc_python LIBRARY DESTINATION ${BRDF_PYTHON_INSTALL_DIR} COMPONENT python)
 elseif(BRDF_HAVE_PYTHON)
@@ -65,6 +69,7 @@ endif()
 # brdfc::brdfc is the shared library; brdfc::brdfc_static the archive.
 set_target_properties(brdfc_shared PROPERTIES EXPORT_NAME brdfc)
 set_target_properties(brdfc PROPERTIES EXPORT_NAME brdfc_static)
+set_target_properties(brdfc_runtime PROPERTIES EXPORT_NAME runtime)
 install(EXPORT brdfcTargets NAMESPACE brdfc:: DESTINATION ${BRDF_CMAKE_INSTALL_DIR} COMPONENT library)
 configure_package_config_file(cmake/brdfcConfig.cmake.in ${PROJECT_BINARY_DIR}/brdfcConfig.cmake
                               INSTALL_DESTINATION ${BRDF_CMAKE_INSTALL_DIR})

@@ -53,18 +53,31 @@ EmitOptions emitOptions(const std::string &emit, const std::string &stage, const
 
 // {"ks": 0.5, "kd": (1, 0.5, 0)} as brdf-eval's --param / brdf-opt's --bind
 // assignments; repr() keeps every float exactly.
+// A key that is not a str, or a value that is neither a number nor a
+// sequence of numbers, is a TypeError naming it (as pybind11's own argument
+// checks), not the RuntimeError of a failed cast.
 std::vector<std::string> assignments(const py::dict &values) {
   std::vector<std::string> out;
+  auto number = [](py::handle key, py::handle v) {
+    if (!py::isinstance<py::float_>(v) && !py::isinstance<py::int_>(v))
+      throw py::type_error("the value of '" + py::str(key).cast<std::string>() +
+                           "' must be a number or a sequence of numbers, not " +
+                           py::str(py::type::of(v).attr("__name__")).cast<std::string>());
+    return py::repr(py::float_(v.cast<double>())).cast<std::string>();
+  };
   for (auto [key, value] : values) {
-    std::string text = py::str(key).cast<std::string>() + "=";
+    if (!py::isinstance<py::str>(key))
+      throw py::type_error("parameter names must be str, not " +
+                           py::str(py::type::of(key).attr("__name__")).cast<std::string>());
+    std::string text = key.cast<std::string>() + "=";
     if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
       std::string sep;
       for (py::handle component : value.cast<py::sequence>()) {
-        text += sep + py::repr(py::float_(component.cast<double>())).cast<std::string>();
+        text += sep + number(key, component);
         sep = ",";
       }
     } else {
-      text += py::repr(py::float_(value.cast<double>())).cast<std::string>();
+      text += number(key, value);
     }
     out.push_back(text);
   }

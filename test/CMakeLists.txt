@@ -105,6 +105,7 @@ endforeach()
 set_source_files_properties(${CPP_AGREEMENT_WRAPPERS} PROPERTIES COMPILE_OPTIONS "-Werror")
 add_executable(brdf-cpp-agreement-tests cpp/CppAgreementTests.cpp unit/main.cpp ${CPP_AGREEMENT_WRAPPERS})
 target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(brdf-cpp-agreement-tests PRIVATE brdfc_runtime) # <brdfc/runtime/cpp.h>
 target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval BRDFCheck Catch2::Catch2)
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
@@ -129,10 +130,13 @@ endif()
 # The Python module against the tools, and docs/python.md's example.
 if(BRDF_HAVE_PYTHON)
   add_test(NAME python-module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_brdfc.py)
+  # Random hostile arguments into every entry point, reuse after errors,
+  # 8 threads (docs/reliability.md).
+  add_test(NAME python-hostile COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_hostile.py)
   add_test(NAME python-doc-example
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/support/doc-example.py python
             ${PROJECT_SOURCE_DIR}/docs/python.md 0)
-  set_tests_properties(python-module python-doc-example PROPERTIES
+  set_tests_properties(python-module python-hostile python-doc-example PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BRDF_TOOLS=${PROJECT_BINARY_DIR}/bin"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
@@ -177,6 +181,20 @@ if(BRDF_ASAN_IN_CTEST AND NOT BRDF_SANITIZE AND NOT BRDF_SANITIZE_THREAD)
   set_tests_properties(asan-suite PROPERTIES TIMEOUT 3000 RESOURCE_LOCK sanitizer-tree)
 else()
   message(STATUS "brdfc: asan-suite not in ctest (CI=true or -DBRDF_ASAN_IN_CTEST=ON adds it)")
+endif()
+
+# The whole suite on a Release build (-O3 -DNDEBUG) as well as this one
+# (docs/testing.md): its own tree, build/release-tree. On in CI like the
+# sanitizer suites, and never at the same time as them (each builds with -j2).
+option(BRDF_RELEASE_SUITE_IN_CTEST "add the release-suite test (the suite on a Release build) to ctest"
+       ${BRDF_TSAN_DEFAULT})
+if(BRDF_RELEASE_SUITE_IN_CTEST AND NOT CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BRDF_SANITIZE
+   AND NOT BRDF_SANITIZE_THREAD)
+  add_test(NAME release-suite COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run-release-suite.sh ${PROJECT_SOURCE_DIR}
+                                         ${PROJECT_BINARY_DIR}/release-tree)
+  set_tests_properties(release-suite PROPERTIES TIMEOUT 3000 RESOURCE_LOCK sanitizer-tree)
+else()
+  message(STATUS "brdfc: release-suite not in ctest (CI=true or -DBRDF_RELEASE_SUITE_IN_CTEST=ON adds it)")
 endif()
 
 # The fuzz harnesses (test/fuzz, docs/reliability.md): their own clang tree

@@ -29,6 +29,12 @@ source_root = os.path.dirname(config.test_source_root)
 config.environment['PATH'] = os.pathsep.join(
     [os.path.join(build_dir, 'bin'), os.path.join(build_dir, 'test'), llvm_tools_dir,
      config.environment.get('PATH', os.environ.get('PATH', ''))])
+# The C++ target's headers include <brdfc/runtime/cpp.h>: on the compilers'
+# include path here as it is for a user with brdfc installed in /usr (the
+# build tree has it in include/). A test of --runtime=inline unsets it.
+config.environment['CPLUS_INCLUDE_PATH'] = os.pathsep.join(
+    [os.path.join(build_dir, 'include')] +
+    ([os.environ['CPLUS_INCLUDE_PATH']] if os.environ.get('CPLUS_INCLUDE_PATH') else []))
 config.substitutions.append(('%examples', os.path.join(source_root, 'examples')))
 config.substitutions.append(('%python', 'python3'))
 config.substitutions.append(('%build_dir', build_dir))

@@ -63,6 +63,11 @@ public:
   virtual const OperationTable &operations() const = 0;
   // The generated text, or why this target cannot write it with these options.
   virtual Expected<std::string> emit(const Function &f, const TargetOptions &options) const = 0;
+  // Whether emit() writes this kind at all (a shader, the function alone,
+  // the reflection JSON). Tests that go over every target ask this rather
+  // than assume every kind, and check that emit() fails for the kinds a
+  // target leaves out (test/unit/TargetTests.cpp).
+  virtual bool supports(EmitKind) const { return true; }
   // The files this target writes for one BRDF (a GLSL pair, an HLSL pair,
   // a C++ header...): what a scene writes per material, what the library's
   // emitAll returns and what brdf_add_shaders generates (brdf-emit

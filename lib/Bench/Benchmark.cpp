@@ -339,6 +339,8 @@ Status runBenchmarks(const BenchOptions &options, std::vector<BenchRow> &rows) {
       pm.addOptimizationLevel(variant.level);
       if (auto failures = pm.run(*m.function); !failures.empty())
         return failure(input + ": " + failures.front());
+      // Self-contained (the default): the work folder's program needs no
+      // include path to brdfc's runtime header.
       Expected<std::string> emitted = target->emit(*m.function, {});
       if (!emitted)
         return failure(input + ": " + emitted.error());

@@ -75,16 +75,28 @@ Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSett
       sx[k] = std::round((c[0] * invW[k] * 0.5 + 0.5) * s.width * 256) / 256;
       sy[k] = std::round((1 - (c[1] * invW[k] * 0.5 + 0.5)) * s.height * 256) / 256;
       sz[k] = c[2] * invW[k];
+      // A vertex whose clip coordinates overflowed float (an OBJ's 2e38:
+      // found by fuzz-obj) has no place on the screen: its triangle is not
+      // drawn, rather than drawn with NaN weights.
+      if (!std::isfinite(sx[k]) || !std::isfinite(sy[k]) || !std::isfinite(sz[k]))
+        behind = true;
     }
     if (behind)
       continue;
     double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
     if (area == 0)
       continue;
-    int x0 = std::max(0, int(std::floor(std::min({sx[0], sx[1], sx[2]})))),
-        x1 = std::min(int(s.width) - 1, int(std::ceil(std::max({sx[0], sx[1], sx[2]})))),
-        y0 = std::max(0, int(std::floor(std::min({sy[0], sy[1], sy[2]})))),
-        y1 = std::min(int(s.height) - 1, int(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+    // Clamped to the image before the conversion to int: a vertex far
+    // outside the view (an OBJ's 1e10) projects past int's range, where the
+    // conversion is undefined (found by fuzz-obj under UBSan).
+    // (NaN, from a projection of inf, goes to -1: no pixel.)
+    auto inRange = [](double v, double end) { return !(v > -1) ? -1 : !(v < end) ? int(end) : int(v); };
+    auto column = [&](double v) { return inRange(v, double(s.width)); };
+    auto row = [&](double v) { return inRange(v, double(s.height)); };
+    int x0 = std::max(0, column(std::floor(std::min({sx[0], sx[1], sx[2]})))),
+        x1 = std::min(int(s.width) - 1, column(std::ceil(std::max({sx[0], sx[1], sx[2]})))),
+        y0 = std::max(0, row(std::floor(std::min({sy[0], sy[1], sy[2]})))),
+        y1 = std::min(int(s.height) - 1, row(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         double px = x + 0.5, py = y + 0.5;

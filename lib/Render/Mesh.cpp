@@ -88,17 +88,31 @@ Status loadObj(const std::string &path, Mesh &mesh) {
     }
   if (mesh.indices.empty())
     return failure("'" + path + "' has no triangles");
-  if (mesh.normals.size() != mesh.positions.size()) { // flat normals per face
-    mesh.normals.assign(mesh.positions.size(), {0, 0, 1});
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      auto &a = mesh.positions[t], &b = mesh.positions[t + 1], &c = mesh.positions[t + 2];
-      float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      std::array<float, 3> n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      float l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      if (l > 0)
-        n = {n[0] / l, n[1] / l, n[2] / l};
-      mesh.normals[t] = mesh.normals[t + 1] = mesh.normals[t + 2] = n;
-    }
+  // OBJ's normals need not be of unit length (found by fuzz-obj: a `vn 0 0
+  // 31` outweighed its neighbours in the interpolation, a `vn 0 0 0` made
+  // the shading NaN). Each is scaled to length 1, as other importers do; a
+  // zero one, a corner without one, and every corner of a file without
+  // normals take the face's own normal; a face of no area takes +z.
+  if (mesh.normals.size() != mesh.positions.size()) // some corners without: none from the file
+    mesh.normals.assign(mesh.positions.size(), {0, 0, 0});
+  auto unit = [](std::array<float, 3> &n) {
+    double l = std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]);
+    if (!(l > 0) || !std::isfinite(l))
+      return false;
+    n = {float(n[0] / l), float(n[1] / l), float(n[2] / l)};
+    return true;
+  };
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    auto &a = mesh.positions[t], &b = mesh.positions[t + 1], &c = mesh.positions[t + 2];
+    double u[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]},
+           v[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+    std::array<float, 3> face = {float(u[1] * v[2] - u[2] * v[1]), float(u[2] * v[0] - u[0] * v[2]),
+                                 float(u[0] * v[1] - u[1] * v[0])};
+    if (!unit(face))
+      face = {0, 0, 1};
+    for (size_t k = t; k < t + 3; ++k)
+      if (!unit(mesh.normals[k]))
+        mesh.normals[k] = face;
   }
   for (const auto &n : mesh.normals) { // a tangent orthogonal to the normal
     std::array<float, 3> up = std::fabs(n[1]) < 0.99f ? std::array<float, 3>{0, 1, 0} : std::array<float, 3>{1, 0, 0};

@@ -186,7 +186,19 @@ private:
         fail(where, "unknown target '" + c.target + "'; the targets are: " + knownTargetList());
         continue;
       }
-      targets.push_back(c);
+      // Two targets that write a file of the same name (the same target
+      // twice, or "cpp" and "cpp:include") would leave one of them behind.
+      bool clash = false;
+      for (const TargetOutput &o : outputsFor(c))
+        for (size_t j = 0; j < targets.size() && !clash; ++j)
+          for (const TargetOutput &earlier : outputsFor(targets[j]))
+            if (earlier.suffix == o.suffix && !clash) {
+              fail(where, "'" + c.spelling + "' writes the same files (NAME" + o.suffix + ") as '" +
+                              targets[j].spelling + "'; list one of them");
+              clash = true;
+            }
+      if (!clash)
+        targets.push_back(c);
     }
     return targets;
   }

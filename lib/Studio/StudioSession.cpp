@@ -1,4 +1,5 @@
 #include "brdf/StudioSession.h"
+#include "brdf/Specialization.h"
 #include "brdf/ToolSupport.h"
 #include <chrono>
 #include <fmt/format.h>
@@ -61,6 +62,11 @@ Status applyPreset(const Function &f, std::string_view text, std::vector<Vec3d> 
                                  p.kind == ParamKind::Color  ? "a colour: [r, g, b] or a number"
                                  : p.kind == ParamKind::Bool ? "a bool: true or false"
                                                              : "a number"));
+    // The same range check as --bind and scene files (JSON itself has no
+    // NaN or infinity: nlohmann refuses 1e999).
+    ParameterBinding binding{unsigned(i), {out[i][0], out[i][1], out[i][2]}};
+    if (Status inRange = checkParameterRange(f, binding); !inRange)
+      return failure("the preset's '" + name + "': " + inRange.error());
   }
   values = std::move(out);
   return {};

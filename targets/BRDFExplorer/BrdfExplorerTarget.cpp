@@ -25,6 +25,8 @@ const char *const kExplorerUniforms[] = {"incidentVector", "incidentTheta", "inc
 class BrdfExplorerTarget final : public Target {
 public:
   std::string_view name() const override { return "brdf-explorer"; }
+  // One whole .brdf file, or its reflection; no function alone.
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Function; }
   const OperationTable &operations() const override { return glslOperations(); }
   // BRDF Explorer opens .brdf files; ".explorer" keeps the file from taking
   // the name of the source it is generated from.

@@ -5,7 +5,9 @@
 namespace brdf {
 
 const char *cppBatchIncludes() { return kCppBatchIncludes; }
+const char *cppPrelude() { return kCppPrelude; }
 const char *cppBatchRuntime() { return kCppBatchRuntime; }
+const char *cppRuntimeVersion() { return kCppRuntimeVersion; }
 
 namespace {
 // Whether the body reads a parameter (`p.name`): a program may declare

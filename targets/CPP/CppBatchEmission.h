@@ -11,8 +11,13 @@ namespace brdf {
 
 // The lane selection and the intrinsic headers, for the header's #includes.
 const char *cppBatchIncludes();
-// The lane types, their math and the batch drivers, inside namespace brdf::<name>.
+// The scalar Vec3 and functions (CppPrelude.inc).
+const char *cppPrelude();
+// The lane types, their math and the batch drivers (CppBatchRuntime.inc).
 const char *cppBatchRuntime();
+// The installed <brdfc/runtime/cpp.h>'s BRDFC_CPP_RUNTIME_VERSION, as C++
+// text ("0x1234abcdu"): a header that includes it checks it.
+const char *cppRuntimeVersion();
 // detail::shade, eval, eval_batch and eval_batch_soa around `body` (the
 // emitter's statements of f, indented four spaces), which refers to the
 // builtins `printed` holds (indexed by Builtin).

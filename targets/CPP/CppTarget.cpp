@@ -7,7 +7,6 @@
 #include "brdf/JsonText.h"
 #include "CppBatchEmission.h"
 #include "CppOperations.h"
-#include "CppPrelude.h"
 #include "Reflection.h"
 #include "TargetSupport.h"
 #include "brdf/Approximations.h"
@@ -17,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string_view>
 
 namespace brdf {
 
@@ -87,9 +87,14 @@ private:
   // The macros of the header's own includes (CppReservedMacros.inc), plus
   // those of the C library a program may pull in first.
   static bool isMacro(const std::string &name) {
-    static const std::set<std::string> macros = {
+    // Views into constant data, copied into the set by a loop: a
+    // std::set<std::string> built from a 2 400-string initializer list
+    // is one enormous function, which clang -O2 with the sanitizers took
+    // over 25 minutes to compile.
+    static constexpr std::string_view kMacros[] = {
 #include "CppReservedMacros.inc"
         "NULL", "EOF", "errno", "assert", "offsetof", "math_errhandling"};
+    static const std::set<std::string_view> macros(std::begin(kMacros), std::end(kMacros));
     return macros.count(name) != 0;
   }
   static bool isKeyword(const std::string &name) {
@@ -191,8 +196,17 @@ public:
   }
 
   Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
-    if (!options.profile.empty() || options.stage == ShaderStage::Vertex)
-      return failure(options.profile.empty() ? "the C++ target has no vertex stage" : "the C++ target has no profiles");
+    // The profile says where the runtime is: "" copies it in, so the
+    // header is self-contained (the contract: architecture.md); "include"
+    // includes the installed <brdfc/runtime/cpp.h>, one copy for every
+    // BRDF of a program.
+    if (options.profile != "" && options.profile != "include")
+      return failure("unknown C++ profile '" + options.profile +
+                     "'; the profiles are the default (a self-contained header) and include (the header includes "
+                     "<brdfc/runtime/cpp.h>: brdf-emit --runtime=include)");
+    if (options.stage == ShaderStage::Vertex)
+      return failure("the C++ target has no vertex stage");
+    const bool inlineRuntime = options.profile.empty();
     CppEmitter emitter;
     std::vector<std::string> members = emitter.assignParamNames(f);
     std::vector<std::string> references;
@@ -213,14 +227,24 @@ public:
     std::string body = emitter.emitBody(f, "  ");
 
     std::string out = generatedHeader(f, options.emit == EmitKind::Function ? "Params and eval, to embed"
-                                                                             : "a self-contained C++ header");
+                                         : inlineRuntime                    ? "a self-contained C++ header"
+                                                                            : "a C++ header");
     out += "// Contract and conventions: docs/targets/cpp.md. wi (= I) and wo (= O) are unit\n"
            "// vectors in the local shading frame, N = +z, T = +x, B = +y; rgb receives\n";
     out += f.cosineIncluded ? "// the shading value (the formula holds the cosine: @cosine).\n"
                             : "// f_r (the renderer multiplies by max(0, N.I)).\n";
     if (options.emit == EmitKind::Shader)
-      out += "#pragma once\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n";
-    out += std::string(cppBatchIncludes()) + "\n";
+      out += "#pragma once\n";
+    if (inlineRuntime) {
+      if (options.emit == EmitKind::Shader)
+        out += "#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n";
+      out += std::string(cppBatchIncludes()) + "\n";
+    } else {
+      out += "#include <brdfc/runtime/cpp.h> // brdfc's C++ runtime, installed with brdfc\n";
+      out += std::string("static_assert(BRDFC_CPP_RUNTIME_VERSION == ") + cppRuntimeVersion() +
+             ", \"this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it "
+             "self-contained (without --runtime=include)\");\n\n";
+    }
     out += "namespace brdf::" + ns + " {\n\n";
     out += "struct Params {\n";
     for (size_t i = 0; i < f.params.size(); ++i) {
@@ -236,8 +260,12 @@ public:
       else
         out += "  double " + members[i] + " = " + doubleInitializer(p.defaultValue[0]) + ";" + comment + "\n";
     }
-    out += "};\n\n" + std::string(kCppPrelude) + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n" +
-           approximationHelpers(f);
+    out += "};\n\n";
+    if (inlineRuntime)
+      out += std::string("namespace detail {\n\n") + cppPrelude() + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n";
+    else
+      out += "namespace detail {\nusing namespace ::brdf::runtime;\n} // namespace detail\n\n";
+    out += approximationHelpers(f);
     std::vector<bool> printed;
     for (unsigned b = 0; b < kBuiltinCount; ++b)
       printed.push_back(emitter.printed(Builtin(b)));

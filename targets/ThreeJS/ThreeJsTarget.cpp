@@ -176,6 +176,8 @@ export default createMaterial;
 class ThreeJsTarget final : public Target {
 public:
   std::string_view name() const override { return "threejs"; }
+  // A whole ES module, or its reflection; the function alone is the GLSL target's.
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Function; }
   const OperationTable &operations() const override { return glslOperations(); }
   // An ES module, which a page imports by file name.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {

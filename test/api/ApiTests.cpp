@@ -163,7 +163,10 @@ TEST_CASE("emit returns the target's text, emitAll names every file, an unknown 
   }
   Result<std::string> unknown = compiler.emit(*m, "metal");
   REQUIRE_FALSE(unknown);
-  CHECK(unknown.diagnostics.format() == "error: unknown target 'metal'; the targets are: glsl, hlsl, cpp, brdf-explorer, unity, unreal, threejs, wgsl\n");
+  std::string registered; // from the registry: a new target edits no test
+  for (const auto &t : compiler.targets())
+    registered += (registered.empty() ? "" : ", ") + t.name;
+  CHECK(unknown.diagnostics.format() == "error: unknown target 'metal'; the targets are: " + registered + "\n");
 }
 
 TEST_CASE("reflection as data matches the target's JSON") {

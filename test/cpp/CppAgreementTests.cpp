@@ -16,6 +16,7 @@
 #include "brdf/StressSet.h"
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -73,7 +74,12 @@ test::ParamValues randomParams(const Function &f, std::mt19937_64 &rng, std::vec
   return values;
 }
 
-Vec3<float> randomDirection(std::mt19937_64 &rng) {
+// Not inlined: GCC 12.2 at -O3 (a Release build) otherwise forwards the
+// double r * cos(phi) past its rounding to float into the caller's
+// `double(wi[0])`, so the double reference was evaluated at a direction
+// the float code never saw (1e-8 apart; kelemen's 1 / (I.H)^2 near grazing
+// made that 1.7e-5 of the value). docs/testing.md has the reproducer.
+[[gnu::noinline]] Vec3<float> randomDirection(std::mt19937_64 &rng) {
   std::uniform_real_distribution<double> unit(0, 1);
   double z = unit(rng), phi = 2 * M_PI * unit(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
   return {float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)};
@@ -158,16 +164,25 @@ TEST_CASE("cpp: at the default parameters eval<float> is within 1e-5 of the doub
     }
     std::mt19937_64 rng(5678 + model.level);
     double worst = 0;
+    std::string where;
     for (unsigned s = 0; s < 4000; ++s) {
       Vec3<float> wi = randomDirection(rng), wo = randomDirection(rng);
       Vec3d e = interpreter.evaluate({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, params);
       float fl[3];
       model.evalFloat(values, wi.data(), wo.data(), fl);
       for (int k = 0; k < 3; ++k)
-        if (std::isfinite(e[size_t(k)]) && std::fabs(e[size_t(k)]) > 1e-4)
-          worst = std::max(worst, std::fabs(fl[k] - e[size_t(k)]) / std::fabs(e[size_t(k)]));
+        if (std::isfinite(e[size_t(k)]) && std::fabs(e[size_t(k)]) > 1e-4) {
+          double r = std::fabs(fl[k] - e[size_t(k)]) / std::fabs(e[size_t(k)]);
+          if (r > worst) {
+            worst = r;
+            char text[200];
+            std::snprintf(text, sizeof text, "I = %a %a %a, O = %a %a %a: float %.9g, double %.17g", wi[0], wi[1],
+                          wi[2], wo[0], wo[1], wo[2], fl[k], e[size_t(k)]);
+            where = text;
+          }
+        }
     }
-    INFO(model.source << " -O" << model.level << ": worst " << worst);
+    INFO(model.source << " -O" << model.level << ": worst " << worst << " at " << where);
     // Ashikhmin-Shirley raises N.H to n = 100 at its defaults, which
     // multiplies float's rounding of N.H by 100: no float program of it
     // meets 1e-5 (measured 8.2e-5; docs/targets/cpp.md). It is held to the

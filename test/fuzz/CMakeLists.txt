@@ -10,10 +10,22 @@ target_include_directories(BRDFFuzzOracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
 target_link_libraries(BRDFFuzzOracles PUBLIC BRDFDriver BRDFTargets glslang::glslang
                       glslang::glslang-default-resource-limits glslang::SPIRV glslang::HLSL ${SPIRV_TOOLS_LIBRARY}
                       Threads::Threads)
-foreach(harness Frontend IR Scene)
+# fuzz-obj and fuzz-binding need the renderer's and the studio's libraries
+# (OSMesa found); without them they are left out with a message.
+set(harnesses Frontend IR Scene Import)
+if(TARGET BRDFRenderCore AND TARGET BRDFStudio)
+  list(APPEND harnesses Obj Binding)
+else()
+  message(STATUS "brdfc: fuzz-obj and fuzz-binding skipped (they need the render library: OSMesa)")
+endif()
+foreach(harness ${harnesses})
   string(TOLOWER ${harness} lower)
   add_executable(fuzz-${lower} Fuzz${harness}.cpp)
-  target_link_libraries(fuzz-${lower} PRIVATE BRDFFuzzOracles BRDFScene nlohmann_json::nlohmann_json)
+  target_link_libraries(fuzz-${lower} PRIVATE BRDFFuzzOracles BRDFScene BRDFImport nlohmann_json::nlohmann_json)
   target_link_options(fuzz-${lower} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz-${lower} PRIVATE BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+if(TARGET fuzz-obj)
+  target_link_libraries(fuzz-obj PRIVATE BRDFRenderCore)
+  target_link_libraries(fuzz-binding PRIVATE BRDFStudio)
+endif()

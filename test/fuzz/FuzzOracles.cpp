@@ -127,6 +127,12 @@ void checkVerifiesAndRoundTrips(const Function &f) {
 }
 
 void checkOptimiseAndEmit(const Function &f, bool eachPass) {
+  std::unique_ptr<Function> o2 = checkOptimise(f, eachPass);
+  emitEverything(f);
+  emitEverything(*o2);
+}
+
+std::unique_ptr<Function> checkOptimise(const Function &f, bool eachPass) {
   PassRunOptions verifyEach;
   verifyEach.verifyEach = true;
   if (eachPass)
@@ -153,8 +159,7 @@ void checkOptimiseAndEmit(const Function &f, bool eachPass) {
   if (std::vector<std::string> failures = noGuard.run(*unguarded, verifyEach); !failures.empty())
     failOracle("-O2 --no-guard broke the IR", failures.front());
   checkAgreement(f, *unguarded);
-  emitEverything(f);
-  emitEverything(*o2);
+  return o2;
 }
 
 } // namespace brdf::fuzz

@@ -3,6 +3,7 @@
 // that libFuzzer saves the input.
 #pragma once
 #include "brdf/Function.h"
+#include <memory>
 
 namespace brdf::fuzz {
 
@@ -18,5 +19,11 @@ void checkVerifiesAndRoundTrips(const Function &f);
 // the interpreter at -O0 and at -O2 --no-guard agree at a few directions
 // (docs/reliability.md gives the bound).
 void checkOptimiseAndEmit(const Function &f, bool eachPass);
+
+// checkOptimiseAndEmit without the targets: for the harnesses whose new
+// surface ends in the IR (the importer, bindings), where fuzz-frontend and
+// fuzz-ir already send every kind of IR through every target, and
+// glslang's validation would be most of the time. Returns the -O2 IR.
+std::unique_ptr<Function> checkOptimise(const Function &f, bool eachPass);
 
 } // namespace brdf::fuzz

@@ -8,7 +8,7 @@ brdfc). Prints one line per harness: executions, coverage, crashes.
 
 usage: run-fuzzers.py SOURCE_DIR FUZZ_BUILD_DIR MAIN_BIN_DIR SECONDS_EACH
 (BRDF_FUZZ_WORK keeps the corpora in a folder; BRDF_FUZZ_HARNESSES runs only
-some of frontend, ir and scene; BRDF_FUZZ_SANITIZERS=undefined configures a
+some of frontend, ir, scene, import, obj and binding; BRDF_FUZZ_SANITIZERS=undefined configures a
 new tree with UBSan alone, for throughput, instead of ASan + UBSan.)
 """
 import glob, os, re, shutil, subprocess, sys, tempfile
@@ -43,7 +43,9 @@ if not os.path.exists(os.path.join(build, 'build.ninja')):
              '-DBRDF_BUILD_FUZZERS=ON', '-DBRDF_BUILD_TESTS=OFF'] + sanitizers + launcher)
     if p.returncode:
         sys.exit('FAIL configure\n' + p.stdout[-3000:] + p.stderr[-3000:])
-p = run(['cmake', '--build', build, '-j2', '--target', 'fuzz-frontend', 'fuzz-ir', 'fuzz-scene', 'brdf-opt'])
+all_harnesses = ('frontend', 'ir', 'scene', 'import', 'obj', 'binding')
+chosen = os.environ.get('BRDF_FUZZ_HARNESSES', ','.join(all_harnesses)).split(',')
+p = run(['cmake', '--build', build, '-j2', '--target', 'brdf-opt'] + ['fuzz-' + h for h in all_harnesses if h in chosen])
 if p.returncode:
     sys.exit('FAIL build\n' + p.stdout[-5000:])
 bin_dir = os.path.join(build, 'bin')
@@ -76,14 +78,45 @@ for i, f in enumerate(brdf_sources[:120]):
         run([os.path.join(bin_dir, 'brdf-opt'), '-O' + level, f, '-o', out], env=env)
 bir_sources += sorted(glob.glob(os.path.join(printed, '*.bir')))
 scene_sources = sorted(glob.glob(os.path.join(here, 'seeds', 'scene', '*.json')))
-seeds = {'frontend': brdf_sources, 'ir': bir_sources, 'scene': scene_sources}
-dicts = {'frontend': 'brdf.dict', 'ir': 'bir.dict', 'scene': 'scene.dict'}
+# BRDF Explorer files: the importer's tests' inputs, and every example as
+# the brdf-explorer target writes it.
+explorer_sources = [f for f in glob.glob(os.path.join(source, 'test', '**', '*.brdf'), recursive=True)
+                    if '::begin shader' in open(f, errors='replace').read()]
+exported = os.path.join(work, 'exported')
+os.makedirs(exported, exist_ok=True)
+examples = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True))
+for i, f in enumerate(examples):
+    out = os.path.join(exported, '%04d.explorer.brdf' % i)
+    if run([os.path.join(main_bin, 'brdf-emit'), '--target=brdf-explorer', f, '-o', out]).returncode == 0:
+        explorer_sources.append(out)
+# Bindings: per example (the harness's first byte picks it, in this sorted
+# order), every parameter bound to its default, as --bind lines and as a
+# preset; and the hand-written seeds.
+binding_sources = sorted(glob.glob(os.path.join(here, 'seeds', 'binding', '*')))
+bindings = os.path.join(work, 'bindings')
+os.makedirs(bindings, exist_ok=True)
+for i, f in enumerate(examples[:256]):
+    params = re.findall(r'^param\s+(\w+)(?:\s*:\s*\w+)?\s*=\s*([^\s#]+(?:\([^)]*\))?)', open(f).read(), re.M)
+    lines = ['%s=%s' % (n, v.replace('rgb(', '').replace(')', '').replace(' ', '')) for n, v in params]
+    for kind, text in (('bind', '\n'.join(lines)), ('preset', '{"bind": {%s}}' % ', '.join(
+            '"%s": %s' % (n, '[%s]' % v[4:-1] if v.startswith('rgb(') else v) for n, v in params))):
+        with open(os.path.join(bindings, '%04d-%s' % (i, kind)), 'wb') as out:
+            out.write(bytes([i]) + text.encode())
+        binding_sources.append(os.path.join(bindings, '%04d-%s' % (i, kind)))
+obj_sources = sorted(glob.glob(os.path.join(here, 'seeds', 'obj', '*.obj')))
+seeds = {'frontend': brdf_sources, 'ir': bir_sources, 'scene': scene_sources, 'import': explorer_sources,
+         'obj': obj_sources, 'binding': binding_sources}
+dicts = {h: h + '.dict' for h in all_harnesses}
+dicts['frontend'] = 'brdf.dict'
+dicts['ir'] = 'bir.dict'
 
 # 3. Regressions first, then a slice of fuzzing each (BRDF_FUZZ_HARNESSES
 # picks some: "frontend,ir").
-chosen = os.environ.get('BRDF_FUZZ_HARNESSES', 'frontend,ir,scene').split(',')
-for harness in [h for h in ('frontend', 'ir', 'scene') if h in chosen]:
+for harness in [h for h in all_harnesses if h in chosen]:
     exe = os.path.join(bin_dir, 'fuzz-' + harness)
+    if not os.path.exists(exe):
+        print('%s: not built (docs/reliability.md: fuzz-obj and fuzz-binding need OSMesa); skipped' % harness)
+        continue
     regressions = sorted(glob.glob(os.path.join(here, 'regressions', harness, '*')))
     if regressions:
         p = run([exe] + regressions, env=env, timeout=600)
@@ -109,7 +142,6 @@ for harness in [h for h in ('frontend', 'ir', 'scene') if h in chosen]:
                                                             p.stderr[-4000:]))
 
 # 4. The IR does not depend on the compiler that built brdfc.
-examples = sorted(glob.glob(os.path.join(source, 'examples', '**', '*.brdf'), recursive=True))
 for f in examples:
     for flags in (['-O2'], ['-O3', '--max-rel-error=1e-3'], ['-O2', '--precision=fp16']):
         a = run([os.path.join(main_bin, 'brdf-opt')] + flags + [f])

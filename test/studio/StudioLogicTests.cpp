@@ -136,6 +136,15 @@ TEST_CASE("presets: written as a scene material, read back all or nothing") {
   CHECK(applyPreset(session.function(), R"({"bind": {"metal": 2}})", values).error() ==
         "the preset's 'metal' is not a bool: true or false");
   CHECK(applyPreset(session.function(), "not json", values).error() == "the preset is not a JSON object");
+  // The ranges and finiteness --bind and scene files check (found by fuzz-binding's oracle).
+  CHECK(applyPreset(session.function(), R"({"bind": {"ks": 1e999}})", values).error() ==
+        "the preset is not a JSON object");
+  StudioSession ranged;
+  REQUIRE(ranged.compile("param r = 0.5 in [0, 1]\nr * N.I\n", "r.brdf").ok);
+  std::vector<Vec3d> rangedValues = defaultParamValues(ranged.function());
+  CHECK(applyPreset(ranged.function(), R"({"bind": {"r": 2}})", rangedValues).error() ==
+        "the preset's 'r': 2 is outside the range [0, 1] of parameter 'r'");
+  CHECK(rangedValues[0][0] == 0.5);
   CHECK(values == before); // nothing applied
   CHECK(applyPreset(session.function(), R"({"bind": {"kd": 0.5}})", values).error() == "");
   CHECK(values[0] == Vec3d{0.5, 0.5, 0.5}); // a number is a grey, as in scene files

@@ -64,6 +64,23 @@ TEST_CASE("verifier: finds broken invariants", "[ir][verifier]") {
   auto order = verifyFunction(g);
   REQUIRE(!order.empty());
   CHECK(order[0].message.find("used before it is defined") != std::string::npos);
+
+  // An extract of component 3, built in memory (the .bir parser refuses it
+  // first, so only the verifier guards IR built through the API; a mutant
+  // that let 3 pass survived the suite).
+  for (unsigned component : {2u, 3u}) {
+    Function h;
+    IRBuilder hb(h);
+    Instruction *e = hb.create(Opcode::Extract, Type::Float, {hb.input(Builtin::N)});
+    e->index = component;
+    h.result = hb.create(Opcode::Splat, Type::Vec3, {e});
+    h.tangentFrame = true;
+    auto found = verifyFunction(h);
+    INFO("component " << component);
+    CHECK(found.empty() == (component == 2));
+    if (!found.empty())
+      CHECK(found[0].message.find("the component must be 0, 1 or 2") != std::string::npos);
+  }
 }
 
 TEST_CASE("printer and parser: print(parse(print(ir))) == print(ir) for every example", "[ir][roundtrip]") {

@@ -64,8 +64,11 @@ TEST_CASE("interface: reflection, signature and parameters do not move with -O",
       for (unsigned level = 0; level <= 3; ++level) {
         INFO(path << " --target=" << info.name << " -O" << level);
         auto f = compiledAt(path, level);
-        std::string reflection = emitted(*target, *f, EmitKind::Reflection);
-        std::string code = interfaceLines(emitted(*target, *f, EmitKind::Shader));
+        // What a target leaves out has no interface to keep.
+        std::string reflection =
+            target->supports(EmitKind::Reflection) ? emitted(*target, *f, EmitKind::Reflection) : "";
+        EmitKind codeKind = target->supports(EmitKind::Shader) ? EmitKind::Shader : EmitKind::Function;
+        std::string code = interfaceLines(emitted(*target, *f, codeKind));
         if (level == 0) {
           reflection0 = reflection;
           code0 = code;

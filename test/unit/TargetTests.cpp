@@ -81,6 +81,32 @@ TEST_CASE("targets: the targets are registered", "[targets]") {
     CHECK(createTarget(name));
 }
 
+// A target says which kinds it writes (Target::supports): emit() writes
+// each of those for every example and refuses the others with an error,
+// so a new target that leaves a kind out changes no test.
+TEST_CASE("targets: each target emits the kinds it supports and refuses the others", "[targets]") {
+  for (const std::string &path : corpus()) {
+    auto f = compiled(path, 2);
+    for (const TargetInfo &info : registeredTargets()) {
+      auto target = info.create();
+      unsigned supported = 0;
+      for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection}) {
+        TargetOptions options;
+        options.emit = kind;
+        Expected<std::string> text = target->emit(*f, options);
+        INFO(path << " --target=" << info.name << " kind " << int(kind) << ": " << (text ? "" : text.error()));
+        CHECK(bool(text) == target->supports(kind));
+        if (text)
+          CHECK(!text->empty());
+        else
+          CHECK(!text.error().empty());
+        supported += target->supports(kind);
+      }
+      CHECK(supported > 0);
+    }
+  }
+}
+
 TEST_CASE("glsl: every profile and stage, through glslang and spirv-val", "[targets][glsl][spirv]") {
   for (const std::string &path : corpus())
     for (unsigned level = 0; level <= 3; ++level) {

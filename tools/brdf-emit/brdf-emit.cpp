@@ -13,7 +13,8 @@ using namespace brdf;
 
 static const char *kUsage =
     "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection]\n"
-    "                 [--profile=P] [--prefix=NAME] [--params=uniforms|struct|ubo] [-O...] [-passes=LIST]\n"
+    "                 [--profile=P] [--runtime=inline|include] [--prefix=NAME] [--params=uniforms|struct|ubo]\n"
+    "                 [-O...] [-passes=LIST]\n"
     "                 [-o FILE] INPUT\n"
     "\n"
     "Reads a BRDF source (.brdf) or textual IR (.bir); INPUT '-' is standard input.\n"
@@ -25,6 +26,9 @@ static const char *kUsage =
     "                        function and its parameter declarations; reflection: JSON\n"
     "                        of the name, parameters and builtins\n"
     "  --profile=P           a target's dialect (GLSL: 330, the default, 450 or es300)\n"
+    "  --runtime=WHERE       C++: inline (default): the runtime copied in, a self-contained\n"
+    "                        header; include: #include <brdfc/runtime/cpp.h>, installed\n"
+    "                        with brdfc, one copy of the runtime for many BRDFs\n"
     "  --prefix=NAME         start every global name (function, helpers, uniforms,\n"
     "                        constant buffer) with NAME, so several BRDFs share a shader\n"
     "  --params=MODE         uniforms (default): parameters are globals; struct: one\n"
@@ -61,6 +65,22 @@ static int emitScene(const CommandLine &cl, const std::string &scene) {
   return 0;
 }
 
+// --profile, or C++'s --runtime (its profile: "" copies the runtime in,
+// "include" includes the installed runtime header).
+static Expected<std::string> profileOption(const CommandLine &cl, const std::string &target) {
+  std::string profile = cl.value("--profile").value_or("");
+  auto runtime = cl.value("--runtime");
+  if (!runtime)
+    return profile;
+  if (target != "cpp")
+    return failure("--runtime is the C++ target's option; --target=" + target + " has none");
+  if (*runtime != "include" && *runtime != "inline")
+    return failure("unknown --runtime '" + *runtime + "'; use inline (the default) or include");
+  if (cl.has("--profile"))
+    return failure("--runtime and --profile both choose the C++ target's profile; give one");
+  return std::string(*runtime == "include" ? "include" : "");
+}
+
 // --list-outputs: the files the target writes for one BRDF, a line each:
 // the suffix, a tab, and the options that emit it (brdf_add_shaders reads this).
 static int listOutputs(const std::string &target, const std::string &profile) {
@@ -77,7 +97,8 @@ static int listOutputs(const std::string &target, const std::string &profile) {
 static int toolMain(int argc, char **argv) {
   enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--target", "--stage", "--emit", "--profile", "--prefix", "--params", "--scene", "--out-dir"})
+  for (const char *name :
+       {"-o", "--target", "--stage", "--emit", "--profile", "--runtime", "--prefix", "--params", "--scene", "--out-dir"})
     specs.push_back({name, true});
   specs.push_back({"--list-targets", false});
   specs.push_back({"--list-outputs", false});
@@ -94,8 +115,11 @@ static int toolMain(int argc, char **argv) {
       std::cout << t.name << "\t" << t.description << "\n";
     return 0;
   }
-  if (cl->has("--list-outputs"))
-    return listOutputs(cl->value("--target").value_or("glsl"), cl->value("--profile").value_or(""));
+  if (cl->has("--list-outputs")) {
+    std::string listed = cl->value("--target").value_or("glsl");
+    Expected<std::string> profile = profileOption(*cl, listed);
+    return profile ? listOutputs(listed, *profile) : fail("brdf-emit", profile.error());
+  }
   if (auto scene = cl->value("--scene"))
     return emitScene(*cl, *scene);
   std::string targetName = cl->value("--target").value_or("glsl"), input, error;
@@ -103,9 +127,12 @@ static int toolMain(int argc, char **argv) {
   if (!target)
     return fail("brdf-emit", "unknown target '" + targetName + "'; the targets are: " + knownTargetList());
   TargetOptions options;
+  Expected<std::string> profile = profileOption(*cl, targetName);
+  if (!profile)
+    return fail("brdf-emit", profile.error());
   error = targetOptionsNamed(cl->value("--emit").value_or("shader"), cl->value("--stage").value_or("fragment"),
-                             cl->value("--profile").value_or(""), cl->value("--prefix").value_or(""),
-                             cl->value("--params").value_or("uniforms"), options)
+                             *profile, cl->value("--prefix").value_or(""), cl->value("--params").value_or("uniforms"),
+                             options)
               .error();
   if (error.empty())
     error = singleInput(*cl, input).error();

@@ -1,14 +1,6 @@
-// The support code every generated C++ header carries (standard library
-// only): a small vec3 and the language's functions with the interpreter's
-// exact definitions, so eval<double> reproduces brdf-eval. It opens
-// namespace detail; the vector runtime (CppBatchRuntime.inc) follows and
-// closes it.
-#pragma once
-
-namespace brdf {
-
-inline constexpr const char *kCppPrelude = R"PRELUDE(namespace detail {
-
+// The scalar half of brdfc's C++ runtime (standard library only): a small
+// vec3 and the language's functions with the interpreter's exact
+// definitions, so eval<double> reproduces brdf-eval.
 template <class Real> struct Vec3 {
   Real x, y, z;
   Vec3() = default;
@@ -106,6 +98,3 @@ template <class R> Vec3<R> fresnel(Vec3<R> f0, R c) {
   return {f0.x + (R(1) - f0.x) * m, f0.y + (R(1) - f0.y) * m, f0.z + (R(1) - f0.z) * m};
 }
 template <class R> Vec3<R> load(const double (&c)[3]) { return {R(c[0]), R(c[1]), R(c[2])}; }
-)PRELUDE";
-
-} // namespace brdf
