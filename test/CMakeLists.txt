@@ -61,7 +61,7 @@ endif()
 add_executable(brdf-unit-tests ${UNIT_SOURCES})
 target_include_directories(brdf-unit-tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/Frontend ${PROJECT_BINARY_DIR}/lib/Frontend
                            ${PROJECT_SOURCE_DIR}/targets/Common)
-target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFTestSupport Catch2::Catch2)
+target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFScene BRDFTestSupport Catch2::Catch2)
 if(TARGET BRDFBench)
   target_link_libraries(brdf-unit-tests PRIVATE BRDFBench)
 endif()

@@ -22,6 +22,8 @@ struct SceneBuildResult {
 };
 
 // Reads and builds `scenePath`; diagnostics of the .brdf files go to `diagnostics`.
+// On any error `files` (and `report`) are empty: nothing of a scene with an
+// error reaches its output, even from the materials that built.
 SceneBuildResult buildScene(const std::string &scenePath, const SceneBuildOptions &options, std::ostream &diagnostics);
 
 // buildScene, then every file into `outDir` at once, the manifest last:
