@@ -237,6 +237,18 @@ foreach(check ${WGSL_BROWSER_CHECKS})
   endif()
   set_tests_properties(wgsl-browser-${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK chromium)
 endforeach()
+# The Godot target in the real engine (test/godot, docs/targets/godot.md):
+# Godot 3 (godot3, under xvfb-run) compiles every example's shader at -O0
+# and -O2, and a few BRDFs that are not examples, with no SHADER ERROR,
+# and renders each as brdf-render does (PSNR >= 35 dB). Skipped (77) with
+# its reason where godot3 or xvfb-run is missing.
+if(BRDF_HAVE_RENDER)
+  add_test(NAME godot-engine
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/godot/godot-check.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(godot-engine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  message(STATUS "brdfc: godot-engine not in ctest (it compares with brdf-render, which is not built)")
+endif()
 # The C++ target's own vector math against long double libm, in ulps: a
 # strided subset of all floats and a grid of pairs here, at the lane width
 # of the default flags (SSE on x86-64), of -march=native and of the

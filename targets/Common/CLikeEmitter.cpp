@@ -294,19 +294,23 @@ std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const st
 }
 
 std::string CLikeEmitter::fresnelHelper(Type t) const {
-  std::string T = typeName(t), F = typeName(Type::Float), one = floatLiteral(1);
+  std::string one = floatLiteral(1), f0 = helperVariable("f0"), c = helperVariable("c"), m = helperVariable("m"),
+              m2 = helperVariable("m2");
   // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
-  return functionHeader(t, helperName("brdf_fresnel", t), {{"f0", t}, {"c", Type::Float}}) + " {\n" +
-         "  " + declareLocal(Type::Float, "m", one + " - c") + "\n" +
-         "  " + declareLocal(Type::Float, "m2", "m * m") + "\n" +
-         "  return f0 + (" + one + " - f0) * (m2 * m2 * m);\n}\n";
+  return functionHeader(t, helperName("brdf_fresnel", t), {{f0, t}, {c, Type::Float}}) + " {\n" +
+         "  " + declareLocal(Type::Float, m, one + " - " + c) + "\n" +
+         "  " + declareLocal(Type::Float, m2, m + " * " + m) + "\n" +
+         "  return " + f0 + " + (" + one + " - " + f0 + ") * (" + m2 + " * " + m2 + " * " + m + ");\n}\n";
 }
 
 std::string CLikeEmitter::powHelper(Type t) const {
-  std::string name = helperName("brdf_pow", Type::Float);
+  std::string name = helperName("brdf_pow", Type::Float), x = helperVariable("x"), y = helperVariable("y");
   if (t == Type::Vec3)
-    return functionHeader(t, helperName("brdf_pow", t), {{"x", t}, {"y", t}}) + " {\n  return " +
-           makeVector(name + "(x.x, y.x)", name + "(x.y, y.y)", name + "(x.z, y.z)") + ";\n}\n";
+    return functionHeader(t, helperName("brdf_pow", t), {{x, t}, {y, t}}) + " {\n  return " +
+           makeVector(name + "(" + component(x, 0) + ", " + component(y, 0) + ")",
+                      name + "(" + component(x, 1) + ", " + component(y, 1) + ")",
+                      name + "(" + component(x, 2) + ", " + component(y, 2) + ")") +
+           ";\n}\n";
   // The language's pow: a negative base to a whole power keeps its sign
   // (pow(-2, 3) = -8) and pow(0, 0) = 1, where this language's own pow is
   // undefined. At a negative base and a fractional power the reference is
@@ -315,14 +319,15 @@ std::string CLikeEmitter::powHelper(Type t) const {
   // branches on `c ? t : f` with a call on a side (glslang) selects
   // instead.
   std::string zero = floatLiteral(0), one = floatLiteral(1);
-  std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {"x"}), "y"});
-  std::string odd = operations_.spell(Opcode::Fract, {"y * " + floatLiteral(0.5)}) + " != " + zero;
-  auto local = [&](const char *name, const std::string &value) {
-    return "  " + declareLocal(Type::Float, name, value) + "\n";
+  std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {x}), y});
+  std::string odd = operations_.spell(Opcode::Fract, {y + " * " + floatLiteral(0.5)}) + " != " + zero;
+  std::string p = helperVariable("p"), m = helperVariable("m"), n = helperVariable("n"), s = helperVariable("s");
+  auto local = [&](const std::string &local, const std::string &value) {
+    return "  " + declareLocal(Type::Float, local, value) + "\n";
   };
-  return functionHeader(Type::Float, name, {{"x", Type::Float}, {"y", Type::Float}}) + " {\n" +
-         local("p", magnitude) + local("m", selectText("y == " + zero, one, "p")) + local("n", "-m") +
-         local("s", selectText(odd, "n", "m")) + "  return " + selectText("x < " + zero, "s", "m") + ";\n}\n";
+  return functionHeader(Type::Float, name, {{x, Type::Float}, {y, Type::Float}}) + " {\n" + local(p, magnitude) +
+         local(m, selectText(y + " == " + zero, one, p)) + local(n, "-" + m) + local(s, selectText(odd, n, m)) +
+         "  return " + selectText(x + " < " + zero, s, m) + ";\n}\n";
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {

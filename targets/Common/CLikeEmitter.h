@@ -131,11 +131,16 @@ protected:
   // (WGSL), the function that moves its directions into the local frame
   // takes them as I_world, ... and declares I, ... as locals.
   virtual bool argumentsAreMutable() const { return true; }
-  // A helper's name: the prefix and `base`; a language without overloading
-  // (WGSL) tells the vec3 form apart.
-  virtual std::string helperName(const std::string &base, Type t) const {
-    (void)t;
-    return prefix_ + base;
+  // The name of a helper's argument or local `name` (f0, c, m, x, ...):
+  // itself, except where a local may not shadow a uniform (Godot).
+  virtual std::string helperVariable(const std::string &name) const { return name; }
+  // Whether two functions may share a name (WGSL and Godot's shading
+  // language have no overloading).
+  virtual bool hasOverloading() const { return true; }
+  // A helper's name: the prefix and `base`; without overloading the vec3
+  // form is told apart.
+  std::string helperName(const std::string &base, Type t) const {
+    return prefix_ + base + (!hasOverloading() && t == Type::Vec3 ? "_vec3" : "");
   }
   // Appended to a local's declaration: where in the source it comes from.
   virtual std::string lineComment(SourceLocation loc) const;

@@ -11,10 +11,13 @@ ShaderBody shaderBody(const Function &f, const ShaderInputNames &n, const std::s
   std::string &out = body.statements;
   if (s.normal)
     out += "  " + v + " N = normalize(" + n.normal + ");\n";
+  auto toward = [&](const std::string &direction, const std::string &point) {
+    return "normalize(" + (direction.empty() ? point + " - " + n.position : direction) + ")";
+  };
   if (s.usesLightDirection)
-    out += "  " + v + " I = normalize(" + n.lightPosition + " - " + n.position + ");\n";
+    out += "  " + v + " I = " + toward(n.lightDirection, n.lightPosition) + ";\n";
   if (s.usesViewDirection)
-    out += "  " + v + " O = normalize(" + n.cameraPosition + " - " + n.position + ");\n";
+    out += "  " + v + " O = " + toward(n.viewDirection, n.cameraPosition) + ";\n";
   if (s.tangentFrame) {
     // The interpolated tangent is no longer orthogonal to the interpolated
     // normal: Gram-Schmidt against N, and B from N x T with the

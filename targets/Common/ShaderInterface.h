@@ -25,6 +25,9 @@ struct ShaderInputNames {
   // The light and camera uniforms (WGSL's are members of its scene buffer).
   std::string lightPosition = "brdf_LightPosition", cameraPosition = "brdf_CameraPosition",
               lightIntensity = "brdf_LightIntensity";
+  // Where the engine gives the directions themselves (Godot's LIGHT and
+  // VIEW), I and O are these, normalised, and no position is needed.
+  std::string lightDirection{}, viewDirection{};
 };
 
 // The fragment shader's lines that compute the builtins the BRDF reads

@@ -65,10 +65,6 @@ std::string WgslEmitter::functionHeader(Type result, const std::string &name, co
   return "fn " + name + "(" + list + ") -> " + typeName(result);
 }
 
-std::string WgslEmitter::helperName(const std::string &base, Type t) const {
-  return CLikeEmitter::helperName(base, t) + (t == Type::Vec3 ? "_vec3" : "");
-}
-
 std::string WgslEmitter::structDeclaration(const std::string &type, const Function &f,
                                            const std::vector<std::string> &names,
                                            const std::vector<std::string> &comments) const {

@@ -31,7 +31,7 @@ protected:
   bool hasConditionalOperator() const override { return false; }
   bool logicalOperatorsNeedParentheses() const override { return true; }
   bool argumentsAreMutable() const override { return false; }
-  std::string helperName(const std::string &base, Type t) const override;
+  bool hasOverloading() const override { return false; }
   // The parameters are members of one struct (the uniform buffer's, or the
   // --params=struct argument): never prefixed, only made legal.
   std::string parameterName(const std::string &sourceName) const override { return legalIdentifier(sourceName); }

@@ -212,9 +212,18 @@ TEST_CASE("evaluate: the reference interpreter on arrays of directions") {
   CHECK(badParam.diagnostics.all().front().message.find("did you mean 'ks'") != std::string::npos);
 }
 
+// The targets the registry's source lists (targets/Targets.def), so that a
+// new target needs no edit here.
+static const std::vector<std::string> kRegisteredTargets = {
+#define BRDF_TARGET(Name, Factory, Description) Name,
+#include "../../targets/Targets.def"
+};
+
 TEST_CASE("the registries are listed") {
   Compiler compiler;
-  CHECK(compiler.targets().size() == 8);
+  REQUIRE(compiler.targets().size() == kRegisteredTargets.size());
+  for (size_t i = 0; i < kRegisteredTargets.size(); ++i)
+    CHECK(compiler.targets()[i].name == kRegisteredTargets[i]);
   bool hasCse = false;
   for (const RegistryEntry &p : compiler.passes())
     hasCse |= p.name == "cse";

@@ -1,0 +1,2 @@
+add_library(BRDFTargetGodot STATIC GodotTarget.cpp)
+target_link_libraries(BRDFTargetGodot PUBLIC BRDFTargetGLSL)

@@ -1,0 +1,166 @@
+// Godot backend: a spatial shader whose light() function is the BRDF, for
+// Godot 4 (`.gdshader`, the default profile "4") and Godot 3 (`.shader`,
+// profile "3"). Godot calls light() once per light and pixel with the
+// directions in view space, so the shader needs no light or camera
+// uniforms; the tangent frame (for an anisotropic BRDF) comes from the
+// mesh's TANGENT and BINORMAL through varyings, since light() has neither.
+// The shading language is GLSL ES 3.0's, so the BRDF function is the GLSL
+// target's printer; what differs is here: no overloading (Godot rejects a
+// second function of the same name), Godot's own reserved names, and the
+// uniform hints. Interface and conventions: docs/targets/godot.md.
+#include "GlslEmitter.h"
+#include "Reflection.h"
+#include "ShaderInterface.h"
+#include "TargetSupport.h"
+#include "brdf/JsonText.h"
+#include "brdf/NumberFormat.h"
+#include "brdf/Target.h"
+#include <set>
+
+namespace brdf {
+namespace {
+
+enum class GodotVersion { Godot3, Godot4 };
+
+class GodotEmitter final : public GlslEmitter {
+protected:
+  bool isReserved(const std::string &name) const override {
+    // The shading language's keywords and hints (3.x and 4.x), its
+    // processor functions, and the built-ins of a spatial shader's stages.
+    static const std::set<std::string> godot = {
+        "shader_type", "render_mode", "instance", "global", "group_uniforms", "hint_range", "hint_color",
+        "hint_albedo", "hint_black", "hint_white", "hint_black_albedo", "hint_normal", "hint_aniso",
+        "hint_anisotropy", "source_color", "hint_default_white", "hint_default_black",
+        "hint_default_transparent", "hint_roughness_r", "hint_roughness_g", "hint_roughness_b",
+        "hint_roughness_a", "hint_roughness_normal", "hint_roughness_gray", "hint_screen_texture",
+        "hint_depth_texture", "hint_normal_roughness_texture", "hint_enum", "filter_nearest", "filter_linear",
+        "filter_nearest_mipmap", "filter_linear_mipmap", "filter_nearest_mipmap_anisotropic",
+        "filter_linear_mipmap_anisotropic", "repeat_enable", "repeat_disable", "samplerExternalOES",
+        "vertex", "fragment", "light", "start", "process", "sky", "fog",
+        "TIME", "PI", "TAU", "E", "VERTEX", "NORMAL", "TANGENT", "BINORMAL", "UV", "UV2", "COLOR",
+        "POINT_SIZE", "INSTANCE_ID", "INSTANCE_CUSTOM", "VERTEX_ID", "ROUGHNESS", "WORLD_MATRIX",
+        "MODEL_MATRIX", "MODEL_NORMAL_MATRIX", "INV_CAMERA_MATRIX", "CAMERA_MATRIX", "VIEW_MATRIX",
+        "INV_VIEW_MATRIX", "PROJECTION_MATRIX", "INV_PROJECTION_MATRIX", "MODELVIEW_MATRIX",
+        "MODELVIEW_NORMAL_MATRIX", "VIEWPORT_SIZE", "OUTPUT_IS_SRGB", "FRAGCOORD", "FRONT_FACING", "VIEW",
+        "SCREEN_UV", "POINT_COORD", "ALBEDO", "ALPHA", "ALPHA_SCISSOR", "ALPHA_SCISSOR_THRESHOLD", "METALLIC",
+        "SPECULAR", "RIM", "RIM_TINT", "CLEARCOAT", "CLEARCOAT_GLOSS", "CLEARCOAT_ROUGHNESS", "ANISOTROPY",
+        "ANISOTROPY_FLOW", "SSS_STRENGTH", "SSS_TRANSMITTANCE_COLOR", "TRANSMISSION", "BACKLIGHT", "AO",
+        "AO_LIGHT_AFFECT", "EMISSION", "SCREEN_TEXTURE", "DEPTH_TEXTURE", "DEPTH", "NORMALMAP",
+        "NORMALMAP_DEPTH", "NORMAL_MAP", "NORMAL_MAP_DEPTH", "LIGHT", "LIGHT_COLOR", "LIGHT_IS_DIRECTIONAL",
+        "SPECULAR_AMOUNT", "ATTENUATION", "SHADOW_ATTENUATION", "DIFFUSE_LIGHT", "SPECULAR_LIGHT",
+        "LIGHT_VERTEX", "CAMERA_POSITION_WORLD", "CAMERA_DIRECTION_WORLD", "NODE_POSITION_WORLD",
+        "NODE_POSITION_VIEW", "VIEW_INDEX", "VIEW_MONO_LEFT", "VIEW_RIGHT", "EYE_OFFSET", "CUSTOM0",
+        "CUSTOM1", "CUSTOM2", "CUSTOM3", "BONE_INDICES", "BONE_WEIGHTS", "INSTANCE_INDEX", "POSITION",
+        "EXPOSURE", "IRRADIANCE", "RADIANCE", "PREMUL_ALPHA_FACTOR"};
+    return GlslEmitter::isReserved(name) || godot.count(name) != 0;
+  }
+  // Godot's shading language has no overloading: the vec3 form of a
+  // helper needs a name of its own.
+  bool hasOverloading() const override { return false; }
+  // Godot rejects a local or an argument named like a uniform ("Redefinition
+  // of 'f0'"), so the helpers' own names cannot be a parameter's.
+  std::string helperVariable(const std::string &name) const override { return "brdf_" + name; }
+};
+
+// `uniform float alpha : hint_range(0.01, 1.0) = 0.5;`: the inspector's
+// slider from the range, the colour picker from the kind (Godot 3's
+// hint_color takes only a vec4, so a Godot 3 colour is three numbers).
+std::string uniforms(const Function &f, const std::vector<std::string> &names, GodotVersion version) {
+  std::string out;
+  for (size_t i = 0; i < f.params.size(); ++i) {
+    const Parameter &p = f.params[i];
+    std::string hint;
+    if (p.kind == ParamKind::Color && version == GodotVersion::Godot4)
+      hint = " : source_color";
+    else if (p.kind == ParamKind::Bool)
+      hint = " : hint_range(0.0, 1.0, 1.0)";
+    else if (p.kind == ParamKind::Float && p.range)
+      hint = " : hint_range(" + formatFloatLiteral(p.range->first) + ", " + formatFloatLiteral(p.range->second) + ")";
+    std::string comment = describeParameter(p, names[i]);
+    if (!p.doc.empty())
+      comment += (comment.empty() ? "" : "; ") + sanitizedForComment(p.doc);
+    out += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] + hint + " = " +
+           glslDefaultValue(p) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
+  }
+  return out;
+}
+
+class GodotTarget final : public Target {
+public:
+  std::string_view name() const override { return "godot"; }
+  const OperationTable &operations() const override { return glslOperations(); }
+  std::vector<TargetOutput> outputs(const std::string &profile) const override {
+    return {targetOutput(profile == "3" ? ".shader" : ".gdshader", EmitKind::Shader, ShaderStage::Fragment, profile)};
+  }
+
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+    GodotVersion version;
+    if (options.profile.empty() || options.profile == "4")
+      version = GodotVersion::Godot4;
+    else if (options.profile == "3")
+      version = GodotVersion::Godot3;
+    else
+      return failure("unknown Godot profile '" + options.profile + "'; the profiles are 4 (the default) and 3");
+    if (options.parameters != ParameterPassing::Uniforms)
+      return failure("the Godot target passes parameters as uniforms only (Godot owns the material's layout); "
+                     "drop --params");
+    if (options.stage == ShaderStage::Vertex)
+      return failure("the Godot target writes one shader (vertex() and light() in one file); drop --stage=vertex");
+    GodotEmitter emitter;
+    emitter.configure(options);
+    std::vector<std::string> names = emitter.assignParamNames(f);
+    std::string entry = emitter.entryName(f);
+    std::string declarations = uniforms(f, names, version);
+    Expected<std::string> function = emitter.emitFunction(f, entry);
+    if (!function)
+      return forward(function);
+    if (options.emit == EmitKind::Reflection)
+      return jsonText(reflect(f, "godot", entry, names));
+    std::string godot = version == GodotVersion::Godot4 ? "Godot 4" : "Godot 3";
+    if (options.emit == EmitKind::Function)
+      return generatedHeader(f, "the BRDF function and its uniforms, to paste into a " + godot + " spatial shader") +
+             "// Interface: docs/targets/godot.md\n" + declarations + "\n" + *function;
+    return shader(f, declarations, *function, entry, godot);
+  }
+
+private:
+  static std::string shader(const Function &f, const std::string &declarations, const std::string &function,
+                            const std::string &entry, const std::string &godot) {
+    ShaderInterface s = ShaderInterface::forFunction(f);
+    std::string out = generatedHeader(f, "a " + godot + " spatial shader, the BRDF in light()") +
+                      "// Interface: docs/targets/godot.md\n"
+                      "shader_type spatial;\n"
+                      "// Only the lights shade the surface: the BRDF's response to ambient light is\n"
+                      "// not an albedo times it.\n"
+                      "render_mode ambient_light_disabled;\n\n";
+    if (!declarations.empty())
+      out += "// Parameters\n" + declarations + "\n";
+    if (s.tangentFrame)
+      out += "// light() has no TANGENT or BINORMAL: vertex() passes them on, in view space as NORMAL.\n"
+             "varying vec3 brdf_vTangent;\nvarying vec3 brdf_vBitangent;\n\n";
+    out += function + "\n";
+    if (s.tangentFrame)
+      out += "void vertex() {\n"
+             "  brdf_vTangent = normalize((MODELVIEW_MATRIX * vec4(TANGENT, 0.0)).xyz);\n"
+             "  brdf_vBitangent = normalize((MODELVIEW_MATRIX * vec4(BINORMAL, 0.0)).xyz);\n"
+             "}\n\n";
+    ShaderInputNames names{"vec3", "", "NORMAL", "brdf_vTangent", "brdf_vBitangent"};
+    names.lightDirection = "LIGHT";
+    names.viewDirection = "VIEW";
+    names.lightIntensity = "LIGHT_COLOR * ATTENUATION";
+    ShaderBody body = shaderBody(f, names, entry);
+    // LIGHT_COLOR is the light's colour times its energy times pi (both
+    // versions), so f_r * cos * LIGHT_COLOR is what Godot's own Lambert
+    // gives for albedo = pi f_r; an @cosine formula is already the shading
+    // value for a unit light, as in brdf-render.
+    std::string radiance = f.cosineIncluded ? body.radiance + " / 3.141592653589793" : body.radiance;
+    out += "void light() {\n" + body.statements + "  DIFFUSE_LIGHT += " + radiance + ";\n}\n";
+    return out;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Target> createGodotTarget() { return std::make_unique<GodotTarget>(); }
+
+} // namespace brdf
