@@ -179,6 +179,8 @@ std::string CLikeEmitter::functionHeader(Type result, const std::string &name, c
 
 std::string CLikeEmitter::selectText(const std::string &condition, const std::string &ifTrue,
                                      const std::string &ifFalse) const {
+  if (operators_)
+    return operators_->spell(Opcode::Select, {condition, ifTrue, ifFalse});
   if (!hasConditionalOperator())
     return fmt::format(FMT_COMPILE("select({}, {}, {})"), ifFalse, ifTrue, condition);
   return fmt::format(FMT_COMPILE("{} ? {} : {}"), condition, ifTrue, ifFalse);
@@ -284,23 +286,38 @@ Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::s
   std::vector<Builtin> used = f.usedBuiltins();
   auto uses = [&](Builtin b) { return std::find(used.begin(), used.end(), b) != used.end(); };
   if (uses(Builtin::H))
-    prologue += "  " + declareLocal(Type::Vec3, "H", call(Opcode::Normalize, {"I + O"})) + "\n";
+    prologue += "  " + declareLocal(Type::Vec3, "H", call(Opcode::Normalize, {operatorText(Opcode::Add, "I", "O")})) + "\n";
   if (uses(Builtin::R))
-    prologue += "  " + declareLocal(Type::Vec3, "R", call(Opcode::Reflect, {"-I", "N"})) + "  // 2 dot(N, I) N - I\n";
+    prologue += "  " + declareLocal(Type::Vec3, "R", call(Opcode::Reflect, {operatorText(Opcode::Neg, "I"), "N"})) +
+                "  // 2 dot(N, I) N - I\n";
   return out + functionHeader(Type::Vec3, entry, args) + " {\n" + prologue + body + "}\n";
 }
 std::string CLikeEmitter::declareLocal(Type t, const std::string &name, const std::string &value) const {
   return fmt::format(FMT_COMPILE("{} {} = {};"), typeName(t), name, value);
 }
 
+std::string CLikeEmitter::operatorText(Opcode op, const std::string &a, const std::string &b) const {
+  if (operators_)
+    return operators_->spell(op, {a, b});
+  if (op == Opcode::Neg)
+    return "-" + a;
+  const char *spelling = nullptr;
+  binaryPrecedence(op, spelling);
+  return a + " " + spelling + " " + b;
+}
+
 std::string CLikeEmitter::fresnelHelper(Type t) const {
   std::string one = floatLiteral(1), f0 = helperVariable("f0"), c = helperVariable("c"), m = helperVariable("m"),
               m2 = helperVariable("m2");
   // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
+  // Parentheses only where operators need them.
+  auto group = [&](const std::string &e) { return operators_ ? e : "(" + e + ")"; };
+  std::string fifth = operatorText(Opcode::Mul, operatorText(Opcode::Mul, m2, m2), m);
   return functionHeader(t, helperName("brdf_fresnel", t), {{f0, t}, {c, Type::Float}}) + " {\n" +
-         "  " + declareLocal(Type::Float, m, one + " - " + c) + "\n" +
-         "  " + declareLocal(Type::Float, m2, m + " * " + m) + "\n" +
-         "  return " + f0 + " + (" + one + " - " + f0 + ") * (" + m2 + " * " + m2 + " * " + m + ");\n}\n";
+         "  " + declareLocal(Type::Float, m, operatorText(Opcode::Sub, one, c)) + "\n" +
+         "  " + declareLocal(Type::Float, m2, operatorText(Opcode::Mul, m, m)) + "\n" + "  return " +
+         operatorText(Opcode::Add, f0, operatorText(Opcode::Mul, group(operatorText(Opcode::Sub, one, f0)), group(fifth))) +
+         ";\n}\n";
 }
 
 std::string CLikeEmitter::powHelper(Type t) const {
@@ -320,14 +337,16 @@ std::string CLikeEmitter::powHelper(Type t) const {
   // instead.
   std::string zero = floatLiteral(0), one = floatLiteral(1);
   std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {x}), y});
-  std::string odd = operations_.spell(Opcode::Fract, {y + " * " + floatLiteral(0.5)}) + " != " + zero;
+  std::string odd =
+      operatorText(Opcode::Ne, operations_.spell(Opcode::Fract, {operatorText(Opcode::Mul, y, floatLiteral(0.5))}), zero);
   std::string p = helperVariable("p"), m = helperVariable("m"), n = helperVariable("n"), s = helperVariable("s");
   auto local = [&](const std::string &local, const std::string &value) {
     return "  " + declareLocal(Type::Float, local, value) + "\n";
   };
   return functionHeader(Type::Float, name, {{x, Type::Float}, {y, Type::Float}}) + " {\n" + local(p, magnitude) +
-         local(m, selectText(y + " == " + zero, one, p)) + local(n, "-" + m) + local(s, selectText(odd, n, m)) +
-         "  return " + selectText(x + " < " + zero, s, m) + ";\n}\n";
+         local(m, selectText(operatorText(Opcode::Eq, y, zero), one, p)) + local(n, operatorText(Opcode::Neg, m)) +
+         local(s, selectText(odd, n, m)) + "  return " + selectText(operatorText(Opcode::Lt, x, zero), s, m) +
+         ";\n}\n";
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
@@ -339,6 +358,8 @@ CLikeEmitter::Expr CLikeEmitter::condition(const Instruction *inst) const {
   // A comparison feeding a condition prints as the comparison itself.
   if (!isLocal(inst) && isBoolean(inst->op))
     return printInline(inst);
+  if (operators_)
+    return {operatorText(Opcode::Ne, print(inst).text, floatLiteral(0)), Primary};
   return {operand(inst, Relational) + " != " + floatLiteral(0), Equality};
 }
 
@@ -360,6 +381,15 @@ CLikeEmitter::Expr CLikeEmitter::print(const Instruction *inst) const {
 // boolean (print() converts it where a float is needed).
 CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
   auto arg = [&](unsigned k) { return print(inst->operands[k]).text; };
+  if (operators_ && !operators_->form(inst->op).empty()) {
+    // Calls: no precedence; the logic operations and a select's first
+    // operand take conditions.
+    bool logic = inst->op == Opcode::And || inst->op == Opcode::Or || inst->op == Opcode::Not;
+    std::vector<std::string> args;
+    for (unsigned k = 0; k < inst->numOperands; ++k)
+      args.push_back(logic || (inst->op == Opcode::Select && k == 0) ? condition(inst->operands[k]).text : arg(k));
+    return {operators_->spell(inst->op, args), Primary};
+  }
   switch (inst->op) {
   case Opcode::Const: {
     if (inst->type == Type::Vec3)
@@ -456,7 +486,8 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
       std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {args[0]}), args[1]});
       if (std::fmod(*y, 2) == 0)
         return {magnitude, Primary};
-      return {operations_.spell(Opcode::Sign, {args[0]}) + " * " + magnitude, Multiplicative};
+      return {operatorText(Opcode::Mul, operations_.spell(Opcode::Sign, {args[0]}), magnitude),
+              operators_ ? int(Primary) : int(Multiplicative)};
     }
     return {helperName("brdf_pow", inst->type) + "(" + args[0] + ", " + args[1] + ")", Primary};
   }

@@ -20,7 +20,12 @@ namespace brdf {
 class CLikeEmitter {
 public:
   // `operations`: the target's own spelling table (OperationTable.h).
-  explicit CLikeEmitter(const OperationTable &operations) : operations_(operations) {}
+  // `operators`: for a language with no operators, only calls (TSL, whose
+  // node graphs are JavaScript calls), the spelling of every operation the
+  // printer otherwise writes as an operator (+ - * /, the comparisons,
+  // && || !, ?: and unary minus); null where the language has operators.
+  explicit CLikeEmitter(const OperationTable &operations, const OperationTable *operators = nullptr)
+      : operations_(operations), operators_(operators) {}
   virtual ~CLikeEmitter() = default;
 
   // Gives each parameter a legal, unique identifier in this target (its own
@@ -163,6 +168,9 @@ protected:
   virtual std::string selectText(const std::string &condition, const std::string &ifTrue, const std::string &ifFalse) const;
 
 private:
+  // `a op b` (or `-a`), or the operator table's call where the language
+  // has no operators. The operands are names, literals or calls.
+  std::string operatorText(Opcode op, const std::string &a, const std::string &b = "") const;
   std::string fresnelHelper(Type t) const;
   std::string powHelper(Type t) const;
   Expr print(const Instruction *inst) const;
@@ -172,6 +180,7 @@ private:
   std::string operand(const Instruction *inst, int minimumPrecedence) const;
 
   const OperationTable &operations_;
+  const OperationTable *operators_;
   std::string prefix_, parameterStruct_;
   bool parameterArguments_ = false;
   InstructionSet signCorrectPow_;

@@ -1,6 +1,7 @@
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Version.h"
+#include <cmath>
 
 namespace brdf {
 
@@ -31,6 +32,16 @@ std::string describeParameter(const Parameter &p, const std::string &emittedName
   if (emittedName != p.name)
     add("parameter '" + p.name + "'");
   return out;
+}
+
+std::string nonFiniteConstantError(const Function &f, const std::string &language, const std::string &target) {
+  for (const auto &inst : f.body)
+    for (double c : inst->constant)
+      if (inst->op == Opcode::Const && !std::isfinite(c))
+        return "line " + std::to_string(inst->loc.line) + ": " + language +
+               " has no infinity or NaN (a constant expression that makes one is a shader-creation error); "
+               "the " + target + " target cannot print this constant";
+  return "";
 }
 
 } // namespace brdf

@@ -14,6 +14,11 @@ std::string generatedHeader(const Function &f, const std::string &what, const st
 // the last part only when the target renamed it.
 std::string describeParameter(const Parameter &p, const std::string &emittedName);
 
+// Where the function holds an infinite or NaN constant, the error a
+// target without such literals (WGSL, whose constant expressions may not
+// make one) gives, naming `language` and `target`; "" otherwise.
+std::string nonFiniteConstantError(const Function &f, const std::string &language, const std::string &target);
+
 // A literal-free printable copy of a user string for a comment.
 std::string sanitizedForComment(const std::string &s);
 

@@ -8,6 +8,7 @@
 // a ShaderMaterial's code, so the shaders use those names and declare
 // nothing three.js already does. Interface: docs/targets/threejs.md.
 #include "GlslEmitter.h"
+#include "ThreeJsModule.h"
 #include "Reflection.h"
 #include "ShaderInterface.h"
 #include "TargetSupport.h"
@@ -141,36 +142,6 @@ export function createMaterial(options = {}) {
   return material;
 }
 
-// Sets the parameter `name` (its source name) of a material createMaterial made.
-export function setParameter(material, name, value) {
-  const p = reflection.parameters.find((q) => q.name === name);
-  if (!p)
-    throw new Error(`setParameter: ${reflection.name} has no parameter '${name}' (it has ${reflection.parameters.map((q) => q.name).join(', ') || 'none'})`);
-  const uniform = material.uniforms[p.uniform];
-  if (p.type === 'color')
-    setVector(uniform.value, value, name);
-  else if (p.type === 'bool')
-    uniform.value = value ? 1 : 0;
-  else if (typeof value === 'number' && Number.isFinite(value))
-    uniform.value = value;
-  else
-    throw new Error(`setParameter: '${name}' takes a finite number, not ${value}`);
-}
-
-function setVector(target, value, what) {
-  const v = typeof value === 'number' ? [value, value, value]
-          : Array.isArray(value) ? value
-          : value && value.isColor ? [value.r, value.g, value.b]
-          : value && value.isVector3 ? [value.x, value.y, value.z] : null;
-  if (!v || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x)))
-    throw new Error(`'${what}' takes three finite numbers, not ${value}`);
-  if (target.isColor)
-    target.setRGB(v[0], v[1], v[2], THREE.LinearSRGBColorSpace);
-  else
-    target.set(v[0], v[1], v[2]);
-}
-
-export default createMaterial;
 )js";
 
 class ThreeJsTarget final : public Target {
@@ -222,7 +193,7 @@ public:
            reflection + ";\n\nexport const vertexShader = " + templateLiteral(vertexShader(f)) +
            ";\n\nexport const fragmentShader = " +
            templateLiteral(fragmentShader(f, glslParameterUniforms(f, names, /*es=*/true), function, entry)) + ";\n" +
-           kFactory;
+           kFactory + std::string(threeJsParameterSetters()) + "export default createMaterial;\n";
   }
 
 private:

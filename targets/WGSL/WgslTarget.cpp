@@ -51,13 +51,8 @@ public:
     }
     if (options.stage == ShaderStage::Vertex && options.emit == EmitKind::Shader)
       return failure("a WGSL module holds both stages (entry points brdf_vertex and brdf_fragment): drop --stage");
-    for (const auto &inst : f.body)
-      for (double c : inst->constant)
-        if (inst->op == Opcode::Const && !std::isfinite(c)) {
-          return failure("line " + std::to_string(inst->loc.line) +
-                         ": WGSL has no infinity or NaN (a constant expression that makes one is a "
-                         "shader-creation error); the WGSL target cannot print this constant");
-        }
+    if (std::string error = nonFiniteConstantError(f, "WGSL", "WGSL"); !error.empty())
+      return failure(error);
     WgslEmitter emitter;
     emitter.configure(options);
     std::string prefix = emitter.globalPrefix();

@@ -38,7 +38,9 @@ std::string interfaceLines(const std::string &code) {
   static const std::regex signature(
       R"(^(vec3|float3) \w+\((vec3|float3) I, .*\) \{$|^uniform .*|^void eval\(.*|^return \w+\(I, .*\);$)"
       // WGSL: the function, its entry points, the bindings.
-      R"(|^fn \w+\(I(_world)?: vec3<f32>, .*\) -> vec3<f32> \{$|^fn brdf_(vertex|fragment)\(.*|^@group.*)");
+      R"(|^fn \w+\(I(_world)?: vec3<f32>, .*\) -> vec3<f32> \{$|^fn brdf_(vertex|fragment)\(.*|^@group.*)"
+      // TSL: the exported function (its parameters are arguments).
+      R"(|^export function \w+\(I, .*\) \{$)");
   std::string out;
   bool inBlock = false; // a cbuffer or struct: its members are the parameters
   std::istringstream in(code);

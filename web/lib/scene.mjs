@@ -99,8 +99,53 @@ export function readPixels(renderer) {
 // The same as base64, to hand from the page to a test through puppeteer.
 export function readPixelsBase64(renderer) {
   const image = readPixels(renderer);
+  return { width: image.width, height: image.height, rgba: base64(image.rgba) };
+}
+
+function base64(bytes) {
   let binary = '';
-  for (let i = 0; i < image.rgba.length; i += 0x8000)
-    binary += String.fromCharCode(...image.rgba.subarray(i, i + 0x8000));
-  return { width: image.width, height: image.height, rgba: btoa(binary) };
+  for (let i = 0; i < bytes.length; i += 0x8000)
+    binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(binary);
+}
+
+// The same for three.js's WebGPURenderer, on a page where 'three' is
+// three.js's WebGPU build (web/webgpu.html, web/test/tsl-render.html): on
+// WebGPU, or on its WebGL 2 backend with `webgl`.
+export async function makeNodeRenderer(canvas, width, height, { webgl = false } = {}) {
+  const renderer = new THREE.WebGPURenderer({ canvas, antialias: false, forceWebGL: webgl });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height, false);
+  renderer.toneMapping = THREE.NoToneMapping;
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  renderer.setClearColor(0x000000, 1);
+  await renderer.init();
+  return renderer;
+}
+
+// What a WebGPURenderer draws of `scene`, as brdf-render encodes it
+// (lib/Render/Image.cpp, toneMap: clamp, NaN as black, the sRGB curve), as
+// base64 RGBA with row 0 at the top. A WebGPU canvas cannot be read back
+// once presented (and headless Chromium presents none to a reader), so the
+// picture is drawn into a float render target and encoded here.
+export async function renderNodePixelsBase64(renderer, scene, camera, width, height) {
+  const target = new THREE.RenderTarget(width, height, { type: THREE.FloatType });
+  renderer.setRenderTarget(target);
+  renderer.render(scene, camera);
+  const linear = await renderer.readRenderTargetPixelsAsync(target, 0, 0, width, height);
+  renderer.setRenderTarget(null);
+  target.dispose();
+  const bottomUp = !renderer.backend.isWebGPUBackend; // WebGL's rows start at the bottom
+  const rgba = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; ++y)
+    for (let x = 0; x < width; ++x) {
+      const from = ((bottomUp ? height - 1 - y : y) * width + x) * 4, to = (y * width + x) * 4;
+      for (let c = 0; c < 3; ++c) {
+        let v = linear[from + c];
+        v = Number.isFinite(v) ? Math.min(Math.max(v, 0), 1) : 0;
+        rgba[to + c] = Math.round(255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055));
+      }
+      rgba[to + 3] = 255;
+    }
+  return { width, height, rgba: base64(rgba) };
 }

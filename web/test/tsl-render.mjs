@@ -1,0 +1,111 @@
+// The threejs-tsl target in a real browser (ctest: browser-threejs-tsl-render):
+// headless Chromium, three.js's WebGPURenderer from web/node_modules, WebGPU
+// on SwiftShader (browser.mjs).
+//
+// 1. For each BRDF given with --compare (all: every example), the module `brdf-emit -O2
+//    --target=threejs-tsl` writes draws brdf-render's sphere (same mesh,
+//    camera, light, background, sRGB curve) with WebGPURenderer on WebGPU,
+//    and the picture must match `brdf-render -O2`'s (OSMesa) with a PSNR of
+//    at least 35 dB.
+// 2. Every example's module, at -O0 and -O2, compiles and draws on WebGPU
+//    with no error or warning from three.js or WebGPU; at -O2 also on
+//    WebGPURenderer's WebGL 2 backend (forceWebGL), where TSL becomes GLSL.
+//
+// usage: node tsl-render.mjs BUILD_DIR WORK_DIR EXAMPLES_DIR [--compare FILE.brdf|all]... [--images DIR]
+// Exit 0: passed; 1: failed; 77: skipped (no Chromium, node_modules or WebGPU adapter).
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { launchBrowser, requireChromium, requireNodeModules, webDir } from './browser.mjs';
+import { decodePng, encodePng, psnr } from './png.mjs';
+import { serve } from './server.mjs';
+
+const args = process.argv.slice(2);
+const [build, work, examplesDir] = args;
+const compare = [], imagesDir = [];
+for (let i = 3; i < args.length; i += 2)
+  (args[i] === '--compare' ? compare : args[i] === '--images' ? imagesDir : null)?.push(args[i + 1]);
+if (!build || !work || !examplesDir || compare.length === 0) {
+  console.error('usage: node tsl-render.mjs BUILD_DIR WORK_DIR EXAMPLES_DIR --compare EXAMPLE... [--images DIR]');
+  process.exit(1);
+}
+requireChromium();
+requireNodeModules();
+const minimumPsnr = 35;
+fs.rmSync(work, { recursive: true, force: true });
+fs.mkdirSync(work, { recursive: true });
+
+const tool = (name, ...toolArgs) => execFileSync(path.join(build, 'bin', name), toolArgs, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+// paper/lambert.brdf -> paper-lambert; a file outside EXAMPLES_DIR by its own name.
+const stem = (file) => {
+  const relative = path.relative(examplesDir, file);
+  return (relative.startsWith('..') ? path.basename(file) : relative).replace(/\.brdf$/, '').replaceAll('/', '-');
+};
+const allExamples = fs.readdirSync(examplesDir, { recursive: true }).filter((f) => f.endsWith('.brdf'))
+  .map((f) => path.join(examplesDir, f)).sort();
+if (compare.includes('all'))
+  compare.splice(0, compare.length, ...allExamples);
+
+const server = await serve({ '/': webDir, '/out/': work });
+const browser = await launchBrowser();
+let failures = 0;
+try {
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
+  await page.goto(`${server.url}/test/tsl-render.html`);
+  await page.waitForFunction(() => window.renderPageReady === true);
+  const adapter = await page.evaluate(async () => Boolean(navigator.gpu && await navigator.gpu.requestAdapter()));
+  if (!adapter) {
+    console.log('SKIP: Chromium has no WebGPU adapter here');
+    process.exit(77);
+  }
+  const render = (moduleName, options) =>
+    page.evaluate((url, o) => window.renderTslModule(url, o), `/out/${moduleName}`, options);
+  const decoded = (result) => ({ width: result.width, height: result.height, rgba: Buffer.from(result.rgba, 'base64') });
+  const problems = (result, backend) => [
+    ...(result.backend === backend ? [] : [`drew on ${result.backend}, not ${backend}`]), ...result.errors];
+
+  // 1. Against brdf-render, on WebGPU.
+  for (const example of compare) {
+    const name = stem(example);
+    tool('brdf-emit', '-O2', '--target=threejs-tsl', example, '-o', path.join(work, `${name}.mjs`));
+    tool('brdf-render', '-O2', example, '-o', path.join(work, `${name}.render.png`));
+    const reference = decodePng(fs.readFileSync(path.join(work, `${name}.render.png`)));
+    const result = await render(`${name}.mjs`, { size: reference.width });
+    const image = decoded(result);
+    fs.writeFileSync(path.join(work, `${name}.tsl.png`), encodePng(image));
+    for (const dir of imagesDir)
+      fs.writeFileSync(path.join(dir, `threejs-tsl-${name}.png`), encodePng(image));
+    const db = psnr(image, reference);
+    const issues = problems(result, 'WebGPU');
+    const ok = issues.length === 0 && db >= minimumPsnr;
+    failures += !ok;
+    console.log(`${ok ? 'ok' : 'FAILED'} ${name}: PSNR ${db.toFixed(2)} dB against brdf-render (at least ${minimumPsnr}), WebGPU` +
+                (issues.length ? `\n${issues.join('\n')}` : ''));
+  }
+
+  // 2. Every example compiles and draws: WebGPU at -O0 and -O2, WebGL 2 at -O2.
+  for (const [level, webgl] of [['-O0', false], ['-O2', false], ['-O2', true]]) {
+    const backend = webgl ? 'WebGL2' : 'WebGPU';
+    let passed = 0;
+    for (const example of allExamples) {
+      const name = `${stem(example)}${level}`;
+      tool('brdf-emit', level, '--target=threejs-tsl', example, '-o', path.join(work, `${name}.mjs`));
+      const result = await render(`${name}.mjs`, { size: 32, webgl });
+      const lit = decoded(result).rgba.some((v, i) => i % 4 !== 3 && v > 0);
+      const issues = problems(result, backend);
+      if (issues.length || !lit) {
+        ++failures;
+        console.log(`FAILED ${name} on ${backend}: ${issues.length ? issues.join('\n') : 'drew nothing'}`);
+        continue;
+      }
+      ++passed;
+    }
+    console.log(`threejs-tsl ${level}: ${passed} of ${allExamples.length} examples compiled and drew with WebGPURenderer on ${backend} (SwiftShader)`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
+console.log(`${failures} failures`);
+process.exit(failures ? 1 : 0);
