@@ -1,41 +1,85 @@
-// The web viewer: any module brdf-emit --target=threejs writes, on
-// brdf-render's sphere (or torus), with brdf-render's camera and light to
-// start from. The GUI is built from the module's reflection alone: a
+// The web viewer: any module brdf-emit --target=threejs writes (index.html:
+// WebGLRenderer) or --target=threejs-tsl writes (webgpu.html: three.js's
+// WebGPURenderer, on WebGPU or, by the `backend` switch, on its WebGL 2
+// backend), on brdf-render's sphere (or torus), with brdf-render's camera
+// and light to start from. The GUI is built from the module's reflection alone: a
 // slider per float (logarithmic where the reflection's scale says so), a
 // colour picker per colour, a checkbox per bool; the light's position and
 // intensity; the mesh and the background. Drag to orbit the camera.
 //
 // URL options: ?module=URL (load it at start), &size=WxH (a fixed canvas,
-// as the tests use), &mesh=sphere|torus, &background=black|grey. window.viewer exposes the state
-// for tests: { ready, module, material, gui, render(), load(url), pixels() }.
+// as the tests use), &mesh=sphere|torus, &background=black|grey; webgpu.html also
+// &backend=webgpu|webgl. window.viewer exposes the state for tests: { ready,
+// module, material, gui, render(), load(url), pixels(), backend() }.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import GUI from 'lil-gui';
-import { makeCamera, makeRenderer, makeSphere, makeTorus, readPixelsBase64, renderDefaults } from './lib/scene.mjs';
+import { makeCamera, makeNodeRenderer, makeRenderer, makeSphere, makeTorus, readPixelsBase64, renderDefaults,
+         renderNodePixelsBase64 } from './lib/scene.mjs';
+
+// webgpu.html maps 'three' to three.js's WebGPU build: node materials
+// (threejs-tsl modules), lit by the scene's lights; index.html to the WebGL
+// build: ShaderMaterials (threejs modules) that hold their light's uniforms.
+const nodePage = typeof THREE.WebGPURenderer === 'function';
+const moduleKind = nodePage
+  ? { material: 'NodeMaterial', target: 'threejs-tsl', other: 'index.html', otherTarget: 'threejs' }
+  : { material: 'ShaderMaterial', target: 'threejs', other: 'webgpu.html', otherTarget: 'threejs-tsl' };
 
 const query = new URLSearchParams(location.search);
 const fixedSize = query.get('size')?.split('x').map(Number);
-const canvas = document.getElementById('canvas'), status = document.getElementById('status');
+let canvas = document.getElementById('canvas');
+const status = document.getElementById('status');
 const size = () => fixedSize ? [fixedSize[0], fixedSize[1] ?? fixedSize[0]] : [innerWidth, innerHeight];
-const renderer = makeRenderer(canvas, ...size());
+const backends = { webgpu: 'WebGPU', webgl: 'WebGL 2' };
 const camera = makeCamera(...size());
 const scene = new THREE.Scene();
 const meshes = { sphere: makeSphere(), torus: makeTorus() };
 const mesh = new THREE.Mesh(meshes.sphere, new THREE.MeshBasicMaterial({ color: 0x444444 }));
 scene.add(mesh);
-const controls = new OrbitControls(camera, canvas);
-controls.addEventListener('change', () => render());
+// A node material's light is the scene's: brdf-render's point light, no falloff.
+const pointLight = nodePage ? new THREE.PointLight(0xffffff, Math.PI, 0, 0) : null;
+if (pointLight)
+  scene.add(pointLight);
+let renderer = null, controls = null;
+// A fresh canvas for each renderer: a canvas that had a WebGL context
+// cannot give a WebGPU one, nor the other way round.
+async function startRenderer(backend) {
+  if (renderer) {
+    renderer.dispose();
+    controls.dispose();
+    const fresh = canvas.cloneNode();
+    canvas.replaceWith(fresh);
+    canvas = fresh;
+  }
+  renderer = nodePage ? await makeNodeRenderer(canvas, ...size(), { webgl: backend === 'webgl' })
+                      : makeRenderer(canvas, ...size());
+  controls = new OrbitControls(camera, canvas);
+  controls.addEventListener('change', () => render());
+}
 
 const settings = {
   mesh: meshes[query.get('mesh')] ? query.get('mesh') : 'sphere',
   background: query.get('background') === 'grey' ? 'grey' : 'black',
   lightX: renderDefaults.light[0], lightY: renderDefaults.light[1], lightZ: renderDefaults.light[2],
   lightIntensity: Math.PI,
+  backend: query.get('backend') === 'webgl' ? 'webgl' : 'webgpu',
   open: () => fileInput.click(),
+  other: () => { location.href = moduleKind.other; },
 };
 const backgrounds = { black: [0, 0, 0], grey: [0.18, 0.18, 0.18] }; // linear, as brdf-render's
 const gui = new GUI({ title: 'brdfc viewer' });
 gui.add(settings, 'open').name('Open a .mjs module…');
+if (nodePage) {
+  const switched = gui.add(settings, 'backend', Object.fromEntries(Object.entries(backends).map(([k, v]) => [v, k])))
+    .name('renderer backend');
+  switched.domElement.dataset.control = 'backend';
+  switched.onChange(async () => {
+    await startRenderer(settings.backend);
+    render();
+    status.textContent = status.textContent.replace(/ on (WebGPU|WebGL 2)$/, '') + ` on ${backendName()}`;
+  });
+}
+gui.add(settings, 'other').name(nodePage ? 'WebGL viewer (threejs modules)' : 'WebGPU viewer (threejs-tsl modules)');
 gui.add(settings, 'mesh', Object.keys(meshes)).onChange(() => { mesh.geometry = meshes[settings.mesh]; render(); });
 gui.add(settings, 'background', Object.keys(backgrounds)).onChange(() => render());
 const lightFolder = gui.addFolder('Light (world space)');
@@ -51,23 +95,37 @@ fileInput.addEventListener('change', () => {
     file.text().then((text) => load(URL.createObjectURL(new Blob([text], { type: 'text/javascript' })), file.name));
 });
 
-// The canvas as RGBA bytes, row 0 at the top, in base64.
+// The canvas as RGBA bytes, row 0 at the top, in base64 (WebGPURenderer's
+// picture drawn again into a render target: a WebGPU canvas cannot be read).
 function pixels() {
   render();
+  if (nodePage)
+    return renderNodePixelsBase64(renderer, scene, camera, ...size());
   return readPixelsBase64(renderer);
 }
 
-export const viewer = { module: null, material: null, gui, render, load, pixels, ready: null };
+// What draws: WebGPU or WebGL 2 (WebGPURenderer falls back to WebGL 2 where
+// the browser has no WebGPU adapter).
+function backendName() {
+  return !nodePage || !renderer.backend.isWebGPUBackend ? 'WebGL 2' : 'WebGPU';
+}
+
+export const viewer = { module: null, material: null, gui, render, load, pixels, backend: backendName, ready: null };
 window.viewer = viewer;
 
 function render() {
+  if (!renderer)
+    return; // still starting
   const [w, h] = size();
   renderer.setSize(w, h, false);
   camera.aspect = w / h;
   camera.updateProjectionMatrix();
   renderer.setClearColor(new THREE.Color().setRGB(...backgrounds[settings.background], THREE.LinearSRGBColorSpace), 1);
-  const light = viewer.module?.reflection.threejs.uniforms.light_position;
-  if (viewer.material) {
+  if (pointLight) {
+    pointLight.position.set(settings.lightX, settings.lightY, settings.lightZ);
+    pointLight.intensity = settings.lightIntensity;
+  } else if (viewer.material) {
+    const light = viewer.module.reflection.threejs.uniforms.light_position;
     viewer.material.uniforms[light].value.set(settings.lightX, settings.lightY, settings.lightZ);
     viewer.material.uniforms[viewer.module.reflection.threejs.uniforms.light_intensity].value.setScalar(settings.lightIntensity);
   }
@@ -137,19 +195,28 @@ function buildParameters(module, material) {
 
 async function load(url, label = url) {
   try {
-    const module = await import(url);
+    const module = await import(url).catch((e) => {
+      // A threejs-tsl module imports three/webgpu, which only webgpu.html maps.
+      if (!nodePage && /three\/(webgpu|tsl)/.test(e.message))
+        throw new Error('this page draws modules brdf-emit --target=threejs writes; this one imports three/webgpu ' +
+                        '(--target=threejs-tsl): open it in webgpu.html');
+      throw e;
+    });
     if (typeof module.createMaterial !== 'function' || !module.reflection?.threejs)
-      throw new Error('not a module brdf-emit --target=threejs wrote (no createMaterial or reflection)');
+      throw new Error(`not a module brdf-emit --target=${moduleKind.target} wrote (no createMaterial or reflection)`);
+    if (module.reflection.threejs.material !== moduleKind.material)
+      throw new Error(`this page draws modules brdf-emit --target=${moduleKind.target} writes; this one is ` +
+                      `--target=${moduleKind.otherTarget}'s: open it in ${moduleKind.other}`);
     const material = module.createMaterial();
     viewer.material?.dispose();
     Object.assign(viewer, { module, material });
     mesh.material = material;
-    settings.lightIntensity = module.reflection.threejs.light_intensity;
+    settings.lightIntensity = nodePage ? module.reflection.threejs.light.intensity : module.reflection.threejs.light_intensity;
     lightFolder.controllers.forEach((c) => c.updateDisplay());
     buildParameters(module, material);
     render();
     status.className = '';
-    status.textContent = `${module.reflection.name} (${label})`;
+    status.textContent = `${module.reflection.name} (${label})` + (nodePage ? ` on ${backendName()}` : '');
   } catch (e) {
     status.className = 'error';
     status.textContent = `cannot load ${label}: ${e.message}`;
@@ -179,4 +246,5 @@ function loadFromQuery(spec) {
   }
 }
 
-viewer.ready = query.get('module') ? loadFromQuery(query.get('module')) : Promise.resolve(render());
+viewer.ready = startRenderer(settings.backend)
+  .then(() => query.get('module') ? loadFromQuery(query.get('module')) : render());

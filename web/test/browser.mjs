@@ -2,6 +2,9 @@
 // headless, with WebGL2 (SwiftShader) and WebGPU on SwiftShader's Vulkan.
 // `headless: false` plus `--headless=new` is deliberate: puppeteer's own
 // headless mode starts without the WebGPU adapter on this Chromium.
+// Vulkan on SwiftShader for the compositor too: without it, presenting a
+// WebGPU canvas (the viewer's webgpu.html draws to the screen) drops the
+// WebGPU instance ("A valid external Instance reference no longer exists").
 // Pages must be loaded from file:// or http://localhost (navigator.gpu
 // needs a secure context).
 import fs from 'node:fs';
@@ -38,6 +41,7 @@ export async function launchBrowser() {
     executablePath: chromiumPath,
     headless: false,
     args: ['--headless=new', '--no-sandbox', '--enable-unsafe-webgpu', '--enable-unsafe-swiftshader',
-           '--use-webgpu-adapter=swiftshader', '--use-angle=swiftshader', '--hide-scrollbars'],
+           '--use-webgpu-adapter=swiftshader', '--use-angle=swiftshader', '--enable-features=Vulkan',
+           '--use-vulkan=swiftshader', '--hide-scrollbars'],
   });
 }

@@ -6,7 +6,9 @@
 // drags the `ks` slider with the mouse, reads the value the GUI now holds,
 // and the new picture matches brdf-render --backend=cpu at that value, and
 // differs from the first as much as the interpreter's two pictures differ.
-// The same for the logarithmic slider of the exponent `c`.
+// The same for the logarithmic slider of the exponent `c`. Then webgpu.html
+// with the threejs-tsl module: on WebGPU and, by its backend switch, on
+// WebGPURenderer's WebGL 2 backend, against the interpreter.
 //
 // usage: node viewer.mjs BUILD_DIR WORK_DIR EXAMPLES_DIR [--screenshot FILE.png]
 // Exit 0: passed; 1: failed; 77: skipped (no Chromium or node_modules).
@@ -124,6 +126,42 @@ try {
   const blocked = await page.evaluate(() => import('data:text/javascript,window.pwned=1').then(() => 'ran', (e) => e.message));
   check(blocked !== 'ran' && (await page.evaluate(() => window.pwned)) === undefined,
         `the page's policy refuses a data: module: ${blocked}`);
+  // webgpu.html: the same BRDF's threejs-tsl module on three.js's
+  // WebGPURenderer, on WebGPU and then, by the backend switch, on its
+  // WebGL 2 backend; each picture against the interpreter, at the defaults
+  // and after a parameter changes through the GUI.
+  tool('brdf-emit', '-O2', '--target=threejs-tsl', example, '-o', path.join(work, 'blinn-phong-tsl.mjs'));
+  const gpu = await browser.newPage();
+  gpu.on('pageerror', (e) => check(false, `webgpu.html: page error: ${e.message}`));
+  gpu.on('console', (m) => { if (m.type() === 'error') console.log(`console: ${m.text()}`); });
+  await gpu.goto(`${server.url}/webgpu.html?module=/out/blinn-phong-tsl.mjs&size=${size}x${size}`);
+  await gpu.waitForFunction(() => window.viewer !== undefined);
+  await gpu.evaluate(() => window.viewer.ready);
+  const gpuPicture = async () => {
+    const r = await gpu.evaluate(() => window.viewer.pixels());
+    return { width: r.width, height: r.height, rgba: Buffer.from(r.rgba, 'base64') };
+  };
+  const defaults = interpreter(), brighter = interpreter('ks=0.9');
+  check(psnr(defaults, brighter) < minimumPsnr, `ks = 0.9 changes the interpreter's picture (PSNR ${psnr(defaults, brighter).toFixed(2)} dB)`);
+  for (const backend of ['WebGPU', 'WebGL 2']) {
+    if (backend === 'WebGL 2') {
+      await gpu.select('[data-control="backend"] select', 'WebGL 2');
+      await gpu.waitForFunction(() => window.viewer.backend() === 'WebGL 2' && /on WebGL 2$/.test(document.getElementById('status').textContent));
+      await gpu.evaluate(() => window.viewer.gui.controllersRecursive().find((k) => k.domElement.dataset.parameter === 'ks').setValue(0.5));
+    }
+    check(await gpu.evaluate(() => window.viewer.backend()) === backend, `webgpu.html draws on ${backend}`);
+    const db = psnr(await gpuPicture(), defaults);
+    check(db >= minimumPsnr, `webgpu.html on ${backend}, at the defaults: PSNR ${db.toFixed(2)} dB against the interpreter`);
+    await gpu.evaluate(() => window.viewer.gui.controllersRecursive().find((k) => k.domElement.dataset.parameter === 'ks').setValue(0.9));
+    const moved = psnr(await gpuPicture(), brighter);
+    check(moved >= minimumPsnr, `webgpu.html on ${backend}, ks = 0.9 from the GUI: PSNR ${moved.toFixed(2)} dB against the interpreter`);
+  }
+  // A module of the other kind is refused, naming the page that draws it.
+  const wrong = await gpu.evaluate(() => window.viewer.load('/out/blinn-phong.mjs').then(() => 'loaded', (e) => e.message));
+  check(wrong.includes('open it in index.html'), `webgpu.html refuses a threejs module: ${wrong}`);
+  const wrongWay = await page.evaluate(() => window.viewer.load('/out/blinn-phong-tsl.mjs').then(() => 'loaded', (e) => e.message));
+  check(wrongWay.includes('open it in webgpu.html'), `index.html refuses a threejs-tsl module: ${wrongWay}`);
+  await gpu.close();
   if (screenshot) {
     await page.goto(`${server.url}/index.html?module=/out/blinn-phong.mjs&background=grey`);
     await page.waitForFunction(() => window.viewer !== undefined);
