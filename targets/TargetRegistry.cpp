@@ -54,14 +54,14 @@ Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::st
     options.stage = ShaderStage::Fragment;
   else
     return failure("unknown stage " + quoted(stage) + "; use fragment or vertex");
-  if (emit == "function")
-    options.emit = EmitKind::Function;
-  else if (emit == "reflection")
-    options.emit = EmitKind::Reflection;
-  else if (emit == "shader")
-    options.emit = EmitKind::Shader;
-  else
-    return failure("unknown --emit kind " + quoted(emit) + "; use shader, function or reflection");
+  bool known = false;
+  for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material})
+    if (emit == emitKindName(kind)) {
+      options.emit = kind;
+      known = true;
+    }
+  if (!known)
+    return failure("unknown --emit kind " + quoted(emit) + "; use shader, function, reflection or material");
   bool identifier = prefix.empty() || !std::isdigit((unsigned char)prefix[0]);
   for (char c : prefix)
     identifier &= std::isalnum((unsigned char)c) || c == '_';

@@ -10,7 +10,12 @@
 
 namespace brdf {
 
-enum class EmitKind { Shader, Function, Reflection };
+// What a target writes: a complete shader (or module, or header), the
+// function alone, the reflection JSON, or an engine's material file that
+// holds the shader with the parameters' values (Godot's .tres).
+enum class EmitKind { Shader, Function, Reflection, Material };
+// "shader", "function", "reflection", "material": the --emit spellings.
+std::string_view emitKindName(EmitKind kind);
 enum class ShaderStage { Fragment, Vertex };
 // --params: how the parameters reach the function.
 enum class ParameterPassing {
@@ -61,13 +66,19 @@ public:
   // language's it is written in): the unit tests check every registered
   // target's table against Opcodes.def, so a new target is checked too.
   virtual const OperationTable &operations() const = 0;
-  // The generated text, or why this target cannot write it with these options.
-  virtual Expected<std::string> emit(const Function &f, const TargetOptions &options) const = 0;
+  // The generated text, or why this target cannot write it with these
+  // options. A kind the target does not write (supports()) fails here with
+  // unsupportedKind()'s message, so no target refuses each kind itself.
+  Expected<std::string> emit(const Function &f, const TargetOptions &options) const;
   // Whether emit() writes this kind at all (a shader, the function alone,
-  // the reflection JSON). Tests that go over every target ask this rather
-  // than assume every kind, and check that emit() fails for the kinds a
-  // target leaves out (test/unit/TargetTests.cpp).
-  virtual bool supports(EmitKind) const { return true; }
+  // the reflection JSON, a material file). Tests that go over every target
+  // ask this rather than assume every kind, and check that emit() fails for
+  // the kinds a target leaves out (test/unit/TargetTests.cpp). By default
+  // every kind but a material file, which only an engine's target writes.
+  virtual bool supports(EmitKind kind) const { return kind != EmitKind::Material; }
+  // Why this target does not write `kind` and what to use instead; by
+  // default, the kinds it does write.
+  virtual std::string unsupportedKind(EmitKind kind) const;
   // The files this target writes for one BRDF (a GLSL pair, an HLSL pair,
   // a C++ header...): what a scene writes per material, what the library's
   // emitAll returns and what brdf_add_shaders generates (brdf-emit
@@ -76,6 +87,10 @@ public:
   virtual std::vector<TargetOutput> outputs(const std::string &profile) const {
     return {targetOutput("." + std::string(name()), EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
+
+protected:
+  // What emit() calls for a kind the target supports.
+  virtual Expected<std::string> generate(const Function &f, const TargetOptions &options) const = 0;
 };
 
 struct TargetInfo {

@@ -26,7 +26,7 @@ class BrdfExplorerTarget final : public Target {
 public:
   std::string_view name() const override { return "brdf-explorer"; }
   // One whole .brdf file, or its reflection; no function alone.
-  bool supports(EmitKind kind) const override { return kind != EmitKind::Function; }
+  bool supports(EmitKind kind) const override { return kind == EmitKind::Shader || kind == EmitKind::Reflection; }
   const OperationTable &operations() const override { return glslOperations(); }
   // BRDF Explorer opens .brdf files; ".explorer" keeps the file from taking
   // the name of the source it is generated from.
@@ -34,11 +34,11 @@ public:
     return {targetOutput(".explorer.brdf", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
-    if (!options.profile.empty() || options.stage == ShaderStage::Vertex || options.emit == EmitKind::Function ||
-        !options.prefix.empty() || options.parameters != ParameterPassing::Uniforms)
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+    if (!options.profile.empty() || options.stage == ShaderStage::Vertex || !options.prefix.empty() ||
+        options.parameters != ParameterPassing::Uniforms)
       return failure("the brdf-explorer target writes one whole .brdf file for one BRDF: no profile, stage, "
-                     "--emit=function, --prefix or --params=struct|ubo");
+                     "--prefix or --params=struct|ubo");
     GlslEmitter emitter;
     for (const char *name : kExplorerUniforms)
       emitter.reserveName(name);

@@ -195,7 +195,7 @@ public:
     return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     // The profile says where the runtime is: "" copies it in, so the
     // header is self-contained (the contract: architecture.md); "include"
     // includes the installed <brdfc/runtime/cpp.h>, one copy for every

@@ -7,6 +7,7 @@ add_library(BRDFTargetCommon STATIC
   ParameterLayout.cpp
   Reflection.cpp
   ShaderInterface.cpp
+  Target.cpp
   TargetSupport.cpp
   TypeNameFamily.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

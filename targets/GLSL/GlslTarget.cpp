@@ -30,7 +30,7 @@ public:
             targetOutput(p + ".vert", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     Profile profile;
     if (options.profile.empty() || options.profile == "330")
       profile.version = "#version 330 core";
@@ -71,6 +71,7 @@ public:
                                 : inBlock ? "the BRDF function and its parameter uniform block, to embed in a shader"
                                           : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }

@@ -89,11 +89,14 @@ class GodotTarget final : public Target {
 public:
   std::string_view name() const override { return "godot"; }
   const OperationTable &operations() const override { return glslOperations(); }
+  // Every kind, the material file (.tres) included.
+  bool supports(EmitKind) const override { return true; }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
-    return {targetOutput(profile == "3" ? ".shader" : ".gdshader", EmitKind::Shader, ShaderStage::Fragment, profile)};
+    return {targetOutput(profile == "3" ? ".shader" : ".gdshader", EmitKind::Shader, ShaderStage::Fragment, profile),
+            targetOutput(".tres", EmitKind::Material, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     GodotVersion version;
     if (options.profile.empty() || options.profile == "4")
       version = GodotVersion::Godot4;
@@ -120,10 +123,47 @@ public:
     if (options.emit == EmitKind::Function)
       return generatedHeader(f, "the BRDF function and its uniforms, to paste into a " + godot + " spatial shader") +
              "// Interface: docs/targets/godot.md\n" + declarations + "\n" + *function;
-    return shader(f, declarations, *function, entry, godot);
+    std::string code = shader(f, declarations, *function, entry, godot);
+    if (options.emit == EmitKind::Material)
+      return material(f, names, code, version);
+    return code;
   }
 
 private:
+  // A ShaderMaterial resource (.tres) that holds the shader itself (a
+  // sub-resource, so the one file is the whole material, with no path to
+  // keep in step) and every parameter at its default, as Godot's editor
+  // saves one: format 2 and `shader_param/` for Godot 3, format 3 and
+  // `shader_parameter/` for Godot 4, where a colour is a Color.
+  static std::string material(const Function &f, const std::vector<std::string> &names, const std::string &code,
+                              GodotVersion version) {
+    bool four = version == GodotVersion::Godot4;
+    // Godot's resource strings escape a backslash and a double quote
+    // (VariantWriter: c_escape_multiline); newlines stay as they are.
+    std::string escaped;
+    for (char c : code)
+      escaped += c == '\\' || c == '"' ? std::string("\\") + c : std::string(1, c);
+    std::string out = four ? "[gd_resource type=\"ShaderMaterial\" load_steps=2 format=3]\n\n"
+                             "[sub_resource type=\"Shader\" id=\"Shader_brdf\"]\n"
+                           : "[gd_resource type=\"ShaderMaterial\" load_steps=2 format=2]\n\n"
+                             "[sub_resource type=\"Shader\" id=1]\n";
+    out += "code = \"" + escaped + "\"\n\n[resource]\n";
+    std::string name;
+    for (char c : sanitizedForComment(f.name))
+      name += c == '"' ? '\'' : c;
+    out += "resource_name = \"" + name + "\"\n";
+    out += four ? "shader = SubResource(\"Shader_brdf\")\n" : "shader = SubResource( 1 )\n";
+    for (size_t i = 0; i < f.params.size(); ++i) {
+      const Parameter &p = f.params[i];
+      auto number = [&](unsigned k) { return formatFloatLiteral(p.defaultValue[k]); };
+      std::string value = p.kind != ParamKind::Color ? number(0)
+                          : four ? "Color(" + number(0) + ", " + number(1) + ", " + number(2) + ", 1)"
+                                 : "Vector3( " + number(0) + ", " + number(1) + ", " + number(2) + " )";
+      out += std::string(four ? "shader_parameter/" : "shader_param/") + names[i] + " = " + value + "\n";
+    }
+    return out;
+  }
+
   static std::string shader(const Function &f, const std::string &declarations, const std::string &function,
                             const std::string &entry, const std::string &godot) {
     ShaderInterface s = ShaderInterface::forFunction(f);

@@ -24,7 +24,7 @@ public:
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the HLSL target has no profiles (its output is Shader Model 4+ HLSL)");
     if (options.parameters == ParameterPassing::UniformBlock) {
@@ -58,6 +58,7 @@ public:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + parameters + function;
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }

@@ -173,7 +173,7 @@ public:
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the threejs-tsl target has no profiles: three.js compiles its TSL to WGSL (WebGPU) or GLSL "
                      "(its WebGL 2 fallback)");

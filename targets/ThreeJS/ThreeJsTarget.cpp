@@ -148,21 +148,24 @@ class ThreeJsTarget final : public Target {
 public:
   std::string_view name() const override { return "threejs"; }
   // A whole ES module, or its reflection; the function alone is the GLSL target's.
-  bool supports(EmitKind kind) const override { return kind != EmitKind::Function; }
+  bool supports(EmitKind kind) const override { return kind == EmitKind::Shader || kind == EmitKind::Reflection; }
+  std::string unsupportedKind(EmitKind kind) const override {
+    if (kind == EmitKind::Function)
+      return "the threejs target writes a whole ES module; for the GLSL ES function alone use "
+             "--target=glsl --profile=es300 --emit=function";
+    return Target::unsupportedKind(kind);
+  }
   const OperationTable &operations() const override { return glslOperations(); }
   // An ES module, which a page imports by file name.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the threejs target has no profiles: it writes GLSL ES 3.00 (WebGL 2)");
     if (options.stage == ShaderStage::Vertex)
       return failure("the threejs target writes both stages in one module: --stage does not apply");
-    if (options.emit == EmitKind::Function)
-      return failure("the threejs target writes a whole ES module; for the GLSL ES function alone use "
-                     "--target=glsl --profile=es300 --emit=function");
     if (options.parameters != ParameterPassing::Uniforms)
       return failure("the threejs target keeps the parameters in the material's uniforms; --params=" +
                      std::string(options.parameters == ParameterPassing::Struct ? "struct" : "ubo") +

@@ -23,7 +23,7 @@ public:
     return {targetOutput(".hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     Expected<NodeFunction> fn = emitNodeFunction(f, options, "Unity", {"Out", "half2", "half3", "half4"});
     if (!fn)
       return forward(fn);

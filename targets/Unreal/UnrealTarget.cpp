@@ -25,7 +25,7 @@ public:
             targetOutput(".custom-node.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     // Unreal wraps the node's Code in a function of its own that takes
     // `Parameters` (FMaterialPixelParameters) before the inputs.
     Expected<NodeFunction> fn =
@@ -45,6 +45,7 @@ public:
              "// Interface: docs/targets/unreal.md\n#ifndef " + guard + "\n#define " + guard + "\n\n" +
              fn->definitions + "\n#endif // " + guard + "\n";
     }
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }

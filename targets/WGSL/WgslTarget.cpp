@@ -42,7 +42,7 @@ public:
   std::string_view name() const override { return "wgsl"; }
   const OperationTable &operations() const override { return wgslOperations(); }
 
-  Expected<std::string> emit(const Function &f, const TargetOptions &options) const override {
+  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the WGSL target has no profiles (its output is WGSL for WebGPU)");
     if (options.parameters == ParameterPassing::UniformBlock) {
@@ -98,6 +98,7 @@ public:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a module"
                                          : "the BRDF function and its parameter uniform buffer, to embed in a module") +
              "// Interface: docs/targets/wgsl.md\n" + parameters + "\n" + function;
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }

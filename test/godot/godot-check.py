@@ -11,7 +11,8 @@ where godot3 or xvfb-run is missing.
 
 usage: godot-check.py SOURCE_DIR BUILD_DIR [--only NAME,...] [--keep DIR]
 """
-import argparse, math, os, shutil, struct, subprocess, sys, tempfile, zlib
+import argparse
+import json, math, os, shutil, struct, subprocess, sys, tempfile, zlib
 
 MIN_PSNR = 35.0
 SIZE = 256
@@ -66,6 +67,26 @@ def psnr(a, b):
     return math.inf if mse == 0 else 10 * math.log10(255 ** 2 / mse)
 
 
+def material_errors(tools, example, level, log):
+    """What is wrong with the parameters Godot read from the .tres: each
+    parameter of the reflection, at its default, as the engine holds it."""
+    reflection = json.loads(subprocess.run([os.path.join(tools, 'brdf-emit'), '--target=godot', '--profile=3', level,
+                                            '--emit=reflection', example], capture_output=True, text=True,
+                                           check=True).stdout)
+    held = {}
+    for line in log.splitlines():
+        if line.startswith('render.gd: shader_param '):
+            key, _, value = line[len('render.gd: shader_param '):].partition(' = ')
+            held[key] = [float(v) for v in value.strip('()').split(',')]
+    errors = []
+    for p in reflection['parameters']:
+        want = p['default'] if isinstance(p['default'], list) else [float(p['default'])]
+        got = held.get(p['uniform'])
+        if got is None or len(got) != len(want) or any(abs(g - w) > 1e-6 * max(1, abs(w)) for g, w in zip(got, want)):
+            errors.append(f"the material holds {p['uniform']} = {got}, not its default {want}")
+    return errors
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('source')
@@ -101,19 +122,32 @@ def main():
     for example in examples:
         name = os.path.relpath(example, args.source)
         for level in ('-O0', '-O2'):
-            stem = os.path.join(work, name.replace('/', '_') + level)
+            base = name.replace('/', '_').replace('.', '_') + level.replace('-', '_')
+            stem = os.path.join(work, base)
+            # -O0 renders the shader itself; -O2 the material file
+            # (--emit=material: the shader inside, the parameters set),
+            # loaded as Godot loads a .tres.
+            material = level == '-O2'
+            output = stem + ('.tres' if material else '.shader')
             emit = subprocess.run([os.path.join(tools, 'brdf-emit'), '--target=godot', '--profile=3', level,
-                                   example, '-o', stem + '.shader'], capture_output=True, text=True)
+                                   '--emit=' + ('material' if material else 'shader'), example, '-o', output],
+                                  capture_output=True, text=True)
             render = subprocess.run([os.path.join(tools, 'brdf-render'), level, f'--size={SIZE}', example,
                                      '-o', stem + '.reference.png'], capture_output=True, text=True)
             if emit.returncode or render.returncode:
                 failures.append(f'{name} {level}: brdf-emit or brdf-render failed:\n{emit.stderr}{render.stderr}')
                 continue
+            # The material by its name alone: Godot would take an argument
+            # ending in .tres for a scene to run.
+            source = ['--material', base] if material else ['--shader', output]
             engine = subprocess.run([xvfb, '-a', godot, '--path', work, '-s', 'render.gd', '--resolution',
-                                     f'{SIZE}x{SIZE}', '--shader', stem + '.shader', '--out', stem + '.godot.png'],
+                                     f'{SIZE}x{SIZE}', *source, '--out', stem + '.godot.png'],
                                     capture_output=True, text=True, timeout=120)
             log = engine.stdout + engine.stderr
-            errors = [line for line in log.splitlines() if 'SHADER ERROR' in line or 'SCRIPT ERROR' in line]
+            errors = [line for line in log.splitlines()
+                      if any(e in line for e in ('SHADER ERROR', 'SCRIPT ERROR', 'Failed loading', 'Parse Error'))]
+            if material and not errors:
+                errors = material_errors(tools, example, level, log)
             if engine.returncode or errors or not os.path.exists(stem + '.godot.png'):
                 failures.append(f'{name} {level}: Godot failed (exit {engine.returncode}):\n' +
                                 '\n'.join(errors or log.splitlines()[-15:]))

@@ -3,7 +3,13 @@
 # tangents), the camera at (0, 0, 3.2) looking at the origin with a 45 degree
 # vertical field of view, one omni light at (2.5, 3, 4) of energy 1 with no
 # falloff (omni_attenuation 0), a black background; then saves the frame.
-# usage: godot3 --path DIR -s render.gd --resolution WxH -- --shader FILE --out PNG
+# With --material, the material is a .tres resource (brdf-emit --emit=material)
+# in the project, loaded as Godot loads one; the script prints each shader
+# parameter the material holds, for godot-check.py to compare with the
+# reflection's defaults.
+# usage: godot3 --path DIR -s render.gd --resolution WxH -- (--shader FILE | --material NAME) --out PNG
+# (--material NAME loads res://NAME.tres: an argument ending in .tres would be
+# taken for a scene to run)
 extends SceneTree
 
 var frames = 0
@@ -11,22 +17,35 @@ var out_path = ""
 
 func _init():
 	var shader_path = ""
+	var material_path = ""
 	var args = OS.get_cmdline_args()
 	for i in range(args.size() - 1):
 		if args[i] == "--shader":
 			shader_path = args[i + 1]
+		elif args[i] == "--material":
+			material_path = args[i + 1]
 		elif args[i] == "--out":
 			out_path = args[i + 1]
-	var file = File.new()
-	if shader_path == "" or out_path == "" or file.open(shader_path, File.READ) != OK:
-		printerr("render.gd: give --shader FILE (readable) and --out PNG")
-		quit(2)
-		return
-	var shader = Shader.new()
-	shader.code = file.get_as_text()
-	file.close()
-	var material = ShaderMaterial.new()
-	material.shader = shader
+	var material = null
+	if material_path != "":
+		material = ResourceLoader.load("res://" + material_path + ".tres")
+		if not (material is ShaderMaterial):
+			printerr("render.gd: ", material_path, " is not a ShaderMaterial resource")
+			quit(2)
+			return
+		for p in VisualServer.shader_get_param_list(material.shader.get_rid()):
+			print("render.gd: shader_param ", p["name"], " = ", material.get_shader_param(p["name"]))
+	else:
+		var file = File.new()
+		if shader_path == "" or out_path == "" or file.open(shader_path, File.READ) != OK:
+			printerr("render.gd: give --shader FILE (readable) or --material NAME (res://NAME.tres), and --out PNG")
+			quit(2)
+			return
+		var shader = Shader.new()
+		shader.code = file.get_as_text()
+		file.close()
+		material = ShaderMaterial.new()
+		material.shader = shader
 
 	var scene = Spatial.new()
 	var mesh = MeshInstance.new()

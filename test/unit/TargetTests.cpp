@@ -90,7 +90,7 @@ TEST_CASE("targets: each target emits the kinds it supports and refuses the othe
     for (const TargetInfo &info : registeredTargets()) {
       auto target = info.create();
       unsigned supported = 0;
-      for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection}) {
+      for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material}) {
         TargetOptions options;
         options.emit = kind;
         Expected<std::string> text = target->emit(*f, options);

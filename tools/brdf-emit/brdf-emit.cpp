@@ -12,7 +12,7 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection]\n"
+    "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection|material]\n"
     "                 [--profile=P] [--runtime=inline|include] [--prefix=NAME] [--params=uniforms|struct|ubo]\n"
     "                 [-O...] [-passes=LIST]\n"
     "                 [-o FILE] INPUT\n"
@@ -24,7 +24,8 @@ static const char *kUsage =
     "  --stage=STAGE         fragment (default) or vertex: which shader of the pair\n"
     "  --emit=KIND           shader (default): a complete shader; function: the BRDF\n"
     "                        function and its parameter declarations; reflection: JSON\n"
-    "                        of the name, parameters and builtins\n"
+    "                        of the name, parameters and builtins; material: an engine's\n"
+    "                        material file with the shader and the defaults (Godot's .tres)\n"
     "  --profile=P           a target's dialect (GLSL: 330, the default, 450 or es300)\n"
     "  --runtime=WHERE       C++: inline (default): the runtime copied in, a self-contained\n"
     "                        header; include: #include <brdfc/runtime/cpp.h>, installed\n"
@@ -88,7 +89,7 @@ static int listOutputs(const std::string &target, const std::string &profile) {
   if (outputs.empty())
     return fail("brdf-emit", "unknown target '" + target + "'; the targets are: " + knownTargetList());
   for (const TargetOutput &o : outputs)
-    std::cout << o.suffix << "\t--emit=" << (o.options.emit == EmitKind::Function ? "function" : "shader")
+    std::cout << o.suffix << "\t--emit=" << emitKindName(o.options.emit)
               << " --stage=" << (o.options.stage == ShaderStage::Vertex ? "vertex" : "fragment")
               << (profile.empty() ? "" : " --profile=" + profile) << "\n";
   return 0;
