@@ -1,6 +1,8 @@
 // BRDF plots as BRDF Explorer users look at them first: the BRDF in the
 // plane of incidence (polar), against the half-angle theta_h, and the
-// directional albedo against the incident angle; several BRDFs overlaid.
+// directional albedo against the incident angle, several BRDFs overlaid;
+// and the image slice, f_r over theta_h x theta_d, as measured (MERL)
+// BRDFs are usually shown, one panel per BRDF.
 #pragma once
 #include "brdf/Expected.h"
 #include "brdf/CommandLine.h"
@@ -11,7 +13,7 @@
 
 namespace brdf {
 
-enum class PlotKind { Polar, ThetaH, Albedo };
+enum class PlotKind { Polar, ThetaH, Albedo, Slice };
 
 struct PlotCurve {
   std::string label;
@@ -28,6 +30,7 @@ struct PlotSettings {
   PlotKind kind = PlotKind::Polar;
   double thetaIncidentDegrees = 45; // polar: the incident direction
   unsigned samples = 64;            // albedo: samples per axis of the stratified grid
+  double phiDDegrees = 90;          // slice: the difference angle's azimuth
   unsigned width = 720, height = 540;
 };
 
@@ -46,5 +49,27 @@ Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &settin
 
 // The curves as CSV: curve,x,y per line.
 std::string plotCsv(const std::vector<PlotCurve> &curves);
+
+// One BRDF's image slice: f_r (luminance; the cosine divided out of an
+// @cosine file) at the centres of a 90 x 90 grid of one-degree cells over
+// theta_h (columns) and theta_d (rows) in Rusinkiewicz's half/difference
+// parameterisation, with phi_h = 0 and phi_d = settings.phiDDegrees. NaN
+// where I or O is below the horizon.
+struct SliceImage {
+  static constexpr unsigned kCells = 90;
+  std::string label;
+  std::vector<double> value; // value[row * kCells + column]: theta_d row, theta_h column
+  double at(unsigned thetaH, unsigned thetaD) const { return value[thetaD * kCells + thetaH]; }
+};
+// The directions (local frame: N = +z, T = +x) at theta_h, theta_d,
+// phi_d (phi_h = 0), in degrees: I and O, mirror images about H.
+std::pair<Vec3d, Vec3d> halfDifferenceDirections(double thetaH, double thetaD, double phiD);
+std::vector<SliceImage> sampleSlices(const std::vector<PlotInput> &inputs, const PlotSettings &settings);
+// One panel per BRDF, side by side: log10 of f_r in viridis over four
+// decades up to the values' 99th percentile (rounded up to a power of
+// ten), a colour bar, grey where undefined.
+Status drawSlices(const std::vector<SliceImage> &slices, const PlotSettings &settings, const std::string &path);
+// curve,theta_h,theta_d,value per cell (the cell centres, in degrees).
+std::string sliceCsv(const std::vector<SliceImage> &slices);
 
 } // namespace brdf

@@ -240,8 +240,13 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
     settings.kind = PlotKind::ThetaH;
   else if (kind == "albedo")
     settings.kind = PlotKind::Albedo;
+  else if (kind == "slice")
+    settings.kind = PlotKind::Slice;
   else if (kind != "polar")
-    return failure("unknown --kind '" + kind + "'; use polar, theta-h or albedo");
+    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo or slice");
+  if (auto t = cl.value("--phi-d"); t && !(parseNumber(*t, settings.phiDDegrees) && settings.phiDDegrees >= 0 &&
+                                           settings.phiDDegrees <= 360))
+    return failure("--phi-d is an angle in degrees, 0 to 360");
   double &theta = settings.thetaIncidentDegrees;
   if (auto t = cl.value("--theta-i"); t && !(parseNumber(*t, theta) && theta >= 0 && theta < 90))
     return failure("--theta-i is an angle in degrees, 0 to 89.99");

@@ -1,6 +1,7 @@
 // brdf-plot: the plots BRDF Explorer users look at first, for one or more
 // BRDFs overlaid: polar (the plane of incidence), theta_h, and directional
-// albedo. SVG or PNG. See docs/tools/brdf-plot.md.
+// albedo; and the image slice (theta_h x theta_d), a panel per BRDF. SVG or
+// PNG. See docs/tools/brdf-plot.md.
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
 #include "brdf/Plot.h"
@@ -10,7 +11,8 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-plot [--kind=polar|theta-h|albedo] [--theta-i=DEG] [--samples=N] [--size=WxH]\n"
+    "usage: brdf-plot [--kind=polar|theta-h|albedo|slice] [--theta-i=DEG] [--phi-d=DEG] [--samples=N]\n"
+    "                 [--size=WxH]\n"
     "                 [--param NAME=VALUE]... [--data=FILE.csv] [-O...] INPUT... -o OUT.svg|OUT.png\n"
     "\n"
     "Plots the luminance of each BRDF (f_r; the cosine of an @cosine file divided out):\n"
@@ -19,11 +21,14 @@ static const char *kUsage =
     "  albedo   the directional albedo rho(O) = integral of f_r(I, O) cos theta_I over\n"
     "           I's hemisphere, against theta_o: brdf-check's estimate, on N x N\n"
     "           stratified cosine-weighted samples (--samples, default 64)\n"
+    "  slice    over theta_h (across) x theta_d (up), one-degree cells, at phi_d\n"
+    "           (--phi-d, default 90): log scale, a colour bar, a panel per BRDF;\n"
+    "           grey where I or O is below the horizon\n"
     "--param applies to every input that has the parameter. --data writes the curves as CSV.\n";
 
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--kind", "--theta-i", "--samples", "--size", "--data"})
+  for (const char *name : {"-o", "--kind", "--theta-i", "--phi-d", "--samples", "--size", "--data"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
   int status;
@@ -56,6 +61,14 @@ static int toolMain(int argc, char **argv) {
     if (error = applyParamOverrides(*m.function, mine, params).error(); !error.empty())
       return fail("brdf-plot", error);
     inputs.push_back({m.function.get(), params, m.function->name});
+  }
+  if (settings.kind == PlotKind::Slice) {
+    std::vector<SliceImage> slices = sampleSlices(inputs, settings);
+    if (auto data = cl->value("--data"))
+      error = writeFileAtomically(*data, sliceCsv(slices)).error();
+    if (error.empty())
+      error = drawSlices(slices, settings, *output).error();
+    return error.empty() ? 0 : fail("brdf-plot", error);
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, settings);
   if (auto data = cl->value("--data"))

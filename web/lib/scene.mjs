@@ -76,7 +76,10 @@ export function makeCamera(width, height, eye = renderDefaults.camera) {
 // no tone mapping, sRGB output; the drawing buffer kept so that tests can
 // read it back.
 export function makeRenderer(canvas, width, height) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  return asBrdfRender(new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true }), width, height);
+}
+
+function asBrdfRender(renderer, width, height) {
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, false);
   renderer.toneMapping = THREE.NoToneMapping;
@@ -113,12 +116,7 @@ function base64(bytes) {
 // three.js's WebGPU build (web/webgpu.html, web/test/tsl-render.html): on
 // WebGPU, or on its WebGL 2 backend with `webgl`.
 export async function makeNodeRenderer(canvas, width, height, { webgl = false } = {}) {
-  const renderer = new THREE.WebGPURenderer({ canvas, antialias: false, forceWebGL: webgl });
-  renderer.setPixelRatio(1);
-  renderer.setSize(width, height, false);
-  renderer.toneMapping = THREE.NoToneMapping;
-  renderer.outputColorSpace = THREE.SRGBColorSpace;
-  renderer.setClearColor(0x000000, 1);
+  const renderer = asBrdfRender(new THREE.WebGPURenderer({ canvas, antialias: false, forceWebGL: webgl }), width, height);
   await renderer.init();
   return renderer;
 }

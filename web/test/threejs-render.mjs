@@ -12,36 +12,18 @@
 //
 // usage: node threejs-render.mjs BUILD_DIR WORK_DIR EXAMPLES_DIR [--compare EXAMPLE|all]... [--images DIR]
 // Exit 0: passed; 1: failed; 77: skipped (no Chromium or node_modules).
-import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { launchBrowser, requireChromium, requireNodeModules, webDir } from './browser.mjs';
 import { decodePng, encodePng, psnr } from './png.mjs';
+import { renderTestSetup } from './render-test.mjs';
 import { serve } from './server.mjs';
 
-const args = process.argv.slice(2);
-const [build, work, examplesDir] = args;
-const compare = [], imagesDir = [];
-for (let i = 3; i < args.length; i += 2)
-  (args[i] === '--compare' ? compare : args[i] === '--images' ? imagesDir : null)?.push(args[i + 1]);
-if (!build || !work || !examplesDir || compare.length === 0) {
-  console.error('usage: node threejs-render.mjs BUILD_DIR WORK_DIR EXAMPLES_DIR --compare EXAMPLE... [--images DIR]');
-  process.exit(1);
-}
+const { work, compare, imagesDir, tool, stem, allExamples } = renderTestSetup('threejs-render.mjs');
 requireChromium();
 requireNodeModules();
 const minimumPsnr = 35;
 const prefixDir = path.resolve(webDir, '..', 'test', 'Targets', 'ThreeJS', 'Inputs');
-fs.rmSync(work, { recursive: true, force: true });
-fs.mkdirSync(work, { recursive: true });
-
-const tool = (name, ...toolArgs) => execFileSync(path.join(build, 'bin', name), toolArgs, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-const stem = (file) => path.relative(examplesDir, file).replace(/\.brdf$/, '').replaceAll('/', '-');
-const allExamples = fs.readdirSync(examplesDir, { recursive: true }).filter((f) => f.endsWith('.brdf'))
-  .map((f) => path.join(examplesDir, f)).sort();
-
-if (compare.includes('all'))
-  compare.splice(0, compare.length, ...allExamples);
 const server = await serve({ '/': webDir, '/out/': work });
 const browser = await launchBrowser();
 let failures = 0;
