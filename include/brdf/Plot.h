@@ -13,7 +13,7 @@
 
 namespace brdf {
 
-enum class PlotKind { Polar, ThetaH, Albedo, Slice };
+enum class PlotKind { Polar, ThetaH, Albedo, Slice, Lobe3D };
 
 struct PlotCurve {
   std::string label;
@@ -31,6 +31,7 @@ struct PlotSettings {
   double thetaIncidentDegrees = 45; // polar: the incident direction
   unsigned samples = 64;            // albedo: samples per axis of the stratified grid
   double phiDDegrees = 90;          // slice: the difference angle's azimuth
+  double viewAzimuthDegrees = -60, viewElevationDegrees = 25; // lobe3d: where the camera is
   unsigned width = 720, height = 540;
 };
 
@@ -71,5 +72,25 @@ std::vector<SliceImage> sampleSlices(const std::vector<PlotInput> &inputs, const
 Status drawSlices(const std::vector<SliceImage> &slices, const PlotSettings &settings, const std::string &path);
 // curve,theta_h,theta_d,value per cell (the cell centres, in degrees).
 std::string sliceCsv(const std::vector<SliceImage> &slices);
+
+// One BRDF's 3D lobe for the incident direction at settings.thetaIncident
+// (from phi = 180, as the polar plot's light): the radius in each outgoing
+// direction is f_r(I, O) cos(theta_I), the outgoing radiance for a unit
+// incident radiance (an @cosine formula's value as it is), on a grid of
+// kTheta + 1 polar angles from 0 to 90 degrees by kPhi azimuths.
+struct LobeSurface {
+  static constexpr unsigned kTheta = 45, kPhi = 96;
+  std::string label;
+  Vec3d incident;
+  std::vector<double> radius; // radius[t * kPhi + p]: theta_o = 2t degrees, phi_o = p * 360 / kPhi
+  double at(unsigned t, unsigned p) const { return radius[t * kPhi + p]; }
+};
+std::vector<LobeSurface> sampleLobes(const std::vector<PlotInput> &inputs, const PlotSettings &settings);
+// One panel per BRDF: the surface seen from the camera's azimuth and
+// elevation (--view), shaded and coloured by radius, over the tangent
+// plane's disc, with N and the incident direction drawn.
+Status drawLobes(const std::vector<LobeSurface> &lobes, const PlotSettings &settings, const std::string &path);
+// curve,theta_o,phi_o,radius per grid point (degrees).
+std::string lobeCsv(const std::vector<LobeSurface> &lobes);
 
 } // namespace brdf

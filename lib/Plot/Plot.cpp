@@ -242,8 +242,17 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
     settings.kind = PlotKind::Albedo;
   else if (kind == "slice")
     settings.kind = PlotKind::Slice;
+  else if (kind == "lobe3d")
+    settings.kind = PlotKind::Lobe3D;
   else if (kind != "polar")
-    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo or slice");
+    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo, slice or lobe3d");
+  if (auto t = cl.value("--view")) {
+    size_t comma = t->find(',');
+    double &azimuth = settings.viewAzimuthDegrees, &elevation = settings.viewElevationDegrees;
+    if (comma == std::string::npos || !parseNumber(t->substr(0, comma), azimuth) ||
+        !parseNumber(t->substr(comma + 1), elevation) || std::fabs(azimuth) > 360 || elevation < -90 || elevation > 90)
+      return failure("--view is AZIMUTH,ELEVATION in degrees (such as -60,25): azimuth -360 to 360, elevation -90 to 90");
+  }
   if (auto t = cl.value("--phi-d"); t && !(parseNumber(*t, settings.phiDDegrees) && settings.phiDDegrees >= 0 &&
                                            settings.phiDDegrees <= 360))
     return failure("--phi-d is an angle in degrees, 0 to 360");

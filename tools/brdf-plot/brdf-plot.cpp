@@ -11,8 +11,8 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-plot [--kind=polar|theta-h|albedo|slice] [--theta-i=DEG] [--phi-d=DEG] [--samples=N]\n"
-    "                 [--size=WxH]\n"
+    "usage: brdf-plot [--kind=polar|theta-h|albedo|slice|lobe3d] [--theta-i=DEG] [--phi-d=DEG]\n"
+    "                 [--view=AZIMUTH,ELEVATION] [--samples=N] [--size=WxH]\n"
     "                 [--param NAME=VALUE]... [--data=FILE.csv] [-O...] INPUT... -o OUT.svg|OUT.png\n"
     "\n"
     "Plots the luminance of each BRDF (f_r; the cosine of an @cosine file divided out):\n"
@@ -24,11 +24,14 @@ static const char *kUsage =
     "  slice    over theta_h (across) x theta_d (up), one-degree cells, at phi_d\n"
     "           (--phi-d, default 90): log scale, a colour bar, a panel per BRDF;\n"
     "           grey where I or O is below the horizon\n"
+    "  lobe3d   f_r cos theta_i for the incident angle --theta-i (default 45) as a\n"
+    "           surface over the outgoing hemisphere, seen from --view (default\n"
+    "           -60,25: azimuth and elevation in degrees), a panel per BRDF\n"
     "--param applies to every input that has the parameter. --data writes the curves as CSV.\n";
 
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--kind", "--theta-i", "--phi-d", "--samples", "--size", "--data"})
+  for (const char *name : {"-o", "--kind", "--theta-i", "--phi-d", "--view", "--samples", "--size", "--data"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
   int status;
@@ -68,6 +71,14 @@ static int toolMain(int argc, char **argv) {
       error = writeFileAtomically(*data, sliceCsv(slices)).error();
     if (error.empty())
       error = drawSlices(slices, settings, *output).error();
+    return error.empty() ? 0 : fail("brdf-plot", error);
+  }
+  if (settings.kind == PlotKind::Lobe3D) {
+    std::vector<LobeSurface> lobes = sampleLobes(inputs, settings);
+    if (auto data = cl->value("--data"))
+      error = writeFileAtomically(*data, lobeCsv(lobes)).error();
+    if (error.empty())
+      error = drawLobes(lobes, settings, *output).error();
     return error.empty() ? 0 : fail("brdf-plot", error);
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, settings);
