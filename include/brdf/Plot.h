@@ -44,6 +44,12 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
 // the integral of f_r cos(theta_o) over the hemisphere.
 std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const PlotSettings &settings);
 
+// Any kind of plot of `inputs`, as brdf-plot and brdf-studio's Plots tab
+// draw it: sampled, its numbers written to `dataPath` as CSV where given,
+// drawn to `path` (SVG or PNG by the extension). Fails with an error.
+Status plotToFile(const std::vector<PlotInput> &inputs, const PlotSettings &settings, const std::string &path,
+                  const std::string &dataPath = "");
+
 // Draws the curves with axes, labels, grid and legend; SVG or PNG by the
 // file name's extension (cairo). Fails with an error.
 Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &settings, const std::string &path);

@@ -234,6 +234,34 @@ Status drawPlot(const std::vector<PlotCurve> &curves, const PlotSettings &s, con
   return drawToFile(path, s.width, s.height, [&](cairo_t *cr) { draw(cr, curves, s); });
 }
 
+Status plotToFile(const std::vector<PlotInput> &inputs, const PlotSettings &s, const std::string &path,
+                  const std::string &dataPath) {
+  // Sampled first, data written, then drawn: what failed is said, and no
+  // file is left half written (writeFileAtomically).
+  auto finish = [&](const std::string &csv, auto draw) -> Status {
+    if (!dataPath.empty())
+      if (Status written = writeFileAtomically(dataPath, csv); !written)
+        return written;
+    return draw();
+  };
+  switch (s.kind) {
+  case PlotKind::Slice: {
+    std::vector<SliceImage> slices = sampleSlices(inputs, s);
+    return finish(sliceCsv(slices), [&] { return drawSlices(slices, s, path); });
+  }
+  case PlotKind::Lobe3D: {
+    std::vector<LobeSurface> lobes = sampleLobes(inputs, s);
+    return finish(lobeCsv(lobes), [&] { return drawLobes(lobes, s, path); });
+  }
+  case PlotKind::Polar:
+  case PlotKind::ThetaH:
+  case PlotKind::Albedo:
+    break;
+  }
+  std::vector<PlotCurve> curves = samplePlot(inputs, s);
+  return finish(plotCsv(curves), [&] { return drawPlot(curves, s, path); });
+}
+
 Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings) {
   std::string kind = cl.value("--kind").value_or("polar");
   if (kind == "theta-h")

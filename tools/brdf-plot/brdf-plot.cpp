@@ -65,27 +65,7 @@ static int toolMain(int argc, char **argv) {
       return fail("brdf-plot", error);
     inputs.push_back({m.function.get(), params, m.function->name});
   }
-  if (settings.kind == PlotKind::Slice) {
-    std::vector<SliceImage> slices = sampleSlices(inputs, settings);
-    if (auto data = cl->value("--data"))
-      error = writeFileAtomically(*data, sliceCsv(slices)).error();
-    if (error.empty())
-      error = drawSlices(slices, settings, *output).error();
-    return error.empty() ? 0 : fail("brdf-plot", error);
-  }
-  if (settings.kind == PlotKind::Lobe3D) {
-    std::vector<LobeSurface> lobes = sampleLobes(inputs, settings);
-    if (auto data = cl->value("--data"))
-      error = writeFileAtomically(*data, lobeCsv(lobes)).error();
-    if (error.empty())
-      error = drawLobes(lobes, settings, *output).error();
-    return error.empty() ? 0 : fail("brdf-plot", error);
-  }
-  std::vector<PlotCurve> curves = samplePlot(inputs, settings);
-  if (auto data = cl->value("--data"))
-    error = writeFileAtomically(*data, plotCsv(curves)).error();
-  if (error.empty())
-    error = drawPlot(curves, settings, *output).error();
+  error = plotToFile(inputs, settings, *output, cl->value("--data").value_or("")).error();
   return error.empty() ? 0 : fail("brdf-plot", error);
 }
 

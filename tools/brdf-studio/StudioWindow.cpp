@@ -47,7 +47,8 @@ const std::pair<const char *, const char *> kCodePanes[] = {
     {"HLSL vertex", "hlsl.vs"},     {"C++", "cpp"},               {"Unity Custom Function", "unity"},
     {"Unreal .ush", "unreal.ush"},  {"Unreal Custom node", "unreal.node"}, {"IR", "ir"}};
 const std::pair<const char *, PlotKind> kPlots[] = {
-    {"Polar (45\u00b0)", PlotKind::Polar}, {"\u03b8h", PlotKind::ThetaH}, {"Albedo", PlotKind::Albedo}};
+    {"Polar (45\u00b0)", PlotKind::Polar}, {"\u03b8h", PlotKind::ThetaH}, {"Albedo", PlotKind::Albedo},
+    {"Slice", PlotKind::Slice},           {"3D lobe", PlotKind::Lobe3D}};
 
 QString readText(const QString &path, QString &error) {
   QFile f(path);
@@ -601,7 +602,7 @@ void StudioWindow::refreshPlots() {
     settings.width = 480;
     settings.height = 360;
     std::string path = dir.filePath(QString("plot%1.png").arg(i)).toStdString();
-    std::string error = drawPlot(samplePlot(inputs, settings), settings, path).error();
+    std::string error = plotToFile(inputs, settings, path).error();
     if (error.empty())
       plotLabels_[i]->setPixmap(QPixmap(QString::fromStdString(path)));
     else
