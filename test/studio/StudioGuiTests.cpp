@@ -132,6 +132,68 @@ private Q_SLOTS:
     QVERIFY(psnr(view->frame(), expected) >= 40);
   }
 
+  // Compare mode at every window shape (issue #37): each view is square,
+  // whole and on screen, its sphere whole and round, and each matches
+  // brdf-render of its BRDF at that size.
+  void compareViewsFitAtEverySize() {
+    StudioOptions o = options();
+    o.compare = BRDF_SOURCE_DIR "/examples/cook-torrance.brdf";
+    StudioWindow window(o);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    window.findChild<QPushButton *>("hide-light")->click();
+    Viewport *views[2] = {window.viewport(), window.compareViewport()};
+    QVERIFY(views[1]);
+    QWidget *area = views[0]->parentWidget();
+    for (QSize size : {QSize(1600, 700), QSize(900, 1000), QSize(1000, 1000), QSize(1000, 900)}) {
+      window.resize(size);
+      QTRY_COMPARE(window.size(), size);
+      QTest::qWait(100);
+      for (int k = 0; k < 2; ++k) {
+        Viewport *view = views[k];
+        QString what = QString("%1x%2, view %3").arg(size.width()).arg(size.height()).arg(k);
+        QRect box = view->geometry();
+        QVERIFY2(box.width() == box.height() && box.width() >= 100, qPrintable(what + ": not square or too small"));
+        QVERIFY2(area->rect().contains(box), qPrintable(what + ": not inside the viewport area"));
+        QVERIFY2(!box.intersects(views[1 - k]->geometry()), qPrintable(what + ": overlaps the other view"));
+        unsigned frames = view->framesDrawn();
+        view->update();
+        QTRY_VERIFY(view->framesDrawn() > frames);
+        // The frame as rendered, without the caption drawn over it.
+        QImage shown = view->frame().convertToFormat(QImage::Format_RGB888);
+        QCOMPARE(shown.size(), box.size() * view->devicePixelRatio());
+        // The silhouette: every pixel that is not the grey background.
+        QColor grey = shown.pixelColor(0, 0);
+        int left = shown.width(), right = -1, top = shown.height(), bottom = -1;
+        for (int y = 0; y < shown.height(); ++y)
+          for (int x = 0; x < shown.width(); ++x) {
+            QColor c = shown.pixelColor(x, y);
+            if (std::abs(c.red() - grey.red()) + std::abs(c.green() - grey.green()) + std::abs(c.blue() - grey.blue()) > 6) {
+              left = std::min(left, x), right = std::max(right, x);
+              top = std::min(top, y), bottom = std::max(bottom, y);
+            }
+          }
+        QVERIFY2(right >= 0, qPrintable(what + ": no sphere"));
+        QVERIFY2(left > 0 && top > 0 && right < shown.width() - 1 && bottom < shown.height() - 1,
+                 qPrintable(what + ": the sphere touches the border"));
+        double w = right - left + 1, h = bottom - top + 1;
+        QVERIFY2(std::abs(w / h - 1) <= 0.01, qPrintable(what + QString(": silhouette %1 x %2").arg(w).arg(h)));
+        QString reference = dir_.filePath(QString("compare-%1.png").arg(k));
+        QStringList command = QProcess::splitCommand(window.renderCommand(reference, k == 1));
+        command.removeFirst();
+        QProcess render;
+        render.start(BRDF_TOOLS_DIR "/brdf-render", command);
+        QVERIFY(render.waitForFinished(60000));
+        QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
+        QImage expected(reference);
+        double db = psnr(shown, expected);
+        qInfo("%s: %dx%d, silhouette %.0f x %.0f, PSNR %.1f dB against brdf-render", qPrintable(what),
+              shown.width(), shown.height(), w, h, db);
+        QVERIFY2(db >= 40, qPrintable(what + QString(": PSNR %1 dB").arg(db)));
+      }
+    }
+  }
+
   void errorKeepsLastGoodShaderThenFixUpdates() {
     StudioWindow window(options());
     Viewport *view = window.viewport();

@@ -74,8 +74,11 @@ CheckReport quickCheck(const std::string &text, const std::string &name, const s
   return runNumericCheck(module->function(), values, options);
 }
 
-// The viewports side by side, each kept square (the camera's field of view
-// is vertical, as brdf-render's) and centred on the grey they sit on.
+// The viewports side by side, or one above the other where that gives
+// them more room (a tall, narrow viewport area), each kept square (the
+// camera's field of view is vertical, as brdf-render's, so a square view
+// shows the whole mesh) and centred on the grey they sit on. Never one
+// clipping another: a view is as small as it must be to fit (issue #37).
 class ViewportRow : public QWidget {
 public:
   void add(QWidget *view) {
@@ -93,11 +96,15 @@ private:
     if (views_.empty())
       return;
     int n = int(views_.size()), gap = 4;
-    int side = std::max(16, std::min((width() - gap * (n - 1)) / n, height()));
-    int x = (width() - side * n - gap * (n - 1)) / 2, y = (height() - side) / 2;
+    int across = std::min((width() - gap * (n - 1)) / n, height());
+    int down = std::min(width(), (height() - gap * (n - 1)) / n);
+    bool stacked = down > across;
+    int side = std::max(16, stacked ? down : across);
+    int x = stacked ? (width() - side) / 2 : (width() - side * n - gap * (n - 1)) / 2;
+    int y = stacked ? (height() - side * n - gap * (n - 1)) / 2 : (height() - side) / 2;
     for (QWidget *v : views_) {
       v->setGeometry(x, y, side, side);
-      x += side + gap;
+      (stacked ? y : x) += side + gap;
     }
   }
   std::vector<QWidget *> views_;
@@ -634,9 +641,12 @@ bool StudioWindow::checkRunning() const { return checkWatcher_.isRunning() || ch
 QString StudioWindow::checkText() const { return checkText_; }
 QString StudioWindow::statusText() const { return compileLabel_->text(); }
 
-QString StudioWindow::renderCommand(const QString &output) const {
+QString StudioWindow::renderCommand(const QString &output, bool compared) const {
+  bool other = compared && compareSession_ && compareViewport_;
+  const StudioSession &session = other ? *compareSession_ : session_;
+  const Viewport *view = other ? compareViewport_ : viewport_;
   return QString::fromStdString(
-      session_.renderCommand(viewport_->settings(), file_.toStdString(), output.toStdString()) +
+      session.renderCommand(view->settings(), (other ? compareFile_ : file_).toStdString(), output.toStdString()) +
       (options_.mesh == "sphere" ? "" : " --mesh=" + options_.mesh.toStdString()));
 }
 
@@ -666,6 +676,7 @@ void StudioWindow::loadCompare(const QString &path) {
   compareViewport_->setProgram(compareSession_->glsl());
   compareViewport_->setParameterValues(compareSession_->values());
   compareViewport_->setCaption(QFileInfo(path).fileName());
+  compareFile_ = path;
   viewport_->setCaption(QFileInfo(file_).fileName());
   plotTimer_.start();
 }

@@ -68,7 +68,9 @@ public:
   bool checkRunning() const; // or one is waiting to run
   bool plotsPending() const { return plotTimer_.isActive(); }
   // The brdf-render command that gives the viewport's image.
-  QString renderCommand(const QString &output) const;
+  // The brdf-render command that draws what a viewport shows: the main one,
+  // or with `compared` the compare view's.
+  QString renderCommand(const QString &output, bool compared = false) const;
   // Recompiles now (what the debouncer does when typing stops).
   void recompileNow();
 
@@ -101,7 +103,7 @@ private:
   Debouncer debouncer_;
   QTimer debounceTimer_, plotTimer_;
   QFileSystemWatcher watcher_;
-  QString file_, diskText_, compiledText_;
+  QString file_, diskText_, compiledText_, compareFile_;
   QStringList startupErrors_;
 
   FormulaEditor *editor_;

@@ -19,7 +19,10 @@ void useStudioSurfaceFormat() {
 
 Viewport::Viewport(QWidget *parent) : QOpenGLWidget(parent) {
   settings_.background.fill(kNeutralGreyBackground);
-  setMinimumSize(160, 160);
+  // Small enough that two fit side by side or stacked in the narrowest
+  // viewport area (ViewportRow sizes them; a minimum above that would make
+  // one overlap the other).
+  setMinimumSize(16, 16);
   setFocusPolicy(Qt::StrongFocus);
 }
 
