@@ -12,7 +12,9 @@
 #include <QMouseEvent>
 #include <QProcess>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QSplitter>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -192,6 +194,46 @@ private Q_SLOTS:
         QVERIFY2(db >= 40, qPrintable(what + QString(": PSNR %1 dB").arg(db)));
       }
     }
+  }
+
+  // At the default size the editor shows 80 columns and the diagnostics
+  // wrap (issue #37); the layout is remembered between runs.
+  void defaultLayoutShowsTheFormula() {
+    StudioWindow window(options());
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCOMPARE(window.size(), QSize(1600, 900));
+    FormulaEditor *editor = window.editor();
+    QTRY_VERIFY(editor->viewport()->width() > 0);
+    int columns = (editor->viewport()->width() - int(editor->document()->documentMargin() * 2)) /
+                  QFontMetrics(editor->font()).horizontalAdvance('x');
+    qInfo("the editor shows %d columns at 1600x900", columns);
+    QVERIFY2(columns >= 80, qPrintable(QString("%1 columns").arg(columns)));
+    QVERIFY(window.diagnosticList()->wordWrap());
+    QVERIFY(window.viewport()->width() >= 300);
+  }
+
+  void layoutPersistsBetweenRuns() {
+    QTemporaryDir settingsDir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    StudioOptions o = options();
+    o.rememberLayout = true;
+    QList<int> chosen;
+    {
+      StudioWindow first(o);
+      first.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&first));
+      auto *split = first.findChild<QSplitter *>("main-split");
+      QVERIFY(split);
+      chosen = split->sizes();
+      chosen[0] -= 150, chosen[1] += 150; // the user drags the editor's edge
+      split->setSizes(chosen);
+      chosen = split->sizes();
+    }
+    StudioWindow second(o);
+    second.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&second));
+    QCOMPARE(second.findChild<QSplitter *>("main-split")->sizes(), chosen);
   }
 
   void errorKeepsLastGoodShaderThenFixUpdates() {

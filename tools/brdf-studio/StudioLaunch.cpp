@@ -34,7 +34,7 @@ static const char *kUsage =
     "  --tab=TAB             the panel to show first\n"
     "  --screenshot=OUT.png  draw the whole window once, write it, and exit (needs a display:\n"
     "                        run under xvfb-run on a machine without one)\n"
-    "  --size=WxH            the window's size (default 1400x820)\n"
+    "  --size=WxH            the window's size (default 1600x900)\n"
     "  --help, --version\n";
 
 } // namespace
@@ -81,7 +81,7 @@ std::optional<StudioLaunch> parseStudioCommandLine(const QApplication &app) {
   QCommandLineOption compare("compare", "a second BRDF, side by side on the same mesh and light", "FILE");
   QCommandLineOption tab("tab", "the panel to show: parameters, code, plots or view", "TAB");
   QCommandLineOption screenshot("screenshot", "render the whole window once to a PNG and exit", "OUT.png");
-  QCommandLineOption size("size", "the window's size for --screenshot (default 1400x820)", "WxH");
+  QCommandLineOption size("size", "the window's size for --screenshot (default 1600x900)", "WxH");
   QCommandLineOption warning("W", "a warning option, as every tool's: -Wno-NAME, -Werror, -Werror=NAME", "NAME");
   cl.addOptions({mesh, param, level, compare, tab, screenshot, size, warning});
   auto error = [](const QString &message) {

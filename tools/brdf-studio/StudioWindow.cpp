@@ -1,4 +1,6 @@
 #include "StudioWindow.h"
+#include <QSettings>
+#include <QStyle>
 #include "FormulaEditor.h"
 #include "ParameterPanel.h"
 #include "Viewport.h"
@@ -119,6 +121,10 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   editor_ = new FormulaEditor;
   diagnosticList_ = new QListWidget;
   diagnosticList_->setObjectName("diagnostics");
+  // A message is read whole: wrapped, never cut mid-word (issue #37).
+  diagnosticList_->setWordWrap(true);
+  diagnosticList_->setTextElideMode(Qt::ElideNone);
+  diagnosticList_->setResizeMode(QListView::Adjust);
   fixButton_ = new QPushButton;
   fixButton_->setObjectName("apply-fix");
   fixButton_->hide();
@@ -132,6 +138,7 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   left->addWidget(problems);
   left->setStretchFactor(0, 4);
   left->setStretchFactor(1, 1);
+  leftSplit_ = left;
 
   viewport_ = new Viewport;
   auto *views = new ViewportRow;
@@ -212,6 +219,7 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   split->addWidget(tabs_);
   split->setStretchFactor(1, 1); // the viewport takes what the window grows by
   split_ = split;
+  split_->setObjectName("main-split");
   setCentralWidget(split);
 
   compileLabel_ = new QLabel;
@@ -304,18 +312,46 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   }
   if (!options_.compare.isEmpty())
     loadCompare(options_.compare);
-  resize(1400, 820);
+  resize(1600, 900);
+  if (options_.rememberLayout) {
+    QSettings settings;
+    restoreGeometry(settings.value("layout/geometry").toByteArray());
+  }
 }
 
-StudioWindow::~StudioWindow() { checkWatcher_.waitForFinished(); }
+StudioWindow::~StudioWindow() {
+  checkWatcher_.waitForFinished();
+  if (options_.rememberLayout && sized_) {
+    QSettings settings;
+    settings.setValue("layout/geometry", saveGeometry());
+    settings.setValue("layout/split", split_->saveState());
+    settings.setValue("layout/left", leftSplit_->saveState());
+  }
+}
+
+int StudioWindow::editorWidthFor80Columns() const {
+  QFontMetrics metrics(editor_->font());
+  return metrics.horizontalAdvance(QString(80, QChar('x'))) + editor_->lineNumberAreaWidth() +
+         2 * editor_->frameWidth() + int(editor_->document()->documentMargin() * 2) +
+         editor_->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
+}
 
 void StudioWindow::showEvent(QShowEvent *event) {
   QMainWindow::showEvent(event);
-  if (!sized_) { // editor, viewports, panels: a quarter, a half, a quarter-odd
-    int w = width(); // the splitter itself is not laid out yet
-    split_->setSizes({w * 26 / 100, w * 46 / 100, w - w * 26 / 100 - w * 46 / 100});
-    sized_ = true;
+  if (sized_)
+    return;
+  sized_ = true;
+  if (options_.rememberLayout) {
+    QSettings settings;
+    if (split_->restoreState(settings.value("layout/split").toByteArray()) &&
+        leftSplit_->restoreState(settings.value("layout/left").toByteArray()))
+      return;
   }
+  // The editor: 80 columns where the window leaves the viewports at least
+  // a third; the panels a quarter; the viewports the rest.
+  int w = width(); // the splitter itself is not laid out yet
+  int panels = w * 25 / 100, editor = std::min(editorWidthFor80Columns(), w * 45 / 100);
+  split_->setSizes({editor, w - editor - panels, panels});
 }
 
 QWidget *StudioWindow::buildViewTab() {

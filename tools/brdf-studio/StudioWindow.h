@@ -41,6 +41,10 @@ struct StudioOptions {
   QString tab;             // parameters, code, plots, view
   std::vector<std::string> warnings; // -W options without the -W
   std::chrono::milliseconds debounce{250};
+  // Restore the window's geometry and splitter positions from the last run
+  // and save them on close (QSettings): the interactive studio does; tests
+  // and --screenshot do not, so they see the default layout.
+  bool rememberLayout = false;
 };
 
 class StudioWindow : public QMainWindow {
@@ -48,6 +52,9 @@ class StudioWindow : public QMainWindow {
 public:
   explicit StudioWindow(const StudioOptions &options, QWidget *parent = nullptr);
   ~StudioWindow() override;
+  // The width the editor needs for 80 columns of its font, its line
+  // numbers and its frame: the default layout gives it that.
+  int editorWidthFor80Columns() const;
 
   // Errors from the command line (an unreadable file, a bad --param), to
   // print before the window opens.
@@ -113,7 +120,7 @@ private:
   ParameterPanel *parameters_;
   QTabWidget *tabs_, *plotTabs_;
   QWidget *viewRow_;
-  QSplitter *split_;
+  QSplitter *split_, *leftSplit_;
   bool sized_ = false;
   QComboBox *levelBox_, *meshBox_;
   QLabel *compileLabel_, *checkLabel_;

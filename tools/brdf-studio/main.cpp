@@ -19,10 +19,12 @@ int main(int argc, char **argv) {
   useStudioSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("brdf-studio");
+  QApplication::setOrganizationName("brdfc"); // QSettings: ~/.config/brdfc/brdf-studio.conf
   QApplication::setApplicationVersion(brdf::kVersion);
   std::optional<StudioLaunch> launch = parseStudioCommandLine(app);
   if (!launch)
     return 1;
+  launch->options.rememberLayout = launch->screenshot.isEmpty();
   StudioWindow window(launch->options);
   for (const QString &error : window.startupErrors())
     std::fprintf(stderr, "brdf-studio: error: %s\n", qPrintable(error));
