@@ -236,6 +236,39 @@ private Q_SLOTS:
     QCOMPARE(second.findChild<QSplitter *>("main-split")->sizes(), chosen);
   }
 
+  // The light marker is in the default view (the light itself is behind
+  // the camera there), drawn where lightMarkerAt() says, follows the
+  // light, and goes with View > Hide the light marker (issue #37).
+  void lightMarkerIsInTheDefaultView() {
+    StudioWindow window(options());
+    Viewport *view = window.viewport();
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    auto yellowAt = [&](QPointF at) {
+      unsigned frames = view->framesDrawn();
+      view->update();
+      if (!QTest::qWaitFor([&] { return view->framesDrawn() > frames; }))
+        return false;
+      QImage shown = view->grabFramebuffer();
+      QColor c = shown.pixelColor((at * shown.devicePixelRatio()).toPoint());
+      return std::abs(c.red() - 255) <= 8 && std::abs(c.green() - 220) <= 8 && std::abs(c.blue() - 90) <= 8;
+    };
+    std::optional<QPointF> marker = view->lightMarkerAt();
+    QVERIFY(marker && QRectF(view->rect()).contains(*marker));
+    qInfo("the light marker at (%.0f, %.0f) in a %dx%d view", marker->x(), marker->y(), view->width(), view->height());
+    QVERIFY(yellowAt(*marker));
+    // Move the light: the marker moves with it.
+    QPointF a(view->width() * 0.5, view->height() * 0.5), b(view->width() * 0.2, view->height() * 0.7);
+    sendMouse(view, QEvent::MouseButtonPress, a, Qt::RightButton, Qt::RightButton, Qt::NoModifier);
+    sendMouse(view, QEvent::MouseMove, b, Qt::NoButton, Qt::RightButton, Qt::NoModifier);
+    sendMouse(view, QEvent::MouseButtonRelease, b, Qt::RightButton, Qt::NoButton, Qt::NoModifier);
+    std::optional<QPointF> moved = view->lightMarkerAt();
+    QVERIFY(moved && QLineF(*marker, *moved).length() > 20);
+    QVERIFY(yellowAt(*moved));
+    window.findChild<QPushButton *>("hide-light")->click();
+    QVERIFY(!yellowAt(*moved));
+  }
+
   void errorKeepsLastGoodShaderThenFixUpdates() {
     StudioWindow window(options());
     Viewport *view = window.viewport();

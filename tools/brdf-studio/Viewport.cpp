@@ -91,22 +91,21 @@ void Viewport::paintGL() {
   else
     painter.drawImage(QRectF(0, 0, width(), height()), frame_);
   if (showLight_) {
-    // The marker: the light's projected position and its direction to the
-    // mesh's centre.
-    Matrix4 vp = viewProjection(settings_);
-    auto toWidget = [&](const std::array<float, 3> &p) {
-      std::array<float, 4> c = transformPoint(vp, p);
-      return QPointF((c[0] / c[3] * 0.5 + 0.5) * width(), (1 - (c[1] / c[3] * 0.5 + 0.5)) * height());
-    };
-    std::array<float, 4> clip = transformPoint(vp, settings_.light);
-    if (clip[3] > 0) {
-      QPointF light = toWidget(settings_.light), centre = toWidget({0, 0, 0});
+    // The marker: the light's direction from the surface, a line from the
+    // point of the unit sphere facing the light out to the marker.
+    if (std::optional<QPointF> marker = lightMarkerAt()) {
+      std::array<float, 3> l = settings_.light;
+      float length = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+      std::optional<QPointF> surface =
+          length > 1 ? toWidget({l[0] / length, l[1] / length, l[2] / length}) : std::nullopt;
       painter.setRenderHint(QPainter::Antialiasing);
-      painter.setPen(QPen(QColor(255, 220, 90, 200), 1.5, Qt::DashLine));
-      painter.drawLine(light, centre);
+      if (surface) {
+        painter.setPen(QPen(QColor(255, 220, 90, 220), 2, Qt::DashLine));
+        painter.drawLine(*surface, *marker);
+      }
       painter.setPen(QPen(Qt::black, 1));
       painter.setBrush(QColor(255, 220, 90));
-      painter.drawEllipse(light, 7, 7);
+      painter.drawEllipse(*marker, 7, 7);
     }
   }
   if (!caption_.isEmpty()) {
@@ -116,6 +115,22 @@ void Viewport::paintGL() {
   painter.end();
   ++framesDrawn_;
   Q_EMIT frameDrawn();
+}
+
+std::optional<QPointF> Viewport::toWidget(const std::array<float, 3> &p) const {
+  std::array<float, 4> c = transformPoint(viewProjection(settings_), p);
+  if (c[3] <= 0)
+    return std::nullopt; // behind the camera
+  return QPointF((c[0] / c[3] * 0.5 + 0.5) * width(), (1 - (c[1] / c[3] * 0.5 + 0.5)) * height());
+}
+
+std::optional<QPointF> Viewport::lightMarkerAt() const {
+  std::array<float, 3> l = settings_.light;
+  float length = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  if (!(length > 0))
+    return std::nullopt;
+  float d = std::min(length, kLightMarkerDistance) / length;
+  return toWidget({l[0] * d, l[1] * d, l[2] * d});
 }
 
 QPointF Viewport::normalised(QPointF p) const {

@@ -39,6 +39,13 @@ public:
   // The driver's message when the last program failed to compile or link.
   const QString &glError() const { return glError_; }
   unsigned framesDrawn() const { return framesDrawn_; }
+  // Where the light marker is drawn, in widget coordinates: the light's
+  // direction from the mesh's centre, kLightMarkerDistance out (the light
+  // itself where it is nearer), so it is in view wherever the light is,
+  // even behind the camera as at the default (2.5, 3, 4). Empty where
+  // even that point is behind the camera.
+  static constexpr float kLightMarkerDistance = 1.35f;
+  std::optional<QPointF> lightMarkerAt() const;
 
 Q_SIGNALS:
   void viewChanged(); // the mesh turned, the light moved or the camera zoomed
@@ -54,6 +61,8 @@ protected:
 
 private:
   QPointF normalised(QPointF p) const;
+  // A world-space point on the widget; empty behind the camera.
+  std::optional<QPointF> toWidget(const std::array<float, 3> &p) const;
   std::unique_ptr<GlScene> scene_;
   std::optional<GlslProgramSources> pendingProgram_;
   std::optional<Mesh> pendingMesh_;
