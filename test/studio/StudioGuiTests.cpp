@@ -236,6 +236,43 @@ private Q_SLOTS:
     QCOMPARE(second.findChild<QSplitter *>("main-split")->sizes(), chosen);
   }
 
+  // With two BRDFs, each has its own tab of parameters: the compared one's
+  // controls change the compared view only, which then matches brdf-render
+  // at the new value (issue #37).
+  void compareHasItsOwnParameters() {
+    StudioOptions o = options();
+    o.compare = BRDF_SOURCE_DIR "/examples/cook-torrance.brdf";
+    StudioWindow window(o);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    window.findChild<QPushButton *>("hide-light")->click();
+    QWidget *mine = window.findChild<QWidget *>("parameters-0"), *other = window.findChild<QWidget *>("parameters-1");
+    QVERIFY(mine && other);
+    QVERIFY(!mine->findChild<QDoubleSpinBox *>("param-m")); // Cook-Torrance's roughness is not Blinn-Phong's
+    auto *ks = other->findChild<QDoubleSpinBox *>("param-ks");
+    auto *m = other->findChild<QDoubleSpinBox *>("param-m");
+    QVERIFY(ks && m);
+    Viewport *view = window.compareViewport();
+    QImage before = view->frame().copy();
+    ks->setValue(0.9);
+    m->setValue(0.6);
+    QCOMPARE(window.session().values()[1][0], 0.5); // Blinn-Phong's ks is untouched
+    QString command = window.renderCommand(dir_.filePath("other.png"), true);
+    QVERIFY2(command.contains("ks=0.90000000000000002") && command.contains("m=0.59999999999999998"), qPrintable(command));
+    unsigned frames = view->framesDrawn();
+    view->update();
+    QTRY_VERIFY(view->framesDrawn() > frames);
+    QStringList arguments = QProcess::splitCommand(command);
+    arguments.removeFirst();
+    QProcess render;
+    render.start(BRDF_TOOLS_DIR "/brdf-render", arguments);
+    QVERIFY(render.waitForFinished(60000));
+    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
+    double db = psnr(view->frame(), QImage(dir_.filePath("other.png"))), moved = psnr(view->frame(), before);
+    qInfo("the compared view at ks = 0.9, m = 0.6: PSNR %.1f dB against brdf-render; %.1f dB against before", db, moved);
+    QVERIFY(db >= 40 && moved < 40);
+  }
+
   // The light marker is in the default view (the light itself is behind
   // the camera there), drawn where lightMarkerAt() says, follows the
   // light, and goes with View > Hide the light marker (issue #37).

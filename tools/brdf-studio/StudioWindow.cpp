@@ -149,8 +149,14 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   viewRow_ = views;
 
   tabs_ = new QTabWidget;
+  // A tab of parameters per BRDF open (the tab bar shows only when
+  // comparing): each BRDF's own controls (issue #37).
+  parameterTabs_ = new QTabWidget;
+  parameterTabs_->setTabBarAutoHide(true);
   parameters_ = new ParameterPanel;
-  tabs_->addTab(parameters_, tr("Parameters"));
+  parameters_->setObjectName("parameters-0");
+  parameterTabs_->addTab(parameters_, QFileInfo(options.file).fileName());
+  tabs_->addTab(parameterTabs_, tr("Parameters"));
   // Two panes side by side, as Compiler Explorer shows source and output:
   // each picks any output (GLSL, HLSL, C++ or the IR).
   auto *codePage = new QWidget;
@@ -624,6 +630,12 @@ void StudioWindow::pushValues() {
   plotTimer_.start(); // the plots, then the check
 }
 
+void StudioWindow::pushCompareValues() {
+  compareParameters_->show(compareSession_->function(), compareSession_->values());
+  compareViewport_->setParameterValues(compareSession_->values());
+  plotTimer_.start();
+}
+
 void StudioWindow::refreshCode() {
   for (auto [choice, text] : codePanes_) {
     Expected<std::string> code = session_.code(choice->currentData().toString().toStdString());
@@ -713,6 +725,25 @@ void StudioWindow::loadCompare(const QString &path) {
   compareViewport_->setParameterValues(compareSession_->values());
   compareViewport_->setCaption(QFileInfo(path).fileName());
   compareFile_ = path;
+  if (!compareParameters_) {
+    compareParameters_ = new ParameterPanel;
+    compareParameters_->setObjectName("parameters-1");
+    parameterTabs_->addTab(compareParameters_, QString());
+    connect(compareParameters_, &ParameterPanel::valueChanged, this, [this](unsigned i, Vec3d v) {
+      if (compareSession_ && i < compareSession_->values().size()) {
+        compareSession_->values()[i] = v;
+        pushCompareValues();
+      }
+    });
+    connect(compareParameters_, &ParameterPanel::resetAll, this, [this] {
+      if (compareSession_) {
+        compareSession_->resetValues();
+        pushCompareValues();
+      }
+    });
+  }
+  parameterTabs_->setTabText(1, QFileInfo(path).fileName());
+  compareParameters_->show(compareSession_->function(), compareSession_->values());
   viewport_->setCaption(QFileInfo(file_).fileName());
   plotTimer_.start();
 }

@@ -52,6 +52,8 @@ class StudioWindow : public QMainWindow {
 public:
   explicit StudioWindow(const StudioOptions &options, QWidget *parent = nullptr);
   ~StudioWindow() override;
+  // Shows the compared BRDF's values in its panel, viewport and plots.
+  void pushCompareValues();
   // The width the editor needs for 80 columns of its font, its line
   // numbers and its frame: the default layout gives it that.
   int editorWidthFor80Columns() const;
@@ -117,6 +119,8 @@ private:
   QListWidget *diagnosticList_;
   QPushButton *fixButton_;
   Viewport *viewport_, *compareViewport_ = nullptr;
+  QTabWidget *parameterTabs_;
+  ParameterPanel *compareParameters_ = nullptr;
   ParameterPanel *parameters_;
   QTabWidget *tabs_, *plotTabs_;
   QWidget *viewRow_;
