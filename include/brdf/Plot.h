@@ -8,6 +8,7 @@
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,18 @@ std::vector<SliceImage> sampleSlices(const std::vector<PlotInput> &inputs, const
 Status drawSlices(const std::vector<SliceImage> &slices, const PlotSettings &settings, const std::string &path);
 // curve,theta_h,theta_d,value per cell (the cell centres, in degrees).
 std::string sliceCsv(const std::vector<SliceImage> &slices);
+// Where drawSlices puts panel k of `count` (its left and top edges and its
+// side, in pixels), and which cell a pixel of the drawing falls in: for a
+// readout under the cursor.
+struct SlicePanel {
+  double left, top, side;
+};
+SlicePanel slicePanel(const PlotSettings &settings, size_t count, size_t k);
+struct SliceCell {
+  size_t panel;
+  unsigned thetaH, thetaD; // the cell's column and row (its centre is + 0.5 degrees)
+};
+std::optional<SliceCell> sliceCellAt(const PlotSettings &settings, size_t count, double x, double y);
 
 // One BRDF's 3D lobe for the incident direction at settings.thetaIncident
 // (from phi = 180, as the polar plot's light): the radius in each outgoing

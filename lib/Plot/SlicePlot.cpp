@@ -96,10 +96,32 @@ std::string sliceCsv(const std::vector<SliceImage> &slices) {
   return out;
 }
 
+namespace {
+// The drawing's frame: the title above, the axis labels below, the colour
+// bar at the right.
+constexpr double kTop = 64, kBelow = 50, kBar = 90, kGap = 60;
+} // namespace
+
+SlicePanel slicePanel(const PlotSettings &s, size_t count, size_t k) {
+  double n = double(std::max<size_t>(count, 1));
+  double side = std::min(double(s.height) - kBelow - kTop, (double(s.width) - kBar - kGap * n) / n);
+  return {kGap + double(k) * (side + kGap), kTop, side};
+}
+
+std::optional<SliceCell> sliceCellAt(const PlotSettings &s, size_t count, double x, double y) {
+  for (size_t k = 0; k < count; ++k) {
+    SlicePanel p = slicePanel(s, count, k);
+    double u = (x - p.left) / p.side, v = 1 - (y - p.top) / p.side; // theta_d = 0 at the bottom
+    if (u >= 0 && u < 1 && v >= 0 && v < 1)
+      return SliceCell{k, unsigned(u * SliceImage::kCells), unsigned(v * SliceImage::kCells)};
+  }
+  return std::nullopt;
+}
+
 Status drawSlices(const std::vector<SliceImage> &slices, const PlotSettings &s, const std::string &path) {
   auto [low, high] = logRange(slices);
   return drawToFile(path, s.width, s.height, [&](cairo_t *cr) {
-    double W = s.width, H = s.height, top = 64, bottom = H - 50, bar = 90;
+    double W = s.width, bar = kBar;
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -114,11 +136,10 @@ Status drawSlices(const std::vector<SliceImage> &slices, const PlotSettings &s, 
     text(cr, W / 2, 22, title, 0.5, 0.5);
     cairo_set_font_size(cr, 12);
     // Square panels side by side, as large as fit, then the colour bar.
-    double gap = 60, count = double(slices.size());
-    double side = std::min(bottom - top, (W - bar - gap * count) / count);
     constexpr int n = int(SliceImage::kCells);
+    double top = kTop, side = slicePanel(s, slices.size(), 0).side;
     for (size_t k = 0; k < slices.size(); ++k) {
-      double left = gap + k * (side + gap);
+      double left = slicePanel(s, slices.size(), k).left;
       // One pixel a cell, theta_d = 0 at the bottom, scaled up with no
       // smoothing: each cell is one flat square, with no seams.
       cairo_surface_t *cells = cairo_image_surface_create(CAIRO_FORMAT_RGB24, n, n);

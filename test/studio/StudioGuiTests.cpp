@@ -3,6 +3,8 @@
 // with brdf-render for the same state; type an error, fix it; rewrite the
 // file on disk. Run under a virtual X server (run-gui-tests.sh).
 #include "FormulaEditor.h"
+#include "brdf/Plot.h"
+#include <QLabel>
 #include "StudioWindow.h"
 #include "Viewport.h"
 #include <QApplication>
@@ -271,6 +273,36 @@ private Q_SLOTS:
     double db = psnr(view->frame(), QImage(dir_.filePath("other.png"))), moved = psnr(view->frame(), before);
     qInfo("the compared view at ks = 0.9, m = 0.6: PSNR %.1f dB against brdf-render; %.1f dB against before", db, moved);
     QVERIFY(db >= 40 && moved < 40);
+  }
+
+  // The Plots tab's 3D lobe turns with a drag, and the slice reads out the
+  // cell under the cursor (issue #37).
+  void lobeTurnsAndSliceReadsOut() {
+    StudioWindow window(options());
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    auto *slice = window.findChild<QLabel *>("plot-3"), *lobe = window.findChild<QLabel *>("plot-4");
+    QVERIFY(slice && lobe);
+    QTRY_VERIFY(!lobe->pixmap().isNull() && !slice->pixmap().isNull());
+    QImage before = lobe->pixmap().toImage();
+    QPointF a(lobe->width() / 2.0, lobe->height() / 2.0), b = a + QPointF(60, 20);
+    sendMouse(lobe, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    sendMouse(lobe, QEvent::MouseMove, b, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    sendMouse(lobe, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QImage after = lobe->pixmap().toImage();
+    QVERIFY(after.size() == before.size() && psnr(after, before) < 30);
+    // The point of the slice's first panel at theta_h = 10.5, theta_d = 40.5.
+    brdf::PlotSettings settings;
+    settings.width = 480, settings.height = 360;
+    brdf::SlicePanel panel = brdf::slicePanel(settings, 1, 0);
+    QSize picture = slice->pixmap().size();
+    QPointF at(panel.left + panel.side * 10.5 / 90 + (slice->width() - picture.width()) / 2.0,
+               panel.top + panel.side * (1 - 40.5 / 90) + (slice->height() - picture.height()) / 2.0);
+    sendMouse(slice, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QString text = slice->toolTip();
+    qInfo("the slice under the cursor: %s", qPrintable(text));
+    QVERIFY2(text.startsWith(QString::fromUtf8("Blinn-Phong: theta_h 10.5\u00b0, theta_d 40.5\u00b0: f_r ")),
+             qPrintable(text));
   }
 
   // The light marker is in the default view (the light itself is behind

@@ -1,5 +1,8 @@
 #include "StudioWindow.h"
 #include <QSettings>
+#include <functional>
+#include <QMouseEvent>
+#include <QToolTip>
 #include <QStyle>
 #include "FormulaEditor.h"
 #include "ParameterPanel.h"
@@ -112,6 +115,35 @@ private:
   std::vector<QWidget *> views_;
 };
 
+// A plot's picture that answers the mouse: a drag (the 3D lobe turns) and
+// the position under a still cursor (the slice's readout).
+class PlotLabel : public QLabel {
+public:
+  std::function<void(QPointF delta)> dragged;
+  std::function<QString(QPointF at)> readout;
+
+protected:
+  void mousePressEvent(QMouseEvent *e) override { last_ = e->position(); }
+  void mouseMoveEvent(QMouseEvent *e) override {
+    if ((e->buttons() & Qt::LeftButton) && dragged) {
+      dragged(e->position() - last_);
+      last_ = e->position();
+    } else if (readout) {
+      QString text = readout(picturePoint(e->position()));
+      setToolTip(text);
+      QToolTip::showText(e->globalPosition().toPoint(), text, this);
+    }
+  }
+
+private:
+  // The picture is centred in the label.
+  QPointF picturePoint(QPointF p) const {
+    QSize picture = pixmap().size();
+    return p - QPointF((width() - picture.width()) / 2.0, (height() - picture.height()) / 2.0);
+  }
+  QPointF last_;
+};
+
 } // namespace
 
 StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
@@ -209,10 +241,20 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   tabs_->addTab(codePage, tr("Code"));
   plotTabs_ = new QTabWidget;
   for (auto [title, kind] : kPlots) {
-    auto *label = new QLabel;
+    auto *label = new PlotLabel;
     label->setAlignment(Qt::AlignCenter);
     label->setMinimumSize(240, 180);
     label->setScaledContents(false);
+    label->setMouseTracking(kind == PlotKind::Slice);
+    label->setObjectName(QString("plot-%1").arg(plotLabels_.size()));
+    if (kind == PlotKind::Lobe3D) // drag to turn the lobe
+      label->dragged = [this](QPointF delta) {
+        lobeView_[0] = std::fmod(lobeView_[0] - delta.x() * 0.5, 360.0);
+        lobeView_[1] = std::clamp(lobeView_[1] + delta.y() * 0.5, -89.0, 89.0);
+        refreshPlots(PlotKind::Lobe3D);
+      };
+    if (kind == PlotKind::Slice) // the value under the cursor
+      label->readout = [this](QPointF at) { return sliceReadout(at); };
     plotLabels_.push_back(label);
     plotTabs_->addTab(label, tr(title));
   }
@@ -245,7 +287,7 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   });
   plotTimer_.setSingleShot(true);
   plotTimer_.setInterval(150);
-  connect(&plotTimer_, &QTimer::timeout, this, &StudioWindow::refreshPlots);
+  connect(&plotTimer_, &QTimer::timeout, this, [this] { refreshPlots(); });
   connect(editor_, &QPlainTextEdit::textChanged, this, &StudioWindow::textEdited);
   connect(diagnosticList_, &QListWidget::currentRowChanged, this, [this](int row) {
     const auto &d = editor_->diagnostics();
@@ -643,7 +685,31 @@ void StudioWindow::refreshCode() {
   }
 }
 
-void StudioWindow::refreshPlots() {
+PlotSettings StudioWindow::plotSettings(PlotKind kind) const {
+  PlotSettings settings;
+  settings.kind = kind;
+  settings.samples = 32;
+  settings.width = 480;
+  settings.height = 360;
+  settings.viewAzimuthDegrees = lobeView_[0];
+  settings.viewElevationDegrees = lobeView_[1];
+  return settings;
+}
+
+QString StudioWindow::sliceReadout(QPointF at) const {
+  PlotSettings settings = plotSettings(PlotKind::Slice);
+  std::optional<SliceCell> cell = sliceCellAt(settings, slices_.size(), at.x(), at.y());
+  if (!cell)
+    return {};
+  double value = slices_[cell->panel].at(cell->thetaH, cell->thetaD);
+  return QString("%1: theta_h %2\u00b0, theta_d %3\u00b0: f_r %4")
+      .arg(QString::fromStdString(slices_[cell->panel].label))
+      .arg(cell->thetaH + 0.5)
+      .arg(cell->thetaD + 0.5)
+      .arg(std::isfinite(value) ? QString::number(value, 'g', 6) : QString("undefined (below the horizon)"));
+}
+
+void StudioWindow::refreshPlots(std::optional<PlotKind> only) {
   if (!session_.hasBuild())
     return;
   std::vector<PlotInput> inputs = {{&session_.function(), session_.values(), session_.function().name}};
@@ -651,19 +717,24 @@ void StudioWindow::refreshPlots() {
     inputs.push_back({&compareSession_->function(), compareSession_->values(), compareSession_->function().name});
   QTemporaryDir dir;
   for (size_t i = 0; i < plotLabels_.size(); ++i) {
-    PlotSettings settings;
-    settings.kind = kPlots[i].second;
-    settings.samples = 32;
-    settings.width = 480;
-    settings.height = 360;
+    if (only && kPlots[i].second != *only)
+      continue;
+    PlotSettings settings = plotSettings(kPlots[i].second);
     std::string path = dir.filePath(QString("plot%1.png").arg(i)).toStdString();
-    std::string error = plotToFile(inputs, settings, path).error();
+    std::string error;
+    if (settings.kind == PlotKind::Slice) { // kept for the readout
+      slices_ = sampleSlices(inputs, settings);
+      error = drawSlices(slices_, settings, path).error();
+    } else {
+      error = plotToFile(inputs, settings, path).error();
+    }
     if (error.empty())
       plotLabels_[i]->setPixmap(QPixmap(QString::fromStdString(path)));
     else
       plotLabels_[i]->setText(QString::fromStdString(error));
   }
-  startCheck();
+  if (!only)
+    startCheck();
 }
 
 void StudioWindow::startCheck() {

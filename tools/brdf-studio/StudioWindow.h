@@ -5,12 +5,14 @@
 #pragma once
 #include "brdf/Debouncer.h"
 #include "brdf/NumericCheck.h"
+#include "brdf/Plot.h"
 #include "brdf/StudioSession.h"
 #include <QFileSystemWatcher>
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QLabel;
@@ -100,7 +102,11 @@ private:
   void showFixIt();
   void applyFixIt();
   void refreshCode();
-  void refreshPlots();
+  // Every plot, or only the one of kind `only` (the 3D lobe as it turns).
+  void refreshPlots(std::optional<PlotKind> only = std::nullopt);
+  PlotSettings plotSettings(PlotKind kind) const;
+  // "GGX: theta_h 10.5°, theta_d 40.5°: f_r 0.23" under a point of the slice plot.
+  QString sliceReadout(QPointF at) const;
   void startCheck();
   void fileChangedOnDisk(const QString &path);
   void loadCompare(const QString &path);
@@ -130,6 +136,8 @@ private:
   QLabel *compileLabel_, *checkLabel_;
   std::vector<std::pair<QComboBox *, QPlainTextEdit *>> codePanes_; // the code view's two columns
   std::vector<QLabel *> plotLabels_;
+  std::vector<SliceImage> slices_;      // the slice plot's values, for its readout
+  double lobeView_[2] = {-60, 25};      // the 3D lobe's camera: azimuth, elevation (degrees)
   QFutureWatcher<std::pair<unsigned, CheckReport>> checkWatcher_;
   QString checkText_;
   bool checkPending_ = false;
