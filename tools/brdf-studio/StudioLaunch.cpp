@@ -18,7 +18,7 @@ namespace {
 
 static const char *kUsage =
     "usage: brdf-studio [FILE.brdf] [--mesh=sphere|torus|PATH.obj] [--param NAME=VALUE]... [-O0..3]\n"
-    "                   [--compare=OTHER.brdf] [--tab=parameters|code|plots|view]\n"
+    "                   [--compare=OTHER.brdf] [--tab=parameters|code|plots[:PLOT]|view]\n"
     "                   [--screenshot=OUT.png [--size=WxH]]\n"
     "\n"
     "Edit a BRDF and see it live: the formula with its diagnostics, the generated GLSL on a\n"
@@ -31,7 +31,8 @@ static const char *kUsage =
     "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n"
     "  -O0 -O1 -O2 -O3       the level of the viewport and the code view (default -O2)\n"
     "  --compare=FILE        a second BRDF beside the first, on the same mesh and light\n"
-    "  --tab=TAB             the panel to show first\n"
+    "  --tab=TAB             the panel to show first; plots:PLOT for one plot (polar,\n"
+    "                        theta-h, albedo, slice, lobe3d)\n"
     "  --screenshot=OUT.png  draw the whole window once, write it, and exit (needs a display:\n"
     "                        run under xvfb-run on a machine without one)\n"
     "  --size=WxH            the window's size (default 1600x900)\n"

@@ -51,9 +51,16 @@ const std::pair<const char *, const char *> kCodePanes[] = {
     {"GLSL fragment", "glsl.frag"}, {"GLSL vertex", "glsl.vert"}, {"HLSL pixel", "hlsl.ps"},
     {"HLSL vertex", "hlsl.vs"},     {"C++", "cpp"},               {"Unity Custom Function", "unity"},
     {"Unreal .ush", "unreal.ush"},  {"Unreal Custom node", "unreal.node"}, {"IR", "ir"}};
-const std::pair<const char *, PlotKind> kPlots[] = {
-    {"Polar (45\u00b0)", PlotKind::Polar}, {"\u03b8h", PlotKind::ThetaH}, {"Albedo", PlotKind::Albedo},
-    {"Slice", PlotKind::Slice},           {"3D lobe", PlotKind::Lobe3D}};
+// The Plots tab's plots: the tab's title, the kind, and the name --tab
+// takes after "plots:" (brdf-plot's --kind).
+struct PlotTab {
+  const char *title;
+  PlotKind kind;
+  const char *name;
+};
+const PlotTab kPlots[] = {{"Polar (45\u00b0)", PlotKind::Polar, "polar"}, {"\u03b8h", PlotKind::ThetaH, "theta-h"},
+                          {"Albedo", PlotKind::Albedo, "albedo"},        {"Slice", PlotKind::Slice, "slice"},
+                          {"3D lobe", PlotKind::Lobe3D, "lobe3d"}};
 
 QString readText(const QString &path, QString &error) {
   QFile f(path);
@@ -240,7 +247,7 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   codeLayout->addWidget(codeSplit, 1);
   tabs_->addTab(codePage, tr("Code"));
   plotTabs_ = new QTabWidget;
-  for (auto [title, kind] : kPlots) {
+  for (auto [title, kind, name] : kPlots) {
     auto *label = new PlotLabel;
     label->setAlignment(Qt::AlignCenter);
     label->setMinimumSize(240, 180);
@@ -344,10 +351,22 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   });
 
   setMesh(options_.mesh);
-  if (!options_.tab.isEmpty())
+  // --tab=NAME, or plots:PLOT for one of the plots.
+  QString tab = options_.tab.section(':', 0, 0), plot = options_.tab.section(':', 1);
+  if (!tab.isEmpty())
     for (int i = 0; i < tabs_->count(); ++i)
-      if (tabs_->tabText(i).compare(options_.tab, Qt::CaseInsensitive) == 0)
+      if (tabs_->tabText(i).compare(tab, Qt::CaseInsensitive) == 0)
         tabs_->setCurrentIndex(i);
+  if (!plot.isEmpty()) {
+    QStringList names;
+    for (size_t i = 0; i < std::size(kPlots); ++i) {
+      names << kPlots[i].name;
+      if (plot == kPlots[i].name)
+        plotTabs_->setCurrentIndex(int(i));
+    }
+    if (!names.contains(plot))
+      startupErrors_ << QString("unknown plot '%1' in --tab; the plots are %2").arg(plot, names.join(", "));
+  }
   if (!options_.file.isEmpty())
     loadFile(options_.file);
   if (session_.hasBuild() && !options_.params.isEmpty()) {
@@ -717,9 +736,9 @@ void StudioWindow::refreshPlots(std::optional<PlotKind> only) {
     inputs.push_back({&compareSession_->function(), compareSession_->values(), compareSession_->function().name});
   QTemporaryDir dir;
   for (size_t i = 0; i < plotLabels_.size(); ++i) {
-    if (only && kPlots[i].second != *only)
+    if (only && kPlots[i].kind != *only)
       continue;
-    PlotSettings settings = plotSettings(kPlots[i].second);
+    PlotSettings settings = plotSettings(kPlots[i].kind);
     std::string path = dir.filePath(QString("plot%1.png").arg(i)).toStdString();
     std::string error;
     if (settings.kind == PlotKind::Slice) { // kept for the readout
