@@ -8,6 +8,7 @@
 #include "StudioWindow.h"
 #include "Viewport.h"
 #include <QApplication>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QListWidget>
@@ -141,7 +142,7 @@ private Q_SLOTS:
   // brdf-render of its BRDF at that size.
   void compareViewsFitAtEverySize() {
     StudioOptions o = options();
-    o.compare = BRDF_SOURCE_DIR "/examples/cook-torrance.brdf";
+    o.compare = QStringList{BRDF_SOURCE_DIR "/examples/cook-torrance.brdf"};
     StudioWindow window(o);
     showAndDraw(window);
     QVERIFY(!QTest::currentTestFailed());
@@ -183,7 +184,7 @@ private Q_SLOTS:
         double w = right - left + 1, h = bottom - top + 1;
         QVERIFY2(std::abs(w / h - 1) <= 0.01, qPrintable(what + QString(": silhouette %1 x %2").arg(w).arg(h)));
         QString reference = dir_.filePath(QString("compare-%1.png").arg(k));
-        QStringList command = QProcess::splitCommand(window.renderCommand(reference, k == 1));
+        QStringList command = QProcess::splitCommand(window.renderCommand(reference, size_t(k)));
         command.removeFirst();
         QProcess render;
         render.start(BRDF_TOOLS_DIR "/brdf-render", command);
@@ -243,7 +244,7 @@ private Q_SLOTS:
   // at the new value (issue #37).
   void compareHasItsOwnParameters() {
     StudioOptions o = options();
-    o.compare = BRDF_SOURCE_DIR "/examples/cook-torrance.brdf";
+    o.compare = QStringList{BRDF_SOURCE_DIR "/examples/cook-torrance.brdf"};
     StudioWindow window(o);
     showAndDraw(window);
     QVERIFY(!QTest::currentTestFailed());
@@ -259,7 +260,7 @@ private Q_SLOTS:
     ks->setValue(0.9);
     m->setValue(0.6);
     QCOMPARE(window.session().values()[1][0], 0.5); // Blinn-Phong's ks is untouched
-    QString command = window.renderCommand(dir_.filePath("other.png"), true);
+    QString command = window.renderCommand(dir_.filePath("other.png"), 1);
     QVERIFY2(command.contains("ks=0.90000000000000002") && command.contains("m=0.59999999999999998"), qPrintable(command));
     unsigned frames = view->framesDrawn();
     view->update();
@@ -273,6 +274,52 @@ private Q_SLOTS:
     double db = psnr(view->frame(), QImage(dir_.filePath("other.png"))), moved = psnr(view->frame(), before);
     qInfo("the compared view at ks = 0.9, m = 0.6: PSNR %.1f dB against brdf-render; %.1f dB against before", db, moved);
     QVERIFY(db >= 40 && moved < 40);
+  }
+
+  // Any number of BRDFs: three views in a grid, a tab of parameters each,
+  // Show toggles a view, Solo shows one alone, which then fills the area
+  // and still matches brdf-render (issue #37).
+  void threeBrdfsWithShowAndSolo() {
+    StudioOptions o = options();
+    o.compare = QStringList{BRDF_SOURCE_DIR "/examples/cook-torrance.brdf", BRDF_SOURCE_DIR "/examples/ggx.brdf"};
+    StudioWindow window(o);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    window.findChild<QPushButton *>("hide-light")->click();
+    QCOMPARE(window.comparedCount(), size_t(2));
+    std::vector<Viewport *> views = window.allViewports();
+    QCOMPARE(views.size(), size_t(3));
+    for (size_t i = 0; i < 3; ++i) {
+      QVERIFY(window.findChild<QWidget *>(QString("parameters-%1").arg(i)));
+      QRect box = views[i]->geometry();
+      QVERIFY(box.width() == box.height() && box.width() >= 100);
+      for (size_t j = 0; j < i; ++j)
+        QVERIFY(!box.intersects(views[j]->geometry()));
+    }
+    int sideOfThree = views[2]->width();
+    auto *show1 = window.findChild<QCheckBox *>("show-1");
+    QVERIFY(show1 && show1->isChecked());
+    show1->click();
+    QVERIFY(views[1]->isHidden() && !window.isShown(1) && !views[0]->isHidden());
+    window.findChild<QPushButton *>("solo-2")->click();
+    QVERIFY(views[0]->isHidden() && views[1]->isHidden() && !views[2]->isHidden());
+    QVERIFY(window.isShown(2) && !window.isShown(0));
+    QTRY_VERIFY(views[2]->width() > sideOfThree);
+    unsigned frames = views[2]->framesDrawn();
+    views[2]->update();
+    QTRY_VERIFY(views[2]->framesDrawn() > frames);
+    QString reference = dir_.filePath("solo.png");
+    QStringList arguments = QProcess::splitCommand(window.renderCommand(reference, 2));
+    arguments.removeFirst();
+    QVERIFY(arguments.last() == reference && arguments.contains(BRDF_SOURCE_DIR "/examples/ggx.brdf"));
+    QProcess render;
+    render.start(BRDF_TOOLS_DIR "/brdf-render", arguments);
+    QVERIFY(render.waitForFinished(60000));
+    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
+    double db = psnr(views[2]->frame(), QImage(reference));
+    qInfo("solo GGX: a %dx%d view (%d with three), PSNR %.1f dB against brdf-render", views[2]->width(),
+          views[2]->height(), sideOfThree, db);
+    QVERIFY(db >= 40);
   }
 
   // The Plots tab's 3D lobe turns with a drag, and the slice reads out the

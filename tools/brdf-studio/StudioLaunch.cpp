@@ -30,7 +30,8 @@ static const char *kUsage =
     "  --mesh=MESH           sphere (default), torus, or an OBJ file\n"
     "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n"
     "  -O0 -O1 -O2 -O3       the level of the viewport and the code view (default -O2)\n"
-    "  --compare=FILE        a second BRDF beside the first, on the same mesh and light\n"
+    "  --compare=FILE        a BRDF to compare with, in its own view on the same mesh and\n"
+    "                        light; repeatable, for any number\n"
     "  --tab=TAB             the panel to show first; plots:PLOT for one plot (polar,\n"
     "                        theta-h, albedo, slice, lobe3d)\n"
     "  --screenshot=OUT.png  draw the whole window once, write it, and exit (needs a display:\n"
@@ -79,7 +80,7 @@ std::optional<StudioLaunch> parseStudioCommandLine(const QApplication &app) {
   QCommandLineOption mesh("mesh", "sphere (default), torus or an OBJ file", "MESH", "sphere");
   QCommandLineOption param("param", "set a parameter, as brdf-render (repeatable)", "NAME=VALUE");
   QCommandLineOption level("O", "optimisation level of the viewport and the code view (default 2)", "LEVEL", "2");
-  QCommandLineOption compare("compare", "a second BRDF, side by side on the same mesh and light", "FILE");
+  QCommandLineOption compare("compare", "a BRDF to compare with, in its own view on the same mesh and light (repeatable)", "FILE");
   QCommandLineOption tab("tab", "the panel to show: parameters, code, plots or view", "TAB");
   QCommandLineOption screenshot("screenshot", "render the whole window once to a PNG and exit", "OUT.png");
   QCommandLineOption size("size", "the window's size for --screenshot (default 1600x900)", "WxH");
@@ -99,7 +100,7 @@ std::optional<StudioLaunch> parseStudioCommandLine(const QApplication &app) {
   options.mesh = cl.value(mesh);
   options.params = cl.values(param);
   options.level = "-O" + cl.value(level);
-  options.compare = cl.value(compare);
+  options.compare = cl.values(compare);
   options.tab = cl.value(tab);
   brdf::WarningPolicy policy;
   for (const QString &w : cl.values(warning))
@@ -126,8 +127,9 @@ int takeScreenshotWhenReady(QApplication &app, StudioWindow &window, const QStri
   int waited = 0;
   QObject::connect(&poll, &QTimer::timeout, [&] {
     waited += 50;
-    bool drawn = window.viewport()->framesDrawn() > 0 &&
-                 (!window.compareViewport() || window.compareViewport()->framesDrawn() > 0);
+    bool drawn = true;
+    for (Viewport *view : window.allViewports())
+      drawn &= view->isHidden() || view->framesDrawn() > 0;
     if ((!drawn || window.plotsPending() || window.checkRunning()) && waited < 60000)
       return;
     poll.stop();

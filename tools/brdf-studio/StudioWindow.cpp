@@ -11,6 +11,7 @@
 #include "brdf/Plot.h"
 #include "brdf/ToolSupport.h"
 #include <QApplication>
+#include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -86,39 +87,44 @@ CheckReport quickCheck(const std::string &text, const std::string &name, const s
   return runNumericCheck(module->function(), values, options);
 }
 
-// The viewports side by side, or one above the other where that gives
-// them more room (a tall, narrow viewport area), each kept square (the
-// camera's field of view is vertical, as brdf-render's, so a square view
-// shows the whole mesh) and centred on the grey they sit on. Never one
-// clipping another: a view is as small as it must be to fit (issue #37).
+// The viewports in a grid: as many columns as make the views largest (so
+// two sit side by side in a wide area and one above the other in a tall
+// one), each view square (the camera's field of view is vertical, as
+// brdf-render's, so a square view shows the whole mesh) and the grid
+// centred on the grey it sits on. A hidden view takes no cell. Never one
+// view clipping another: a view is as small as it must be (issue #37).
 class ViewportRow : public QWidget {
 public:
   void add(QWidget *view) {
     view->setParent(this);
     views_.push_back(view);
     view->show();
-    layoutViews();
+    relayout();
+  }
+  void relayout() {
+    std::vector<QWidget *> shown;
+    for (QWidget *v : views_)
+      if (!v->isHidden())
+        shown.push_back(v);
+    if (shown.empty())
+      return;
+    int n = int(shown.size()), gap = 4, best = 0, columns = 1;
+    for (int c = 1; c <= n; ++c) {
+      int r = (n + c - 1) / c;
+      int side = std::min((width() - gap * (c - 1)) / c, (height() - gap * (r - 1)) / r);
+      if (side > best)
+        best = side, columns = c;
+    }
+    int side = std::max(16, best), rows = (n + columns - 1) / columns;
+    int x0 = (width() - side * columns - gap * (columns - 1)) / 2, y0 = (height() - side * rows - gap * (rows - 1)) / 2;
+    for (int i = 0; i < n; ++i)
+      shown[size_t(i)]->setGeometry(x0 + (i % columns) * (side + gap), y0 + (i / columns) * (side + gap), side, side);
   }
 
 protected:
-  void resizeEvent(QResizeEvent *) override { layoutViews(); }
+  void resizeEvent(QResizeEvent *) override { relayout(); }
 
 private:
-  void layoutViews() {
-    if (views_.empty())
-      return;
-    int n = int(views_.size()), gap = 4;
-    int across = std::min((width() - gap * (n - 1)) / n, height());
-    int down = std::min(width(), (height() - gap * (n - 1)) / n);
-    bool stacked = down > across;
-    int side = std::max(16, stacked ? down : across);
-    int x = stacked ? (width() - side) / 2 : (width() - side * n - gap * (n - 1)) / 2;
-    int y = stacked ? (height() - side * n - gap * (n - 1)) / 2 : (height() - side) / 2;
-    for (QWidget *v : views_) {
-      v->setGeometry(x, y, side, side);
-      (stacked ? y : x) += side + gap;
-    }
-  }
   std::vector<QWidget *> views_;
 };
 
@@ -315,12 +321,12 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
     pushValues();
   });
   connect(viewport_, &Viewport::viewChanged, this, [this] {
-    if (compareViewport_) {
-      RenderSettings &other = compareViewport_->settings();
+    for (Compared &c : compared_) {
+      RenderSettings &other = c.view->settings();
       other.light = viewport_->settings().light;
       other.rotation = viewport_->settings().rotation;
       other.camera = viewport_->settings().camera;
-      compareViewport_->update();
+      c.view->update();
     }
   });
   connect(&watcher_, &QFileSystemWatcher::fileChanged, this, &StudioWindow::fileChangedOnDisk);
@@ -377,8 +383,8 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
       startupErrors_ << QString::fromStdString(status.error());
     pushValues();
   }
-  if (!options_.compare.isEmpty())
-    loadCompare(options_.compare);
+  for (const QString &path : options_.compare)
+    loadCompare(path);
   resize(1600, 900);
   if (options_.rememberLayout) {
     QSettings settings;
@@ -430,8 +436,9 @@ QWidget *StudioWindow::buildViewTab() {
   levelBox_->setCurrentText(options_.level);
   connect(levelBox_, &QComboBox::currentTextChanged, this, [this](const QString &level) {
     applyAttempt(session_.setLevel(level.toStdString()));
-    if (compareSession_ && compareSession_->setLevel(level.toStdString()).ok)
-      compareViewport_->setProgram(compareSession_->glsl());
+    for (Compared &c : compared_)
+      if (c.session->setLevel(level.toStdString()).ok)
+        c.view->setProgram(c.session->glsl());
   });
   form->addRow(tr("Optimisation"), levelBox_);
   meshBox_ = new QComboBox;
@@ -453,11 +460,10 @@ QWidget *StudioWindow::buildViewTab() {
     box->setSingleStep(step);
     box->setValue(value);
     connect(box, &QDoubleSpinBox::valueChanged, this, [this, apply](double v) {
-      for (Viewport *view : {viewport_, compareViewport_})
-        if (view) {
-          apply(view->settings(), float(v));
-          view->update();
-        }
+      for (Viewport *view : allViewports()) {
+        apply(view->settings(), float(v));
+        view->update();
+      }
     });
     return box;
   };
@@ -472,11 +478,11 @@ QWidget *StudioWindow::buildViewTab() {
   marker->setCheckable(true);
   marker->setObjectName("hide-light");
   connect(marker, &QPushButton::toggled, this, [this](bool hide) {
-    for (Viewport *view : {viewport_, compareViewport_})
-      if (view)
-        view->setShowLight(!hide);
+    for (Viewport *view : allViewports())
+      view->setShowLight(!hide);
   });
   form->addRow(marker);
+  visibilityForm_ = form;
   form->addRow(new QLabel(tr("Drag: turn the mesh. Shift-drag or right-drag: move the light. Wheel: zoom.")));
   return page;
 }
@@ -552,9 +558,8 @@ void StudioWindow::setMesh(const QString &name) {
     statusBar()->showMessage(QString::fromStdString(status.error()), 8000);
     return;
   }
-  for (Viewport *view : {viewport_, compareViewport_})
-    if (view)
-      view->setMesh(mesh);
+  for (Viewport *view : allViewports())
+    view->setMesh(mesh);
   options_.mesh = name;
 }
 
@@ -691,10 +696,61 @@ void StudioWindow::pushValues() {
   plotTimer_.start(); // the plots, then the check
 }
 
-void StudioWindow::pushCompareValues() {
-  compareParameters_->show(compareSession_->function(), compareSession_->values());
-  compareViewport_->setParameterValues(compareSession_->values());
+void StudioWindow::pushCompareValues(size_t k) {
+  Compared &c = compared_.at(k);
+  c.parameters->show(c.session->function(), c.session->values());
+  c.view->setParameterValues(c.session->values());
   plotTimer_.start();
+}
+
+std::vector<Viewport *> StudioWindow::allViewports() const {
+  std::vector<Viewport *> views = {viewport_};
+  for (const Compared &c : compared_)
+    views.push_back(c.view);
+  return views;
+}
+
+void StudioWindow::setVisible(size_t k, bool visible) {
+  (k == 0 ? mainVisible_ : compared_.at(k - 1).visible) = visible;
+  allViewports().at(k)->setVisible(visible);
+  static_cast<ViewportRow *>(viewRow_)->relayout();
+  for (QCheckBox *box : findChildren<QCheckBox *>(QString("show-%1").arg(k)))
+    box->setChecked(visible);
+  plotTimer_.start();
+}
+
+void StudioWindow::solo(size_t k) {
+  for (size_t i = 0; i <= compared_.size(); ++i)
+    setVisible(i, i == k);
+}
+
+void StudioWindow::rebuildVisibilityRows() {
+  if (!visibilityForm_)
+    return;
+  if (visibilityFirstRow_ == 0) {
+    visibilityForm_->addRow(new QLabel(tr("BRDFs: shown in the viewports and the plots")));
+    visibilityFirstRow_ = visibilityForm_->rowCount();
+  }
+  while (visibilityForm_->rowCount() > visibilityFirstRow_)
+    visibilityForm_->removeRow(visibilityForm_->rowCount() - 1);
+  for (size_t k = 0; k <= compared_.size(); ++k) {
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *show = new QCheckBox(QFileInfo(k == 0 ? file_ : compared_[k - 1].file).fileName());
+    show->setObjectName(QString("show-%1").arg(k));
+    show->setChecked(isShown(k));
+    connect(show, &QCheckBox::toggled, this, [this, k](bool on) {
+      if (on != isShown(k))
+        setVisible(k, on);
+    });
+    auto *soloButton = new QPushButton(tr("Solo"));
+    soloButton->setObjectName(QString("solo-%1").arg(k));
+    connect(soloButton, &QPushButton::clicked, this, [this, k] { solo(k); });
+    layout->addWidget(show, 1);
+    layout->addWidget(soloButton);
+    visibilityForm_->addRow(row);
+  }
 }
 
 void StudioWindow::refreshCode() {
@@ -732,8 +788,16 @@ void StudioWindow::refreshPlots(std::optional<PlotKind> only) {
   if (!session_.hasBuild())
     return;
   std::vector<PlotInput> inputs = {{&session_.function(), session_.values(), session_.function().name}};
-  if (compareSession_ && compareSession_->hasBuild())
-    inputs.push_back({&compareSession_->function(), compareSession_->values(), compareSession_->function().name});
+  if (!mainVisible_)
+    inputs.clear();
+  for (const Compared &c : compared_)
+    if (c.visible && c.session->hasBuild())
+      inputs.push_back({&c.session->function(), c.session->values(), c.session->function().name});
+  if (inputs.empty()) { // nothing shown: no plots
+    for (QLabel *label : plotLabels_)
+      label->setText(tr("No BRDF is shown (View: BRDFs)"));
+    return;
+  }
   QTemporaryDir dir;
   for (size_t i = 0; i < plotLabels_.size(); ++i) {
     if (only && kPlots[i].kind != *only)
@@ -779,12 +843,13 @@ bool StudioWindow::checkRunning() const { return checkWatcher_.isRunning() || ch
 QString StudioWindow::checkText() const { return checkText_; }
 QString StudioWindow::statusText() const { return compileLabel_->text(); }
 
-QString StudioWindow::renderCommand(const QString &output, bool compared) const {
-  bool other = compared && compareSession_ && compareViewport_;
-  const StudioSession &session = other ? *compareSession_ : session_;
-  const Viewport *view = other ? compareViewport_ : viewport_;
+QString StudioWindow::renderCommand(const QString &output, size_t k) const {
+  bool other = k > 0 && k <= compared_.size();
+  const StudioSession &session = other ? *compared_[k - 1].session : session_;
+  const Viewport *view = other ? compared_[k - 1].view : viewport_;
   return QString::fromStdString(
-      session.renderCommand(view->settings(), (other ? compareFile_ : file_).toStdString(), output.toStdString()) +
+      session.renderCommand(view->settings(), (other ? compared_[k - 1].file : file_).toStdString(),
+                            output.toStdString()) +
       (options_.mesh == "sphere" ? "" : " --mesh=" + options_.mesh.toStdString()));
 }
 
@@ -795,46 +860,43 @@ void StudioWindow::loadCompare(const QString &path) {
     startupErrors_ << error;
     return;
   }
-  compareSession_ = std::make_unique<StudioSession>(session_.level());
-  compareSession_->setWarnings(options_.warnings);
-  StudioAttempt attempt = compareSession_->compile(text.toStdString(), path.toStdString());
+  auto session = std::make_unique<StudioSession>(session_.level());
+  session->setWarnings(options_.warnings);
+  StudioAttempt attempt = session->compile(text.toStdString(), path.toStdString());
   if (!attempt.ok) {
     startupErrors_ << QString::fromStdString(attempt.diagnostics.format());
-    compareSession_.reset();
     return;
   }
-  if (!compareViewport_) {
-    compareViewport_ = new Viewport;
-    static_cast<ViewportRow *>(viewRow_)->add(compareViewport_);
-    setMesh(options_.mesh);
-  }
-  RenderSettings &s = compareViewport_->settings();
+  size_t k = compared_.size();
+  Compared &c = compared_.emplace_back();
+  c.file = path;
+  c.session = std::move(session);
+  c.view = new Viewport;
+  static_cast<ViewportRow *>(viewRow_)->add(c.view);
+  RenderSettings &s = c.view->settings();
   s = viewport_->settings();
-  s.lightIntensity = compareSession_->function().cosineIncluded ? 1.0f : 3.14159265f;
-  compareViewport_->setProgram(compareSession_->glsl());
-  compareViewport_->setParameterValues(compareSession_->values());
-  compareViewport_->setCaption(QFileInfo(path).fileName());
-  compareFile_ = path;
-  if (!compareParameters_) {
-    compareParameters_ = new ParameterPanel;
-    compareParameters_->setObjectName("parameters-1");
-    parameterTabs_->addTab(compareParameters_, QString());
-    connect(compareParameters_, &ParameterPanel::valueChanged, this, [this](unsigned i, Vec3d v) {
-      if (compareSession_ && i < compareSession_->values().size()) {
-        compareSession_->values()[i] = v;
-        pushCompareValues();
-      }
-    });
-    connect(compareParameters_, &ParameterPanel::resetAll, this, [this] {
-      if (compareSession_) {
-        compareSession_->resetValues();
-        pushCompareValues();
-      }
-    });
-  }
-  parameterTabs_->setTabText(1, QFileInfo(path).fileName());
-  compareParameters_->show(compareSession_->function(), compareSession_->values());
+  s.lightIntensity = c.session->function().cosineIncluded ? 1.0f : 3.14159265f;
+  c.view->setProgram(c.session->glsl());
+  c.view->setParameterValues(c.session->values());
+  c.view->setCaption(QFileInfo(path).fileName());
+  c.view->setShowLight(viewport_->showsLight());
+  setMesh(options_.mesh);
   viewport_->setCaption(QFileInfo(file_).fileName());
+  c.parameters = new ParameterPanel;
+  c.parameters->setObjectName(QString("parameters-%1").arg(k + 1));
+  parameterTabs_->addTab(c.parameters, QFileInfo(path).fileName());
+  connect(c.parameters, &ParameterPanel::valueChanged, this, [this, k](unsigned i, Vec3d v) {
+    if (i < compared_[k].session->values().size()) {
+      compared_[k].session->values()[i] = v;
+      pushCompareValues(k);
+    }
+  });
+  connect(c.parameters, &ParameterPanel::resetAll, this, [this, k] {
+    compared_[k].session->resetValues();
+    pushCompareValues(k);
+  });
+  c.parameters->show(c.session->function(), c.session->values());
+  rebuildVisibilityRows();
   plotTimer_.start();
 }
 

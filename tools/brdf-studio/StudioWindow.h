@@ -15,6 +15,7 @@
 #include <optional>
 
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QListWidget;
 class QTabWidget;
@@ -39,7 +40,7 @@ struct StudioOptions {
   QString mesh = "sphere"; // sphere, torus or an OBJ path
   QStringList params;      // NAME=VALUE, as brdf-render's --param
   QString level = "-O2";
-  QString compare;         // a second BRDF for the split view
+  QStringList compare;     // BRDFs to compare with, each in its own view
   QString tab;             // parameters, code, plots, view
   std::vector<std::string> warnings; // -W options without the -W
   std::chrono::milliseconds debounce{250};
@@ -54,8 +55,8 @@ class StudioWindow : public QMainWindow {
 public:
   explicit StudioWindow(const StudioOptions &options, QWidget *parent = nullptr);
   ~StudioWindow() override;
-  // Shows the compared BRDF's values in its panel, viewport and plots.
-  void pushCompareValues();
+  // Shows compared BRDF k's values in its panel, viewport and plots.
+  void pushCompareValues(size_t k);
   // The width the editor needs for 80 columns of its font, its line
   // numbers and its frame: the default layout gives it that.
   int editorWidthFor80Columns() const;
@@ -70,7 +71,16 @@ public:
   // For tests and --screenshot.
   FormulaEditor *editor() const { return editor_; }
   Viewport *viewport() const { return viewport_; }
-  Viewport *compareViewport() const { return compareViewport_; }
+  // The first compared BRDF's view (nullptr without one), and every view:
+  // the edited BRDF's first, then each compared one's.
+  Viewport *compareViewport() const { return compared_.empty() ? nullptr : compared_.front().view; }
+  std::vector<Viewport *> allViewports() const;
+  size_t comparedCount() const { return compared_.size(); }
+  // Shows or hides BRDF k's view and its curves (0: the edited one; then
+  // the compared ones, in order); solo shows k alone.
+  void setVisible(size_t k, bool visible);
+  void solo(size_t k);
+  bool isShown(size_t k) const { return k == 0 ? mainVisible_ : compared_.at(k - 1).visible; }
   QListWidget *diagnosticList() const { return diagnosticList_; }
   StudioSession &session() { return session_; }
   const QString &file() const { return file_; }
@@ -79,9 +89,9 @@ public:
   bool checkRunning() const; // or one is waiting to run
   bool plotsPending() const { return plotTimer_.isActive(); }
   // The brdf-render command that gives the viewport's image.
-  // The brdf-render command that draws what a viewport shows: the main one,
-  // or with `compared` the compare view's.
-  QString renderCommand(const QString &output, bool compared = false) const;
+  // The brdf-render command that draws what a viewport shows: BRDF k's (0:
+  // the edited one; then the compared ones).
+  QString renderCommand(const QString &output, size_t k = 0) const;
   // Recompiles now (what the debouncer does when typing stops).
   void recompileNow();
 
@@ -114,19 +124,32 @@ private:
 
   StudioOptions options_;
   StudioSession session_;
-  std::unique_ptr<StudioSession> compareSession_;
+  // A BRDF compared with the edited one: its file, session, view and tab
+  // of parameters.
+  struct Compared {
+    QString file;
+    std::unique_ptr<StudioSession> session;
+    Viewport *view = nullptr;
+    ParameterPanel *parameters = nullptr;
+    bool visible = true;
+  };
+  std::vector<Compared> compared_;
+  bool mainVisible_ = true;
+  // The View tab's rows of Show/Solo per BRDF, rebuilt as BRDFs open.
+  void rebuildVisibilityRows();
+  QFormLayout *visibilityForm_ = nullptr;
+  int visibilityFirstRow_ = 0;
   Debouncer debouncer_;
   QTimer debounceTimer_, plotTimer_;
   QFileSystemWatcher watcher_;
-  QString file_, diskText_, compiledText_, compareFile_;
+  QString file_, diskText_, compiledText_;
   QStringList startupErrors_;
 
   FormulaEditor *editor_;
   QListWidget *diagnosticList_;
   QPushButton *fixButton_;
-  Viewport *viewport_, *compareViewport_ = nullptr;
+  Viewport *viewport_;
   QTabWidget *parameterTabs_;
-  ParameterPanel *compareParameters_ = nullptr;
   ParameterPanel *parameters_;
   QTabWidget *tabs_, *plotTabs_;
   QWidget *viewRow_;

@@ -31,6 +31,7 @@ public:
   const RenderSettings &settings() const { return settings_; }
   void setParameterValues(const std::vector<Vec3d> &values);
   void setShowLight(bool show);
+  bool showsLight() const { return showLight_; }
   void setCaption(const QString &caption);
 
   // The tone-mapped frame last drawn, without the marker: what "Save image"
