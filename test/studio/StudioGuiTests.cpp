@@ -58,6 +58,25 @@ void sendMouse(QWidget *w, QEvent::Type type, QPointF at, Qt::MouseButton button
   QApplication::sendEvent(w, &event);
 }
 
+// What `brdf-render` draws of BRDF k of the window (0: the edited one),
+// by the command the studio gives for it; a null image, with the reason
+// printed, where it fails.
+QImage brdfRenderOf(const StudioWindow &window, size_t k, const QString &output) {
+  QStringList arguments = QProcess::splitCommand(window.renderCommand(output, k));
+  if (arguments.value(0) != "brdf-render") {
+    qWarning("not a brdf-render command: %s", qPrintable(arguments.join(' ')));
+    return {};
+  }
+  arguments.removeFirst();
+  QProcess render;
+  render.start(BRDF_TOOLS_DIR "/brdf-render", arguments);
+  if (!render.waitForFinished(60000) || render.exitCode() != 0) {
+    qWarning("brdf-render failed: %s", render.readAllStandardError().constData());
+    return {};
+  }
+  return QImage(output);
+}
+
 } // namespace
 
 class StudioGuiTests : public QObject {
@@ -121,14 +140,8 @@ private Q_SLOTS:
     QImage shown = view->grabFramebuffer();
     QVERIFY(!shown.isNull());
 
-    QString reference = dir_.filePath("reference.png");
-    QStringList command = QProcess::splitCommand(window.renderCommand(reference));
-    QCOMPARE(command.takeFirst(), QString("brdf-render"));
-    QProcess render;
-    render.start(BRDF_TOOLS_DIR "/brdf-render", command);
-    QVERIFY(render.waitForFinished(60000));
-    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
-    QImage expected(reference);
+    QImage expected = brdfRenderOf(window, 0, dir_.filePath("reference.png"));
+    QVERIFY(!expected.isNull());
     QCOMPARE(expected.size(), shown.size() * shown.devicePixelRatio());
     double db = psnr(shown, expected);
     qInfo("viewport against brdf-render --backend=gl: PSNR %.1f dB (%dx%d)", db, shown.width(), shown.height());
@@ -183,14 +196,8 @@ private Q_SLOTS:
                  qPrintable(what + ": the sphere touches the border"));
         double w = right - left + 1, h = bottom - top + 1;
         QVERIFY2(std::abs(w / h - 1) <= 0.01, qPrintable(what + QString(": silhouette %1 x %2").arg(w).arg(h)));
-        QString reference = dir_.filePath(QString("compare-%1.png").arg(k));
-        QStringList command = QProcess::splitCommand(window.renderCommand(reference, size_t(k)));
-        command.removeFirst();
-        QProcess render;
-        render.start(BRDF_TOOLS_DIR "/brdf-render", command);
-        QVERIFY(render.waitForFinished(60000));
-        QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
-        QImage expected(reference);
+        QImage expected = brdfRenderOf(window, size_t(k), dir_.filePath(QString("compare-%1.png").arg(k)));
+        QVERIFY(!expected.isNull());
         double db = psnr(shown, expected);
         qInfo("%s: %dx%d, silhouette %.0f x %.0f, PSNR %.1f dB against brdf-render", qPrintable(what),
               shown.width(), shown.height(), w, h, db);
@@ -265,13 +272,9 @@ private Q_SLOTS:
     unsigned frames = view->framesDrawn();
     view->update();
     QTRY_VERIFY(view->framesDrawn() > frames);
-    QStringList arguments = QProcess::splitCommand(command);
-    arguments.removeFirst();
-    QProcess render;
-    render.start(BRDF_TOOLS_DIR "/brdf-render", arguments);
-    QVERIFY(render.waitForFinished(60000));
-    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
-    double db = psnr(view->frame(), QImage(dir_.filePath("other.png"))), moved = psnr(view->frame(), before);
+    QImage expected = brdfRenderOf(window, 1, dir_.filePath("other.png"));
+    QVERIFY(!expected.isNull());
+    double db = psnr(view->frame(), expected), moved = psnr(view->frame(), before);
     qInfo("the compared view at ks = 0.9, m = 0.6: PSNR %.1f dB against brdf-render; %.1f dB against before", db, moved);
     QVERIFY(db >= 40 && moved < 40);
   }
@@ -308,15 +311,10 @@ private Q_SLOTS:
     unsigned frames = views[2]->framesDrawn();
     views[2]->update();
     QTRY_VERIFY(views[2]->framesDrawn() > frames);
-    QString reference = dir_.filePath("solo.png");
-    QStringList arguments = QProcess::splitCommand(window.renderCommand(reference, 2));
-    arguments.removeFirst();
-    QVERIFY(arguments.last() == reference && arguments.contains(BRDF_SOURCE_DIR "/examples/ggx.brdf"));
-    QProcess render;
-    render.start(BRDF_TOOLS_DIR "/brdf-render", arguments);
-    QVERIFY(render.waitForFinished(60000));
-    QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
-    double db = psnr(views[2]->frame(), QImage(reference));
+    QVERIFY(window.renderCommand("solo.png", 2).contains(BRDF_SOURCE_DIR "/examples/ggx.brdf"));
+    QImage expected = brdfRenderOf(window, 2, dir_.filePath("solo.png"));
+    QVERIFY(!expected.isNull());
+    double db = psnr(views[2]->frame(), expected);
     qInfo("solo GGX: a %dx%d view (%d with three), PSNR %.1f dB against brdf-render", views[2]->width(),
           views[2]->height(), sideOfThree, db);
     QVERIFY(db >= 40);

@@ -5,6 +5,26 @@
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
+import { launchBrowser, requireChromium, requireNodeModules, webDir } from './browser.mjs';
+import { serve } from './server.mjs';
+
+// What each picture must reach against brdf-render's.
+export const minimumPsnr = 35;
+
+// web/test/PAGE_FILE in a fresh headless Chromium, with WORK_DIR served at
+// /out/, once the page has set window.renderPageReady. Exits 77 (skipped)
+// without Chromium or web/node_modules.
+export async function openRenderPage(work, pageFile) {
+  requireChromium();
+  requireNodeModules();
+  const server = await serve({ '/': webDir, '/out/': work });
+  const browser = await launchBrowser();
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
+  await page.goto(`${server.url}/test/${pageFile}`);
+  await page.waitForFunction(() => window.renderPageReady === true);
+  return { server, browser, page };
+}
 
 export function renderTestSetup(script) {
   const args = process.argv.slice(2);

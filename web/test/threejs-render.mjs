@@ -14,24 +14,15 @@
 // Exit 0: passed; 1: failed; 77: skipped (no Chromium or node_modules).
 import fs from 'node:fs';
 import path from 'node:path';
-import { launchBrowser, requireChromium, requireNodeModules, webDir } from './browser.mjs';
+import { webDir } from './browser.mjs';
 import { decodePng, encodePng, psnr } from './png.mjs';
-import { renderTestSetup } from './render-test.mjs';
-import { serve } from './server.mjs';
+import { minimumPsnr, openRenderPage, renderTestSetup } from './render-test.mjs';
 
 const { work, compare, imagesDir, tool, stem, allExamples } = renderTestSetup('threejs-render.mjs');
-requireChromium();
-requireNodeModules();
-const minimumPsnr = 35;
 const prefixDir = path.resolve(webDir, '..', 'test', 'Targets', 'ThreeJS', 'Inputs');
-const server = await serve({ '/': webDir, '/out/': work });
-const browser = await launchBrowser();
+const { server, browser, page } = await openRenderPage(work, 'render.html');
 let failures = 0;
 try {
-  const page = await browser.newPage();
-  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
-  await page.goto(`${server.url}/test/render.html`);
-  await page.waitForFunction(() => window.renderPageReady === true);
   const render = (moduleName, options) =>
     page.evaluate((url, o) => window.renderModule(url, o), `/out/${moduleName}`, options);
 

@@ -15,24 +15,13 @@
 // Exit 0: passed; 1: failed; 77: skipped (no Chromium, node_modules or WebGPU adapter).
 import fs from 'node:fs';
 import path from 'node:path';
-import { launchBrowser, requireChromium, requireNodeModules, webDir } from './browser.mjs';
 import { decodePng, encodePng, psnr } from './png.mjs';
-import { renderTestSetup } from './render-test.mjs';
-import { serve } from './server.mjs';
+import { minimumPsnr, openRenderPage, renderTestSetup } from './render-test.mjs';
 
 const { work, compare, imagesDir, tool, stem, allExamples } = renderTestSetup('tsl-render.mjs');
-requireChromium();
-requireNodeModules();
-const minimumPsnr = 35;
-
-const server = await serve({ '/': webDir, '/out/': work });
-const browser = await launchBrowser();
+const { server, browser, page } = await openRenderPage(work, 'tsl-render.html');
 let failures = 0;
 try {
-  const page = await browser.newPage();
-  page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
-  await page.goto(`${server.url}/test/tsl-render.html`);
-  await page.waitForFunction(() => window.renderPageReady === true);
   const adapter = await page.evaluate(async () => Boolean(navigator.gpu && await navigator.gpu.requestAdapter()));
   if (!adapter) {
     console.log('SKIP: Chromium has no WebGPU adapter here');
