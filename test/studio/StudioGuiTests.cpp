@@ -379,6 +379,19 @@ private Q_SLOTS:
     std::optional<QPointF> moved = view->lightMarkerAt();
     QVERIFY(moved && QLineF(*marker, *moved).length() > 20);
     QVERIFY(yellowAt(*moved));
+    // The marker is a handle: a plain left drag from it moves the light,
+    // not the mesh.
+    std::array<float, 4> rotation = view->settings().rotation;
+    sendMouse(view, QEvent::MouseButtonPress, *moved, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QPointF toward = *moved + (QPointF(view->width() / 2.0, view->height() / 2.0) - *moved) * 0.25;
+    sendMouse(view, QEvent::MouseMove, toward, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    sendMouse(view, QEvent::MouseButtonRelease, toward, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QVERIFY(view->settings().rotation == rotation);
+    std::optional<QPointF> dragged = view->lightMarkerAt();
+    QVERIFY(dragged && QLineF(*moved, *dragged).length() > 10 && QRectF(view->rect()).contains(*dragged));
+    qInfo("dragged from the marker: (%.0f, %.0f) to (%.0f, %.0f)", moved->x(), moved->y(), dragged->x(), dragged->y());
+    moved = dragged;
+    QVERIFY(yellowAt(*moved));
     window.findChild<QPushButton *>("hide-light")->click();
     QVERIFY(!yellowAt(*moved));
   }

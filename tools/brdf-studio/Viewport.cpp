@@ -138,8 +138,11 @@ QPointF Viewport::normalised(QPointF p) const {
 }
 
 void Viewport::mousePressEvent(QMouseEvent *event) {
+  // The marker is a handle: a left drag that starts on it moves the light.
+  std::optional<QPointF> marker = showLight_ ? lightMarkerAt() : std::nullopt;
+  bool onMarker = marker && QLineF(*marker, event->position()).length() <= 10;
   bool light = event->button() == Qt::RightButton ||
-               (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+               (event->button() == Qt::LeftButton && ((event->modifiers() & Qt::ShiftModifier) || onMarker));
   drag_ = light ? Drag::Light : event->button() == Qt::LeftButton ? Drag::Rotate : Drag::None;
   last_ = event->position();
 }
