@@ -20,6 +20,7 @@
 #include <QSplitter>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTabWidget>
 #include <QTest>
 #include <cmath>
 
@@ -348,6 +349,13 @@ private Q_SLOTS:
     qInfo("the slice under the cursor: %s", qPrintable(text));
     QVERIFY2(text.startsWith(QString::fromUtf8("Blinn-Phong: theta_h 10.5\u00b0, theta_d 40.5\u00b0: f_r ")),
              qPrintable(text));
+    // File > Save plot: the current plot, as PNG and as SVG.
+    window.findChild<QTabWidget *>("plot-tabs")->setCurrentIndex(3);
+    QString png = dir_.filePath("slice.png"), svg = dir_.filePath("slice.svg");
+    QVERIFY(window.savePlot(png) && window.savePlot(svg));
+    QCOMPARE(QImage(png).size(), QSize(960, 720));
+    QVERIFY(readFile(svg).startsWith("<?xml"));
+    QVERIFY(!window.savePlot(dir_.filePath("slice.jpg")));
   }
 
   // The light marker is in the default view (the light itself is behind

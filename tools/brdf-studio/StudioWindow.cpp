@@ -253,6 +253,7 @@ StudioWindow::StudioWindow(const StudioOptions &options, QWidget *parent)
   codeLayout->addWidget(codeSplit, 1);
   tabs_->addTab(codePage, tr("Code"));
   plotTabs_ = new QTabWidget;
+  plotTabs_->setObjectName("plot-tabs");
   for (auto [title, kind, name] : kPlots) {
     auto *label = new PlotLabel;
     label->setAlignment(Qt::AlignCenter);
@@ -515,6 +516,13 @@ void StudioWindow::buildMenus() {
       return;
     if (Status saved = saveImageAtomically(viewport_->frame(), path); !saved)
       QMessageBox::warning(this, tr("Save image"), QString::fromStdString(saved.error()));
+  });
+  file->addAction(tr("Save &plot\u2026"), this, [this] {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save plot"), {}, tr("PNG (*.png);;SVG (*.svg)"));
+    if (path.isEmpty())
+      return;
+    if (Status saved = savePlot(path); !saved)
+      QMessageBox::warning(this, tr("Save plot"), QString::fromStdString(saved.error()));
   });
   file->addAction(tr("Copy the brdf-render &command"), this,
                   [this] { QApplication::clipboard()->setText(renderCommand("out.png")); });
@@ -784,15 +792,31 @@ QString StudioWindow::sliceReadout(QPointF at) const {
       .arg(std::isfinite(value) ? QString::number(value, 'g', 6) : QString("undefined (below the horizon)"));
 }
 
-void StudioWindow::refreshPlots(std::optional<PlotKind> only) {
-  if (!session_.hasBuild())
-    return;
-  std::vector<PlotInput> inputs = {{&session_.function(), session_.values(), session_.function().name}};
-  if (!mainVisible_)
-    inputs.clear();
+std::vector<PlotInput> StudioWindow::plotInputs() const {
+  std::vector<PlotInput> inputs;
+  if (mainVisible_ && session_.hasBuild())
+    inputs.push_back({&session_.function(), session_.values(), session_.function().name});
   for (const Compared &c : compared_)
     if (c.visible && c.session->hasBuild())
       inputs.push_back({&c.session->function(), c.session->values(), c.session->function().name});
+  return inputs;
+}
+
+Status StudioWindow::savePlot(const QString &path) const {
+  std::vector<PlotInput> inputs = plotInputs();
+  if (inputs.empty())
+    return failure("no BRDF is shown to plot");
+  PlotSettings settings = plotSettings(kPlots[size_t(std::max(0, plotTabs_->currentIndex()))].kind);
+  settings.width = 960; // twice the tab's size, for a page
+  settings.height = 720;
+  settings.samples = 64;
+  return plotToFile(inputs, settings, path.toStdString());
+}
+
+void StudioWindow::refreshPlots(std::optional<PlotKind> only) {
+  if (!session_.hasBuild())
+    return;
+  std::vector<PlotInput> inputs = plotInputs();
   if (inputs.empty()) { // nothing shown: no plots
     for (QLabel *label : plotLabels_)
       label->setText(tr("No BRDF is shown (View: BRDFs)"));

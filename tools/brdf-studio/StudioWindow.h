@@ -76,6 +76,9 @@ public:
   Viewport *compareViewport() const { return compared_.empty() ? nullptr : compared_.front().view; }
   std::vector<Viewport *> allViewports() const;
   size_t comparedCount() const { return compared_.size(); }
+  // File > Save plot: the Plots tab's current plot of the shown BRDFs at
+  // 960 x 720, PNG or SVG by the extension.
+  Status savePlot(const QString &path) const;
   // Shows or hides BRDF k's view and its curves (0: the edited one; then
   // the compared ones, in order); solo shows k alone.
   void setVisible(size_t k, bool visible);
@@ -115,6 +118,8 @@ private:
   // Every plot, or only the one of kind `only` (the 3D lobe as it turns).
   void refreshPlots(std::optional<PlotKind> only = std::nullopt);
   PlotSettings plotSettings(PlotKind kind) const;
+  // The BRDFs shown (the edited one, then each compared one), to plot.
+  std::vector<PlotInput> plotInputs() const;
   // "GGX: theta_h 10.5°, theta_d 40.5°: f_r 0.23" under a point of the slice plot.
   QString sliceReadout(QPointF at) const;
   void startCheck();
