@@ -321,6 +321,34 @@ private Q_SLOTS:
     QVERIFY(db >= 40);
   }
 
+  // A scene file's materials (docs/scenes.md), each its BRDF with the
+  // material's values, named by the material (issue #37).
+  void sceneMaterialsCompare() {
+    StudioOptions o = options();
+    o.compare = QStringList{BRDF_SOURCE_DIR "/examples/scenes/showroom.json"};
+    StudioWindow window(o);
+    showAndDraw(window);
+    QVERIFY(!QTest::currentTestFailed());
+    QVERIFY2(window.startupErrors().isEmpty(), qPrintable(window.startupErrors().join('\n')));
+    QCOMPARE(window.comparedCount(), size_t(13));
+    QCOMPARE(window.comparedLabel(0), QString("red-plastic"));
+    // red-plastic: kd [0.7, 0.05, 0.05], ks 0.3, c 64 on the paper's Blinn-Phong.
+    const std::vector<brdf::Vec3d> &red = window.comparedValues(0);
+    QCOMPARE(red[0][1], 0.05);
+    QCOMPARE(red[1][0], 0.3);
+    QCOMPARE(red[2][0], 64.0);
+    QCOMPARE(window.comparedLabel(12), QString("unused-prototype"));
+    QCOMPARE(window.comparedValues(12)[0][0], 0.1); // GGX's alpha
+    QVERIFY(window.findChild<QWidget *>("parameters-13"));
+    for (Viewport *view : window.allViewports())
+      QTRY_VERIFY(view->framesDrawn() > 0);
+    QImage expected = brdfRenderOf(window, 1, dir_.filePath("red-plastic.png"));
+    QVERIFY(!expected.isNull());
+    double db = psnr(window.allViewports()[1]->frame(), expected);
+    qInfo("red-plastic from the scene: PSNR %.1f dB against brdf-render", db);
+    QVERIFY(db >= 40);
+  }
+
   // The Plots tab's 3D lobe turns with a drag, and the slice reads out the
   // cell under the cursor (issue #37).
   void lobeTurnsAndSliceReadsOut() {

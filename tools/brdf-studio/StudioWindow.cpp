@@ -19,6 +19,10 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QDir>
+#include <QJsonObject>
+#include <QJsonDocument>
+#include <QJsonArray>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -505,7 +509,7 @@ void StudioWindow::buildMenus() {
       diskText_ = editor_->toPlainText();
   });
   file->addAction(tr("Compare &with\u2026"), this, [this] {
-    QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), {}, tr("BRDFs (*.brdf *.bir)"));
+    QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), {}, tr("BRDFs and scenes (*.brdf *.bir *.json)"));
     if (!path.isEmpty())
       loadCompare(path);
   });
@@ -745,7 +749,7 @@ void StudioWindow::rebuildVisibilityRows() {
     auto *row = new QWidget;
     auto *layout = new QHBoxLayout(row);
     layout->setContentsMargins(0, 0, 0, 0);
-    auto *show = new QCheckBox(QFileInfo(k == 0 ? file_ : compared_[k - 1].file).fileName());
+    auto *show = new QCheckBox(k == 0 ? QFileInfo(file_).fileName() : compared_[k - 1].label);
     show->setObjectName(QString("show-%1").arg(k));
     show->setChecked(isShown(k));
     connect(show, &QCheckBox::toggled, this, [this, k](bool on) {
@@ -877,7 +881,46 @@ QString StudioWindow::renderCommand(const QString &output, size_t k) const {
       (options_.mesh == "sphere" ? "" : " --mesh=" + options_.mesh.toStdString()));
 }
 
+void StudioWindow::loadCompareScene(const QString &path) {
+  QString error;
+  QString text = readText(path, error);
+  QJsonParseError parse;
+  QJsonDocument scene = error.isEmpty() ? QJsonDocument::fromJson(text.toUtf8(), &parse) : QJsonDocument();
+  if (error.isEmpty() && (scene.isNull() || !scene.object().value("materials").isArray()))
+    error = QString("%1: not a scene file with a \"materials\" array (docs/scenes.md)").arg(path);
+  if (!error.isEmpty()) {
+    startupErrors_ << error;
+    return;
+  }
+  QJsonArray materials = scene.object().value("materials").toArray();
+  for (qsizetype i = 0; i < materials.size(); ++i) {
+    QJsonObject m = materials[i].toObject();
+    QString where = QString("%1: materials[%2]").arg(QFileInfo(path).fileName()).arg(i);
+    QString name = m.value("name").toString(), brdf = m.value("brdf").toString();
+    if (name.isEmpty() || brdf.isEmpty()) {
+      startupErrors_ << where + ": a material needs \"name\" and \"brdf\"";
+      continue;
+    }
+    size_t before = compared_.size();
+    loadCompare(QFileInfo(path).dir().filePath(brdf)); // relative to the scene, as brdf-emit --scene reads it
+    if (compared_.size() == before)
+      continue;
+    Compared &c = compared_.back();
+    if (m.contains("bind"))
+      if (Status bound = applyPreset(c.session->function(), QJsonDocument(m).toJson().toStdString(), c.session->values());
+          !bound)
+        startupErrors_ << where + ": " + QString::fromStdString(bound.error());
+    c.label = name;
+    c.view->setCaption(name);
+    parameterTabs_->setTabText(int(compared_.size()), name);
+    pushCompareValues(compared_.size() - 1);
+  }
+  rebuildVisibilityRows();
+}
+
 void StudioWindow::loadCompare(const QString &path) {
+  if (path.endsWith(".json", Qt::CaseInsensitive))
+    return loadCompareScene(path);
   QString error;
   QString text = readText(path, error);
   if (!error.isEmpty()) {
@@ -894,6 +937,7 @@ void StudioWindow::loadCompare(const QString &path) {
   size_t k = compared_.size();
   Compared &c = compared_.emplace_back();
   c.file = path;
+  c.label = QFileInfo(path).fileName();
   c.session = std::move(session);
   c.view = new Viewport;
   static_cast<ViewportRow *>(viewRow_)->add(c.view);

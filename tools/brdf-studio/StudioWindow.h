@@ -76,6 +76,8 @@ public:
   Viewport *compareViewport() const { return compared_.empty() ? nullptr : compared_.front().view; }
   std::vector<Viewport *> allViewports() const;
   size_t comparedCount() const { return compared_.size(); }
+  const QString &comparedLabel(size_t k) const { return compared_.at(k).label; }
+  const std::vector<Vec3d> &comparedValues(size_t k) const { return compared_.at(k).session->values(); }
   // File > Save plot: the Plots tab's current plot of the shown BRDFs at
   // 960 x 720, PNG or SVG by the extension.
   Status savePlot(const QString &path) const;
@@ -124,7 +126,10 @@ private:
   QString sliceReadout(QPointF at) const;
   void startCheck();
   void fileChangedOnDisk(const QString &path);
+  // Opens a BRDF to compare with; a scene file (.json, docs/scenes.md)
+  // opens each of its materials, with the material's values.
   void loadCompare(const QString &path);
+  void loadCompareScene(const QString &path);
   void setMesh(const QString &name);
 
   StudioOptions options_;
@@ -132,7 +137,7 @@ private:
   // A BRDF compared with the edited one: its file, session, view and tab
   // of parameters.
   struct Compared {
-    QString file;
+    QString file, label; // the label: the file's name, or a scene material's
     std::unique_ptr<StudioSession> session;
     Viewport *view = nullptr;
     ParameterPanel *parameters = nullptr;
