@@ -11,4 +11,4 @@ add_library(BRDFTargetCommon STATIC
   TargetSupport.cpp
   TypeNameFamily.cpp)
 target_include_directories(BRDFTargetCommon PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis nlohmann_json::nlohmann_json PRIVATE ${BRDF_FMT})
+target_link_libraries(BRDFTargetCommon PUBLIC BRDFIR BRDFAnalysis BRDFEval nlohmann_json::nlohmann_json PRIVATE ${BRDF_FMT})

@@ -2,6 +2,9 @@
 #include "brdf/NumberFormat.h"
 #include "brdf/Version.h"
 #include <cmath>
+#include <optional>
+#include "brdf/InstructionMap.h"
+#include "brdf/Interpreter.h"
 
 namespace brdf {
 
@@ -35,12 +38,44 @@ std::string describeParameter(const Parameter &p, const std::string &emittedName
 }
 
 std::string nonFiniteConstantError(const Function &f, const std::string &language, const std::string &target) {
-  for (const auto &inst : f.body)
-    for (double c : inst->constant)
-      if (inst->op == Opcode::Const && !std::isfinite(c))
+  // Not only a constant: at -O0 an expression of constants alone, such as
+  // 1 / 0 or exp(1000), is printed as it is, and a WGSL compiler evaluates
+  // it (in f32 once concrete) when it creates the shader. So each value
+  // the result uses that depends on no parameter or direction is
+  // evaluated, in float, as the shader's would be.
+  InstructionMap<unsigned> uses(f, 0);
+  if (f.result)
+    ++uses[f.result];
+  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
+    if (uses[*it])
+      for (unsigned k = 0; k < (*it)->numOperands; ++k)
+        ++uses[(*it)->operands[k]];
+  InstructionMap<std::optional<Vec3<float>>> constant(f, std::nullopt);
+  for (const auto &inst : f.body) {
+    if (inst->op == Opcode::Param || inst->op == Opcode::Input)
+      continue;
+    std::array<Vec3<float>, 3> operands{};
+    bool known = true;
+    for (unsigned k = 0; k < inst->numOperands && known; ++k)
+      if (const auto &v = constant[inst->operands[k]])
+        operands[k] = *v;
+      else
+        known = false;
+    if (!known)
+      continue;
+    // A leaf is its constant (evaluateInstruction takes operations).
+    Vec3<float> v = inst->op == Opcode::Const ? Vec3<float>{float(inst->constant[0]), float(inst->constant[1]),
+                                                            float(inst->constant[2])}
+                                              : evaluateInstruction<float>(*inst, operands.data());
+    constant[inst] = v;
+    unsigned lanes = inst->type == Type::Vec3 ? 3 : 1;
+    for (unsigned c = 0; c < lanes; ++c)
+      if (uses[inst] && !std::isfinite(v[c]))
         return "line " + std::to_string(inst->loc.line) + ": " + language +
                " has no infinity or NaN (a constant expression that makes one is a shader-creation error); "
-               "the " + target + " target cannot print this constant";
+               "the " + target + " target cannot print this " +
+               (inst->op == Opcode::Const ? "constant" : "expression of constants, which is not finite");
+  }
   return "";
 }
 

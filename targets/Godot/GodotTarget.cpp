@@ -111,6 +111,8 @@ public:
       return failure("the Godot target writes one shader (vertex() and light() in one file); drop --stage=vertex");
     GodotEmitter emitter;
     emitter.configure(options);
+    // light()'s own local: a uniform of that name would be redefined.
+    emitter.reserveName("value");
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = emitter.entryName(f);
     std::string declarations = uniforms(f, names, version);
