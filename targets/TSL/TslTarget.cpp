@@ -201,8 +201,10 @@ public:
     j["threejs"] = threeJson(f);
     if (options.emit == EmitKind::Reflection)
       return jsonText(j);
-    std::string header = generatedHeader(f, "an ES module with a three.js TSL lighting model and NodeMaterial "
-                                            "(WebGPURenderer)") +
+    std::string header = generatedHeader(f, options.emit == EmitKind::Function
+                                                ? "the BRDF as a TSL function (three.js), with its imports"
+                                                : "an ES module with a three.js TSL lighting model and NodeMaterial "
+                                                  "(WebGPURenderer)") +
                          "// Interface: docs/targets/threejs-tsl.md\n";
     std::string imports = "import {";
     for (const std::string &name : importedNames())
