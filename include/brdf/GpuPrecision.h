@@ -23,7 +23,8 @@ public:
   Vec3d evaluate(const Vec3d &wi, const Vec3d &wo, const std::vector<Vec3d> &params, uint32_t trial);
 
 private:
-  const Function &f_;
+  // The function as a GPU runs it: every composite expanded.
+  Function f_;
   std::vector<Vec3d> values_;
   std::vector<unsigned> operandSlots_;
   unsigned resultSlot_ = 0;

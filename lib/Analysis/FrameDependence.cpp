@@ -66,15 +66,12 @@ FrameKind classify(const Instruction &inst, const InstructionMap<FrameKind> &kin
     return directionLike(0) && directionLike(1) && isUniformScale(*inst.operands[2], k[2]) ? FrameKind::Direction
                                                                                            : FrameKind::Dependent;
   // Components, component-wise functions, a direction meeting a colour.
-  case Opcode::Const: case Opcode::Param: case Opcode::Input: case Opcode::Pow: case Opcode::Min: case Opcode::Max:
-  case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Atan:
-  case Opcode::Atan2: case Opcode::Exp: case Opcode::Log: case Opcode::Exp2: case Opcode::Log2:
-  case Opcode::ApproxExp2: case Opcode::ApproxLog2: case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Abs:
-  case Opcode::Floor: case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate:
-  case Opcode::Clamp: case Opcode::Step: case Opcode::Smoothstep: case Opcode::Splat: case Opcode::Extract:
-  case Opcode::MakeVec3: case Opcode::Fresnel:
-#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, ...) BRDF_FRAME_##Frame(Enum)
+#define BRDF_FRAME_Componentwise(Enum) case Opcode::Enum:
+#define BRDF_FRAME_Custom(Enum)
 #include "brdf/Opcodes.def"
+#undef BRDF_FRAME_Componentwise
+#undef BRDF_FRAME_Custom
     return FrameKind::Dependent;
   }
   return FrameKind::Dependent;

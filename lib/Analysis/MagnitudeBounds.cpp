@@ -1,4 +1,5 @@
 #include "brdf/MagnitudeBounds.h"
+#include "brdf/OpcodeSemantics.h"
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -49,8 +50,29 @@ InstructionMap<double> computeMagnitudeBounds(const Function &f) {
     case Opcode::Sin: case Opcode::Cos:
       r = std::isfinite(b(0)) ? 1 : unknown; // sin(inf) is NaN
       break;
-    case Opcode::Atan: r = std::isfinite(b(0)) ? std::numbers::pi / 2 : unknown; break;
     case Opcode::Atan2: r = std::isfinite(b(0)) && std::isfinite(b(1)) ? std::numbers::pi : unknown; break;
+    // Monotone on the reals: the larger magnitude of the row's Eval at -b and b.
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+  BRDF_RANGE_##Range(Enum, Eval)
+#define BRDF_RANGE_Custom(Enum, Eval)
+#define BRDF_RANGE_MonotoneOnNonNegative(Enum, Eval)
+#define BRDF_RANGE_MonotoneOnUnitInterval(Enum, Eval)
+#define BRDF_RANGE_Monotone(Enum, Eval)                                                                              \
+  case Opcode::Enum: {                                                                                               \
+    auto value = [&](double a) {                                                                                     \
+      using Real [[maybe_unused]] = double;                                                                          \
+      [[maybe_unused]] double b = 0, c = 0;                                                                          \
+      [[maybe_unused]] unsigned d = inst->index;                                                                     \
+      return double(Eval);                                                                                           \
+    };                                                                                                               \
+    r = std::isfinite(b(0)) ? std::max(std::fabs(value(-b(0))), std::fabs(value(b(0)))) : unknown;                 \
+    break;                                                                                                           \
+  }
+#include "brdf/Opcodes.def"
+#undef BRDF_RANGE_Custom
+#undef BRDF_RANGE_Monotone
+#undef BRDF_RANGE_MonotoneOnNonNegative
+#undef BRDF_RANGE_MonotoneOnUnitInterval
     case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Step:
       r = std::isfinite(b(0)) && (inst->numOperands < 2 || std::isfinite(b(1))) ? 1 : unknown;
       break;
@@ -60,9 +82,19 @@ InstructionMap<double> computeMagnitudeBounds(const Function &f) {
       r = 1; // 1 or 0, even for NaN operands
       break;
     // These can leave the finite numbers at finite operands.
-    case Opcode::Div: case Opcode::Pow: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Exp:
-    case Opcode::Log: case Opcode::Exp2: case Opcode::Log2: case Opcode::ApproxExp2: case Opcode::ApproxLog2:
-    case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Smoothstep: case Opcode::Normalize:
+    case Opcode::Div: case Opcode::Pow: case Opcode::Tan: case Opcode::Log: case Opcode::Log2:
+    case Opcode::ApproxExp2: case Opcode::ApproxLog2: case Opcode::InverseSqrt: case Opcode::Smoothstep:
+    case Opcode::Normalize:
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, ...) BRDF_RANGE_##Range(Enum)
+#define BRDF_RANGE_Custom(Enum)
+#define BRDF_RANGE_Monotone(Enum)
+#define BRDF_RANGE_MonotoneOnNonNegative(Enum) case Opcode::Enum:
+#define BRDF_RANGE_MonotoneOnUnitInterval(Enum) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+#undef BRDF_RANGE_Custom
+#undef BRDF_RANGE_Monotone
+#undef BRDF_RANGE_MonotoneOnNonNegative
+#undef BRDF_RANGE_MonotoneOnUnitInterval
       r = unknown;
       break;
     }

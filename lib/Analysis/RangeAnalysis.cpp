@@ -1,5 +1,6 @@
 #include "brdf/RangeAnalysis.h"
 #include "brdf/Approximations.h"
+#include "brdf/OpcodeSemantics.h"
 #include <algorithm>
 #include <numbers>
 
@@ -86,25 +87,11 @@ Interval power(Interval x, Interval y) {
   return r;
 }
 
-bool isExact(Opcode op) {
-  switch (op) {
-  case Opcode::Const: case Opcode::Param: case Opcode::Input: case Opcode::Neg: case Opcode::Abs:
-  case Opcode::Min: case Opcode::Max: case Opcode::Clamp: case Opcode::Saturate: case Opcode::Select:
-  case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Floor: case Opcode::Ceil:
-  case Opcode::Sign: case Opcode::Step:
-#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
-#include "brdf/Opcodes.def"
-    return true;
-  // Rounded: their bounds are widened by an ulp.
-  case Opcode::Add: case Opcode::Sub: case Opcode::Mul: case Opcode::Div: case Opcode::Pow: case Opcode::Sin:
-  case Opcode::Cos: case Opcode::Tan: case Opcode::Asin: case Opcode::Acos: case Opcode::Atan: case Opcode::Atan2:
-  case Opcode::Exp: case Opcode::Log: case Opcode::Exp2: case Opcode::Log2: case Opcode::ApproxExp2:
-  case Opcode::ApproxLog2: case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Fract: case Opcode::Mix:
-  case Opcode::Smoothstep: case Opcode::Dot: case Opcode::Cross: case Opcode::Length: case Opcode::Normalize:
-  case Opcode::Reflect: case Opcode::Fresnel:
-    return false;
-  }
-  return false;
+// A monotone function (either way) applied to an interval, after clipping
+// it to the function's domain: the row's Eval in double at the two ends.
+template <class F> Interval monotone(Interval a, Interval domain, F fn) {
+  double lo = fn(std::clamp(a.lo, domain.lo, domain.hi)), hi = fn(std::clamp(a.hi, domain.lo, domain.hi));
+  return {std::min(lo, hi), std::max(lo, hi)};
 }
 
 // select(lt(abs(y), c), k, y) with c > 0 and k != 0 is never 0: the guard
@@ -208,16 +195,7 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
   case Opcode::Saturate: r.value = {std::clamp(a().lo, 0.0, 1.0), std::clamp(a().hi, 0.0, 1.0)}; break;
   case Opcode::Sin: case Opcode::Cos: r.value = {-1, 1}; break;
   case Opcode::Tan: break;
-  case Opcode::Asin:
-    r.value = increasing(Interval{std::max(a().lo, -1.0), std::min(a().hi, 1.0)}, [](double x) { return std::asin(x); });
-    break;
-  case Opcode::Acos:
-    r.value = {std::acos(std::min(a().hi, 1.0)), std::acos(std::max(a().lo, -1.0))};
-    break;
-  case Opcode::Atan: r.value = increasing(a(), [](double x) { return std::atan(x); }); break;
   case Opcode::Atan2: r.value = {-std::numbers::pi, std::numbers::pi}; break;
-  case Opcode::Exp: r.value = increasing(a(), [](double x) { return std::exp(x); }); break;
-  case Opcode::Exp2: r.value = increasing(a(), [](double x) { return std::exp2(x); }); break;
   case Opcode::ApproxExp2: {
     // Within the polynomial's relative error of 2^clamp(x, -126, 127).
     const PolynomialApproximation *p = findApproximation(true, inst.index);
@@ -240,9 +218,6 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
   case Opcode::Log2:
     if (a().lo > 0)
       r.value = increasing(a(), [](double x) { return std::log2(x); });
-    break;
-  case Opcode::Sqrt:
-    r.value = increasing(Interval{std::max(a().lo, 0.0), std::max(a().hi, 0.0)}, [](double x) { return std::sqrt(x); });
     break;
   case Opcode::InverseSqrt:
     if (a().lo > 0)
@@ -312,8 +287,30 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
 #include "brdf/Opcodes.def"
     r.value = {0, 1};
     break;
+  // The row's Eval, in double, at the ends of the operand's interval.
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+  BRDF_RANGE_##Range(Enum, Eval)
+#define BRDF_RANGE_Custom(Enum, Eval)
+#define BRDF_RANGE_MONOTONE(Enum, Eval, Domain)                                                                      \
+  case Opcode::Enum:                                                                                                 \
+    r.value = monotone(a(), Domain, [&](double a) {                                                                  \
+      using Real [[maybe_unused]] = double;                                                                          \
+      [[maybe_unused]] double b = 0, c = 0;                                                                          \
+      [[maybe_unused]] unsigned d = inst.index;                                                                      \
+      return double(Eval);                                                                                           \
+    });                                                                                                              \
+    break;
+#define BRDF_RANGE_Monotone(Enum, Eval) BRDF_RANGE_MONOTONE(Enum, Eval, all())
+#define BRDF_RANGE_MonotoneOnNonNegative(Enum, Eval) BRDF_RANGE_MONOTONE(Enum, Eval, (Interval{0, kInf}))
+#define BRDF_RANGE_MonotoneOnUnitInterval(Enum, Eval) BRDF_RANGE_MONOTONE(Enum, Eval, (Interval{-1, 1}))
+#include "brdf/Opcodes.def"
+#undef BRDF_RANGE_Custom
+#undef BRDF_RANGE_MONOTONE
+#undef BRDF_RANGE_Monotone
+#undef BRDF_RANGE_MonotoneOnNonNegative
+#undef BRDF_RANGE_MonotoneOnUnitInterval
   }
-  if (!isExact(inst.op))
+  if (!isExactOpcode(inst.op))
     r.value = widen(r.value);
   for (double *bound : {&r.value.lo, &r.value.hi})
     if (std::isnan(*bound))

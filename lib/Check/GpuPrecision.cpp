@@ -1,4 +1,5 @@
 #include "brdf/GpuPrecision.h"
+#include "brdf/Expansions.h"
 #include <algorithm>
 #include <cmath>
 
@@ -108,6 +109,15 @@ double gpuAllowance(const Instruction &inst, const Vec3d *operands, const Vec3d 
   case Opcode::Smoothstep: return 5 * ulp(v);
   case Opcode::Fresnel: return 4 * ulp(v);
   case Opcode::ApproxExp2: case Opcode::ApproxLog2: return 4 * ulp(v);
+  // Composites: GpuErrorSimulator runs their expansion instead.
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, ...) \
+  BRDF_LOWERING_##Lowering(Enum)
+#define BRDF_LOWERING_Expand(Enum) case Opcode::Enum:
+#define BRDF_LOWERING_Native(Enum)
+#include "brdf/Opcodes.def"
+#undef BRDF_LOWERING_Expand
+#undef BRDF_LOWERING_Native
+    return 0;
   }
   return 0;
 }
@@ -119,9 +129,12 @@ bool usesCoarseGpuBuiltins(const Function &f) {
   });
 }
 
-GpuErrorSimulator::GpuErrorSimulator(const Function &f) : f_(f) {
-  operandSlots_ = operandSlots(f, &resultSlot_);
-  values_.resize(f.body.size());
+// A shader target that does not spell a composite runs its expansion, so
+// that is what the GPU's errors are simulated on.
+GpuErrorSimulator::GpuErrorSimulator(const Function &f) : f_(cloneFunction(f)) {
+  expandOperations(f_, [](Opcode) { return true; });
+  operandSlots_ = operandSlots(f_, &resultSlot_);
+  values_.resize(f_.body.size());
 }
 
 Vec3d GpuErrorSimulator::evaluate(const Vec3d &wi, const Vec3d &wo, const std::vector<Vec3d> &params,

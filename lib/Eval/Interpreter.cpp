@@ -1,7 +1,8 @@
 #include "brdf/Interpreter.h"
-#include "brdf/Approximations.h"
-#include <cmath>
 #include "brdf/InstructionMap.h"
+#include "brdf/OpcodeSemantics.h"
+#include <algorithm>
+#include <cmath>
 
 namespace brdf {
 
@@ -24,66 +25,24 @@ template <class Real> Vec3<Real> normalize3(const Vec3<Real> &v) {
   return {v[0] * reciprocal, v[1] * reciprocal, v[2] * reciprocal};
 }
 template <class Real> Vec3<Real> splat(Real x) { return {x, x, x}; }
-template <class Real> Real truth(bool b) { return b ? Real(1) : Real(0); }
 
-// The scalar meaning of each elementwise opcode, as GLSL defines it
-// (min/max/clamp by comparison, mix = a(1-t) + bt, smoothstep's Hermite).
-template <class Real> Real scalar(Opcode op, Real a, Real b, Real c) {
+// One lane of an elementwise or logic opcode: its row's Eval column
+// (GLSL's meaning: min/max/clamp by comparison, mix = a(1-t) + bt,
+// smoothstep's Hermite), `d` the immediate.
+template <class Real> Real scalar(Opcode op, Real a, Real b, Real c, unsigned d) {
   switch (op) {
-  case Opcode::Neg: return -a;
-  case Opcode::Add: return a + b;
-  case Opcode::Sub: return a - b;
-  case Opcode::Mul: return a * b;
-  case Opcode::Div: return a / b;
-  case Opcode::Pow: return std::pow(a, b);
-  case Opcode::Min: return b < a ? b : a;
-  case Opcode::Max: return a < b ? b : a;
-  case Opcode::Sin: return std::sin(a);
-  case Opcode::Cos: return std::cos(a);
-  case Opcode::Tan: return std::tan(a);
-  case Opcode::Asin: return std::asin(a);
-  case Opcode::Acos: return std::acos(a);
-  case Opcode::Atan: return std::atan(a);
-  case Opcode::Atan2: return std::atan2(a, b);
-  case Opcode::Exp: return std::exp(a);
-  case Opcode::Log: return std::log(a);
-  case Opcode::Exp2: return std::exp2(a);
-  case Opcode::Log2: return std::log2(a);
-  case Opcode::Sqrt: return std::sqrt(a);
-  case Opcode::InverseSqrt: return Real(1) / std::sqrt(a);
-  case Opcode::Abs: return std::fabs(a);
-  case Opcode::Floor: return std::floor(a);
-  case Opcode::Ceil: return std::ceil(a);
-  case Opcode::Fract: return a - std::floor(a);
-  case Opcode::Sign: return a > 0 ? Real(1) : a < 0 ? Real(-1) : Real(0);
-  case Opcode::Saturate: return a < 0 ? Real(0) : a > 1 ? Real(1) : a;
-  case Opcode::Clamp: {
-    Real lo = a < b ? b : a;
-    return c < lo ? c : lo;
-  }
-  case Opcode::Mix: return a * (Real(1) - c) + b * c;
-  case Opcode::Step: return b < a ? Real(0) : Real(1);
-  case Opcode::Smoothstep: {
-    Real t = (c - a) / (b - a);
-    t = t < 0 ? Real(0) : t > 1 ? Real(1) : t;
-    return t * t * (Real(3) - Real(2) * t);
-  }
-  case Opcode::Lt: return truth<Real>(a < b);
-  case Opcode::Le: return truth<Real>(a <= b);
-  case Opcode::Gt: return truth<Real>(a > b);
-  case Opcode::Ge: return truth<Real>(a >= b);
-  case Opcode::Eq: return truth<Real>(a == b);
-  case Opcode::Ne: return truth<Real>(a != b);
-  case Opcode::And: return truth<Real>(a != 0 && b != 0);
-  case Opcode::Or: return truth<Real>(a != 0 || b != 0);
-  case Opcode::Not: return truth<Real>(a == 0);
-  // Not lane by lane: evaluateInstruction handles these. No default, so
-  // -Wswitch names an opcode added to Opcodes.def and given no meaning.
-  case Opcode::Const: case Opcode::Param: case Opcode::Input: case Opcode::ApproxExp2: case Opcode::ApproxLog2:
-  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Dot:
-  case Opcode::Length: case Opcode::Normalize: case Opcode::Cross: case Opcode::Reflect: case Opcode::Fresnel:
+#define BRDF_Elementwise_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+  case Opcode::Enum: return Eval;
+#define BRDF_Logic_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+  case Opcode::Enum: return Eval;
+#include "brdf/Opcodes.def"
+  // Not lane by lane: evaluateInstruction handles these.
+#define BRDF_Leaf_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Special_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
     break;
   }
+  (void)d;
   return Real(NAN);
 }
 } // namespace
@@ -128,29 +87,12 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
       out[k] = v[0][k] + (Real(1) - v[0][k]) * m;
     return out;
   }
-  case Opcode::ApproxExp2:
-  case Opcode::ApproxLog2: {
-    bool isExp = inst.op == Opcode::ApproxExp2;
-    const PolynomialApproximation *a =
-        findApproximation(isExp, inst.index);
-    if (!a)
-      return splat(Real(NAN));
-    Vec3<Real> out;
-    for (unsigned k = 0; k < 3; ++k)
-      out[k] = isExp ? approxExp2(v[0][k], *a) : approxLog2(v[0][k], *a);
-    return out;
-  }
   case Opcode::Const:
   case Opcode::Param:
   case Opcode::Input:
     return splat(Real(NAN));
-  // Lane by lane, below: the remaining elementwise opcodes and logic.
-  case Opcode::Neg: case Opcode::Add: case Opcode::Sub: case Opcode::Mul: case Opcode::Div: case Opcode::Pow:
-  case Opcode::Min: case Opcode::Max: case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Asin:
-  case Opcode::Acos: case Opcode::Atan: case Opcode::Atan2: case Opcode::Exp: case Opcode::Log: case Opcode::Exp2:
-  case Opcode::Log2: case Opcode::Sqrt: case Opcode::InverseSqrt: case Opcode::Abs: case Opcode::Floor:
-  case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Clamp:
-  case Opcode::Mix: case Opcode::Step: case Opcode::Smoothstep:
+  // Lane by lane, below: their row's Eval.
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
 #define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
 #include "brdf/Opcodes.def"
     break;
@@ -162,7 +104,7 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
   const Vec3<Real> &b = inst.numOperands > 1 ? v[1] : zero;
   const Vec3<Real> &c = inst.numOperands > 2 ? v[2] : zero;
   for (unsigned k = 0; k < lanes; ++k)
-    out[k] = scalar<Real>(inst.op, a[k], b[k], c[k]);
+    out[k] = scalar<Real>(inst.op, a[k], b[k], c[k], inst.index);
   if (lanes == 1)
     out[1] = out[2] = out[0];
   return out;

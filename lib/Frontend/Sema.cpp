@@ -34,53 +34,48 @@ enum class Signature {
 };
 
 struct BuiltinFunction {
-  const char *name;
+  std::string_view name;
   unsigned arity;
   Opcode op;
   Signature signature;
-  const char *usage;
+  std::string_view usage;
 };
 
-constexpr BuiltinFunction kFunctions[] = {
-    {"min", 2, Opcode::Min, Signature::Elementwise, "min(a, b)"},
-    {"max", 2, Opcode::Max, Signature::Elementwise, "max(a, b)"},
-    {"pow", 2, Opcode::Pow, Signature::Elementwise, "pow(base, exponent)"},
-    {"fresnel", 2, Opcode::Fresnel, Signature::Fresnel, "fresnel(f0, cos_theta)"},
-    {"dot", 2, Opcode::Dot, Signature::VecToFloat, "dot(u, v) with two vec3"},
-    {"sin", 1, Opcode::Sin, Signature::Elementwise, "sin(x)"},
-    {"cos", 1, Opcode::Cos, Signature::Elementwise, "cos(x)"},
-    {"tan", 1, Opcode::Tan, Signature::Elementwise, "tan(x)"},
-    {"exp", 1, Opcode::Exp, Signature::Elementwise, "exp(x)"},
-    {"asin", 1, Opcode::Asin, Signature::Elementwise, "asin(x)"},
-    {"acos", 1, Opcode::Acos, Signature::Elementwise, "acos(x)"},
-    {"atan", 1, Opcode::Atan, Signature::Elementwise, "atan(x)"},
-    {"sqrt", 1, Opcode::Sqrt, Signature::Elementwise, "sqrt(x)"},
-    {"abs", 1, Opcode::Abs, Signature::Elementwise, "abs(x)"},
-    {"log", 1, Opcode::Log, Signature::Elementwise, "log(x)"},
-    {"exp2", 1, Opcode::Exp2, Signature::Elementwise, "exp2(x)"},
-    {"log2", 1, Opcode::Log2, Signature::Elementwise, "log2(x)"},
-    {"floor", 1, Opcode::Floor, Signature::Elementwise, "floor(x)"},
-    {"ceil", 1, Opcode::Ceil, Signature::Elementwise, "ceil(x)"},
-    {"fract", 1, Opcode::Fract, Signature::Elementwise, "fract(x)"},
-    {"sign", 1, Opcode::Sign, Signature::Elementwise, "sign(x)"},
-    {"atan2", 2, Opcode::Atan2, Signature::Elementwise, "atan2(y, x)"},
-    {"clamp", 3, Opcode::Clamp, Signature::Elementwise, "clamp(x, lo, hi)"},
-    {"saturate", 1, Opcode::Saturate, Signature::Elementwise, "saturate(x)"},
-    {"mix", 3, Opcode::Mix, Signature::Elementwise, "mix(a, b, t)"},
-    {"step", 2, Opcode::Step, Signature::Elementwise, "step(edge, x)"},
-    {"smoothstep", 3, Opcode::Smoothstep, Signature::Elementwise, "smoothstep(edge0, edge1, x)"},
-    {"sqr", 1, Opcode::Mul, Signature::Square, "sqr(x)"},
-    {"inversesqrt", 1, Opcode::InverseSqrt, Signature::Elementwise, "inversesqrt(x)"},
-    {"cross", 2, Opcode::Cross, Signature::VecToVec, "cross(u, v) with two vec3"},
-    {"normalize", 1, Opcode::Normalize, Signature::VecToVec, "normalize(v) with a vec3"},
-    {"length", 1, Opcode::Length, Signature::VecToFloat, "length(v) with a vec3"},
-    {"reflect", 2, Opcode::Reflect, Signature::VecToVec, "reflect(v, n) with two vec3"},
-    {"rgb", 3, Opcode::MakeVec3, Signature::Rgb, "rgb(r, g, b) with three floats"},
-    {"luminance", 1, Opcode::Dot, Signature::Luminance, "luminance(color) with a vec3"},
-};
+// How a callable opcode's arguments are checked: an elementwise row
+// broadcasts; a special row has its own type rule (IRVerifier.cpp).
+Signature signatureOf(Opcode op) {
+  switch (op) {
+  case Opcode::Dot: case Opcode::Length: return Signature::VecToFloat;
+  case Opcode::Cross: case Opcode::Normalize: case Opcode::Reflect: return Signature::VecToVec;
+  case Opcode::Fresnel: return Signature::Fresnel;
+#define BRDF_Leaf_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
+#define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
+#include "brdf/Opcodes.def"
+  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3:
+    break;
+  }
+  return Signature::Elementwise;
+}
+
+// The language's functions: every opcode with a call in its row of
+// Opcodes.def, and the few that are sugar over other operations.
+const std::vector<BuiltinFunction> &builtinFunctions() {
+  static const std::vector<BuiltinFunction> functions = [] {
+    std::vector<BuiltinFunction> v;
+    for (unsigned i = 0; i < kOpcodeCount; ++i)
+      if (Opcode op = Opcode(i); !opcodeCallName(op).empty())
+        v.push_back({opcodeCallName(op), opcodeOperandCount(op), op, signatureOf(op), opcodeCallUsage(op)});
+    v.push_back({"sqr", 1, Opcode::Mul, Signature::Square, "sqr(x)"});
+    v.push_back({"rgb", 3, Opcode::MakeVec3, Signature::Rgb, "rgb(r, g, b) with three floats"});
+    v.push_back({"luminance", 1, Opcode::Dot, Signature::Luminance, "luminance(color) with a vec3"});
+    return v;
+  }();
+  return functions;
+}
 
 const BuiltinFunction *findFunction(std::string_view name) {
-  for (const BuiltinFunction &f : kFunctions)
+  for (const BuiltinFunction &f : builtinFunctions())
     if (name == f.name)
       return &f;
   return nullptr;
@@ -206,8 +201,8 @@ std::string plural(unsigned n, const char *word) {
 const std::vector<std::string> &builtinFunctionNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const BuiltinFunction &f : kFunctions)
-      v.push_back(f.name);
+    for (const BuiltinFunction &f : builtinFunctions())
+      v.push_back(std::string(f.name));
     return v;
   }();
   return names;
@@ -809,7 +804,7 @@ Instruction *Sema::lowerCall(const Node &n) {
     auto &d = diags_.error(n.range, "'" + n.name + "' takes " + plural(fn->arity, "argument") + ", but " +
                                         std::to_string(args.size()) + (args.size() == 1 ? " was" : " were") +
                                         " given");
-    DiagnosticEngine::addNote(d, nameRange, std::string("usage: ") + fn->usage);
+    DiagnosticEngine::addNote(d, nameRange, "usage: " + std::string(fn->usage));
     return nullptr;
   }
   std::vector<Instruction *> v;

@@ -1,4 +1,5 @@
 add_library(BRDFIR STATIC
+  Expansions.cpp
   ExpressionPrinter.cpp
   Function.cpp
   IRBuilder.cpp

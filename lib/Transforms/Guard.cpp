@@ -364,15 +364,15 @@ private:
     // which no float reaches exactly) large but finite: nothing to guard.
     // smoothstep(e, e, x) divides by 0 as GLSL's does; the language leaves
     // it undefined, and no example writes it. No default: an opcode added
-    // to Opcodes.def must be placed here or above (-Wswitch).
-    case Opcode::Const: case Opcode::Param: case Opcode::Neg: case Opcode::Add: case Opcode::Mul:
-    case Opcode::Min: case Opcode::Max: case Opcode::Sin: case Opcode::Cos: case Opcode::Tan: case Opcode::Atan:
-    case Opcode::Atan2: case Opcode::ApproxExp2: case Opcode::ApproxLog2: case Opcode::Abs: case Opcode::Floor:
-    case Opcode::Ceil: case Opcode::Fract: case Opcode::Sign: case Opcode::Saturate: case Opcode::Clamp:
-    case Opcode::Mix: case Opcode::Step: case Opcode::Smoothstep: case Opcode::Lt: case Opcode::Le: case Opcode::Gt:
-    case Opcode::Ge: case Opcode::Eq: case Opcode::Ne: case Opcode::And: case Opcode::Or: case Opcode::Not:
-    case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Dot:
-    case Opcode::Cross: case Opcode::Length: case Opcode::Reflect: case Opcode::Fresnel:
+    // to Opcodes.def with Guard None comes here; one with Guard Custom
+    // needs its case above (-Werror=switch).
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, ...) \
+  BRDF_GUARD_##Guard(Enum)
+#define BRDF_GUARD_None(Enum) case Opcode::Enum:
+#define BRDF_GUARD_Custom(Enum)
+#include "brdf/Opcodes.def"
+#undef BRDF_GUARD_None
+#undef BRDF_GUARD_Custom
       return nullptr;
     }
     return nullptr;

@@ -1,6 +1,9 @@
 // What every target shares through its base class (include/brdf/Target.h):
-// the refusal of a kind it does not write, before the target sees it.
+// the refusal of a kind it does not write, before the target sees it, and
+// the IR expansion of every composite operation its table does not spell.
 #include "brdf/Target.h"
+#include "OperationTable.h"
+#include "brdf/Expansions.h"
 
 namespace brdf {
 
@@ -26,7 +29,14 @@ std::string Target::unsupportedKind(EmitKind kind) const {
 Expected<std::string> Target::emit(const Function &f, const TargetOptions &options) const {
   if (!supports(options.emit))
     return failure(unsupportedKind(options.emit));
-  return generate(f, options);
+  // A composite the target has no spelling for reaches it as its expansion
+  // (Lowering Expand in Opcodes.def), on a copy: the caller's IR keeps it.
+  auto unspelled = [&](Opcode op) { return operations().form(op).empty(); };
+  if (!needsExpansion(f, unspelled))
+    return generate(f, options);
+  Function expanded = cloneFunction(f);
+  expandOperations(expanded, unspelled);
+  return generate(expanded, options);
 }
 
 } // namespace brdf

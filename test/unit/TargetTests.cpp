@@ -69,9 +69,14 @@ TEST_CASE("targets: every opcode is structural or has a spelling in every target
     for (unsigned i = 0; i < kOpcodeCount; ++i) {
       Opcode op = Opcode(i);
       INFO(opcodeName(op));
-      // Exactly one of the two: a structural opcode spelled as a call too
-      // would have two meanings in one printer.
-      CHECK(isStructuralOpcode(op) == table.form(op).empty());
+      // A composite may be spelled, or reach the target as its expansion
+      // (Target::emit); any other opcode is exactly one of the two: a
+      // structural opcode spelled as a call too would have two meanings in
+      // one printer.
+      if (opcodeLowering(op) == OpcodeLowering::Expand)
+        CHECK(!isStructuralOpcode(op));
+      else
+        CHECK(isStructuralOpcode(op) == table.form(op).empty());
     }
   }
 }

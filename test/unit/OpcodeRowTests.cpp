@@ -1,0 +1,174 @@
+// The columns of Opcodes.def hold what they claim, for every row: a test of
+// the table, so that a row added with a wrong column fails by name. (The
+// opcode coverage tests check that everything handles each row; these check
+// that each row describes its operation truthfully.)
+#include "OperationTable.h"
+#include "TestHelpers.h"
+#include "brdf/Expansions.h"
+#include "brdf/Frontend.h"
+#include "brdf/Interpreter.h"
+#include "brdf/IRVerifier.h"
+#include "brdf/Target.h"
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+
+using namespace brdf;
+
+namespace {
+
+// One instruction of a one-operand elementwise `op` on the parameter x.
+std::unique_ptr<Function> unaryOn(Opcode op, Type t) {
+  auto f = std::make_unique<Function>();
+  f->name = "row";
+  Parameter x;
+  x.name = "x";
+  x.kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float;
+  f->params.push_back(x);
+  Instruction *p = f->append(f->create(Opcode::Param, t, {}, {}));
+  Instruction *r = f->append(f->create(op, t, {p}, {}));
+  f->result = t == Type::Vec3 ? r : f->append(f->create(Opcode::Splat, Type::Vec3, {r}, {}));
+  return f;
+}
+
+Vec3d valueAt(const Function &f, Vec3d x) {
+  return Interpreter<double>(f).evaluate({0, 0, 1}, {0, 0, 1}, {x});
+}
+
+// Points across a domain, both signs where it has them, the ends included.
+std::vector<double> samples(OpcodeRangeRule rule) {
+  double lo = rule == OpcodeRangeRule::MonotoneOnNonNegative ? 0 : rule == OpcodeRangeRule::MonotoneOnUnitInterval ? -1 : -1e6;
+  double hi = rule == OpcodeRangeRule::MonotoneOnUnitInterval ? 1 : 1e6;
+  std::vector<double> xs;
+  for (int i = 0; i <= 4000; ++i) {
+    double t = i / 4000.0;
+    // Dense near 0, where most functions bend, out to the ends.
+    double s = t * 2 - 1, v = s * s * s;
+    xs.push_back(lo + (hi - lo) * (v + 1) / 2);
+  }
+  xs.push_back(0);
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
+
+} // namespace
+
+TEST_CASE("opcode rows: every call column is a function of the language", "[ir][opcodes]") {
+  const std::vector<std::string> &names = builtinFunctionNames();
+  unsigned calls = 0;
+  for (unsigned i = 0; i < kOpcodeCount; ++i) {
+    Opcode op = Opcode(i);
+    std::string_view name = opcodeCallName(op);
+    if (name.empty())
+      continue;
+    INFO(opcodeName(op) << ": " << opcodeCallUsage(op));
+    ++calls;
+    CHECK(std::count(names.begin(), names.end(), std::string(name)) == 1);
+    CHECK(opcodeCallUsage(op).find('(') != std::string_view::npos);
+  }
+  CHECK(calls >= 30);
+  // Sugar the rows do not hold: sqr, rgb, luminance.
+  CHECK(names.size() == calls + 3);
+}
+
+TEST_CASE("opcode rows: a Monotone row is monotone on its domain", "[ir][opcodes]") {
+  unsigned rows = 0;
+  for (unsigned i = 0; i < kOpcodeCount; ++i) {
+    Opcode op = Opcode(i);
+    OpcodeRangeRule rule = opcodeRangeRule(op);
+    if (rule == OpcodeRangeRule::Custom)
+      continue;
+    INFO(opcodeName(op));
+    ++rows;
+    // The rule evaluates the row at the ends of an interval, so it needs
+    // one operand of the elementwise kind.
+    REQUIRE(opcodeKind(op) == OpcodeKind::Elementwise);
+    REQUIRE(opcodeOperandCount(op) == 1);
+    std::unique_ptr<Function> f = unaryOn(op, Type::Float);
+    double previous = NAN;
+    int direction = 0;
+    for (double x : samples(rule)) {
+      double v = valueAt(*f, {x, x, x})[0];
+      INFO("at " << x << ": " << v);
+      REQUIRE(!std::isnan(v));
+      if (!std::isnan(previous) && v != previous) {
+        int d = v > previous ? 1 : -1;
+        if (direction == 0)
+          direction = d;
+        CHECK(d == direction);
+      }
+      previous = v;
+    }
+  }
+  CHECK(rows >= 7);
+}
+
+TEST_CASE("opcode rows: each composite's expansion gives the row's value", "[ir][opcodes]") {
+  unsigned composites = 0;
+  for (unsigned i = 0; i < kOpcodeCount; ++i) {
+    Opcode op = Opcode(i);
+    if (opcodeLowering(op) != OpcodeLowering::Expand)
+      continue;
+    INFO(opcodeName(op));
+    ++composites;
+    REQUIRE(opcodeOperandCount(op) == 1); // extend the builder above for more
+    for (Type t : {Type::Float, Type::Vec3}) {
+      std::unique_ptr<Function> f = unaryOn(op, t);
+      Function expanded = cloneFunction(*f);
+      CHECK(expandOperations(expanded, [](Opcode) { return true; }));
+      CHECK(verifyFunction(expanded).empty());
+      CHECK(!needsExpansion(expanded, [](Opcode) { return true; }));
+      for (double x : {-27.0, -8.0, -2.5, -1.0, -1e-3, 0.0, 1e-300, 0.001, 0.5, 1.0, 3.375, 8.0, 1e10, 1e300}) {
+        INFO("at " << x);
+        Vec3d want = valueAt(*f, {x, -x, x / 2}), got = valueAt(expanded, {x, -x, x / 2});
+        // An expansion through pow or exp2 carries its constant's rounding
+        // (1/3 is not a double) times ln|x|: a few ulp, 60 at |x| = 1e300.
+        double relative = 4e-16 * (1 + std::fabs(std::log(std::max(std::fabs(x), 1e-300))));
+        for (unsigned k = 0; k < (t == Type::Vec3 ? 3u : 1u); ++k)
+          CHECK(got[k] == Approx(want[k]).epsilon(relative).margin(1e-300));
+      }
+    }
+  }
+  CHECK(composites >= 1);
+}
+
+TEST_CASE("opcode rows: cbrt is the real cube root, odd, in every precision", "[ir][opcodes]") {
+  test::Compiled c = test::compile("x = N.I - 0.5\ncbrt(x)\n");
+  REQUIRE(c.function);
+  INFO(c.messages);
+  Vec3d wi = test::unitVector(30, 0);
+  double x = wi[2] - 0.5;
+  CHECK(test::evaluateAt(*c.function, wi, wi)[0] == Approx(std::cbrt(x)).epsilon(1e-15));
+  test::Compiled k = test::compile("cbrt(-8) + cbrt(rgb(8, -27, 0.125))\n");
+  REQUIRE(k.function);
+  Vec3d v = test::evaluateAt(*k.function, wi, wi);
+  CHECK(v[0] == -2 + 2);
+  CHECK(v[1] == -2 - 3);
+  CHECK(v[2] == -2 + 0.5);
+  test::Compiled wrong = test::compile("cbrt(1, 2)\n");
+  CHECK(wrong.messages.find("usage: cbrt(x)") != std::string::npos);
+}
+
+TEST_CASE("targets: a composite reaches a target without its spelling as its expansion, on a copy", "[targets]") {
+  test::Compiled c = test::compile("param k = 0.5 in [-1, 1]\ncbrt(N.I - k) * rgb(1, 1, 1)\n");
+  REQUIRE(c.function);
+  auto countCbrt = [&] {
+    return std::count_if(c.function->body.begin(), c.function->body.end(),
+                         [](const Instruction *i) { return i->op == Opcode::Cbrt; });
+  };
+  REQUIRE(countCbrt() == 1);
+  for (const TargetInfo &info : registeredTargets()) {
+    auto target = info.create();
+    if (!target->operations().form(Opcode::Cbrt).empty())
+      continue;
+    INFO(info.name);
+    TargetOptions options;
+    options.emit = target->supports(EmitKind::Function) ? EmitKind::Function : EmitKind::Shader;
+    Expected<std::string> text = target->emit(*c.function, options);
+    INFO((text ? *text : text.error()));
+    REQUIRE(text);
+    CHECK(text->find("cbrt") == std::string::npos);
+    CHECK(text->find("sign") != std::string::npos);
+  }
+  CHECK(countCbrt() == 1); // the caller's IR keeps the opcode
+}
