@@ -38,7 +38,9 @@ install(CODE "
       execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-debug \"\${archive}\")
     endforeach()
   endif()" COMPONENT library)
-install(DIRECTORY include/brdf include/brdfc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
+# Only the public API: include/brdf/ is the compiler's own, which may change
+# in any release (docs/api.md).
+install(DIRECTORY include/brdfc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
 # The C++ runtime header, made from targets/CPP/*.inc at configure time.
 install(FILES ${PROJECT_BINARY_DIR}/include/brdfc/runtime/cpp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brdfc/runtime
         COMPONENT library)

@@ -42,13 +42,7 @@ void raiseOnError(Diagnostics d) {
 
 EmitOptions emitOptions(const std::string &emit, const std::string &stage, const std::string &profile,
                         const std::string &prefix = "", const std::string &params = "uniforms") {
-  EmitOptions o;
-  if (brdf::Status named = brdf::targetOptionsNamed(emit, stage, profile, prefix, params, o); !named) {
-    Diagnostics d;
-    d.addError(named.error());
-    throw DiagnosticsError{std::move(d)}; // brdfc.Error, as every other failure
-  }
-  return o;
+  return valueOrRaise(emitOptionsNamed(emit, stage, profile, prefix, params)); // brdfc.Error, as every other failure
 }
 
 // {"ks": 0.5, "kd": (1, 0.5, 0)} as brdf-eval's --param / brdf-opt's --bind
@@ -116,9 +110,9 @@ PYBIND11_MODULE(brdfc, m) {
       .def_property_readonly("end_column", [](const Diagnostic &d) { return d.range.end.column; })
       .def_property_readonly("warning",
                              [](const Diagnostic &d) -> py::object {
-                               if (!d.warning)
+                               if (d.warning.empty())
                                  return py::none();
-                               return py::str(brdf::warningName(*d.warning));
+                               return py::str(d.warning);
                              })
       .def_readonly("message", &Diagnostic::message)
       .def_readonly("notes", &Diagnostic::notes)

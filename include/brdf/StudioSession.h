@@ -4,6 +4,7 @@
 // parameter values across recompiles by name, read and write presets, and
 // say which brdf-render command gives the viewport's image.
 #pragma once
+#include "brdf/ModuleIR.h"
 #include "brdf/Expected.h"
 #include "brdf/GlslProgram.h"
 #include "brdf/Render.h"
@@ -50,7 +51,7 @@ public:
   bool hasBuild() const { return module_.has_value(); }
   // The last attempt failed while an older build is still shown.
   bool stale() const { return stale_; }
-  const Function &function() const { return module_->function(); }
+  const Function &function() const { return moduleFunction(*module_); }
   const brdfc::Module &module() const { return *module_; }
   const GlslProgramSources &glsl() const { return glsl_; }
   // Bumped by every good build: the viewport relinks when it changes.

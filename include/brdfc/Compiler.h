@@ -3,9 +3,10 @@
 // with the reference interpreter and reflect its interface. A Compiler
 // holds no mutable state: use one per thread, or share one between threads
 // (every member is const). Errors are returned as Diagnostics, never thrown.
+//
+// include/brdfc/ is the installed API, and includes nothing else of the
+// compiler's (docs/api.md states what stays stable).
 #pragma once
-#include "brdf/Pipeline.h"
-#include "brdf/Target.h"
 #include "brdfc/Diagnostics.h"
 #include "brdfc/Module.h"
 #include "brdfc/Reflection.h"
@@ -19,14 +20,53 @@
 
 namespace brdfc {
 
-// The options of brdf-emit (--emit, --stage, --profile, and whatever the
-// targets grow), passed through to the target unchanged.
-using EmitOptions = brdf::TargetOptions;
-using brdf::EmitKind;
-using brdf::ShaderStage;
+// What a target writes (--emit): a complete shader (or module, or
+// header), the function alone, the reflection JSON, or an engine's
+// material file (Godot's .tres).
+enum class EmitKind { Shader, Function, Reflection, Material };
+enum class ShaderStage { Fragment, Vertex };
+// How the parameters reach the function (--params): uniforms, a constant
+// buffer (the default); one struct argument; GLSL's std140 uniform block.
+enum class ParameterPassing { Uniforms, Struct, UniformBlock };
+
+// The options of brdf-emit: --emit, --stage, --profile, --prefix, --params.
+struct EmitOptions {
+  EmitKind emit = EmitKind::Shader;
+  ShaderStage stage = ShaderStage::Fragment;
+  std::string profile; // target-specific ("330", "450", "es300", "3"); "" for the default
+  // Starts every global name the target emits (function, helpers,
+  // uniforms, constant buffer), so several BRDFs share one shader.
+  std::string prefix;
+  ParameterPassing parameters = ParameterPassing::Uniforms;
+};
+
+// --fresnel: how fresnel(f0, c) is expanded (docs/passes.md).
+enum class FresnelExpansion { Schlick, Exact, SphericalGaussian };
+// --precision: the precision the guards are chosen for.
+enum class Precision { Float, Half };
+
+// The pass options of brdf-opt (docs/passes.md).
+struct PassOptions {
+  FresnelExpansion fresnel = FresnelExpansion::Schlick;
+  bool fastMath = false;     // --fast-math
+  bool assumeFinite = false; // what --bind implies
+  bool guard = true;         // --no-guard turns it off
+  Precision precision = Precision::Float;
+  double maxRelativeError = 0; // --max-rel-error; 0: no approximations
+};
+
 // -O level, -passes lists, pass options, --bind: what brdf-opt takes.
-using Pipeline = brdf::Pipeline;
-using brdf::PassOptions;
+struct Pipeline {
+  std::optional<unsigned> level;   // -O0..-O3, run first
+  std::vector<std::string> passes; // each "a,b,c", run after the level's passes
+  PassOptions passOptions;
+  // "NAME=VALUE" or "NAME=r,g,b": parameters made constants before any
+  // pass (specialisation); binding any implies passOptions.assumeFinite.
+  std::vector<std::string> bindings;
+  bool pruneInterface = false; // --prune-interface (bindings imply it)
+  bool preciseMath = false;    // --precise-math
+  bool verify = true;          // --disable-verify turns it off
+};
 
 // A value, or the diagnostics that say why there is none. Warnings come
 // with a value too.
@@ -72,6 +112,13 @@ struct EvaluateOptions {
 // "-O2" (a level) or "constfold,cse,dce" (a pass list) as a Pipeline; the
 // pass names are checked when it runs.
 Result<Pipeline> parsePipeline(std::string_view levelOrPasses);
+
+// The tools' spellings of the emit options ("shader", "vertex", "450",
+// "my_", "ubo"), as brdf-emit reads them; an unknown one is an error
+// naming the option.
+Result<EmitOptions> emitOptionsNamed(std::string_view emit, std::string_view stage = "fragment",
+                                     std::string_view profile = "", std::string_view prefix = "",
+                                     std::string_view parameters = "uniforms");
 
 class Compiler {
 public:

@@ -1,24 +1,61 @@
 // Diagnostics as data: what went wrong, where (file, line, column, range),
 // notes and suggested edits, and the exact text the tools print for them.
+// Part of the installed API: it includes nothing of the compiler's own
+// headers, so the compiler may change inside without breaking a build.
 #pragma once
-#include "brdf/Diagnostic.h"
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace brdfc {
 
-using brdf::Diagnostic; // severity, file, range (line(), column()), message, notes, fixIts
-using brdf::FixIt;
-using brdf::Severity;
-using brdf::SourceLocation;
-using brdf::SourceRange;
+enum class Severity { Note, Warning, Error };
+
+// 1-based; line 0 means "no place in a source".
+struct SourceLocation {
+  uint32_t line = 0;
+  uint32_t column = 0;
+  bool valid() const { return line != 0; }
+  friend bool operator==(const SourceLocation &, const SourceLocation &) = default;
+};
+
+// A half-open span: `end` is one past the last byte.
+struct SourceRange {
+  SourceLocation begin;
+  SourceLocation end;
+};
+
+// A suggested edit: replace the text of `range` by `replacement` (an empty
+// range inserts).
+struct FixIt {
+  SourceRange range;
+  std::string replacement;
+};
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  SourceRange range;
+  std::string message;
+  std::vector<Diagnostic> notes; // printed after the diagnostic, in order
+  std::vector<FixIt> fixIts;
+  std::string file; // the source's display name; "" when there is none
+  // A named warning's name, as the -W options spell it ("shadow-builtin"),
+  // also on a warning -Werror made an error; "" for any other diagnostic.
+  std::string warning;
+
+  uint32_t line() const { return range.begin.line; }
+  uint32_t column() const { return range.begin.column; }
+};
 
 class Diagnostics {
 public:
-  Diagnostics() = default;
-  Diagnostics(std::vector<Diagnostic> list, std::shared_ptr<const brdf::SourceBuffer> source)
-      : list_(std::move(list)), source_(std::move(source)) {}
+  Diagnostics();
+  ~Diagnostics();
+  Diagnostics(const Diagnostics &);
+  Diagnostics(Diagnostics &&) noexcept;
+  Diagnostics &operator=(const Diagnostics &);
+  Diagnostics &operator=(Diagnostics &&) noexcept;
 
   const std::vector<Diagnostic> &all() const { return list_; }
   std::vector<Diagnostic>::const_iterator begin() const { return list_.begin(); }
@@ -26,7 +63,7 @@ public:
   size_t size() const { return list_.size(); }
   bool empty() const { return list_.empty(); }
   bool hasErrors() const { return errorCount() != 0; }
-  unsigned errorCount() const { return brdf::countErrors(list_); }
+  unsigned errorCount() const;
 
   // An error with no place in a source (an unknown target, a bad option).
   void addError(std::string message);
@@ -36,9 +73,14 @@ public:
   // and "N errors generated." after a source that does not compile.
   std::string format() const;
 
+  // The compiler's side (the source text the format echoes); opaque here.
+  struct Source;
+  Diagnostics(std::vector<Diagnostic> list, std::shared_ptr<const Source> source);
+  const std::shared_ptr<const Source> &source() const { return source_; }
+
 private:
   std::vector<Diagnostic> list_;
-  std::shared_ptr<const brdf::SourceBuffer> source_; // for echoing lines
+  std::shared_ptr<const Source> source_;
 };
 
 } // namespace brdfc

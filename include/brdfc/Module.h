@@ -1,7 +1,8 @@
 // A compiled BRDF: its verified IR (which Compiler::optimize rewrites in
-// place) and the source it came from.
+// place) and the source it came from. Opaque: the IR is the compiler's
+// own, reached through Compiler, ir() and instructionCount().
 #pragma once
-#include "brdf/Function.h"
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -9,21 +10,25 @@ namespace brdfc {
 
 class Module {
 public:
-  Module(std::unique_ptr<brdf::Function> function, std::shared_ptr<const brdf::SourceBuffer> source);
+  ~Module();
+  Module(Module &&) noexcept;
+  Module &operator=(Module &&) noexcept;
 
   // From @name, or the stem of the display name it was compiled as.
-  const std::string &name() const { return function_->name; }
+  const std::string &name() const;
   // The textual IR (.bir), as brdf-opt prints it.
   std::string ir() const;
   // Instructions in the body: what optimisation reduces.
-  size_t instructionCount() const { return function_->body.size(); }
-  const brdf::Function &function() const { return *function_; }
-  brdf::Function &function() { return *function_; }
-  const std::shared_ptr<const brdf::SourceBuffer> &source() const { return source_; }
+  size_t instructionCount() const;
+
+  // The compiler's side; defined in lib/API, where Compiler makes one.
+  struct Impl;
+  explicit Module(std::unique_ptr<Impl> impl);
+  Impl &impl() { return *impl_; }
+  const Impl &impl() const { return *impl_; }
 
 private:
-  std::unique_ptr<brdf::Function> function_;
-  std::shared_ptr<const brdf::SourceBuffer> source_;
+  std::unique_ptr<Impl> impl_;
 };
 
 } // namespace brdfc

@@ -3,7 +3,6 @@
 // builtin vectors it reads, its entry point. The same
 // content as the target's --emit=reflection JSON, which it also keeps.
 #pragma once
-#include "brdf/Function.h"
 #include <array>
 #include <optional>
 #include <string>
@@ -12,7 +11,8 @@
 
 namespace brdfc {
 
-using brdf::ParamKind;
+// A parameter as the source declares it; a bool is a float 1 or 0 in code.
+enum class ParamKind : unsigned char { Float, Color, Bool };
 
 struct ParameterReflection {
   std::string name;    // as the source declares it

@@ -1,7 +1,7 @@
 #include "brdf/Specialization.h"
 #include "brdf/NumberFormat.h"
 #include <cmath>
-#include "brdfc/Compiler.h"
+#include "ApiInternals.h"
 #include "brdf/Interpreter.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
@@ -33,6 +33,66 @@ Compiler::~Compiler() = default;
 Compiler::Compiler(Compiler &&) noexcept = default;
 Compiler &Compiler::operator=(Compiler &&) noexcept = default;
 
+brdf::TargetOptions internalOptions(const EmitOptions &o) {
+  brdf::TargetOptions t;
+  switch (o.emit) {
+  case EmitKind::Shader: t.emit = brdf::EmitKind::Shader; break;
+  case EmitKind::Function: t.emit = brdf::EmitKind::Function; break;
+  case EmitKind::Reflection: t.emit = brdf::EmitKind::Reflection; break;
+  case EmitKind::Material: t.emit = brdf::EmitKind::Material; break;
+  }
+  t.stage = o.stage == ShaderStage::Vertex ? brdf::ShaderStage::Vertex : brdf::ShaderStage::Fragment;
+  t.profile = o.profile;
+  t.prefix = o.prefix;
+  switch (o.parameters) {
+  case ParameterPassing::Uniforms: t.parameters = brdf::ParameterPassing::Uniforms; break;
+  case ParameterPassing::Struct: t.parameters = brdf::ParameterPassing::Struct; break;
+  case ParameterPassing::UniformBlock: t.parameters = brdf::ParameterPassing::UniformBlock; break;
+  }
+  return t;
+}
+
+static EmitOptions publicOptions(const brdf::TargetOptions &t) {
+  EmitOptions o;
+  switch (t.emit) {
+  case brdf::EmitKind::Shader: o.emit = EmitKind::Shader; break;
+  case brdf::EmitKind::Function: o.emit = EmitKind::Function; break;
+  case brdf::EmitKind::Reflection: o.emit = EmitKind::Reflection; break;
+  case brdf::EmitKind::Material: o.emit = EmitKind::Material; break;
+  }
+  o.stage = t.stage == brdf::ShaderStage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
+  o.profile = t.profile;
+  o.prefix = t.prefix;
+  switch (t.parameters) {
+  case brdf::ParameterPassing::Uniforms: o.parameters = ParameterPassing::Uniforms; break;
+  case brdf::ParameterPassing::Struct: o.parameters = ParameterPassing::Struct; break;
+  case brdf::ParameterPassing::UniformBlock: o.parameters = ParameterPassing::UniformBlock; break;
+  }
+  return o;
+}
+
+brdf::Pipeline internalPipeline(const Pipeline &p) {
+  brdf::Pipeline q;
+  q.level = p.level;
+  q.passes = p.passes;
+  switch (p.passOptions.fresnel) {
+  case FresnelExpansion::Schlick: q.passOptions.fresnel = brdf::FresnelExpansion::Schlick; break;
+  case FresnelExpansion::Exact: q.passOptions.fresnel = brdf::FresnelExpansion::Exact; break;
+  case FresnelExpansion::SphericalGaussian: q.passOptions.fresnel = brdf::FresnelExpansion::SphericalGaussian; break;
+  }
+  q.passOptions.fastMath = p.passOptions.fastMath;
+  q.passOptions.assumeFinite = p.passOptions.assumeFinite;
+  q.passOptions.guard = p.passOptions.guard;
+  q.passOptions.precision =
+      p.passOptions.precision == Precision::Half ? brdf::PassOptions::Precision::Half : brdf::PassOptions::Precision::Float;
+  q.passOptions.maxRelativeError = p.passOptions.maxRelativeError;
+  q.bindings = p.bindings;
+  q.pruneInterface = p.pruneInterface;
+  q.preciseMath = p.preciseMath;
+  q.verify = p.verify;
+  return q;
+}
+
 template <class T> static Result<T> failure(std::string message) {
   Result<T> r;
   r.diagnostics.addError(std::move(message));
@@ -46,9 +106,9 @@ Result<Module> Compiler::compile(std::string_view source, std::string_view displ
     return failure<Module>(s.error());
   brdf::LoadedModule loaded = brdf::loadModuleFromText(std::string(displayName), std::string(source), warnings);
   Result<Module> r;
-  r.diagnostics = Diagnostics(std::move(loaded.diagnostics), loaded.source);
+  r.diagnostics = publicDiagnostics(loaded.diagnostics, loaded.source);
   if (loaded.function)
-    r.value.emplace(std::move(loaded.function), std::move(loaded.source));
+    r.value.emplace(std::make_unique<Module::Impl>(Module::Impl{std::move(loaded.function), std::move(loaded.source)}));
   return r;
 }
 
@@ -63,8 +123,8 @@ Result<Module> Compiler::compileFile(const std::string &path, const CompileOptio
 }
 
 Diagnostics Compiler::optimize(Module &module, const Pipeline &pipeline) const {
-  Diagnostics d({}, module.source());
-  if (brdf::Status ran = brdf::runPipeline(module.function(), pipeline); !ran)
+  Diagnostics d = publicDiagnostics({}, module.impl().source);
+  if (brdf::Status ran = brdf::runPipeline(*module.impl().function, internalPipeline(pipeline)); !ran)
     d.addError(ran.error());
   return d;
 }
@@ -83,6 +143,14 @@ Result<Pipeline> parsePipeline(std::string_view levelOrPasses) {
   return {pipeline, {}};
 }
 
+Result<EmitOptions> emitOptionsNamed(std::string_view emit, std::string_view stage, std::string_view profile,
+                                     std::string_view prefix, std::string_view parameters) {
+  brdf::TargetOptions options;
+  if (brdf::Status named = brdf::targetOptionsNamed(emit, stage, profile, prefix, parameters, options); !named)
+    return failure<EmitOptions>(named.error());
+  return {publicOptions(options), {}};
+}
+
 Diagnostics Compiler::optimize(Module &module, std::string_view levelOrPasses) const {
   Result<Pipeline> pipeline = parsePipeline(levelOrPasses);
   return pipeline ? optimize(module, *pipeline) : pipeline.diagnostics;
@@ -93,7 +161,7 @@ Result<std::string> Compiler::emit(const Module &module, std::string_view target
   if (!t)
     return failure<std::string>("unknown target '" + std::string(target) + "'; the targets are: " +
                                 brdf::knownTargetList());
-  brdf::Expected<std::string> text = t->emit(module.function(), options);
+  brdf::Expected<std::string> text = t->emit(*module.impl().function, internalOptions(options));
   if (!text)
     return failure<std::string>(text.error());
   Result<std::string> r;
@@ -110,12 +178,13 @@ Result<std::vector<Output>> Compiler::emitAll(const Module &module, std::string_
   r.value.emplace();
   for (const brdf::TargetOutput &o : outputs) {
     EmitOptions each = options;
-    each.emit = o.options.emit;
-    each.stage = o.options.stage;
+    EmitOptions listed = publicOptions(o.options);
+    each.emit = listed.emit;
+    each.stage = listed.stage;
     Result<std::string> text = emit(module, target, each);
     if (!text)
       return {std::nullopt, text.diagnostics};
-    r.value->push_back({brdf::outputFileStem(module.function().sourceFile, module.name()) + o.suffix, std::move(*text)});
+    r.value->push_back({brdf::outputFileStem(module.impl().function->sourceFile, module.name()) + o.suffix, std::move(*text)});
   }
   return r;
 }
@@ -188,7 +257,7 @@ Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<c
   if (wi.size() != wo.size() || wi.size() % 3 != 0)
     return failure<std::vector<double>>("evaluate wants as many incident as outgoing directions, each three numbers; got " +
                                         std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
-  const brdf::Function &f = module.function();
+  const brdf::Function &f = *module.impl().function;
   std::vector<brdf::Vec3d> values = brdf::defaultParamValues(f);
   for (const std::string &assignment : parameters) {
     brdf::ParameterBinding binding;

@@ -86,7 +86,7 @@ StudioAttempt StudioSession::compile(std::string_view text, std::string_view dis
     brdfc::Diagnostics d = compiler_.optimize(*compiled, level_);
     if (d.hasErrors())
       attempt.diagnostics = d;
-    else if (Status status = emitGlslProgram(compiled->function(), glsl); !status)
+    else if (Status status = emitGlslProgram(moduleFunction(*compiled), glsl); !status)
       attempt.diagnostics.addError(status.error());
     else
       attempt.ok = true;
@@ -95,7 +95,7 @@ StudioAttempt StudioSession::compile(std::string_view text, std::string_view dis
   stale_ = !attempt.ok && module_.has_value();
   if (!attempt.ok)
     return attempt;
-  values_ = carryParameterValues(compiled->function(), module_ ? &module_->function() : nullptr, values_);
+  values_ = carryParameterValues(moduleFunction(*compiled), module_ ? &moduleFunction(*module_) : nullptr, values_);
   module_.emplace(std::move(*compiled));
   glsl_ = std::move(glsl);
   buildText_ = text_;
@@ -112,7 +112,7 @@ StudioAttempt StudioSession::setLevel(const std::string &level) {
 
 void StudioSession::resetValues() {
   if (module_)
-    values_ = defaultParamValues(module_->function());
+    values_ = defaultParamValues(moduleFunction(*module_));
 }
 
 Expected<std::string> StudioSession::code(const std::string &pane) const {
@@ -122,9 +122,10 @@ Expected<std::string> StudioSession::code(const std::string &pane) const {
     return module_->ir();
   struct Pane {
     const char *name, *target;
-    EmitKind kind;
-    ShaderStage stage;
+    brdfc::EmitKind kind;
+    brdfc::ShaderStage stage;
   };
+  using brdfc::EmitKind, brdfc::ShaderStage;
   static const Pane panes[] = {{"glsl.frag", "glsl", EmitKind::Shader, ShaderStage::Fragment},
                                {"glsl.vert", "glsl", EmitKind::Shader, ShaderStage::Vertex},
                                {"hlsl.ps", "hlsl", EmitKind::Shader, ShaderStage::Fragment},
@@ -156,8 +157,8 @@ std::string StudioSession::renderCommand(const RenderSettings &s, const std::str
                                     s.rotation[1], s.rotation[2], s.rotation[3], s.lightIntensity, s.exposure,
                                     s.gamma > 0 ? fmt::format("{:.9g}", s.gamma) : "srgb", triple(s.background));
   if (module_)
-    for (size_t i = 0; i < module_->function().params.size() && i < values_.size(); ++i) {
-      const Parameter &p = module_->function().params[i];
+    for (size_t i = 0; i < moduleFunction(*module_).params.size() && i < values_.size(); ++i) {
+      const Parameter &p = moduleFunction(*module_).params[i];
       command += p.kind == ParamKind::Color ? fmt::format(" --param {}={}", p.name, triple(values_[i]))
                                             : fmt::format(" --param {}={:.17g}", p.name, values_[i][0]);
     }

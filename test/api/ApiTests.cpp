@@ -50,13 +50,16 @@ TEST_CASE("compile errors come back as data with file, line, column, range and n
 }
 
 TEST_CASE("the formatter prints a fix-it under the caret") {
-  auto source = std::make_shared<brdf::SourceBuffer>("f.brdf", "d = flor(2.5)\n");
+  // A diagnostic built by hand, formatted against a compiled source's text.
+  Compiler compiler;
+  Result<Module> compiled = compiler.compile("d = flor(2.5)\n", "f.brdf");
+  REQUIRE_FALSE(compiled);
   Diagnostic d;
   d.file = "f.brdf";
   d.range = SourceRange({1, 5}, {1, 9});
   d.message = "unknown function 'flor'";
   d.fixIts.push_back(FixIt{d.range, "floor"});
-  Diagnostics list({d}, source);
+  Diagnostics list({d}, compiled.diagnostics.source());
   CHECK(list.format() == "f.brdf:1:5: error: unknown function 'flor'\n"
                          "d = flor(2.5)\n"
                          "    ^~~~\n"

@@ -19,6 +19,14 @@ if readelf -S "$prefix/bin/brdf-emit" | grep -q '[.]symtab'; then
   exit 1
 fi
 
+# Only the public API's headers are installed (docs/api.md): include/brdfc/
+# and nothing of the compiler's own include/brdf/.
+if [ -e "$prefix/include/brdf" ] || find "$prefix/include" -name '*.h' ! -path "$prefix/include/brdfc/*" | grep -q .; then
+  echo "the install holds headers outside include/brdfc/:"
+  find "$prefix/include" -name '*.h' ! -path "$prefix/include/brdfc/*"
+  exit 1
+fi
+
 # The tools from the prefix, with nothing of the build tree on the path.
 env -i PATH=/usr/bin:/bin "$prefix/bin/brdf-emit" --target=cpp -O2 "$prefix/share/brdfc/examples/ggx.brdf" > "$work/ggx.h"
 grep -q "namespace brdf" "$work/ggx.h"

@@ -3,7 +3,7 @@
 // diagnostics inline: a squiggle under each range, the message and notes
 // on hover, a highlighted line for brdf-check's findings.
 #pragma once
-#include "brdf/Diagnostic.h"
+#include "brdfc/Diagnostics.h"
 #include <QPlainTextEdit>
 #include <QSyntaxHighlighter>
 #include <set>
@@ -11,6 +11,11 @@
 #include <vector>
 
 namespace brdf::studio {
+
+// The studio shows what the public API returns.
+using brdfc::Diagnostic;
+using brdfc::FixIt;
+using brdfc::Severity;
 
 class FormulaHighlighter : public QSyntaxHighlighter {
 public:

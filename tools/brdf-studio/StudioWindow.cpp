@@ -88,7 +88,7 @@ CheckReport quickCheck(const std::string &text, const std::string &name, const s
   CheckOptions options;
   options.halfPrecision = false;
   options.albedoSamples = 1024;
-  return runNumericCheck(module->function(), values, options);
+  return runNumericCheck(moduleFunction(*module), values, options);
 }
 
 // The viewports in a grid: as many columns as make the views largest (so

@@ -3,6 +3,7 @@
 // the generated code at the chosen -O level, the plots and brdf-check's
 // verdict. It compiles in-process through the public API (StudioSession).
 #pragma once
+#include "FormulaEditor.h"
 #include "brdf/Debouncer.h"
 #include "brdf/NumericCheck.h"
 #include "brdf/Plot.h"
