@@ -11,14 +11,11 @@
 
 namespace brdf {
 
-enum class Severity { Note, Warning, Error };
-
-// A suggested edit: replace the text of `range` by `replacement` (an empty
-// range inserts). Printed under the caret line, as clang prints its fix-its.
-struct FixIt {
-  SourceRange range;
-  std::string replacement;
-};
+// As the public API has them (include/brdfc/Diagnostics.h): a suggested
+// edit replaces the text of `range` by `replacement` (an empty range
+// inserts), printed under the caret line as clang prints its fix-its.
+using brdfc::FixIt;
+using brdfc::Severity;
 
 struct Diagnostic {
   Severity severity = Severity::Error;

@@ -1,5 +1,6 @@
 // A source file held in memory, with the line table diagnostics need.
 #pragma once
+#include "brdfc/Diagnostics.h"
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -7,22 +8,9 @@
 
 namespace brdf {
 
-// Lines and columns count from 1; columns count bytes, as compilers do.
-struct SourceLocation {
-  uint32_t line = 0;
-  uint32_t column = 0;
-  bool valid() const { return line != 0; }
-  friend bool operator==(const SourceLocation &, const SourceLocation &) = default;
-};
-
-// A half-open span on one or more lines; `end` is one past the last byte.
-struct SourceRange {
-  SourceLocation begin;
-  SourceLocation end;
-  SourceRange() = default;
-  SourceRange(SourceLocation b) : begin(b), end{b.line, b.column + 1} {}
-  SourceRange(SourceLocation b, SourceLocation e) : begin(b), end(e) {}
-};
+// The public API's source positions are the compiler's own.
+using brdfc::SourceLocation;
+using brdfc::SourceRange;
 
 class SourceBuffer {
 public:

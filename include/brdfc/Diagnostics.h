@@ -12,7 +12,9 @@ namespace brdfc {
 
 enum class Severity { Note, Warning, Error };
 
-// 1-based; line 0 means "no place in a source".
+// Lines and columns count from 1 (columns count bytes, as compilers do);
+// line 0 means "no place in a source". The compiler's own diagnostics use
+// these types too (brdf/SourceBuffer.h, brdf/Diagnostic.h).
 struct SourceLocation {
   uint32_t line = 0;
   uint32_t column = 0;
@@ -20,10 +22,13 @@ struct SourceLocation {
   friend bool operator==(const SourceLocation &, const SourceLocation &) = default;
 };
 
-// A half-open span: `end` is one past the last byte.
+// A half-open span on one or more lines: `end` is one past the last byte.
 struct SourceRange {
   SourceLocation begin;
   SourceLocation end;
+  SourceRange() = default;
+  SourceRange(SourceLocation b) : begin(b), end{b.line, b.column + 1} {}
+  SourceRange(SourceLocation b, SourceLocation e) : begin(b), end(e) {}
 };
 
 // A suggested edit: replace the text of `range` by `replacement` (an empty

@@ -4,38 +4,14 @@ namespace brdfc {
 
 namespace {
 
-Severity publicSeverity(brdf::Severity s) {
-  switch (s) {
-  case brdf::Severity::Note: return Severity::Note;
-  case brdf::Severity::Warning: return Severity::Warning;
-  case brdf::Severity::Error: return Severity::Error;
-  }
-  return Severity::Error;
-}
-brdf::Severity internalSeverity(Severity s) {
-  switch (s) {
-  case Severity::Note: return brdf::Severity::Note;
-  case Severity::Warning: return brdf::Severity::Warning;
-  case Severity::Error: return brdf::Severity::Error;
-  }
-  return brdf::Severity::Error;
-}
-SourceRange publicRange(const brdf::SourceRange &r) {
-  return {{r.begin.line, r.begin.column}, {r.end.line, r.end.column}};
-}
-brdf::SourceRange internalRange(const SourceRange &r) {
-  return {brdf::SourceLocation{r.begin.line, r.begin.column}, brdf::SourceLocation{r.end.line, r.end.column}};
-}
-
 Diagnostic publicDiagnostic(const brdf::Diagnostic &d) {
   Diagnostic p;
-  p.severity = publicSeverity(d.severity);
-  p.range = publicRange(d.range);
+  p.severity = d.severity;
+  p.range = d.range;
   p.message = d.message;
   for (const brdf::Diagnostic &n : d.notes)
     p.notes.push_back(publicDiagnostic(n));
-  for (const brdf::FixIt &f : d.fixIts)
-    p.fixIts.push_back({publicRange(f.range), f.replacement});
+  p.fixIts = d.fixIts;
   p.file = d.file;
   if (d.warning)
     p.warning = brdf::warningName(*d.warning);
@@ -44,13 +20,12 @@ Diagnostic publicDiagnostic(const brdf::Diagnostic &d) {
 
 brdf::Diagnostic internalDiagnostic(const Diagnostic &p) {
   brdf::Diagnostic d;
-  d.severity = internalSeverity(p.severity);
-  d.range = internalRange(p.range);
+  d.severity = p.severity;
+  d.range = p.range;
   d.message = p.message;
   for (const Diagnostic &n : p.notes)
     d.notes.push_back(internalDiagnostic(n));
-  for (const FixIt &f : p.fixIts)
-    d.fixIts.push_back({internalRange(f.range), f.replacement});
+  d.fixIts = p.fixIts;
   d.file = p.file;
   if (!p.warning.empty())
     d.warning = brdf::findWarning(p.warning);
