@@ -96,6 +96,10 @@ public:
   // Builtins read by some instruction, in Builtin order.
   std::vector<Builtin> usedBuiltins() const;
   int findParam(std::string_view paramName) const;
+  // Keeps the parameters whose `keep` entry is true, in order, and renumbers
+  // every param instruction to match; one that reads a dropped parameter is
+  // an error (turn it into a constant first).
+  void removeParameters(const std::vector<bool> &keep);
   // Drops instructions that nothing reaches from the result; keeps order.
   void removeDeadInstructions();
 

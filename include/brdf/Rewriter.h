@@ -1,39 +1,32 @@
 // Rebuilds a function's instruction list in one forward walk, so a pass can
 // replace an instruction by another value or insert new instructions just
-// before it, with every later use remapped.
+// before it, with every later use remapped. A Rewriter is the IRBuilder of
+// a pass: what it creates during a visit lands before the visited
+// instruction, with its source location, and counts as a change.
 #pragma once
-#include "brdf/Function.h"
+#include "brdf/IRBuilder.h"
 #include <functional>
-#include <initializer_list>
 
 namespace brdf {
 
-class Rewriter {
+class Rewriter : public IRBuilder {
 public:
-  explicit Rewriter(Function &f) : f_(f) {}
+  explicit Rewriter(Function &f) : IRBuilder(f, &body_) {}
 
   // Calls `visit` on each instruction in order, its operands already
   // remapped. `visit` returns null to keep the instruction, or the value
   // that replaces it (an earlier instruction, or one it created with the
-  // methods below). Returns whether anything changed; dead instructions are
+  // builder's methods). Returns whether anything changed: a replacement,
+  // an instruction created, or an operand set. Dead instructions are
   // removed at the end.
   bool run(const std::function<Instruction *(Instruction &)> &visit);
 
-  // Instructions created during `visit`, placed before the visited one and
-  // given its source location.
-  Instruction *constFloat(double value);
-  Instruction *constVec3(double x, double y, double z);
-  Instruction *create(Opcode op, Type type, std::initializer_list<Instruction *> operands);
-  // A float splatted when `like` is a vec3; `x` itself otherwise.
-  Instruction *broadcast(Instruction *x, Type like);
-
-  // Marks the function changed when a visit edits an instruction in place.
-  void markChanged() { changed_ = true; }
+  // Makes operand k of the visited instruction `inst` read `value` (an
+  // earlier value, or one created during this visit), recording the change.
+  void setOperand(Instruction &inst, unsigned k, Instruction *value);
 
 private:
-  Function &f_;
   std::vector<Instruction *> body_;
-  SourceLocation loc_;
   bool changed_ = false;
 };
 

@@ -82,27 +82,19 @@ void bindParameters(Function &f, const std::vector<ParameterBinding> &bindings) 
     bound.at(b.index) = true;
     values[b.index] = b.value;
   }
-  std::vector<unsigned> newIndex(f.params.size());
-  std::vector<Parameter> kept;
-  for (size_t i = 0; i < f.params.size(); ++i)
-    if (!bound[i]) {
-      newIndex[i] = unsigned(kept.size());
-      kept.push_back(f.params[i]);
-    }
-  for (auto &inst : f.body) {
-    if (inst->op != Opcode::Param)
-      continue;
-    unsigned i = inst->index;
-    if (bound[i]) {
-      const auto &v = values[i];
+  // A bound parameter's instructions become its constant, before the
+  // parameters are renumbered.
+  for (auto &inst : f.body)
+    if (inst->op == Opcode::Param && bound[inst->index]) {
+      const auto &v = values[inst->index];
       inst->op = Opcode::Const;
       inst->constant = inst->type == Type::Vec3 ? v : std::array<double, 3>{v[0], v[0], v[0]};
       inst->index = 0;
-    } else {
-      inst->index = newIndex[i];
     }
-  }
-  f.params = std::move(kept);
+  std::vector<bool> keep(f.params.size());
+  for (size_t i = 0; i < keep.size(); ++i)
+    keep[i] = !bound[i];
+  f.removeParameters(keep);
 }
 
 } // namespace brdf

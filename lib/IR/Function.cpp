@@ -35,6 +35,23 @@ std::vector<Builtin> Function::usedBuiltins() const {
   return out;
 }
 
+void Function::removeParameters(const std::vector<bool> &keep) {
+  assert(keep.size() == params.size());
+  std::vector<unsigned> newIndex(params.size(), 0);
+  std::vector<Parameter> kept;
+  for (size_t i = 0; i < params.size(); ++i)
+    if (keep[i]) {
+      newIndex[i] = unsigned(kept.size());
+      kept.push_back(std::move(params[i]));
+    }
+  params = std::move(kept);
+  for (Instruction *inst : body)
+    if (inst->op == Opcode::Param) {
+      assert(keep[inst->index] && "a param instruction reads a parameter being removed");
+      inst->index = newIndex[inst->index];
+    }
+}
+
 int Function::findParam(std::string_view paramName) const {
   for (size_t i = 0; i < params.size(); ++i)
     if (params[i].name == paramName)

@@ -2,8 +2,12 @@
 
 namespace brdf {
 
-Instruction *IRBuilder::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  return f_.append(f_.create(op, type, operands, loc_));
+Instruction *IRBuilder::create(Opcode op, Type type, std::initializer_list<Instruction *> operands,
+                               unsigned immediate) {
+  Instruction *inst = f_.create(op, type, operands, loc_);
+  inst->index = immediate;
+  into_->push_back(inst);
+  return inst;
 }
 
 Instruction *IRBuilder::constFloat(double value) {
@@ -21,8 +25,7 @@ Instruction *IRBuilder::constVec3(double x, double y, double z) {
 Instruction *IRBuilder::param(unsigned index) {
   auto [it, inserted] = params_.try_emplace(index, nullptr);
   if (inserted) {
-    it->second = create(Opcode::Param, f_.params[index].type(), {});
-    it->second->index = index;
+    it->second = create(Opcode::Param, f_.params[index].type(), {}, index);
     it->second->name = f_.params[index].name;
   }
   return it->second;
@@ -31,8 +34,7 @@ Instruction *IRBuilder::param(unsigned index) {
 Instruction *IRBuilder::input(Builtin b) {
   auto [it, inserted] = inputs_.try_emplace(b, nullptr);
   if (inserted) {
-    it->second = create(Opcode::Input, Type::Vec3, {});
-    it->second->index = unsigned(b);
+    it->second = create(Opcode::Input, Type::Vec3, {}, unsigned(b));
     it->second->name = std::string(1, builtinName(b));
   }
   return it->second;
@@ -43,9 +45,11 @@ Instruction *IRBuilder::splat(Instruction *scalar) {
 }
 
 Instruction *IRBuilder::extract(Instruction *vector, unsigned component) {
-  Instruction *e = create(Opcode::Extract, Type::Float, {vector});
-  e->index = component;
-  return e;
+  return create(Opcode::Extract, Type::Float, {vector}, component);
+}
+
+Instruction *IRBuilder::broadcast(Instruction *x, Type like) {
+  return like == Type::Vec3 && x->type == Type::Float ? splat(x) : x;
 }
 
 Instruction *IRBuilder::elementwise(Opcode op, std::initializer_list<Instruction *> operands) {
@@ -56,7 +60,8 @@ Instruction *IRBuilder::elementwise(Opcode op, std::initializer_list<Instruction
   Instruction *inst = f_.create(op, type, {}, loc_);
   for (Instruction *o : operands)
     inst->operands[inst->numOperands++] = (anyVector && o->type == Type::Float) ? splat(o) : o;
-  return f_.append(inst);
+  into_->push_back(inst);
+  return inst;
 }
 
 Instruction *IRBuilder::select(Instruction *cond, Instruction *a, Instruction *b) {

@@ -17,11 +17,13 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
   for (Instruction *inst : old) {
     for (unsigned k = 0; k < inst->numOperands; ++k)
       inst->operands[k] = resolve(inst->operands[k]);
-    loc_ = inst->loc;
+    setLocation(inst->loc);
     Instruction *current = inst;
     // Created instructions go in before the visited one, which keeps the
     // list in definition order.
+    size_t created = body_.size();
     Instruction *with = visit(*current);
+    changed_ |= body_.size() != created;
     // A replacement is an earlier value or one created during this visit:
     // either way this function's, and defined before `current` is used.
     assert(!with || with->id < f_.instructionLimit());
@@ -40,26 +42,12 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
   return changed_;
 }
 
-Instruction *Rewriter::create(Opcode op, Type type, std::initializer_list<Instruction *> operands) {
-  body_.push_back(f_.create(op, type, operands, loc_));
+void Rewriter::setOperand(Instruction &inst, unsigned k, Instruction *value) {
+  assert(k < inst.numOperands && value->id < f_.instructionLimit());
+  if (inst.operands[k] == value)
+    return;
+  inst.operands[k] = value;
   changed_ = true;
-  return body_.back();
-}
-
-Instruction *Rewriter::constFloat(double value) {
-  Instruction *c = create(Opcode::Const, Type::Float, {});
-  c->constant = {value, value, value};
-  return c;
-}
-
-Instruction *Rewriter::constVec3(double x, double y, double z) {
-  Instruction *c = create(Opcode::Const, Type::Vec3, {});
-  c->constant = {x, y, z};
-  return c;
-}
-
-Instruction *Rewriter::broadcast(Instruction *x, Type like) {
-  return like == Type::Vec3 && x->type == Type::Float ? create(Opcode::Splat, Type::Vec3, {x}) : x;
 }
 
 } // namespace brdf

@@ -184,11 +184,7 @@ public:
         return nullptr;
       const Option &o = *choice;
       Type t = inst.type;
-      auto approx = [&](Opcode op, Instruction *x, unsigned degree) {
-        Instruction *a = r.create(op, t, {x});
-        a->index = degree;
-        return a;
-      };
+      auto approx = [&](Opcode op, Instruction *x, unsigned degree) { return r.create(op, t, {x}, degree); };
       if (inst.op == Opcode::Exp2)
         return approx(Opcode::ApproxExp2, inst.operands[0], o.expDegree);
       if (inst.op == Opcode::Exp) {
@@ -213,10 +209,8 @@ public:
         return zeroAtZero(x, value);
       Instruction *lanes[3];
       for (unsigned k = 0; k < 3; ++k) {
-        Instruction *baseLane = r.create(Opcode::Extract, Type::Float, {x});
-        baseLane->index = k;
-        Instruction *valueLane = r.create(Opcode::Extract, Type::Float, {value});
-        valueLane->index = k;
+        Instruction *baseLane = r.extract(x, k);
+        Instruction *valueLane = r.extract(value, k);
         lanes[k] = zeroAtZero(baseLane, valueLane);
       }
       return r.create(Opcode::MakeVec3, Type::Vec3, {lanes[0], lanes[1], lanes[2]});

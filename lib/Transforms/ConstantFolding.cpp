@@ -24,17 +24,11 @@ public:
           return nullptr;
         values[k] = inst.operands[k]->constant;
       }
-      inst.constant = evaluateInstruction<double>(inst, values);
-      if (inst.type == Type::Float) // a float holds its number in every lane
-        inst.constant[1] = inst.constant[2] = inst.constant[0];
-      // A constant carries nothing but its value: the component or degree
-      // the instruction had would make CSE tell equal constants apart.
-      inst.op = Opcode::Const;
-      inst.index = 0;
-      inst.numOperands = 0;
-      inst.operands = {};
-      rewriter.markChanged();
-      return nullptr;
+      // A constant carries nothing but its value (a float's in every lane):
+      // the component or degree the instruction had would make CSE tell
+      // equal constants apart.
+      Vec3d v = evaluateInstruction<double>(inst, values);
+      return inst.type == Type::Float ? rewriter.constFloat(v[0]) : rewriter.constVec3(v[0], v[1], v[2]);
     });
   }
 };

@@ -106,9 +106,7 @@ private:
     return make(Opcode::Splat, Type::Vec3, {c});
   }
   Instruction *input(Builtin b) {
-    Instruction *x = r_->create(Opcode::Input, Type::Vec3, {});
-    x->index = unsigned(b);
-    x->name = std::string(1, builtinName(b));
+    Instruction *x = r_->input(b);
     ranges_[x] = rangeOf(*x);
     return x;
   }
@@ -149,8 +147,7 @@ private:
     // Extract's component is an immediate: set on each before its range.
     Instruction *parts[3];
     for (unsigned k = 0; k < 3; ++k) {
-      Instruction *e = r_->create(Opcode::Extract, Type::Float, {y});
-      e->index = k;
+      Instruction *e = r_->extract(y, k);
       ranges_[e] = rangeOf(*e);
       parts[k] = lane(e);
     }
@@ -172,8 +169,7 @@ private:
     for (unsigned k = 0; k < 3; ++k) {
       Instruction *lanes[3];
       for (Instruction **slot = lanes; Instruction *v : {x, y, clamped}) {
-        Instruction *e = r_->create(Opcode::Extract, Type::Float, {v});
-        e->index = k;
+        Instruction *e = r_->extract(v, k);
         ranges_[e] = rangeOf(*e);
         *slot++ = e;
       }
@@ -190,8 +186,7 @@ private:
       return make(Opcode::Select, Type::Float, {make(Opcode::Lt, Type::Float, {magnitude, tiny}), tiny, x});
     Instruction *parts[3];
     for (unsigned k = 0; k < 3; ++k) {
-      Instruction *lane = r_->create(Opcode::Extract, Type::Float, {x});
-      lane->index = k;
+      Instruction *lane = r_->extract(x, k);
       ranges_[lane] = rangeOf(*lane);
       parts[k] = awayFromZero(lane);
     }
@@ -236,8 +231,7 @@ private:
       it->second = fix(x);
       remark(inst, why);
     }
-    inst.operands[k] = it->second;
-    r_->markChanged();
+    r_->setOperand(inst, k, it->second);
   }
 
   // Whether a divisor can be 0 in the target precision: in fp16 anything

@@ -77,9 +77,7 @@ public:
         if (auto c = uniformConstant(b); c && isExactReciprocal(*c)) {
           Instruction *reciprocal =
               inst.type == Type::Float ? rewriter.constFloat(1 / *c) : rewriter.constVec3(1 / *c, 1 / *c, 1 / *c);
-          inst.op = Opcode::Mul;
-          inst.operands[1] = reciprocal;
-          rewriter.markChanged();
+          return rewriter.create(Opcode::Mul, inst.type, {a, reciprocal});
         }
         return nullptr;
       case Opcode::Neg:
@@ -87,10 +85,8 @@ public:
       case Opcode::Abs:
         if (a->op == Opcode::Abs)
           return a;
-        if (a->op == Opcode::Neg) {
-          inst.operands[0] = a->operands[0];
-          rewriter.markChanged();
-        }
+        if (a->op == Opcode::Neg)
+          return rewriter.create(Opcode::Abs, inst.type, {a->operands[0]});
         return nullptr;
       case Opcode::Saturate:
         return a->op == Opcode::Saturate ? a : nullptr;
@@ -117,12 +113,7 @@ public:
           Instruction *n = isBuiltin(a, Builtin::N) ? a : b;
           // A fresh input here keeps definitions before uses; cse merges it
           // with an I defined earlier.
-          Instruction *i = rewriter.create(Opcode::Input, Type::Vec3, {});
-          i->index = unsigned(Builtin::I);
-          i->name.assign(1, builtinName(Builtin::I));
-          inst.operands[0] = n;
-          inst.operands[1] = i;
-          rewriter.markChanged();
+          return rewriter.create(Opcode::Dot, Type::Float, {n, rewriter.input(Builtin::I)});
         }
         return nullptr;
       case Opcode::Length:

@@ -57,6 +57,14 @@ void PassManager::addOptimizationLevel(unsigned level) {
     stages_.push_back({{"approx", "constfold", "cse", "dce"}, false});
 }
 
+// -DBRDF_VERIFY_EACH=ON (the default of a Debug build): the verifier after
+// every pass, whatever the tool asked for.
+#ifdef BRDF_VERIFY_EACH
+constexpr bool kVerifyEachPass = true;
+#else
+constexpr bool kVerifyEachPass = false;
+#endif
+
 std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &options) const {
   std::vector<std::string> failures;
   std::vector<std::pair<std::string, double>> seconds; // per pass name, in first-run order
@@ -80,7 +88,7 @@ std::vector<std::string> PassManager::run(Function &f, const PassRunOptions &opt
           *options.log << "; stats: " << name << ": " << before << " -> " << f.body.size() << " instructions\n";
         if (options.printAfterAll && options.log)
           *options.log << "; *** IR after " << name << " ***\n" << printFunction(f);
-        if (options.verifyEach)
+        if (options.verifyEach || kVerifyEachPass)
           for (const VerifierError &problem : verifyFunction(f))
             failures.push_back("after pass '" + name + "': " + problem.message);
         if (!failures.empty())

@@ -5,6 +5,7 @@
 // (-passes=prune-interface, or --prune-interface after the pipeline).
 #include "brdf/FrameDependence.h"
 #include "brdf/Pass.h"
+#include <algorithm>
 
 namespace brdf {
 namespace {
@@ -17,18 +18,8 @@ public:
     for (const auto &inst : f.body)
       if (inst->op == Opcode::Param)
         used[inst->index] = true;
-    std::vector<unsigned> newIndex(f.params.size());
-    std::vector<Parameter> kept;
-    for (size_t i = 0; i < f.params.size(); ++i)
-      if (used[i]) {
-        newIndex[i] = unsigned(kept.size());
-        kept.push_back(std::move(f.params[i]));
-      }
-    bool changed = kept.size() != f.params.size();
-    f.params = std::move(kept);
-    for (auto &inst : f.body)
-      if (inst->op == Opcode::Param)
-        inst->index = newIndex[inst->index];
+    bool changed = std::find(used.begin(), used.end(), false) != used.end();
+    f.removeParameters(used);
     if (f.tangentFrame && !needsTangentFrame(f)) {
       f.tangentFrame = false;
       changed = true;

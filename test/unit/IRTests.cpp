@@ -71,8 +71,7 @@ TEST_CASE("verifier: finds broken invariants", "[ir][verifier]") {
   for (unsigned component : {2u, 3u}) {
     Function h;
     IRBuilder hb(h);
-    Instruction *e = hb.create(Opcode::Extract, Type::Float, {hb.input(Builtin::N)});
-    e->index = component;
+    Instruction *e = hb.create(Opcode::Extract, Type::Float, {hb.input(Builtin::N)}, component);
     h.result = hb.create(Opcode::Splat, Type::Vec3, {e});
     h.tangentFrame = true;
     auto found = verifyFunction(h);
