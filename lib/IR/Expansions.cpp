@@ -52,6 +52,37 @@ Instruction *expansionOf(Rewriter &r, Instruction &inst) {
 
 } // namespace
 
+Instruction *schlickFresnel(IRBuilder &b, Instruction *f0, Instruction *c, Type t, const LocalNames &names) {
+  // One statement per instruction: argument evaluation order is
+  // unspecified in C++, and the IR must not depend on the compiler.
+  Instruction *m = b.create(Opcode::Sub, Type::Float, {b.constFloat(1), c});
+  Instruction *m2 = b.create(Opcode::Mul, Type::Float, {m, m});
+  m->name = names.first;
+  m2->name = names.second;
+  Instruction *m4 = b.create(Opcode::Mul, Type::Float, {m2, m2});
+  Instruction *weight = b.create(Opcode::Mul, Type::Float, {m4, m});
+  Instruction *one = t == Type::Float ? b.constFloat(1) : b.constVec3(1, 1, 1);
+  Instruction *oneMinus = b.create(Opcode::Sub, t, {one, f0});
+  Instruction *scaled = b.create(Opcode::Mul, t, {oneMinus, b.broadcast(weight, t)});
+  return b.create(Opcode::Add, t, {f0, scaled});
+}
+
+Instruction *signCorrectPow(IRBuilder &b, Instruction *x, Instruction *y, const LocalNames &names) {
+  Type t = Type::Float;
+  Instruction *zero = b.constFloat(0);
+  Instruction *p = b.create(Opcode::Pow, t, {b.create(Opcode::Abs, t, {x}), y});
+  Instruction *m = b.create(Opcode::Select, t, {b.create(Opcode::Eq, t, {y, zero}), b.constFloat(1), p});
+  Instruction *n = b.create(Opcode::Neg, t, {m});
+  Instruction *half = b.create(Opcode::Mul, t, {y, b.constFloat(0.5)});
+  Instruction *odd = b.create(Opcode::Ne, t, {b.create(Opcode::Fract, t, {half}), zero});
+  Instruction *s = b.create(Opcode::Select, t, {odd, n, m});
+  p->name = names.first;
+  m->name = names.second;
+  n->name = names.third;
+  s->name = names.fourth;
+  return b.create(Opcode::Select, t, {b.create(Opcode::Lt, t, {x, zero}), s, m});
+}
+
 Function cloneFunction(const Function &f) {
   Function copy;
   copy.name = f.name;

@@ -9,6 +9,7 @@
 //   sg       Schlick with the power replaced by the spherical-Gaussian fit
 //            exp2((-5.55473 c - 6.98316) c) (Karis 2013, "Real Shading in
 //            Unreal Engine 4"): within the bound docs/passes.md states.
+#include "brdf/Expansions.h"
 #include "brdf/Pass.h"
 #include "brdf/Rewriter.h"
 
@@ -53,18 +54,12 @@ public:
         Instruction *onePlusP2 = op(Opcode::Add, one, op(Opcode::Mul, p, p));
         return op(Opcode::Mul, halfQ2, onePlusP2);
       }
-      Instruction *weight;
-      if (mode_ == FresnelExpansion::SphericalGaussian) {
-        Instruction *slope = r.create(Opcode::Mul, Type::Float, {r.constFloat(-5.55473), c});
-        Instruction *inner = r.create(Opcode::Sub, Type::Float, {slope, r.constFloat(6.98316)});
-        Instruction *exponent = r.create(Opcode::Mul, Type::Float, {inner, c});
-        weight = r.create(Opcode::Exp2, Type::Float, {exponent});
-      } else {
-        Instruction *m = r.create(Opcode::Sub, Type::Float, {r.constFloat(1), c});
-        Instruction *m2 = r.create(Opcode::Mul, Type::Float, {m, m});
-        Instruction *m4 = r.create(Opcode::Mul, Type::Float, {m2, m2});
-        weight = r.create(Opcode::Mul, Type::Float, {m4, m});
-      }
+      if (mode_ == FresnelExpansion::Schlick)
+        return schlickFresnel(r, f0, c, t);
+      Instruction *slope = r.create(Opcode::Mul, Type::Float, {r.constFloat(-5.55473), c});
+      Instruction *inner = r.create(Opcode::Sub, Type::Float, {slope, r.constFloat(6.98316)});
+      Instruction *exponent = r.create(Opcode::Mul, Type::Float, {inner, c});
+      Instruction *weight = r.create(Opcode::Exp2, Type::Float, {exponent});
       Instruction *oneMinus = op(Opcode::Sub, k(1), f0);
       Instruction *scaled = op(Opcode::Mul, oneMinus, r.broadcast(weight, t));
       return op(Opcode::Add, f0, scaled);

@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <fmt/compile.h>
 #include <fmt/format.h>
+#include "brdf/Expansions.h"
+#include "brdf/IRBuilder.h"
 #include "brdf/FrameDependence.h"
 #include "brdf/Identifier.h"
 #include "brdf/NumberFormat.h"
@@ -306,21 +308,44 @@ std::string CLikeEmitter::operatorText(Opcode op, const std::string &a, const st
   return a + " " + spelling + " " + b;
 }
 
-std::string CLikeEmitter::fresnelHelper(Type t) const {
-  std::string one = floatLiteral(1), f0 = helperVariable("f0"), c = helperVariable("c"), m = helperVariable("m"),
-              m2 = helperVariable("m2");
-  // Schlick 1994: F = f0 + (1 - f0)(1 - c)^5, the fifth power as three products.
-  // Parentheses only where operators need them.
-  auto group = [&](const std::string &e) { return operators_ ? e : "(" + e + ")"; };
-  std::string fifth = operatorText(Opcode::Mul, operatorText(Opcode::Mul, m2, m2), m);
-  return functionHeader(t, helperName("brdf_fresnel", t), {{f0, t}, {c, Type::Float}}) + " {\n" +
-         "  " + declareLocal(Type::Float, m, operatorText(Opcode::Sub, one, c)) + "\n" +
-         "  " + declareLocal(Type::Float, m2, operatorText(Opcode::Mul, m, m)) + "\n" + "  return " +
-         operatorText(Opcode::Add, f0, operatorText(Opcode::Mul, group(operatorText(Opcode::Sub, one, f0)), group(fifth))) +
-         ";\n}\n";
+// The language's fresnel, printed from its one IR definition
+// (brdf/Expansions.h) by this target's printer.
+std::string CLikeEmitter::fresnelHelper(Type t) {
+  Function h;
+  h.name = "fresnel";
+  h.params.push_back(Parameter{.name = "f0", .kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float});
+  h.params.push_back(Parameter{.name = "c"});
+  IRBuilder b(h);
+  h.result = schlickFresnel(b, b.param(0), b.param(1), t, {helperVariable("m"), helperVariable("m2")});
+  return helperFromIR(h, helperName("brdf_fresnel", t), {helperVariable("f0"), helperVariable("c")}, t);
 }
 
-std::string CLikeEmitter::powHelper(Type t) const {
+std::string CLikeEmitter::helperFromIR(const Function &body, const std::string &name,
+                                       const std::vector<std::string> &args, Type result) {
+  std::vector<Argument> arguments;
+  for (size_t i = 0; i < args.size(); ++i)
+    arguments.push_back({args[i], body.params.at(i).type()});
+  // The printer's state belongs to the function being printed: set aside.
+  auto savedParams = std::move(paramNames_);
+  auto savedLocals = std::move(locals_);
+  auto savedPow = std::move(signCorrectPow_);
+  auto savedPrinted = printedBuiltins_;
+  std::set<std::string> savedTaken = taken_;
+  paramNames_ = args;
+  for (const std::string &a : args)
+    reserveName(a);
+  printingHelper_ = true;
+  std::string text = functionHeader(result, name, arguments) + " {\n" + emitStatements(body, "  ", false) + "}\n";
+  printingHelper_ = false;
+  paramNames_ = std::move(savedParams);
+  locals_ = std::move(savedLocals);
+  signCorrectPow_ = std::move(savedPow);
+  printedBuiltins_ = savedPrinted;
+  taken_ = std::move(savedTaken);
+  return text;
+}
+
+std::string CLikeEmitter::powHelper(Type t) {
   std::string name = helperName("brdf_pow", Type::Float), x = helperVariable("x"), y = helperVariable("y");
   if (t == Type::Vec3)
     return functionHeader(t, helperName("brdf_pow", t), {{x, t}, {y, t}}) + " {\n  return " +
@@ -328,25 +353,17 @@ std::string CLikeEmitter::powHelper(Type t) const {
                       name + "(" + component(x, 1) + ", " + component(y, 1) + ")",
                       name + "(" + component(x, 2) + ", " + component(y, 2) + ")") +
            ";\n}\n";
-  // The language's pow: a negative base to a whole power keeps its sign
-  // (pow(-2, 3) = -8) and pow(0, 0) = 1, where this language's own pow is
-  // undefined. At a negative base and a fractional power the reference is
-  // NaN and any value will do.
-  // Every select's sides are names or literals, so that a front end that
-  // branches on `c ? t : f` with a call on a side (glslang) selects
-  // instead.
-  std::string zero = floatLiteral(0), one = floatLiteral(1);
-  std::string magnitude = operations_.spell(Opcode::Pow, {operations_.spell(Opcode::Abs, {x}), y});
-  std::string odd =
-      operatorText(Opcode::Ne, operations_.spell(Opcode::Fract, {operatorText(Opcode::Mul, y, floatLiteral(0.5))}), zero);
-  std::string p = helperVariable("p"), m = helperVariable("m"), n = helperVariable("n"), s = helperVariable("s");
-  auto local = [&](const std::string &local, const std::string &value) {
-    return "  " + declareLocal(Type::Float, local, value) + "\n";
-  };
-  return functionHeader(Type::Float, name, {{x, Type::Float}, {y, Type::Float}}) + " {\n" + local(p, magnitude) +
-         local(m, selectText(operatorText(Opcode::Eq, y, zero), one, p)) + local(n, operatorText(Opcode::Neg, m)) +
-         local(s, selectText(odd, n, m)) + "  return " + selectText(operatorText(Opcode::Lt, x, zero), s, m) +
-         ";\n}\n";
+  // The float form, from its one IR definition (brdf/Expansions.h), by
+  // this target's printer: a front end that branches on `c ? t : f` with
+  // a call on a side (glslang) gets names on the sides, as every select.
+  Function h;
+  h.name = "pow";
+  h.params.push_back(Parameter{.name = "x"});
+  h.params.push_back(Parameter{.name = "y"});
+  IRBuilder b(h);
+  h.result = signCorrectPow(b, b.param(0), b.param(1),
+                            {helperVariable("p"), helperVariable("m"), helperVariable("n"), helperVariable("s")});
+  return helperFromIR(h, name, {x, y}, Type::Float);
 }
 
 std::string CLikeEmitter::operand(const Instruction *inst, int minimumPrecedence) const {
@@ -499,6 +516,10 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {
+  return emitStatements(f, indent, true);
+}
+
+std::string CLikeEmitter::emitStatements(const Function &f, const std::string &indent, bool resultAsVec3) {
   InstructionMap<unsigned> uses(f, 0), depth(f, 0);
   // Uses by live instructions only: a value only dead code reads is dead
   // too, and must not be printed (it may read T or B, which a function
@@ -519,7 +540,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   // that may be whole (or 0 at a zero base), needs the language's
   // definition spelled out where the target's pow leaves it undefined.
   signCorrectPow_ = InstructionSet(f);
-  if (powNeedsNonNegativeBase()) {
+  if (powNeedsNonNegativeBase() && !printingHelper_) {
     InstructionMap<ValueRange> ranges = computeRanges(f);
     for (const Instruction *inst : f.body) {
       if (inst->op != Opcode::Pow || !uses[inst])
@@ -560,7 +581,8 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
     std::string value = print(inst).text;
     std::string name;
     if (named) {
-      std::string base = legalIdentifier(inst->name);
+      // A helper's names come from the target itself (helperVariable).
+      std::string base = printingHelper_ ? inst->name : legalIdentifier(inst->name);
       name = base;
       for (unsigned k = 1; taken_.count(name) || localNames.count(name); ++k)
         name = fmt::format(FMT_COMPILE("{}_{}"), base, k);
@@ -576,7 +598,7 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   }
   if (f.result) {
     std::string value = print(f.result).text;
-    if (f.result->type == Type::Float)
+    if (f.result->type == Type::Float && resultAsVec3)
       value = splat(value);
     fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}return {};\n"), indent, value);
   }

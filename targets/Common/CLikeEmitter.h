@@ -39,6 +39,11 @@ public:
   // The function's statements, each on its own line after `indent`, ending
   // with "return ...;" of a vec3.
   std::string emitBody(const Function &f, const std::string &indent);
+  // A helper function printed from IR by this printer: `body`'s parameters
+  // are the arguments `args` (in order), its result the return value, of
+  // type `result`. The state of the function being printed is kept.
+  std::string helperFromIR(const Function &body, const std::string &name, const std::vector<std::string> &args,
+                           Type result);
   // Whether the text printed so far refers to builtin b (a frame axis a dot
   // product picked a component of is not referred to).
   bool printed(Builtin b) const { return printedBuiltins_[unsigned(b)]; }
@@ -171,8 +176,13 @@ private:
   // `a op b` (or `-a`), or the operator table's call where the language
   // has no operators. The operands are names, literals or calls.
   std::string operatorText(Opcode op, const std::string &a, const std::string &b = "") const;
-  std::string fresnelHelper(Type t) const;
-  std::string powHelper(Type t) const;
+  std::string fresnelHelper(Type t);
+  // emitBody, with a float result returned as a float.
+  std::string emitStatements(const Function &f, const std::string &indent, bool resultAsVec3);
+  std::string powHelper(Type t);
+  // Set while helperFromIR prints: a helper's own pow is the language's
+  // definition already, and calls no helper.
+  bool printingHelper_ = false;
   Expr print(const Instruction *inst) const;
   Expr printInline(const Instruction *inst) const;
   Expr condition(const Instruction *inst) const;

@@ -24,9 +24,9 @@ struct BrdfVaryings
 };
 
 float brdf_fresnel(float f0, float c) {
-  float m = 1.0 - c;
-  float m2 = m * m;
-  return f0 + (1.0 - f0) * (m2 * m2 * m);
+  float m_1 = 1.0 - c;
+  float m2 = m_1 * m_1;
+  return f0 + (1.0 - f0) * (m2 * m2 * m_1);
 }
 
 float3 brdf_cook_torrance(float3 I, float3 O, float3 N) {

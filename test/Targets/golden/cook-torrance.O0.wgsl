@@ -43,9 +43,9 @@ fn brdf_vertex(v: BrdfVertex) -> BrdfVaryings {
 }
 
 fn brdf_fresnel(f0: f32, c: f32) -> f32 {
-  let m: f32 = 1.0 - c;
-  let m2: f32 = m * m;
-  return f0 + (1.0 - f0) * (m2 * m2 * m);
+  let m_1: f32 = 1.0 - c;
+  let m2: f32 = m_1 * m_1;
+  return f0 + (1.0 - f0) * (m2 * m2 * m_1);
 }
 
 fn brdf_cook_torrance(I: vec3<f32>, O: vec3<f32>, N: vec3<f32>) -> vec3<f32> {

@@ -114,9 +114,9 @@ in vec3 brdf_vNormal;
 layout(location = 0) out vec4 brdf_FragColor;
 
 float brdf_fresnel(float f0, float c) {
-  float m = 1.0 - c;
-  float m2 = m * m;
-  return f0 + (1.0 - f0) * (m2 * m2 * m);
+  float m_1 = 1.0 - c;
+  float m2 = m_1 * m_1;
+  return f0 + (1.0 - f0) * (m2 * m2 * m_1);
 }
 
 vec3 brdf_kelemen_szirmay_kalos(vec3 I, vec3 O, vec3 N) {

@@ -82,9 +82,9 @@ export const reflection = {
 // The BRDF f_r(I, O, N, parameters...) as a TSL function of nodes
 // (the directions in any one frame, uniform nodes or numbers): a vec3 node.
 function brdf_fresnel(f0, c) {
-  const m = sub(1.0, c);
-  const m2 = mul(m, m);
-  return add(f0, mul(sub(1.0, f0), mul(mul(m2, m2), m)));
+  const m_1 = sub(1.0, c);
+  const m2 = mul(m_1, m_1);
+  return add(f0, mul(sub(1.0, f0), mul(mul(m2, m2), m_1)));
 }
 
 export function brdf_kelemen_szirmay_kalos(I, O, N, kd, m, f0) {

@@ -6,9 +6,9 @@
 #ifndef BRDF_FRESNEL_FLOAT_DEFINED
 #define BRDF_FRESNEL_FLOAT_DEFINED
 float brdf_fresnel(float f0, float c) {
-  float m = 1.0 - c;
-  float m2 = m * m;
-  return f0 + (1.0 - f0) * (m2 * m2 * m);
+  float m_1 = 1.0 - c;
+  float m2 = m_1 * m_1;
+  return f0 + (1.0 - f0) * (m2 * m2 * m_1);
 }
 #endif
 

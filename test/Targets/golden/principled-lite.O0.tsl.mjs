@@ -116,7 +116,7 @@ function brdf_fresnel(f0, c) {
 function brdf_fresnel_vec3(f0, c) {
   const m = sub(1.0, c);
   const m2 = mul(m, m);
-  return add(f0, mul(sub(1.0, f0), mul(mul(m2, m2), m)));
+  return add(f0, mul(sub(vec3(1.0), f0), vec3(mul(mul(m2, m2), m))));
 }
 
 export function brdf_principled_lite(I, O, N, base_color, metallic, roughness, clearcoat, clearcoat_gloss) {

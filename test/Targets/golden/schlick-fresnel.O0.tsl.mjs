@@ -59,7 +59,7 @@ export const reflection = {
 function brdf_fresnel_vec3(f0, c) {
   const m = sub(1.0, c);
   const m2 = mul(m, m);
-  return add(f0, mul(sub(1.0, f0), mul(mul(m2, m2), m)));
+  return add(f0, mul(sub(vec3(1.0), f0), vec3(mul(mul(m2, m2), m))));
 }
 
 export function brdf_schlick_fresnel(I, O, N, f0) {
