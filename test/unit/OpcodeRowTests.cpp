@@ -6,6 +6,7 @@
 #include "TestHelpers.h"
 #include "brdf/Expansions.h"
 #include "brdf/Frontend.h"
+#include "brdf/GpuPrecision.h"
 #include "brdf/Interpreter.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/Target.h"
@@ -171,4 +172,26 @@ TEST_CASE("targets: a composite reaches a target without its spelling as its exp
     CHECK(text->find("sign") != std::string::npos);
   }
   CHECK(countCbrt() == 1); // the caller's IR keeps the opcode
+}
+
+TEST_CASE("opcode rows: the GPU error model runs a composite as its expansion", "[ir][opcodes][check]") {
+  test::Compiled c = test::compile("param k = 0.5 in [-1, 1]\ncbrt(N.I - k) * rgb(1, 1, 1)\n");
+  REQUIRE(c.function);
+  GpuErrorSimulator gpu(*c.function);
+  // Away from N.I = k, where the cube root's slope is infinite and a float
+  // ulp of its operand moves it by 2^-8 (the model shows that too).
+  for (double theta : {0.0, 30.0, 75.0, 85.0}) {
+    Vec3d wi = test::unitVector(theta, 0), wo = test::unitVector(20, 90);
+    double reference = test::evaluateAt(*c.function, wi, wo)[0];
+    INFO("theta " << theta << ": " << reference);
+    for (uint32_t trial : {0u, 1u, 7u}) {
+      double pushed = gpu.evaluate(wi, wo, defaultParamValues(*c.function), trial)[0];
+      // pow's allowance at |x| <= 1: a few ulp of float, never the value's
+      // sign or size.
+      CHECK(std::isfinite(pushed));
+      CHECK(pushed == Approx(reference).epsilon(1e-5).margin(1e-6));
+      if (trial == 0 && std::fabs(reference) > 1e-3)
+        CHECK(pushed != reference); // the expansion's errors are simulated
+    }
+  }
 }
