@@ -49,5 +49,8 @@ private:
 
 // The instructions the result reads, directly or through others.
 InstructionSet liveInstructions(const Function &f);
+// How many times each instruction is read by live instructions (and the
+// result): 0 for a dead one, since a value only dead code reads is dead too.
+InstructionMap<unsigned> liveUseCounts(const Function &f);
 
 } // namespace brdf

@@ -71,6 +71,17 @@ InstructionSet liveInstructions(const Function &f) {
   return live;
 }
 
+InstructionMap<unsigned> liveUseCounts(const Function &f) {
+  InstructionMap<unsigned> uses(f, 0);
+  if (f.result)
+    ++uses[f.result];
+  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
+    if (uses[*it])
+      for (unsigned k = 0; k < (*it)->numOperands; ++k)
+        ++uses[(*it)->operands[k]];
+  return uses;
+}
+
 void Function::removeDeadInstructions() {
   InstructionSet live = liveInstructions(*this);
   std::erase_if(body, [&](const Instruction *inst) { return !live.contains(inst); });

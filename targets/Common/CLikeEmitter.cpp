@@ -520,16 +520,10 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
 }
 
 std::string CLikeEmitter::emitStatements(const Function &f, const std::string &indent, bool resultAsVec3) {
-  InstructionMap<unsigned> uses(f, 0), depth(f, 0);
-  // Uses by live instructions only: a value only dead code reads is dead
-  // too, and must not be printed (it may read T or B, which a function
-  // whose result does not need the frame does not take as arguments).
-  if (f.result)
-    ++uses[f.result];
-  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
-    if (uses[*it])
-      for (unsigned k = 0; k < (*it)->numOperands; ++k)
-        ++uses[(*it)->operands[k]];
+  // Uses by live instructions only: a dead value must not be printed (it
+  // may read T or B, which a function whose result does not need the
+  // frame does not take as arguments).
+  InstructionMap<unsigned> uses = liveUseCounts(f), depth(f, 0);
   // Generated names (v0, v1, ...) keep clear of every name the source used.
   std::set<std::string> sourceNames, localNames;
   for (const auto &inst : f.body)

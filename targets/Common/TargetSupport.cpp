@@ -43,13 +43,7 @@ std::string nonFiniteConstantError(const Function &f, const std::string &languag
   // it (in f32 once concrete) when it creates the shader. So each value
   // the result uses that depends on no parameter or direction is
   // evaluated, in float, as the shader's would be.
-  InstructionMap<unsigned> uses(f, 0);
-  if (f.result)
-    ++uses[f.result];
-  for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
-    if (uses[*it])
-      for (unsigned k = 0; k < (*it)->numOperands; ++k)
-        ++uses[(*it)->operands[k]];
+  InstructionMap<unsigned> uses = liveUseCounts(f);
   InstructionMap<std::optional<Vec3<float>>> constant(f, std::nullopt);
   for (const auto &inst : f.body) {
     if (inst->op == Opcode::Param || inst->op == Opcode::Input)
