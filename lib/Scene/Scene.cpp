@@ -28,8 +28,7 @@ struct TargetChoice {
 std::vector<TargetOutput> outputsFor(const TargetChoice &t) { return targetOutputs(t.target, t.profile); }
 
 unsigned varyingCount(const Function &f) {
-  ShaderInterface s = ShaderInterface::forFunction(f);
-  return unsigned(s.position) + unsigned(s.normal) + 2 * unsigned(s.tangentFrame);
+  return unsigned(ShaderInterface::stagesOf(f).varyings.size());
 }
 
 class SceneBuilder {

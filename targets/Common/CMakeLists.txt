@@ -6,6 +6,7 @@ add_library(BRDFTargetCommon STATIC
   OperationTable.cpp
   ParameterLayout.cpp
   Reflection.cpp
+  ShaderGlue.cpp
   ShaderInterface.cpp
   Target.cpp
   TargetSupport.cpp

@@ -70,25 +70,4 @@ std::string GlslEmitter::floatLiteral(double value) const {
   return CLikeEmitter::floatLiteral(value);
 }
 
-std::string glslDefaultValue(const Parameter &p) {
-  return p.kind == ParamKind::Color ? "vec3(" + formatFloatLiteral(p.defaultValue[0]) + ", " +
-                                          formatFloatLiteral(p.defaultValue[1]) + ", " +
-                                          formatFloatLiteral(p.defaultValue[2]) + ")"
-                                    : formatFloatLiteral(p.defaultValue[0]);
-}
-
-std::string glslParameterUniforms(const Function &f, const std::vector<std::string> &names, bool es) {
-  std::string out;
-  for (size_t i = 0; i < f.params.size(); ++i) {
-    const Parameter &p = f.params[i];
-    std::string value = glslDefaultValue(p);
-    std::string comment = describeParameter(p, names[i]);
-    if (es)
-      comment = "default " + value + (comment.empty() ? "" : ", ") + comment;
-    out += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] +
-           (es ? "" : " = " + value) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
-  }
-  return out;
-}
-
 } // namespace brdf

@@ -26,12 +26,4 @@ protected:
   bool conditionalEvaluatesOneSide() const override { return true; }
 };
 
-// A parameter's default as a GLSL literal: `0.5`, `vec3(0.8, 0.3, 0.2)`.
-std::string glslDefaultValue(const Parameter &p);
-// One `uniform` line per parameter (`names` as assignParamNames gave them),
-// its default as initialiser and its range in a comment. GLSL ES (`es`)
-// has no uniform initialisers: the default is in the comment and the
-// reflection, and the engine sets it. The GLSL and three.js targets share it.
-std::string glslParameterUniforms(const Function &f, const std::vector<std::string> &names, bool es);
-
 } // namespace brdf

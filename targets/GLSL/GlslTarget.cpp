@@ -6,7 +6,7 @@
 #include "GlslEmitter.h"
 #include "brdf/JsonText.h"
 #include "Reflection.h"
-#include "ShaderInterface.h"
+#include "GlslGlue.h"
 #include "TargetSupport.h"
 #include "brdf/Target.h"
 #include <algorithm>
@@ -52,10 +52,11 @@ public:
     std::string entry = emitter.entryName(f);
     bool inStruct = emitter.parametersInStruct();
     ParameterBuffer buffer{block, BufferLayout::Std140, "", layoutParameters(f, BufferLayout::Std140)};
+    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
     // Under --params=struct a whole shader holds the struct in one uniform.
     std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
-                           : inBlock ? uniformBlock(f, names, buffer)
-                                     : glslParameterUniforms(f, names, profile.es);
+                           : inBlock ? uniformBlock(interface, buffer)
+                                     : glslParameterUniforms(interface, profile.es);
     Expected<std::string> emitted = emitter.emitFunction(f, entry);
     if (!emitted)
       return forward(emitted);
@@ -63,7 +64,7 @@ public:
     switch (options.emit) {
     case EmitKind::Reflection: {
       auto j = reflect(f, "glsl", entry, names, emitter.parameterStructType(), inBlock ? &buffer : nullptr);
-      j["interface"] = interfaceJson(f);
+      j["interface"] = interfaceJson(interface);
       return jsonText(j);
     }
     case EmitKind::Function:
@@ -76,13 +77,12 @@ public:
       break;
     }
     if (options.stage == ShaderStage::Vertex)
-      return vertexShader(f, profile);
-    std::string instance;
+      return vertexShader(f, interface, profile);
     if (inStruct) {
-      instance = emitter.parameterStructInstance();
-      uniforms += "uniform " + emitter.parameterStructType() + " " + instance + ";\n";
+      interface.parameterArgument = emitter.parameterStructInstance();
+      uniforms += "uniform " + emitter.parameterStructType() + " " + interface.parameterArgument + ";\n";
     }
-    return fragmentShader(f, profile, uniforms, function, entry, instance);
+    return fragmentShader(f, interface, profile, uniforms, function);
   }
 
 private:
@@ -95,100 +95,60 @@ private:
   // default, and its byte offset as the reflection does. No binding
   // qualifier (330 and ES 3.00 have none): the block binds to point 0
   // unless the engine calls glUniformBlockBinding.
-  static std::string uniformBlock(const Function &f, const std::vector<std::string> &names,
-                                  const ParameterBuffer &buffer) {
+  static std::string uniformBlock(const ShaderInterface &s, const ParameterBuffer &buffer) {
     std::string out = "layout(std140) uniform " + buffer.name + " {\n";
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Parameter &p = f.params[i];
-      std::string detail = describeParameter(p, names[i]);
-      out += "  " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] + ";  // offset " +
-             std::to_string(buffer.placement.offsets[i]) + ", default " + glslDefaultValue(p) +
-             (detail.empty() ? "" : ", " + detail) + "\n";
-    }
+    for (const ParameterDeclaration &p : s.parameters)
+      out += "  " + std::string(p.type == Type::Vec3 ? "vec3 " : "float ") + p.name + ";  // " +
+             parameterComment(p, {.offset = true, .defaultValue = glslValueSpelling()}) + "\n";
     return out + "};\n";
   }
 
-  static nlohmann::ordered_json interfaceJson(const Function &f) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static nlohmann::ordered_json interfaceJson(const ShaderInterface &s) {
+    GlslGlue glue;
     nlohmann::ordered_json j;
     nlohmann::ordered_json attributes = nlohmann::ordered_json::array();
-    attributes.push_back({{"name", "brdf_Position"}, {"location", 0}, {"type", "vec3"}});
-    if (s.normal || s.tangentFrame)
-      attributes.push_back({{"name", "brdf_Normal"}, {"location", 1}, {"type", "vec3"}});
-    if (s.tangentFrame)
-      attributes.push_back({{"name", "brdf_Tangent"}, {"location", 2}, {"type", "vec4"}});
+    for (size_t k = 0; k < s.vertexInputs.size(); ++k)
+      attributes.push_back({{"name", glue.input(s.vertexInputs[k])},
+                            {"location", k},
+                            {"type", glue.typeName(shapeOf(s.vertexInputs[k]))}});
     j["attributes"] = attributes;
-    nlohmann::ordered_json uniforms = nlohmann::ordered_json::array({"brdf_ModelMatrix", "brdf_ViewProjectionMatrix"});
-    if (s.normal || s.tangentFrame)
-      uniforms.push_back("brdf_NormalMatrix");
-    if (s.usesLightDirection)
-      uniforms.push_back("brdf_LightPosition");
-    if (s.usesViewDirection)
-      uniforms.push_back("brdf_CameraPosition");
-    uniforms.push_back("brdf_LightIntensity");
+    nlohmann::ordered_json uniforms = nlohmann::ordered_json::array();
+    for (const auto *stage : {&s.vertexScene, &s.fragmentScene})
+      for (SceneValue v : *stage)
+        uniforms.push_back(glue.scene(v));
     j["uniforms"] = uniforms;
     j["output"] = "brdf_FragColor";
     return j;
   }
 
-  static std::string vertexShader(const Function &f, const Profile &profile) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
-    bool normal = s.normal || s.tangentFrame;
+  static std::string vertexShader(const Function &f, const ShaderInterface &s, const Profile &profile) {
+    GlslGlue glue;
     std::string out = profile.version + "\n" + generatedHeader(f, "vertex shader") +
                       "// Interface: docs/targets/glsl.md\n" + precision(profile) + "\n";
-    out += "layout(location = 0) in vec3 brdf_Position;\n";
-    if (normal)
-      out += "layout(location = 1) in vec3 brdf_Normal;\n";
-    if (s.tangentFrame)
-      out += "layout(location = 2) in vec4 brdf_Tangent; // xyz: tangent, w: bitangent sign\n";
-    out += "\nuniform mat4 brdf_ModelMatrix;\nuniform mat4 brdf_ViewProjectionMatrix;\n";
-    if (normal)
-      out += "uniform mat3 brdf_NormalMatrix;\n";
-    out += "\n";
-    if (s.position)
-      out += "out vec3 brdf_vWorldPosition;\n";
-    if (s.normal)
-      out += "out vec3 brdf_vNormal;\n";
-    if (s.tangentFrame)
-      out += "out vec3 brdf_vTangent;\nout vec3 brdf_vBitangent;\n";
-    out += "\nvoid main() {\n  vec4 world = brdf_ModelMatrix * vec4(brdf_Position, 1.0);\n";
-    if (s.position)
-      out += "  brdf_vWorldPosition = world.xyz;\n";
-    if (normal)
-      out += std::string("  ") + (s.normal ? "brdf_vNormal" : "vec3 normal") +
-             " = normalize(brdf_NormalMatrix * brdf_Normal);\n";
-    if (s.tangentFrame) {
-      std::string n = s.normal ? "brdf_vNormal" : "normal";
-      out += "  brdf_vTangent = normalize(mat3(brdf_ModelMatrix) * brdf_Tangent.xyz);\n";
-      out += "  brdf_vBitangent = cross(" + n + ", brdf_vTangent) * brdf_Tangent.w;\n";
-    }
-    out += "  gl_Position = brdf_ViewProjectionMatrix * world;\n}\n";
-    return out;
+    out += glue.attributeDeclarations(s) + "\n";
+    for (SceneValue v : s.vertexScene)
+      out += glue.sceneUniform(v, /*commented=*/false);
+    out += "\n" + glue.varyingDeclarations(s, /*vertexStage=*/true);
+    return out + "\nvoid main() {\n" + glue.vertexStatements(s) + "}\n";
   }
 
-  static std::string fragmentShader(const Function &f, const Profile &profile, const std::string &uniforms,
-                                    const std::string &function, const std::string &entry,
-                                    const std::string &parameterStruct) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static std::string fragmentShader(const Function &f, const ShaderInterface &s, const Profile &profile,
+                                    const std::string &uniforms, const std::string &function) {
+    GlslGlue glue;
     std::string out = profile.version + "\n" + generatedHeader(f, "fragment shader") +
                       "// Interface: docs/targets/glsl.md\n" + precision(profile) + "\n";
     if (!uniforms.empty())
       out += "// Parameters\n" + uniforms + "\n";
-    if (s.usesLightDirection)
-      out += "uniform vec3 brdf_LightPosition;   // world space\n";
-    if (s.usesViewDirection)
-      out += "uniform vec3 brdf_CameraPosition;  // world space\n";
-    out += profile.es ? "uniform vec3 brdf_LightIntensity;  // set it: ES has no initialisers\n\n"
-                      : "uniform vec3 brdf_LightIntensity = vec3(1.0);\n\n";
-    if (s.position)
-      out += "in vec3 brdf_vWorldPosition;\n";
-    if (s.normal)
-      out += "in vec3 brdf_vNormal;\n";
-    if (s.tangentFrame)
-      out += "in vec3 brdf_vTangent;\nin vec3 brdf_vBitangent;\n";
+    for (SceneValue v : s.fragmentScene) {
+      if (v != SceneValue::LightIntensity)
+        out += glue.sceneUniform(v, /*commented=*/true);
+      else // the one scene value with a default, where GLSL allows it
+        out += profile.es ? "uniform vec3 brdf_LightIntensity;  // set it: ES has no initialisers\n"
+                          : "uniform vec3 brdf_LightIntensity = vec3(1.0);\n";
+    }
+    out += "\n" + glue.varyingDeclarations(s, /*vertexStage=*/false);
     out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + function + "\nvoid main() {\n";
-    ShaderBody body = shaderBody(f, {"vec3", "brdf_vWorldPosition", "brdf_vNormal", "brdf_vTangent", "brdf_vBitangent"},
-                                 entry, parameterStruct);
+    ShaderBody body = glue.fragmentStatements(s);
     return out + body.statements + "  brdf_FragColor = vec4(" + body.radiance + ", 1.0);\n}\n";
   }
 };

@@ -10,7 +10,7 @@
 // uniform hints. Interface and conventions: docs/targets/godot.md.
 #include "GlslEmitter.h"
 #include "Reflection.h"
-#include "ShaderInterface.h"
+#include "GlslGlue.h"
 #include "TargetSupport.h"
 #include "brdf/JsonText.h"
 #include "brdf/NumberFormat.h"
@@ -65,10 +65,10 @@ protected:
 // `uniform float alpha : hint_range(0.01, 1.0) = 0.5;`: the inspector's
 // slider from the range, the colour picker from the kind (Godot 3's
 // hint_color takes only a vec4, so a Godot 3 colour is three numbers).
-std::string uniforms(const Function &f, const std::vector<std::string> &names, GodotVersion version) {
+std::string uniforms(const ShaderInterface &s, GodotVersion version) {
   std::string out;
-  for (size_t i = 0; i < f.params.size(); ++i) {
-    const Parameter &p = f.params[i];
+  for (const ParameterDeclaration &d : s.parameters) {
+    const Parameter &p = *d.source;
     std::string hint;
     if (p.kind == ParamKind::Color && version == GodotVersion::Godot4)
       hint = " : source_color";
@@ -76,14 +76,29 @@ std::string uniforms(const Function &f, const std::vector<std::string> &names, G
       hint = " : hint_range(0.0, 1.0, 1.0)";
     else if (p.kind == ParamKind::Float && p.range)
       hint = " : hint_range(" + formatFloatLiteral(p.range->first) + ", " + formatFloatLiteral(p.range->second) + ")";
-    std::string comment = describeParameter(p, names[i]);
+    std::string comment = parameterComment(d, {});
     if (!p.doc.empty())
       comment += (comment.empty() ? "" : "; ") + sanitizedForComment(p.doc);
-    out += "uniform " + std::string(p.type() == Type::Vec3 ? "vec3 " : "float ") + names[i] + hint + " = " +
+    out += "uniform " + std::string(d.type == Type::Vec3 ? "vec3 " : "float ") + d.name + hint + " = " +
            glslDefaultValue(p) + ";" + (comment.empty() ? "" : "  // " + comment) + "\n";
   }
   return out;
 }
+
+// Godot's names: light() gets the normal, the directions toward the light
+// and the eye, and the light's colour in view space; only the tangent
+// frame is this shader's own varyings.
+class GodotGlue final : public GlslGlue {
+public:
+  std::string varyingIn(Varying v) const override { return v == Varying::Normal ? "NORMAL" : varyingOut(v); }
+  // What vertex() hands light(): the values Godot does not give it.
+  static bool passed(Varying v) { return v == Varying::Tangent || v == Varying::Bitangent; }
+
+protected:
+  std::string towardLight() const override { return "LIGHT"; }
+  std::string towardEye() const override { return "VIEW"; }
+  std::string lightIntensity() const override { return "LIGHT_COLOR * ATTENUATION"; }
+};
 
 class GodotTarget final : public Target {
 public:
@@ -115,7 +130,8 @@ public:
     emitter.reserveName("value");
     std::vector<std::string> names = emitter.assignParamNames(f);
     std::string entry = emitter.entryName(f);
-    std::string declarations = uniforms(f, names, version);
+    ShaderInterface interface = ShaderInterface::describe(f, names, entry);
+    std::string declarations = uniforms(interface, version);
     Expected<std::string> function = emitter.emitFunction(f, entry);
     if (!function)
       return forward(function);
@@ -125,9 +141,9 @@ public:
     if (options.emit == EmitKind::Function)
       return generatedHeader(f, "the BRDF function and its uniforms, to paste into a " + godot + " spatial shader") +
              "// Interface: docs/targets/godot.md\n" + declarations + "\n" + *function;
-    std::string code = shader(f, declarations, *function, entry, godot);
+    std::string code = shader(f, interface, declarations, *function, godot);
     if (options.emit == EmitKind::Material)
-      return material(f, names, code, version);
+      return material(f, interface, code, version);
     return code;
   }
 
@@ -137,7 +153,7 @@ private:
   // keep in step) and every parameter at its default, as Godot's editor
   // saves one: format 2 and `shader_param/` for Godot 3, format 3 and
   // `shader_parameter/` for Godot 4, where a colour is a Color.
-  static std::string material(const Function &f, const std::vector<std::string> &names, const std::string &code,
+  static std::string material(const Function &f, const ShaderInterface &s, const std::string &code,
                               GodotVersion version) {
     bool four = version == GodotVersion::Godot4;
     // Godot's resource strings escape a backslash and a double quote
@@ -155,20 +171,16 @@ private:
       name += c == '"' ? '\'' : c;
     out += "resource_name = \"" + name + "\"\n";
     out += four ? "shader = SubResource(\"Shader_brdf\")\n" : "shader = SubResource( 1 )\n";
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Parameter &p = f.params[i];
-      auto number = [&](unsigned k) { return formatFloatLiteral(p.defaultValue[k]); };
-      std::string value = p.kind != ParamKind::Color ? number(0)
-                          : four ? "Color(" + number(0) + ", " + number(1) + ", " + number(2) + ", 1)"
-                                 : "Vector3( " + number(0) + ", " + number(1) + ", " + number(2) + " )";
-      out += std::string(four ? "shader_parameter/" : "shader_param/") + names[i] + " = " + value + "\n";
-    }
+    ValueSpelling spelling = four ? ValueSpelling{"Color(", ", ", ", 1)", true} : ValueSpelling{"Vector3( ", ", ", " )", true};
+    for (const ParameterDeclaration &p : s.parameters)
+      out += std::string(four ? "shader_parameter/" : "shader_param/") + p.name + " = " +
+             defaultValueText(*p.source, spelling) + "\n";
     return out;
   }
 
-  static std::string shader(const Function &f, const std::string &declarations, const std::string &function,
-                            const std::string &entry, const std::string &godot) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static std::string shader(const Function &f, const ShaderInterface &s, const std::string &declarations,
+                            const std::string &function, const std::string &godot) {
+    GodotGlue glue;
     std::string out = generatedHeader(f, "a " + godot + " spatial shader, the BRDF in light()") +
                       "// Interface: docs/targets/godot.md\n"
                       "shader_type spatial;\n"
@@ -177,25 +189,24 @@ private:
                       "render_mode ambient_light_disabled;\n\n";
     if (!declarations.empty())
       out += "// Parameters\n" + declarations + "\n";
-    if (s.tangentFrame)
-      out += "// light() has no TANGENT or BINORMAL: vertex() passes them on, in view space as NORMAL.\n"
-             "varying vec3 brdf_vTangent;\nvarying vec3 brdf_vBitangent;\n\n";
+    std::string varyings;
+    for (Varying v : s.varyings)
+      if (GodotGlue::passed(v))
+        varyings += "varying vec3 " + glue.varyingOut(v) + ";\n";
+    if (!varyings.empty())
+      out += "// light() has no TANGENT or BINORMAL: vertex() passes them on, in view space as NORMAL.\n" + varyings +
+             "\n";
     out += function + "\n";
     if (s.tangentFrame)
-      out += "void vertex() {\n"
-             "  brdf_vTangent = normalize((MODELVIEW_MATRIX * vec4(TANGENT, 0.0)).xyz);\n"
-             "  brdf_vBitangent = normalize((MODELVIEW_MATRIX * vec4(BINORMAL, 0.0)).xyz);\n"
-             "}\n\n";
-    ShaderInputNames names{"vec3", "", "NORMAL", "brdf_vTangent", "brdf_vBitangent"};
-    names.lightDirection = "LIGHT";
-    names.viewDirection = "VIEW";
-    names.lightIntensity = "LIGHT_COLOR * ATTENUATION";
-    ShaderBody body = shaderBody(f, names, entry);
+      out += "void vertex() {\n  " + glue.varyingOut(Varying::Tangent) +
+             " = normalize((MODELVIEW_MATRIX * vec4(TANGENT, 0.0)).xyz);\n  " + glue.varyingOut(Varying::Bitangent) +
+             " = normalize((MODELVIEW_MATRIX * vec4(BINORMAL, 0.0)).xyz);\n}\n\n";
+    ShaderBody body = glue.fragmentStatements(s);
     // LIGHT_COLOR is the light's colour times its energy times pi (both
     // versions), so f_r * cos * LIGHT_COLOR is what Godot's own Lambert
     // gives for albedo = pi f_r; an @cosine formula is already the shading
     // value for a unit light, as in brdf-render.
-    std::string radiance = f.cosineIncluded ? body.radiance + " / 3.141592653589793" : body.radiance;
+    std::string radiance = s.cosineIncluded ? body.radiance + " / 3.141592653589793" : body.radiance;
     out += "void light() {\n" + body.statements + "  DIFFUSE_LIGHT += " + radiance + ";\n}\n";
     return out;
   }

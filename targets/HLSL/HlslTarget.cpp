@@ -7,13 +7,65 @@
 #include "HlslEmitter.h"
 #include "brdf/JsonText.h"
 #include "Reflection.h"
-#include "ShaderInterface.h"
+#include "ShaderGlue.h"
+#include <cctype>
+#include <fmt/format.h>
 #include "TargetSupport.h"
-#include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
 
 namespace brdf {
 namespace {
+
+// HLSL's names for the shared glue: the attributes and varyings are
+// members of the vertex and varyings structs, the scene values globals of
+// two constant buffers, and a matrix product is mul().
+class HlslGlue final : public ShaderGlue {
+public:
+  HlslGlue() : ShaderGlue({"float3", "float4", "float3x3", "float4x4"}) {}
+  std::string input(VertexInput v) const override { return std::string("v.") + nameOf(v); }
+  std::string varyingOut(Varying v) const override { return std::string("o.") + nameOf(v); }
+  std::string varyingIn(Varying v) const override { return std::string("input.") + nameOf(v); }
+  std::string scene(SceneValue v) const override { return sceneGlobalName(v); }
+  std::string clipPosition() const override { return "o.position"; }
+
+  // `cbuffer NAME : register(bK)` holding `values`, each commented with
+  // its meaning where `commented` says so.
+  std::string sceneBuffer(const std::string &name, unsigned slot, const std::vector<SceneValue> &values,
+                          bool (*commented)(SceneValue)) const {
+    std::string out = fmt::format("cbuffer {} : register(b{})\n{{\n", name, slot);
+    for (SceneValue v : values) {
+      std::string declaration = fmt::format("  {} {};", typeName(shapeOf(v)), scene(v));
+      out += (commented(v) ? withAlignedComment(declaration, scene(v), meaningOf(v)) : declaration) + "\n";
+    }
+    return out + "};\n";
+  }
+  std::string vertexStruct(const ShaderInterface &s) const {
+    std::string out = "struct BrdfVertex\n{\n";
+    for (VertexInput v : s.vertexInputs) {
+      // The semantic is the name in capitals: POSITION, NORMAL, TANGENT.
+      std::string semantic = nameOf(v);
+      for (char &c : semantic)
+        c = char(std::toupper(static_cast<unsigned char>(c)));
+      out += fmt::format("  {} {} : {};{}\n", typeName(shapeOf(v)), nameOf(v), semantic,
+                         v == VertexInput::Tangent ? " // xyz: tangent, w: bitangent sign" : "");
+    }
+    return out + "};\n";
+  }
+  std::string varyingsStruct(const ShaderInterface &s) const {
+    std::string out = "struct BrdfVaryings\n{\n  float4 position : SV_Position;\n";
+    for (size_t k = 0; k < s.varyings.size(); ++k)
+      out += fmt::format("  float3 {} : TEXCOORD{};\n", nameOf(s.varyings[k]), k);
+    return out + "};\n";
+  }
+
+protected:
+  std::string transform(const std::string &matrix, const std::string &vector) const override {
+    return "mul(" + matrix + ", " + vector + ")";
+  }
+  std::string transformDirection(const std::string &matrix, const std::string &vector) const override {
+    return "mul((float3x3)" + matrix + ", " + vector + ")";
+  }
+};
 
 class HlslTarget final : public Target {
 public:
@@ -40,20 +92,20 @@ public:
       return forward(emitted);
     std::string function = std::move(*emitted);
     bool inStruct = emitter.parametersInStruct();
+    // The buffer a whole pixel shader declares: BrdfParameters, or under
+    // --params=struct the buffer that holds the struct (which starts a
+    // register, so its members' offsets are the same).
+    std::string prefix = emitter.globalPrefix();
+    ParameterBuffer buffer{prefix + (inStruct ? "BrdfParameterBuffer" : "BrdfParameters"),
+                           BufferLayout::HlslConstantBuffer, inStruct || !prefix.empty() ? "" : "b0",
+                           layoutParameters(f, BufferLayout::HlslConstantBuffer)};
+    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
     std::string parameters = inStruct ? "\n" + emitter.parameterStructDeclaration(f, names) + "\n"
-                                      : parameterBuffer(f, names, emitter.globalPrefix());
+                                      : parameterBuffer(interface, buffer);
     switch (options.emit) {
-    case EmitKind::Reflection: {
-      // The buffer a whole pixel shader declares: BrdfParameters, or under
-      // --params=struct the buffer that holds the struct (which starts a
-      // register, so its members' offsets are the same).
-      std::string prefix = emitter.globalPrefix();
-      ParameterBuffer buffer{prefix + (inStruct ? "BrdfParameterBuffer" : "BrdfParameters"),
-                             BufferLayout::HlslConstantBuffer, inStruct || !prefix.empty() ? "" : "b0",
-                             layoutParameters(f, BufferLayout::HlslConstantBuffer)};
+    case EmitKind::Reflection:
       return jsonText(reflect(f, "hlsl", entry, names, emitter.parameterStructType(),
                               f.params.empty() ? nullptr : &buffer));
-    }
     case EmitKind::Function:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +
@@ -63,14 +115,13 @@ public:
       break;
     }
     if (options.stage == ShaderStage::Vertex)
-      return vertexShader(f);
-    std::string instance;
+      return vertexShader(f, interface);
     if (inStruct) {
-      instance = emitter.parameterStructInstance();
-      parameters += "cbuffer " + emitter.globalPrefix() + "BrdfParameterBuffer\n{\n  " + emitter.parameterStructType() +
-                    " " + instance + ";\n};\n\n";
+      interface.parameterArgument = emitter.parameterStructInstance();
+      parameters += "cbuffer " + buffer.name + "\n{\n  " + emitter.parameterStructType() + " " +
+                    interface.parameterArgument + ";\n};\n\n";
     }
-    return pixelShader(f, parameters, function, entry, instance);
+    return pixelShader(f, interface, parameters, function);
   }
 
 private:
@@ -78,73 +129,34 @@ private:
   // and values in the reflection JSON.
   // Under --prefix the buffer has no register of its own: several BRDFs
   // share the shader, and the engine binds each buffer.
-  static std::string parameterBuffer(const Function &f, const std::vector<std::string> &names,
-                                     const std::string &prefix) {
-    if (f.params.empty())
+  static std::string parameterBuffer(const ShaderInterface &s, const ParameterBuffer &buffer) {
+    if (s.parameters.empty())
       return "\n";
-    std::string out = "\ncbuffer " + prefix + "BrdfParameters" + (prefix.empty() ? " : register(b0)" : "") + "\n{\n";
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Parameter &p = f.params[i];
-      std::string value = p.kind == ParamKind::Color ? "(" + formatShortest(p.defaultValue[0]) + ", " +
-                                                           formatShortest(p.defaultValue[1]) + ", " +
-                                                           formatShortest(p.defaultValue[2]) + ")"
-                                                     : formatShortest(p.defaultValue[0]);
-      std::string detail = describeParameter(p, names[i]);
-      out += "  " + std::string(p.type() == Type::Vec3 ? "float3 " : "float ") + names[i] + ";  // default " + value +
-             (detail.empty() ? "" : ", " + detail) + "\n";
-    }
+    std::string out = "\ncbuffer " + buffer.name + (buffer.binding.empty() ? "" : " : register(" + buffer.binding + ")") +
+                      "\n{\n";
+    for (const ParameterDeclaration &p : s.parameters)
+      out += "  " + std::string(p.type == Type::Vec3 ? "float3 " : "float ") + p.name + ";  // " +
+             parameterComment(p, {.defaultValue = ValueSpelling{}}) + "\n";
     return out + "};\n\n";
   }
 
-  static std::string varyings(const ShaderInterface &s) {
-    std::string out = "struct BrdfVaryings\n{\n  float4 position : SV_Position;\n";
-    if (s.position)
-      out += "  float3 worldPosition : TEXCOORD0;\n";
-    if (s.normal)
-      out += "  float3 normal : TEXCOORD1;\n";
-    if (s.tangentFrame)
-      out += "  float3 tangent : TEXCOORD2;\n  float3 bitangent : TEXCOORD3;\n";
-    return out + "};\n";
-  }
-
-  static std::string vertexShader(const Function &f) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
-    bool normal = s.normal || s.tangentFrame;
+  static std::string vertexShader(const Function &f, const ShaderInterface &s) {
+    HlslGlue glue;
     std::string out = generatedHeader(f, "vertex shader") + "// Interface: docs/targets/hlsl.md\n\n";
-    out += "cbuffer BrdfTransforms : register(b2)\n{\n  float4x4 brdf_ModelMatrix;\n"
-           "  float4x4 brdf_ViewProjectionMatrix;\n";
-    if (normal)
-      out += "  float3x3 brdf_NormalMatrix;\n";
-    out += "};\n\nstruct BrdfVertex\n{\n  float3 position : POSITION;\n";
-    if (normal)
-      out += "  float3 normal : NORMAL;\n";
-    if (s.tangentFrame)
-      out += "  float4 tangent : TANGENT; // xyz: tangent, w: bitangent sign\n";
-    out += "};\n\n" + varyings(s) + "\nBrdfVaryings main(BrdfVertex v)\n{\n  BrdfVaryings o;\n";
-    out += "  float4 world = mul(brdf_ModelMatrix, float4(v.position, 1.0));\n";
-    out += "  o.position = mul(brdf_ViewProjectionMatrix, world);\n";
-    if (s.position)
-      out += "  o.worldPosition = world.xyz;\n";
-    if (normal)
-      out += std::string("  ") + (s.normal ? "o.normal" : "float3 normal") +
-             " = normalize(mul(brdf_NormalMatrix, v.normal));\n";
-    if (s.tangentFrame) {
-      out += "  o.tangent = normalize(mul((float3x3)brdf_ModelMatrix, v.tangent.xyz));\n";
-      out += std::string("  o.bitangent = cross(") + (s.normal ? "o.normal" : "normal") + ", o.tangent) * v.tangent.w;\n";
-    }
-    return out + "  return o;\n}\n";
+    out += glue.sceneBuffer("BrdfTransforms", 2, s.vertexScene, [](SceneValue) { return false; });
+    out += "\n" + glue.vertexStruct(s) + "\n" + glue.varyingsStruct(s) + "\nBrdfVaryings main(BrdfVertex v)\n{\n";
+    return out + "  BrdfVaryings o;\n" + glue.vertexStatements(s) + "  return o;\n}\n";
   }
 
-  static std::string pixelShader(const Function &f, const std::string &parameters, const std::string &function,
-                                 const std::string &entry, const std::string &parameterStruct) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static std::string pixelShader(const Function &f, const ShaderInterface &s, const std::string &parameters,
+                                 const std::string &function) {
+    HlslGlue glue;
     std::string out = generatedHeader(f, "pixel shader") + "// Interface: docs/targets/hlsl.md\n" + parameters;
-    out += "cbuffer BrdfLight : register(b1)\n{\n";
-    out += "  float3 brdf_LightPosition;   // world space\n  float3 brdf_CameraPosition;  // world space\n";
-    out += "  float3 brdf_LightIntensity;\n};\n\n" + varyings(s) + "\n" + function + "\n";
+    out += glue.sceneBuffer("BrdfLight", 1, s.fragmentScene,
+                            [](SceneValue v) { return v != SceneValue::LightIntensity; });
+    out += "\n" + glue.varyingsStruct(s) + "\n" + function + "\n";
     out += "float4 main(BrdfVaryings input) : SV_Target\n{\n";
-    ShaderBody body = shaderBody(f, {"float3", "input.worldPosition", "input.normal", "input.tangent", "input.bitangent"},
-                                 entry, parameterStruct);
+    ShaderBody body = glue.fragmentStatements(s);
     return out + body.statements + "  return float4(" + body.radiance + ", 1.0);\n}\n";
   }
 };

@@ -10,7 +10,7 @@
 #include "GlslEmitter.h"
 #include "ThreeJsModule.h"
 #include "Reflection.h"
-#include "ShaderInterface.h"
+#include "GlslGlue.h"
 #include "TargetSupport.h"
 #include "brdf/JsonText.h"
 #include "brdf/Target.h"
@@ -57,8 +57,33 @@ std::string templateLiteral(const std::string &text) {
   return out + "`";
 }
 
-std::string vertexShader(const Function &f) {
-  ShaderInterface s = ShaderInterface::forFunction(f);
+// three.js's names: it declares the attributes and matrices itself
+// (modelMatrix, viewMatrix, projectionMatrix, normalMatrix) and sets
+// cameraPosition; the varyings and the light are GLSL's.
+class ThreeJsGlue final : public GlslGlue {
+public:
+  std::string input(VertexInput v) const override { return nameOf(v); }
+  // three.js's uniforms have the interface's own names (modelMatrix,
+  // normalMatrix), and it has no view-projection product.
+  std::string scene(SceneValue v) const override {
+    if (v == SceneValue::ViewProjectionMatrix)
+      return "projectionMatrix * viewMatrix";
+    if (v == SceneValue::ModelMatrix || v == SceneValue::NormalMatrix)
+      return nameOf(v);
+    return GlslGlue::scene(v);
+  }
+
+protected:
+  std::string worldNormal() const override { return "normalize((normalMatrix * normal) * mat3(viewMatrix))"; }
+  std::string worldNormalComment() const override {
+    return "  // normalMatrix takes a normal to view space; the view matrix is a rigid\n"
+           "  // motion, so its transpose (v * M is M's transpose times v) takes it on\n"
+           "  // to world space, where the light and camera are.\n";
+  }
+};
+
+std::string vertexShader(const Function &f, const ShaderInterface &s) {
+  ThreeJsGlue glue;
   std::string out = generatedHeader(f, "the three.js material's vertex shader") +
                     "// three.js prepends #version 300 es, the precision, position, normal and the\n"
                     "// matrices (modelMatrix, viewMatrix, projectionMatrix, normalMatrix).\n";
@@ -66,40 +91,24 @@ std::string vertexShader(const Function &f) {
     out += "#ifndef USE_TANGENT\n"
            "in vec4 tangent; // xyz: tangent, w: bitangent sign (BufferGeometry.computeTangents())\n"
            "#endif\n";
-  out += "\nout vec3 brdf_vWorldPosition;\nout vec3 brdf_vNormal;\n";
-  if (s.tangentFrame)
-    out += "out vec3 brdf_vTangent;\nout vec3 brdf_vBitangent;\n";
-  out += "\nvoid main() {\n"
-         "  vec4 world = modelMatrix * vec4(position, 1.0);\n"
-         "  brdf_vWorldPosition = world.xyz;\n"
-         "  // normalMatrix takes a normal to view space; the view matrix is a rigid\n"
-         "  // motion, so its transpose (v * M is M's transpose times v) takes it on\n"
-         "  // to world space, where the light and camera are.\n"
-         "  brdf_vNormal = normalize((normalMatrix * normal) * mat3(viewMatrix));\n";
-  if (s.tangentFrame)
-    out += "  brdf_vTangent = normalize(mat3(modelMatrix) * tangent.xyz);\n"
-           "  brdf_vBitangent = cross(brdf_vNormal, brdf_vTangent) * tangent.w;\n";
-  return out + "  gl_Position = projectionMatrix * viewMatrix * world;\n}\n";
+  return out + "\n" + glue.varyingDeclarations(s, /*vertexStage=*/true) + "\nvoid main() {\n" +
+         glue.vertexStatements(s) + "}\n";
 }
 
-std::string fragmentShader(const Function &f, const std::string &uniforms, const std::string &function,
-                           const std::string &entry) {
-  ShaderInterface s = ShaderInterface::forFunction(f);
+std::string fragmentShader(const Function &f, const ShaderInterface &s, const std::string &function) {
+  ThreeJsGlue glue;
   std::string out = generatedHeader(f, "the three.js material's fragment shader") +
                     "// three.js prepends #version 300 es, the precision, cameraPosition and its\n"
                     "// colour-space and tone-mapping functions.\n\n";
-  if (!uniforms.empty())
-    out += "// Parameters (createMaterial sets them)\n" + uniforms + "\n";
-  out += "uniform vec3 brdf_LightPosition;   // world space\n"
-         "uniform vec3 brdf_LightIntensity;\n"
+  if (!s.parameters.empty())
+    out += "// Parameters (createMaterial sets them)\n" + glslParameterUniforms(s, /*es=*/true) + "\n";
+  out += glue.sceneUniform(SceneValue::LightPosition, /*commented=*/true) +
+         glue.sceneUniform(SceneValue::LightIntensity, /*commented=*/false) +
          "// three.js sets cameraPosition, in world space, for every ShaderMaterial.\n"
-         "#define brdf_CameraPosition cameraPosition\n\n"
-         "in vec3 brdf_vWorldPosition;\nin vec3 brdf_vNormal;\n";
-  if (s.tangentFrame)
-    out += "in vec3 brdf_vTangent;\nin vec3 brdf_vBitangent;\n";
+         "#define brdf_CameraPosition cameraPosition\n\n" +
+         glue.varyingDeclarations(s, /*vertexStage=*/false);
   out += "layout(location = 0) out vec4 brdf_FragColor;\n\n" + function + "\nvoid main() {\n";
-  ShaderBody body =
-      shaderBody(f, {"vec3", "brdf_vWorldPosition", "brdf_vNormal", "brdf_vTangent", "brdf_vBitangent"}, entry);
+  ShaderBody body = glue.fragmentStatements(s);
   return out + body.statements + "  vec4 radiance = vec4(" + body.radiance +
          ", 1.0);\n"
          "  // The renderer's tone mapping and output colour space, as three.js's own\n"
@@ -181,8 +190,9 @@ public:
     if (!emitted)
       return forward(emitted);
     std::string function = std::move(*emitted);
+    ShaderInterface interface = ShaderInterface::describe(f, names, entry);
     nlohmann::ordered_json j = reflect(f, "threejs", entry, names);
-    j["threejs"] = threeJson(f);
+    j["threejs"] = threeJson(interface);
     if (options.emit == EmitKind::Reflection)
       return jsonText(j);
     std::string reflection = jsonText(j);
@@ -193,22 +203,21 @@ public:
            "// What the material holds: the parameters (name, uniform, type, default,\n"
            "// range, widget, scale), the light's uniforms and the attributes it reads.\n"
            "export const reflection = " +
-           reflection + ";\n\nexport const vertexShader = " + templateLiteral(vertexShader(f)) +
-           ";\n\nexport const fragmentShader = " +
-           templateLiteral(fragmentShader(f, glslParameterUniforms(f, names, /*es=*/true), function, entry)) + ";\n" +
+           reflection + ";\n\nexport const vertexShader = " + templateLiteral(vertexShader(f, interface)) +
+           ";\n\nexport const fragmentShader = " + templateLiteral(fragmentShader(f, interface, function)) + ";\n" +
            kFactory + std::string(threeJsParameterSetters()) + "export default createMaterial;\n";
   }
 
 private:
-  static nlohmann::ordered_json threeJson(const Function &f) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
-    nlohmann::ordered_json attributes = nlohmann::ordered_json::array({"position", "normal"});
-    if (s.tangentFrame)
-      attributes.push_back("tangent");
+  static nlohmann::ordered_json threeJson(const ShaderInterface &s) {
+    ThreeJsGlue glue;
+    nlohmann::ordered_json attributes = nlohmann::ordered_json::array();
+    for (VertexInput v : s.vertexInputs)
+      attributes.push_back(glue.input(v));
     // As brdf-render: pi for an f_r file, so a white Lambertian shows its
     // albedo (three.js's own lights are scaled the same way), and 1 for an
     // @cosine file, whose formula is the shading value.
-    double intensity = f.cosineIncluded ? 1.0 : std::numbers::pi;
+    double intensity = s.cosineIncluded ? 1.0 : std::numbers::pi;
     return {{"factory", "createMaterial"},
             {"material", "ShaderMaterial"},
             {"glsl_version", "300 es"},

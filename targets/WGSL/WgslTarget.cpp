@@ -8,7 +8,8 @@
 #include "WgslEmitter.h"
 #include "brdf/JsonText.h"
 #include "Reflection.h"
-#include "ShaderInterface.h"
+#include "ShaderGlue.h"
+#include <fmt/format.h>
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
@@ -17,25 +18,90 @@
 namespace brdf {
 namespace {
 
-// The scene buffer, the same for every BRDF, so one renderer drives any
-// module: members in order with their WGSL types and offsets under the
-// uniform address space's rules (a mat3x3<f32> is three columns 16 bytes
-// apart, 48 bytes; a vec3<f32> aligns to 16).
-struct SceneMember {
-  const char *name, *type;
-  unsigned offset;
-  const char *meaning;
-};
-constexpr SceneMember kScene[] = {
-    {"model_matrix", "mat4x4<f32>", 0, "object to world"},
-    {"view_projection_matrix", "mat4x4<f32>", 64, "world to WebGPU clip space (z in [0, 1])"},
-    {"normal_matrix", "mat3x3<f32>", 128, "the inverse transpose of the model matrix's 3x3"},
-    {"light_position", "vec3<f32>", 176, "the point light, world space"},
-    {"camera_position", "vec3<f32>", 192, "the eye, world space"},
-    {"light_intensity", "vec3<f32>", 208, "the light's intensity"},
-};
-constexpr unsigned kSceneSize = 224;
 constexpr const char *kParameterBinding = "@group(0) @binding(0)", *kSceneBinding = "@group(0) @binding(1)";
+
+// WGSL's names for the shared glue: the attributes and varyings are
+// members of the vertex and varyings structs, and the scene is one uniform
+// buffer, the same for every BRDF, so one renderer drives any module.
+class WgslGlue final : public ShaderGlue {
+public:
+  WgslGlue() : ShaderGlue({"vec3<f32>", "vec4<f32>", "mat3x3<f32>", "mat4x4<f32>"}) {}
+  std::string input(VertexInput v) const override { return "v." + member(v); }
+  std::string varyingOut(Varying v) const override { return "out." + member(v); }
+  std::string varyingIn(Varying v) const override { return "varyings." + member(v); }
+  std::string scene(SceneValue v) const override { return "brdf_scene." + member(v); }
+  std::string clipPosition() const override { return "out.clip_position"; }
+
+  // WGSL's members are snake_case: world_position, model_matrix.
+  template <class Value> static std::string member(Value v) { return snakeCase(nameOf(v)); }
+  static const char *meaning(SceneValue v) {
+    switch (v) {
+    case SceneValue::ViewProjectionMatrix:
+      return "world to WebGPU clip space (z in [0, 1])";
+    case SceneValue::LightPosition:
+      return "the point light, world space";
+    case SceneValue::CameraPosition:
+      return "the eye, world space";
+    default:
+      return meaningOf(v);
+    }
+  }
+
+  // The scene buffer's members in order, under the uniform address
+  // space's rules: every one of them (mat4x4, mat3x3 as three columns,
+  // vec3) aligns to 16 bytes; a mat3x3<f32> takes 48.
+  struct SceneMember {
+    SceneValue value;
+    unsigned offset;
+  };
+  static std::vector<SceneMember> sceneLayout(const ShaderInterface &s, unsigned *size) {
+    std::vector<SceneMember> members;
+    unsigned offset = 0;
+    for (const auto *stage : {&s.vertexScene, &s.fragmentScene})
+      for (SceneValue v : *stage) {
+        members.push_back({v, offset});
+        InterfaceShape shape = shapeOf(v);
+        offset += shape == InterfaceShape::Mat4 ? 64 : shape == InterfaceShape::Mat3 ? 48 : 12;
+        offset = (offset + 15) / 16 * 16;
+      }
+    *size = offset;
+    return members;
+  }
+
+  std::string sceneDeclaration(const ShaderInterface &s) const {
+    unsigned size = 0;
+    std::vector<SceneMember> members = sceneLayout(s, &size);
+    std::string out = fmt::format("\n// The scene: transforms, camera and light ({} bytes).\nstruct BrdfScene {{\n", size);
+    for (const SceneMember &m : members)
+      out += fmt::format("  {}: {},  // offset {}, {}\n", member(m.value), typeName(shapeOf(m.value)), m.offset,
+                         meaning(m.value));
+    return out + "}\n" + kSceneBinding + " var<uniform> brdf_scene: BrdfScene;\n";
+  }
+  std::string vertexStruct(const ShaderInterface &s) const {
+    std::string out = "struct BrdfVertex {\n";
+    for (size_t k = 0; k < s.vertexInputs.size(); ++k) {
+      VertexInput v = s.vertexInputs[k];
+      out += fmt::format("  @location({}) {}: {},{}\n", k, member(v), typeName(shapeOf(v)),
+                         v == VertexInput::Tangent ? "  // xyz: tangent, w: bitangent sign" : "");
+    }
+    return out + "}\n";
+  }
+  std::string varyingsStruct(const ShaderInterface &s) const {
+    std::string out = "struct BrdfVaryings {\n  @builtin(position) clip_position: vec4<f32>,\n";
+    for (size_t k = 0; k < s.varyings.size(); ++k)
+      out += fmt::format("  @location({}) {}: vec3<f32>,\n", k, member(s.varyings[k]));
+    return out + "}\n";
+  }
+
+protected:
+  // WGSL has no mat3x3(mat4x4) conversion: a direction is w = 0.
+  std::string transformDirection(const std::string &matrix, const std::string &vector) const override {
+    return "(" + matrix + " * " + vector4(vector, "0.0") + ").xyz";
+  }
+  std::string localDeclaration(InterfaceShape, const std::string &name, const std::string &value) const override {
+    return "let " + name + " = " + value + ";";
+  }
+};
 
 class WgslTarget final : public Target {
 public:
@@ -84,14 +150,15 @@ public:
     bool declaresBuffer = hasBuffer && !(inStruct && options.emit == EmitKind::Function);
     if (!declaresBuffer)
       buffer.binding.clear();
-    std::string parameters = hasBuffer ? parameterDeclarations(f, emitter, structType, names, buffer, declaresBuffer)
-                                       : "";
+    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
+    std::string parameters =
+        hasBuffer ? parameterDeclarations(f, interface, emitter, structType, buffer, declaresBuffer) : "";
     switch (options.emit) {
     case EmitKind::Reflection: {
       auto j = reflect(f, "wgsl", entry, names, emitter.parameterStructType(), hasBuffer ? &buffer : nullptr);
       if (hasBuffer)
         j["parameter_buffer"]["struct"] = structType;
-      j["interface"] = interfaceJson(f);
+      j["interface"] = interfaceJson(interface);
       return jsonText(j);
     }
     case EmitKind::Function:
@@ -102,101 +169,72 @@ public:
     case EmitKind::Shader:
       break;
     }
-    return shaderModule(f, parameters, function, entry, inStruct ? instance : "");
+    if (inStruct)
+      interface.parameterArgument = instance;
+    return shaderModule(f, interface, parameters, function);
   }
 
 private:
   // The parameter struct with each member's offset and default in a
   // comment (uniform buffers have no initialisers: the engine writes every
   // value), and the buffer's binding unless the engine binds the struct.
-  static std::string parameterDeclarations(const Function &f, const WgslEmitter &emitter, const std::string &structType,
-                                           const std::vector<std::string> &names, const ParameterBuffer &buffer,
+  static std::string parameterDeclarations(const Function &f, const ShaderInterface &s, const WgslEmitter &emitter,
+                                           const std::string &structType, const ParameterBuffer &buffer,
                                            bool declareBinding) {
-    std::vector<std::string> comments;
-    for (size_t i = 0; i < f.params.size(); ++i) {
-      const Parameter &p = f.params[i];
-      std::string value = p.kind == ParamKind::Color ? "(" + formatShortest(p.defaultValue[0]) + ", " +
-                                                           formatShortest(p.defaultValue[1]) + ", " +
-                                                           formatShortest(p.defaultValue[2]) + ")"
-                                                     : formatShortest(p.defaultValue[0]);
-      std::string detail = describeParameter(p, names[i]);
-      comments.push_back("offset " + std::to_string(buffer.placement.offsets[i]) + ", default " + value +
-                         (detail.empty() ? "" : ", " + detail));
+    std::vector<std::string> names, comments;
+    for (const ParameterDeclaration &p : s.parameters) {
+      names.push_back(p.name);
+      comments.push_back(parameterComment(p, {.offset = true, .defaultValue = ValueSpelling{}}));
     }
-    std::string out = "\n// Parameters: one uniform buffer, WGSL's uniform layout (" +
-                      std::to_string(buffer.placement.size) + " bytes; offsets as the reflection gives them).\n" +
+    std::string out = fmt::format("\n// Parameters: one uniform buffer, WGSL's uniform layout ({} bytes; offsets as "
+                                  "the reflection gives them).\n",
+                                  buffer.placement.size) +
                       emitter.structDeclaration(structType, f, names, comments);
     if (declareBinding)
       out += buffer.binding + " var<uniform> " + buffer.name + ": " + structType + ";\n";
     return out;
   }
 
-  static nlohmann::ordered_json interfaceJson(const Function &f) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static nlohmann::ordered_json interfaceJson(const ShaderInterface &s) {
     nlohmann::ordered_json j;
     j["vertex_entry_point"] = "brdf_vertex";
     j["fragment_entry_point"] = "brdf_fragment";
     nlohmann::ordered_json attributes = nlohmann::ordered_json::array();
-    attributes.push_back({{"name", "position"}, {"location", 0}, {"format", "float32x3"}});
-    attributes.push_back({{"name", "normal"}, {"location", 1}, {"format", "float32x3"}});
-    if (s.tangentFrame)
-      attributes.push_back({{"name", "tangent"}, {"location", 2}, {"format", "float32x4"}});
+    for (size_t k = 0; k < s.vertexInputs.size(); ++k) {
+      VertexInput v = s.vertexInputs[k];
+      attributes.push_back({{"name", WgslGlue::member(v)},
+                            {"location", k},
+                            {"format", shapeOf(v) == InterfaceShape::Vec4 ? "float32x4" : "float32x3"}});
+    }
     j["attributes"] = attributes;
+    WgslGlue glue;
+    unsigned size = 0;
+    nlohmann::ordered_json members = nlohmann::ordered_json::array();
+    for (const WgslGlue::SceneMember &m : WgslGlue::sceneLayout(s, &size))
+      members.push_back(
+          {{"name", WgslGlue::member(m.value)}, {"type", glue.typeName(shapeOf(m.value))}, {"offset", m.offset}});
     nlohmann::ordered_json scene;
     scene["name"] = "brdf_scene";
     scene["struct"] = "BrdfScene";
     scene["binding"] = kSceneBinding;
-    scene["size"] = kSceneSize;
-    nlohmann::ordered_json members = nlohmann::ordered_json::array();
-    for (const SceneMember &m : kScene)
-      members.push_back({{"name", m.name}, {"type", m.type}, {"offset", m.offset}});
+    scene["size"] = size;
     scene["members"] = members;
     j["scene_buffer"] = scene;
     j["output"] = {{"location", 0}, {"type", "vec4<f32>"}};
     return j;
   }
 
-  static std::string shaderModule(const Function &f, const std::string &parameters, const std::string &function,
-                                  const std::string &entry, const std::string &parameterArgument) {
-    ShaderInterface s = ShaderInterface::forFunction(f);
+  static std::string shaderModule(const Function &f, const ShaderInterface &s, const std::string &parameters,
+                                  const std::string &function) {
+    WgslGlue glue;
     std::string out = generatedHeader(f, "WebGPU shader module, vertex entry point brdf_vertex, fragment entry point "
                                          "brdf_fragment") +
-                      "// Interface: docs/targets/wgsl.md\n" + parameters;
-    out += "\n// The scene: transforms, camera and light (" + std::to_string(kSceneSize) + " bytes).\nstruct BrdfScene {\n";
-    for (const SceneMember &m : kScene)
-      out += std::string("  ") + m.name + ": " + m.type + ",  // offset " + std::to_string(m.offset) + ", " + m.meaning +
-             "\n";
-    out += std::string("}\n") + kSceneBinding + " var<uniform> brdf_scene: BrdfScene;\n\n";
-    out += "struct BrdfVertex {\n  @location(0) position: vec3<f32>,\n  @location(1) normal: vec3<f32>,\n";
-    if (s.tangentFrame)
-      out += "  @location(2) tangent: vec4<f32>,  // xyz: tangent, w: bitangent sign\n";
-    out += "}\n\nstruct BrdfVaryings {\n  @builtin(position) clip_position: vec4<f32>,\n";
-    if (s.position)
-      out += "  @location(0) world_position: vec3<f32>,\n";
-    if (s.normal)
-      out += "  @location(1) normal: vec3<f32>,\n";
-    if (s.tangentFrame)
-      out += "  @location(2) tangent: vec3<f32>,\n  @location(3) bitangent: vec3<f32>,\n";
-    out += "}\n\n@vertex\nfn brdf_vertex(v: BrdfVertex) -> BrdfVaryings {\n  var out: BrdfVaryings;\n";
-    out += "  let world = brdf_scene.model_matrix * vec4<f32>(v.position, 1.0);\n";
-    out += "  out.clip_position = brdf_scene.view_projection_matrix * world;\n";
-    if (s.position)
-      out += "  out.world_position = world.xyz;\n";
-    std::string normal = s.normal ? "out.normal" : "normal";
-    out += std::string("  ") + (s.normal ? "out.normal" : "let normal") +
-           " = normalize(brdf_scene.normal_matrix * v.normal);\n";
-    if (s.tangentFrame) {
-      out += "  out.tangent = normalize((brdf_scene.model_matrix * vec4<f32>(v.tangent.xyz, 0.0)).xyz);\n";
-      out += "  out.bitangent = cross(" + normal + ", out.tangent) * v.tangent.w;\n";
-    }
-    out += "  return out;\n}\n\n" + function + "\n";
+                      "// Interface: docs/targets/wgsl.md\n" + parameters + glue.sceneDeclaration(s) + "\n" +
+                      glue.vertexStruct(s) + "\n" + glue.varyingsStruct(s);
+    out += "\n@vertex\nfn brdf_vertex(v: BrdfVertex) -> BrdfVaryings {\n  var out: BrdfVaryings;\n" +
+           glue.vertexStatements(s) + "  return out;\n}\n\n" + function + "\n";
     out += "@fragment\nfn brdf_fragment(varyings: BrdfVaryings) -> @location(0) vec4<f32> {\n";
-    ShaderInputNames inputs{"let", "varyings.world_position", "varyings.normal", "varyings.tangent",
-                            "varyings.bitangent"};
-    inputs.lightPosition = "brdf_scene.light_position";
-    inputs.cameraPosition = "brdf_scene.camera_position";
-    inputs.lightIntensity = "brdf_scene.light_intensity";
-    ShaderBody body = shaderBody(f, inputs, entry, parameterArgument);
+    ShaderBody body = glue.fragmentStatements(s);
     return out + body.statements + "  return vec4<f32>(" + body.radiance + ", 1.0);\n}\n";
   }
 };

@@ -25,8 +25,8 @@ BrdfVaryings main(BrdfVertex v)
 {
   BrdfVaryings o;
   float4 world = mul(brdf_ModelMatrix, float4(v.position, 1.0));
-  o.position = mul(brdf_ViewProjectionMatrix, world);
   o.worldPosition = world.xyz;
   o.normal = normalize(mul(brdf_NormalMatrix, v.normal));
+  o.position = mul(brdf_ViewProjectionMatrix, world);
   return o;
 }

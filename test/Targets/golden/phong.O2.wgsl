@@ -35,9 +35,9 @@ struct BrdfVaryings {
 fn brdf_vertex(v: BrdfVertex) -> BrdfVaryings {
   var out: BrdfVaryings;
   let world = brdf_scene.model_matrix * vec4<f32>(v.position, 1.0);
-  out.clip_position = brdf_scene.view_projection_matrix * world;
   out.world_position = world.xyz;
   out.normal = normalize(brdf_scene.normal_matrix * v.normal);
+  out.clip_position = brdf_scene.view_projection_matrix * world;
   return out;
 }
 

@@ -28,10 +28,10 @@ BrdfVaryings main(BrdfVertex v)
 {
   BrdfVaryings o;
   float4 world = mul(brdf_ModelMatrix, float4(v.position, 1.0));
-  o.position = mul(brdf_ViewProjectionMatrix, world);
   o.worldPosition = world.xyz;
   o.normal = normalize(mul(brdf_NormalMatrix, v.normal));
   o.tangent = normalize(mul((float3x3)brdf_ModelMatrix, v.tangent.xyz));
   o.bitangent = cross(o.normal, o.tangent) * v.tangent.w;
+  o.position = mul(brdf_ViewProjectionMatrix, world);
   return o;
 }
