@@ -1,4 +1,5 @@
 #include "CLikeEmitter.h"
+#include <map>
 #include <cstdint>
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -249,17 +250,21 @@ Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::s
       reserveName(argumentName(std::string(1, builtinName(b)).c_str()));
   std::string body = emitBody(f, "  ");
   std::string out;
-  bool fresnel[2] = {false, false}, pow[2] = {false, false};
+  // The helpers the body calls: each operation the table prints as a
+  // helper ($h), once per result type, and the sign-correct pow.
+  std::map<std::pair<bool, Opcode>, const Instruction *> helpers; // (vec3?, opcode): a use
+  bool pow[2] = {false, false};
   for (const auto &inst : f.body) {
-    if (inst->op == Opcode::Fresnel)
-      fresnel[inst->type == Type::Vec3] = true;
+    if (operations_.callsHelper(inst->op))
+      helpers.try_emplace({inst->type == Type::Vec3, inst->op}, inst);
     if (signCorrectPow_.contains(inst) && !inlineWholeExponent(inst))
       pow[inst->type == Type::Vec3] = pow[0] = true; // the vec3 form calls the float one
   }
   for (int t = 0; t < 2; ++t) {
     Type type = t ? Type::Vec3 : Type::Float;
-    if (fresnel[t])
-      out += helperDefinition(helperName("brdf_fresnel", type), type, fresnelHelper(type) + "\n");
+    for (const auto &[key, use] : helpers)
+      if (key.first == bool(t))
+        out += helperDefinition(operationHelperName(use->op, type), type, operationHelper(*use) + "\n");
     if (pow[t])
       out += helperDefinition(helperName("brdf_pow", type), type, powHelper(type) + "\n");
   }
@@ -308,6 +313,58 @@ std::string CLikeEmitter::operatorText(Opcode op, const std::string &a, const st
   return a + " " + spelling + " " + b;
 }
 
+std::string CLikeEmitter::operationHelperName(Opcode op, Type t) const {
+  return helperName("brdf_" + std::string(opcodeName(op)), t);
+}
+
+namespace {
+// The argument names of the language's usage: "atan2(y, x)" -> y, x.
+std::vector<std::string> usageArguments(std::string_view usage, unsigned count) {
+  std::vector<std::string> names;
+  size_t open = usage.find('('), close = usage.rfind(')');
+  if (open != std::string_view::npos && close != std::string_view::npos && close > open + 1) {
+    std::string_view list = usage.substr(open + 1, close - open - 1);
+    for (size_t at = 0; at <= list.size();) {
+      size_t comma = std::min(list.find(',', at), list.size());
+      std::string_view name = list.substr(at, comma - at);
+      while (!name.empty() && name.front() == ' ')
+        name.remove_prefix(1);
+      names.emplace_back(name);
+      at = comma + 1;
+    }
+  }
+  for (unsigned k = unsigned(names.size()); k < count; ++k)
+    names.push_back(std::string(1, char('a' + k)));
+  names.resize(count);
+  return names;
+}
+} // namespace
+
+std::string CLikeEmitter::operationHelper(const Instruction &use) {
+  Type t = use.type;
+  if (use.op == Opcode::Fresnel) // its IR definition takes names for its locals
+    return fresnelHelper(t);
+  // Any other operation: its expansion (brdf/Expansions.h) as the body,
+  // the operands as arguments named as the language's usage names them.
+  std::vector<std::string> args = usageArguments(opcodeCallUsage(use.op), use.numOperands);
+  Function h;
+  h.name = std::string(opcodeName(use.op));
+  for (unsigned k = 0; k < use.numOperands; ++k)
+    h.params.push_back(Parameter{.name = args[k],
+                                 .kind = use.operand(k)->type == Type::Vec3 ? ParamKind::Color : ParamKind::Float});
+  IRBuilder b(h);
+  Instruction *p[3] = {};
+  for (unsigned k = 0; k < use.numOperands; ++k)
+    p[k] = b.param(k);
+  h.result = use.numOperands == 1   ? b.create(use.op, t, {p[0]}, use.index)
+             : use.numOperands == 2 ? b.create(use.op, t, {p[0], p[1]}, use.index)
+                                    : b.create(use.op, t, {p[0], p[1], p[2]}, use.index);
+  expandOperations(h, [](Opcode) { return true; });
+  for (std::string &a : args)
+    a = helperVariable(a);
+  return helperFromIR(h, operationHelperName(use.op, t), args, t);
+}
+
 // The language's fresnel, printed from its one IR definition
 // (brdf/Expansions.h) by this target's printer.
 std::string CLikeEmitter::fresnelHelper(Type t) {
@@ -317,7 +374,7 @@ std::string CLikeEmitter::fresnelHelper(Type t) {
   h.params.push_back(Parameter{.name = "c"});
   IRBuilder b(h);
   h.result = schlickFresnel(b, b.param(0), b.param(1), t, {helperVariable("m"), helperVariable("m2")});
-  return helperFromIR(h, helperName("brdf_fresnel", t), {helperVariable("f0"), helperVariable("c")}, t);
+  return helperFromIR(h, operationHelperName(Opcode::Fresnel, t), {helperVariable("f0"), helperVariable("c")}, t);
 }
 
 std::string CLikeEmitter::helperFromIR(const Function &body, const std::string &name,
@@ -508,11 +565,8 @@ CLikeEmitter::Expr CLikeEmitter::printInline(const Instruction *inst) const {
     }
     return {helperName("brdf_pow", inst->type) + "(" + args[0] + ", " + args[1] + ")", Primary};
   }
-  std::string text = operations_.spell(inst->op, args, inst->index);
-  const std::string fresnelCall = "brdf_fresnel(";
-  if (inst->op == Opcode::Fresnel && text.rfind(fresnelCall, 0) == 0) // the helper above, a global name
-    text = helperName("brdf_fresnel", inst->type) + text.substr(fresnelCall.size() - 1);
-  return {text, Primary};
+  std::string helper = operations_.callsHelper(inst->op) ? operationHelperName(inst->op, inst->type) : "";
+  return {operations_.spell(inst->op, args, inst->index, helper), Primary};
 }
 
 std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent) {

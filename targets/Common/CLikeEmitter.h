@@ -176,6 +176,10 @@ private:
   // `a op b` (or `-a`), or the operator table's call where the language
   // has no operators. The operands are names, literals or calls.
   std::string operatorText(Opcode op, const std::string &a, const std::string &b = "") const;
+  // The helper an operation the table marks $h calls, printed from the
+  // operation's IR definition for `use`'s types, and its name.
+  std::string operationHelper(const Instruction &use);
+  std::string operationHelperName(Opcode op, Type t) const;
   std::string fresnelHelper(Type t);
   // emitBody, with a float result returned as a float.
   std::string emitStatements(const Function &f, const std::string &indent, bool resultAsVec3);

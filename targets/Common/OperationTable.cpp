@@ -3,7 +3,8 @@
 
 namespace brdf {
 
-std::string OperationTable::spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate) const {
+std::string OperationTable::spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate,
+                                  std::string_view helper) const {
   std::string_view form = this->form(op);
   std::string out;
   for (size_t i = 0; i < form.size(); ++i) {
@@ -12,6 +13,9 @@ std::string OperationTable::spell(Opcode op, const std::vector<std::string> &ope
       ++i;
     } else if (form[i] == '$' && i + 1 < form.size() && form[i + 1] == 'd') {
       out += std::to_string(immediate);
+      ++i;
+    } else if (form[i] == '$' && i + 1 < form.size() && form[i + 1] == 'h') {
+      out += helper;
       ++i;
     } else {
       out += form[i];

@@ -13,8 +13,12 @@
 
 namespace brdf {
 
-// One row of a target's table: the form with $0 $1 $2 for the operands and
-// $d for the instruction's immediate.
+// One row of a target's table: the form with $0 $1 $2 for the operands,
+// $d for the instruction's immediate, and $h for a helper function of the
+// target's own that the printer defines from the operation's one IR
+// definition (brdf/Expansions.h): `$h($0, $1)` marks an operation "print
+// as a helper" (GLSL's fresnel), and the printer names it (brdf_fresnel,
+// with the prefix and, without overloading, the vec3 suffix).
 struct OperationSpelling {
   Opcode op;
   std::string_view form;
@@ -34,8 +38,18 @@ public:
   // "" when this target does not spell the opcode as a call (the printer
   // handles it structurally).
   std::string_view form(Opcode op) const { return forms_[unsigned(op)]; }
-  // The form with the operands (and the immediate) substituted.
-  std::string spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate = 0) const;
+  // The form with the operands (and the immediate, and the helper's name)
+  // substituted.
+  std::string spell(Opcode op, const std::vector<std::string> &operands, unsigned immediate = 0,
+                    std::string_view helper = {}) const;
+  // Whether the form calls a helper ($h) this target defines.
+  bool callsHelper(Opcode op) const { return form(op).starts_with("$h"); }
+  // This table with one form replaced (a test's target, or a variant).
+  OperationTable withForm(Opcode op, std::string_view form) const {
+    OperationTable t = *this;
+    t.forms_[unsigned(op)] = form;
+    return t;
+  }
   // Whether some form calls `name(` unqualified: a parameter of that name
   // would hide the function (a uniform `normalize` in GLSL), so the
   // printer renames it. A qualified call (C++'s `detail::normalize`) and

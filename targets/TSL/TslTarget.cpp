@@ -47,7 +47,8 @@ const std::set<std::string> &importedNames() {
       for (unsigned i = 0; i < kOpcodeCount; ++i) {
         std::string_view form = table->form(Opcode(i));
         size_t paren = form.find('(');
-        if (paren != std::string_view::npos && form.substr(0, 5) != "brdf_")
+        // A helper ($h) is the module's own function, not TSL's.
+        if (paren != std::string_view::npos && !table->callsHelper(Opcode(i)))
           out.insert(std::string(form.substr(0, paren)));
       }
     return out;

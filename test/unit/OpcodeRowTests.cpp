@@ -3,6 +3,9 @@
 // opcode coverage tests check that everything handles each row; these check
 // that each row describes its operation truthfully.)
 #include "OperationTable.h"
+#include "ShaderValidation.h"
+#include "CLikeEmitter.h"
+#include "GlslEmitter.h"
 #include "TestHelpers.h"
 #include "brdf/Expansions.h"
 #include "brdf/Frontend.h"
@@ -194,4 +197,35 @@ TEST_CASE("opcode rows: the GPU error model runs a composite as its expansion", 
         CHECK(pushed != reference); // the expansion's errors are simulated
     }
   }
+}
+
+TEST_CASE("targets: an operation the table marks $h is printed as a helper from its IR definition", "[targets]") {
+  // cbrt's expansion (sign(x) * pow(abs(x), 1/3)) becomes the body of a
+  // brdf_cbrt helper, once per type the BRDF uses it at, and glslang takes
+  // the shader.
+  static const OperationTable marked = glslOperations().withForm(Opcode::Cbrt, "$h($0)");
+  REQUIRE(marked.callsHelper(Opcode::Cbrt));
+  CHECK(marked.spell(Opcode::Cbrt, {"v"}, 0, "brdf_cbrt") == "brdf_cbrt(v)");
+  test::Compiled c = test::compile("param k = 0.5 in [-1, 1]\nparam tint: color = rgb(1, 0.5, 0.25)\n"
+                                   "cbrt(N.I - k) * cbrt(tint)\n");
+  REQUIRE(c.function);
+  struct Emitter final : CLikeEmitter {
+    Emitter() : CLikeEmitter(marked) {}
+    std::string typeName(Type t) const override { return t == Type::Float ? "float" : "vec3"; }
+    bool isReserved(const std::string &name) const override { return name == "main"; }
+  } emitter;
+  std::vector<std::string> names = emitter.assignParamNames(*c.function);
+  Expected<std::string> text = emitter.emitFunction(*c.function, "brdf_test");
+  REQUIRE(text);
+  INFO(*text);
+  CHECK(text->find("float brdf_cbrt(float x) {") != std::string::npos);
+  CHECK(text->find("vec3 brdf_cbrt(vec3 x) {") != std::string::npos);
+  CHECK(text->find("sign(x) * pow(abs(x), ") != std::string::npos);
+  CHECK(text->find("brdf_cbrt(tint)") != std::string::npos);
+  std::string shader = "#version 330 core\nuniform float k = 0.5;\nuniform vec3 tint = vec3(1.0, 0.5, 0.25);\n" +
+                       *text + "out vec4 color;\nvoid main() {\n  color = vec4(brdf_test(vec3(0, 0, 1), "
+                               "vec3(0, 0, 1), vec3(0, 0, 1)), 1.0);\n}\n";
+  test::ValidationResult valid = test::validateShader(shader, test::ShaderLanguage::GLSL, test::ShaderKind::Fragment);
+  INFO(valid.log);
+  CHECK(valid.ok);
 }
