@@ -8,6 +8,7 @@
 #include "GlslEmitter.h"
 #include "brdf/JsonText.h"
 #include "Reflection.h"
+#include "ShaderInterface.h"
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
@@ -63,8 +64,7 @@ public:
     for (size_t i = 0; i < f.params.size(); ++i) {
       const Parameter &p = f.params[i];
       if (p.kind == ParamKind::Color) {
-        out += "color " + names[i] + " " + formatShortest(p.defaultValue[0]) + " " + formatShortest(p.defaultValue[1]) +
-               " " + formatShortest(p.defaultValue[2]) + "\n";
+        out += "color " + names[i] + " " + defaultValueText(p, {"", " ", ""}) + "\n";
         continue;
       }
       if (p.kind == ParamKind::Bool) {

@@ -147,14 +147,23 @@ ShaderInterface ShaderInterface::stagesOf(const Function &f) {
   return s;
 }
 
+std::vector<std::string> ShaderInterface::parameterNames() const {
+  std::vector<std::string> names;
+  for (const ParameterDeclaration &p : parameters)
+    names.push_back(p.name);
+  return names;
+}
+
 ShaderInterface ShaderInterface::describe(const Function &f, const std::vector<std::string> &names,
-                                          const std::string &entry, const ParameterBufferLayout *layout) {
+                                          const std::string &entry, std::optional<ParameterBufferLayout> layout) {
   ShaderInterface s = stagesOf(f);
   s.entry = entry;
+  s.bufferPlacement = std::move(layout);
+  const ParameterBufferLayout *placement = s.bufferPlacement ? &*s.bufferPlacement : nullptr;
   for (size_t i = 0; i < f.params.size(); ++i) {
     const Parameter &p = f.params[i];
     s.parameters.push_back({&p, names.at(i), p.type(), describeParameter(p, names.at(i)),
-                            layout ? layout->offsets.at(i) : 0u});
+                            placement ? placement->offsets.at(i) : 0u});
   }
   return s;
 }

@@ -89,6 +89,11 @@ struct ShaderInterface {
   std::string entry;
   std::vector<Builtin> entryBuiltins;
   std::string parameterArgument;
+  // Where the target keeps the parameters in one buffer: its layout.
+  std::optional<ParameterBufferLayout> bufferPlacement;
+
+  // The parameters' emitted names, in order.
+  std::vector<std::string> parameterNames() const;
 
   // The stages' values alone (no parameters, no entry), for a caller that
   // only counts them.
@@ -96,7 +101,7 @@ struct ShaderInterface {
   // `names` are the parameters' emitted names; `layout`, where the target
   // has a parameter buffer, their offsets.
   static ShaderInterface describe(const Function &f, const std::vector<std::string> &names, const std::string &entry,
-                                  const ParameterBufferLayout *layout = nullptr);
+                                  std::optional<ParameterBufferLayout> layout = std::nullopt);
 };
 
 } // namespace brdf

@@ -8,7 +8,7 @@
 #include "Reflection.h"
 #include "GlslGlue.h"
 #include "TargetSupport.h"
-#include "brdf/Target.h"
+#include "ShaderTarget.h"
 #include <algorithm>
 
 namespace brdf {
@@ -19,7 +19,7 @@ struct Profile {
   bool es = false;
 };
 
-class GlslTarget final : public Target {
+class GlslTarget final : public ShaderTarget<GlslEmitter> {
 public:
   std::string_view name() const override { return "glsl"; }
   const OperationTable &operations() const override { return glslOperations(); }
@@ -30,7 +30,15 @@ public:
             targetOutput(p + ".vert", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+protected:
+  void reserveNames(GlslEmitter &emitter, const TargetOptions &options) const override {
+    emitter.reserveName(blockName(options));
+  }
+  // The std140 offsets, which the reflection gives under --params=ubo.
+  std::optional<BufferLayout> parameterBuffer(const TargetOptions &) const override { return BufferLayout::Std140; }
+
+  Expected<std::string> print(const Function &f, ShaderInterface &interface, GlslEmitter &emitter,
+                              const TargetOptions &options) const override {
     Profile profile;
     if (options.profile.empty() || options.profile == "330")
       profile.version = "#version 330 core";
@@ -41,18 +49,13 @@ public:
     else {
       return failure("unknown GLSL profile '" + options.profile + "'; the profiles are 330 (the default), 450 and es300");
     }
-    GlslEmitter emitter;
-    emitter.configure(options);
     // Under --params=ubo the parameters keep their global names, as members
     // of one block without an instance name, so the function is unchanged.
     bool inBlock = options.parameters == ParameterPassing::UniformBlock && !f.params.empty();
-    std::string block = options.prefix + "BrdfParameters";
-    emitter.reserveName(block);
-    std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = emitter.entryName(f);
+    const std::string &entry = interface.entry;
+    std::vector<std::string> names = interface.parameterNames();
     bool inStruct = emitter.parametersInStruct();
-    ParameterBuffer buffer{block, BufferLayout::Std140, "", layoutParameters(f, BufferLayout::Std140)};
-    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
+    ParameterBuffer buffer{blockName(options), BufferLayout::Std140, "", *interface.bufferPlacement};
     // Under --params=struct a whole shader holds the struct in one uniform.
     std::string uniforms = inStruct ? emitter.parameterStructDeclaration(f, names)
                            : inBlock ? uniformBlock(interface, buffer)
@@ -86,6 +89,7 @@ public:
   }
 
 private:
+  static std::string blockName(const TargetOptions &options) { return options.prefix + "BrdfParameters"; }
   static std::string precision(const Profile &profile) {
     return profile.es ? "precision highp float;\n" : "";
   }

@@ -14,7 +14,7 @@
 #include "TargetSupport.h"
 #include "brdf/JsonText.h"
 #include "brdf/NumberFormat.h"
-#include "brdf/Target.h"
+#include "ShaderTarget.h"
 #include <set>
 
 namespace brdf {
@@ -100,7 +100,7 @@ protected:
   std::string lightIntensity() const override { return "LIGHT_COLOR * ATTENUATION"; }
 };
 
-class GodotTarget final : public Target {
+class GodotTarget final : public ShaderTarget<GodotEmitter> {
 public:
   std::string_view name() const override { return "godot"; }
   const OperationTable &operations() const override { return glslOperations(); }
@@ -111,7 +111,12 @@ public:
             targetOutput(".tres", EmitKind::Material, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+protected:
+  // light()'s own local: a uniform of that name would be redefined.
+  void reserveNames(GodotEmitter &emitter, const TargetOptions &) const override { emitter.reserveName("value"); }
+
+  Expected<std::string> print(const Function &f, ShaderInterface &interface, GodotEmitter &emitter,
+                              const TargetOptions &options) const override {
     GodotVersion version;
     if (options.profile.empty() || options.profile == "4")
       version = GodotVersion::Godot4;
@@ -124,13 +129,8 @@ public:
                      "drop --params");
     if (options.stage == ShaderStage::Vertex)
       return failure("the Godot target writes one shader (vertex() and light() in one file); drop --stage=vertex");
-    GodotEmitter emitter;
-    emitter.configure(options);
-    // light()'s own local: a uniform of that name would be redefined.
-    emitter.reserveName("value");
-    std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = emitter.entryName(f);
-    ShaderInterface interface = ShaderInterface::describe(f, names, entry);
+    const std::string &entry = interface.entry;
+    std::vector<std::string> names = interface.parameterNames();
     std::string declarations = uniforms(interface, version);
     Expected<std::string> function = emitter.emitFunction(f, entry);
     if (!function)

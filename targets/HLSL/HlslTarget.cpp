@@ -11,7 +11,7 @@
 #include <cctype>
 #include <fmt/format.h>
 #include "TargetSupport.h"
-#include "brdf/Target.h"
+#include "ShaderTarget.h"
 
 namespace brdf {
 namespace {
@@ -67,7 +67,7 @@ protected:
   }
 };
 
-class HlslTarget final : public Target {
+class HlslTarget final : public ShaderTarget<HlslEmitter> {
 public:
   std::string_view name() const override { return "hlsl"; }
   const OperationTable &operations() const override { return hlslOperations(); }
@@ -76,17 +76,21 @@ public:
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
   }
 
-  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+protected:
+  std::optional<BufferLayout> parameterBuffer(const TargetOptions &) const override {
+    return BufferLayout::HlslConstantBuffer;
+  }
+
+  Expected<std::string> print(const Function &f, ShaderInterface &interface, HlslEmitter &emitter,
+                              const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the HLSL target has no profiles (its output is Shader Model 4+ HLSL)");
     if (options.parameters == ParameterPassing::UniformBlock) {
       return failure("--params=ubo is GLSL's uniform block; HLSL's parameters already are a constant buffer, "
                      "with its offsets in the reflection");
     }
-    HlslEmitter emitter;
-    emitter.configure(options);
-    std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = emitter.entryName(f);
+    const std::string &entry = interface.entry;
+    std::vector<std::string> names = interface.parameterNames();
     Expected<std::string> emitted = emitter.emitFunction(f, entry);
     if (!emitted)
       return forward(emitted);
@@ -98,8 +102,7 @@ public:
     std::string prefix = emitter.globalPrefix();
     ParameterBuffer buffer{prefix + (inStruct ? "BrdfParameterBuffer" : "BrdfParameters"),
                            BufferLayout::HlslConstantBuffer, inStruct || !prefix.empty() ? "" : "b0",
-                           layoutParameters(f, BufferLayout::HlslConstantBuffer)};
-    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
+                           *interface.bufferPlacement};
     std::string parameters = inStruct ? "\n" + emitter.parameterStructDeclaration(f, names) + "\n"
                                       : parameterBuffer(interface, buffer);
     switch (options.emit) {

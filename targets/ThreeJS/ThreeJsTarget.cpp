@@ -13,7 +13,7 @@
 #include "GlslGlue.h"
 #include "TargetSupport.h"
 #include "brdf/JsonText.h"
-#include "brdf/Target.h"
+#include "ShaderTarget.h"
 #include <numbers>
 #include <set>
 
@@ -153,7 +153,7 @@ export function createMaterial(options = {}) {
 
 )js";
 
-class ThreeJsTarget final : public Target {
+class ThreeJsTarget final : public ShaderTarget<ThreeJsGlslEmitter> {
 public:
   std::string_view name() const override { return "threejs"; }
   // A whole ES module, or its reflection; the function alone is the GLSL target's.
@@ -170,7 +170,19 @@ public:
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
 
-  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+protected:
+  // The glue's own names: the light and camera, the output and the varyings.
+  void reserveNames(ThreeJsGlslEmitter &emitter, const TargetOptions &) const override {
+    ThreeJsGlue glue;
+    for (SceneValue v : {SceneValue::LightPosition, SceneValue::CameraPosition, SceneValue::LightIntensity})
+      emitter.reserveName(glue.scene(v));
+    for (Varying v : {Varying::WorldPosition, Varying::Normal, Varying::Tangent, Varying::Bitangent})
+      emitter.reserveName(glue.varyingOut(v));
+    emitter.reserveName("brdf_FragColor");
+  }
+
+  Expected<std::string> print(const Function &f, ShaderInterface &interface, ThreeJsGlslEmitter &emitter,
+                              const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the threejs target has no profiles: it writes GLSL ES 3.00 (WebGL 2)");
     if (options.stage == ShaderStage::Vertex)
@@ -179,18 +191,12 @@ public:
       return failure("the threejs target keeps the parameters in the material's uniforms; --params=" +
                      std::string(options.parameters == ParameterPassing::Struct ? "struct" : "ubo") +
                      " does not apply");
-    ThreeJsGlslEmitter emitter;
-    emitter.configure(options);
-    for (const char *name : {"brdf_LightPosition", "brdf_LightIntensity", "brdf_CameraPosition", "brdf_FragColor",
-                             "brdf_vWorldPosition", "brdf_vNormal", "brdf_vTangent", "brdf_vBitangent"})
-      emitter.reserveName(name);
-    std::vector<std::string> names = emitter.assignParamNames(f);
-    std::string entry = emitter.entryName(f);
+    const std::string &entry = interface.entry;
+    std::vector<std::string> names = interface.parameterNames();
     Expected<std::string> emitted = emitter.emitFunction(f, entry);
     if (!emitted)
       return forward(emitted);
     std::string function = std::move(*emitted);
-    ShaderInterface interface = ShaderInterface::describe(f, names, entry);
     nlohmann::ordered_json j = reflect(f, "threejs", entry, names);
     j["threejs"] = threeJson(interface);
     if (options.emit == EmitKind::Reflection)

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include "TargetSupport.h"
 #include "brdf/NumberFormat.h"
-#include "brdf/Target.h"
+#include "ShaderTarget.h"
 #include <cmath>
 
 namespace brdf {
@@ -103,12 +103,20 @@ protected:
   }
 };
 
-class WgslTarget final : public Target {
+class WgslTarget final : public ShaderTarget<WgslEmitter> {
 public:
   std::string_view name() const override { return "wgsl"; }
   const OperationTable &operations() const override { return wgslOperations(); }
 
-  Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+protected:
+  void reserveNames(WgslEmitter &emitter, const TargetOptions &) const override {
+    emitter.reserveName(emitter.globalPrefix() + "BrdfParameters");
+    emitter.reserveName(emitter.parameterStructInstance());
+  }
+  std::optional<BufferLayout> parameterBuffer(const TargetOptions &) const override { return BufferLayout::WgslUniform; }
+
+  Expected<std::string> print(const Function &f, ShaderInterface &interface, WgslEmitter &emitter,
+                              const TargetOptions &options) const override {
     if (!options.profile.empty())
       return failure("the WGSL target has no profiles (its output is WGSL for WebGPU)");
     if (options.parameters == ParameterPassing::UniformBlock) {
@@ -119,13 +127,9 @@ public:
       return failure("a WGSL module holds both stages (entry points brdf_vertex and brdf_fragment): drop --stage");
     if (std::string error = nonFiniteConstantError(f, "WGSL", "WGSL"); !error.empty())
       return failure(error);
-    WgslEmitter emitter;
-    emitter.configure(options);
-    std::string prefix = emitter.globalPrefix();
-    std::string structType = prefix + "BrdfParameters", instance = emitter.parameterStructInstance();
-    emitter.reserveName(structType);
-    emitter.reserveName(instance);
-    std::vector<std::string> names = emitter.assignParamNames(f);
+    std::string structType = emitter.globalPrefix() + "BrdfParameters", instance = emitter.parameterStructInstance();
+    std::vector<std::string> names = interface.parameterNames();
+    const std::string &entry = interface.entry;
     bool inStruct = emitter.parametersInStruct();
     // The function reads the uniform buffer's members, or under
     // --params=struct its argument's (params.kd).
@@ -135,14 +139,12 @@ public:
         references.push_back(instance + "." + n);
       emitter.setParamReferences(references);
     }
-    std::string entry = emitter.entryName(f);
     Expected<std::string> emitted = emitter.emitFunction(f, entry);
     if (!emitted)
       return forward(emitted);
     std::string function = std::move(*emitted);
     bool hasBuffer = !f.params.empty() || inStruct;
-    ParameterBuffer buffer{instance, BufferLayout::WgslUniform, kParameterBinding,
-                           layoutParameters(f, BufferLayout::WgslUniform)};
+    ParameterBuffer buffer{instance, BufferLayout::WgslUniform, kParameterBinding, *interface.bufferPlacement};
     if (f.params.empty()) // the struct's one `unused` member
       buffer.placement.size = 4;
     // The function kind under --params=struct declares no buffer: the
@@ -150,7 +152,6 @@ public:
     bool declaresBuffer = hasBuffer && !(inStruct && options.emit == EmitKind::Function);
     if (!declaresBuffer)
       buffer.binding.clear();
-    ShaderInterface interface = ShaderInterface::describe(f, names, entry, &buffer.placement);
     std::string parameters =
         hasBuffer ? parameterDeclarations(f, interface, emitter, structType, buffer, declaresBuffer) : "";
     switch (options.emit) {

@@ -88,7 +88,7 @@ TEST_CASE("glue: one default formatting and one parameter comment for every targ
   CHECK(defaultValueText(f.params[2], {.floatLiterals = true}) == "1.0");
 
   ParameterBufferLayout layout{{0, 12, 16}, 32};
-  ShaderInterface s = ShaderInterface::describe(f, {"albedo", "a_1", "on"}, "entry", &layout);
+  ShaderInterface s = ShaderInterface::describe(f, {"albedo", "a_1", "on"}, "entry", layout);
   CHECK(parameterComment(s.parameters[0], {}) == "colour");
   CHECK(parameterComment(s.parameters[1], {.offset = true, .defaultValue = ValueSpelling{}}) ==
         "offset 12, default 0.5, range [0, 1], parameter 'a'");
