@@ -4,7 +4,9 @@
 usage: bench/gpu-and-compile.py [--build DIR] [--quick]
 
 1. SPIR-V instruction counts: each example's GLSL function (brdf-emit -O0
-   and -O2 --emit=function), and the hand-written GLSL in
+   and -O2 --emit=function, and -O2 --assume-hemisphere: 0 below either
+   horizon, which lets the guards that negative cosines need go), and the
+   hand-written GLSL in
    bench/baselines/glsl/ where there is one, inside the same minimal
    fragment shader, through glslangValidator -G and spirv-opt -O; the count
    is of the instructions inside functions after optimisation.
@@ -15,6 +17,7 @@ usage: bench/gpu-and-compile.py [--build DIR] [--quick]
    terms), in the one-process form, with the passes' share and the growth
    exponent between sizes.
 Prints Markdown. --quick: one example and sizes up to 10^4 (the smoke test).
+--spirv-only: part 1 alone.
 """
 import argparse, glob, math, os, re, subprocess, sys, tempfile, time
 
@@ -65,6 +68,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
     ap.add_argument('--quick', action='store_true')
+    ap.add_argument('--spirv-only', action='store_true')
     args = ap.parse_args()
     bin_ = os.path.join(os.path.abspath(args.build), 'bin')
     opt, emit = os.path.join(bin_, 'brdf-opt'), os.path.join(bin_, 'brdf-emit')
@@ -73,12 +77,12 @@ def main():
         files = [os.path.join(ROOT, 'examples', 'ggx.brdf')]
     tmp = tempfile.mkdtemp(prefix='brdf-gpu-')
     print('## SPIR-V instructions (glslangValidator -G, spirv-opt -O)\n')
-    print('| example | generated -O0 | generated -O2 | hand-written |')
-    print('|---|---:|---:|---:|')
+    print('| example | generated -O0 | generated -O2 | -O2 --assume-hemisphere | hand-written |')
+    print('|---|---:|---:|---:|---:|')
     for f in files:
         counts = []
-        for level in ('-O0', '-O2'):
-            text = run([emit, level, '--emit=function', f]).stdout
+        for options in (['-O0'], ['-O2'], ['-O2', '--assume-hemisphere']):
+            text = run([emit, *options, '--emit=function', f]).stdout
             name, params = signature(text)
             counts.append(spirv_count(wrap(text, name, params), tmp))
         stem = os.path.splitext(os.path.basename(f))[0]
@@ -89,7 +93,9 @@ def main():
             counts.append(spirv_count(wrap(text, name, params), tmp))
         else:
             counts.append('-')
-        print('| `%s` | %s | %s | %s |' % (os.path.relpath(f, ROOT), *counts))
+        print('| `%s` | %s | %s | %s | %s |' % (os.path.relpath(f, ROOT), *counts))
+    if args.spirv_only:
+        return 0
     print('\n## Compile time per example (best of %d)\n' % COMPILE_REPEATS)
     print('| example | brdf-emit -O2 (one process) | brdf-opt -O2 \\| brdf-emit | glslangValidator on the output | one process / glslang |')
     print('|---|---:|---:|---:|---:|')

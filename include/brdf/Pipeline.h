@@ -26,11 +26,18 @@ struct Pipeline {
   bool preciseMath = false;
   // Verify the result (--disable-verify turns it off).
   bool verify = true;
+  // --assume-hemisphere: the BRDF is 0 wherever N.I <= 0 or N.O <= 0, as
+  // @hemisphere makes it (maskToHemisphere, before any pass).
+  bool assumeHemisphere = false;
 };
 
 // Binds, then runs the passes on `f`. Fails with an error; on an error
 // `f` may be partly transformed.
 Status runPipeline(Function &f, const Pipeline &pipeline);
+
+// Makes `f` 0 wherever N.I <= 0 or N.O <= 0, as @hemisphere does: its
+// result under the hemisphere operation, unless it is there already.
+void maskToHemisphere(Function &f);
 
 // Applies "NAME=VALUE" bindings (range-checked). Fails with an error.
 Status applyBindings(const std::vector<std::string> &assignments, Function &f);

@@ -29,6 +29,15 @@ struct ValueRange {
   bool mayBeZero() const { return minMagnitude <= 0 && value.contains(0); }
 };
 
+// Under @hemisphere (the function's result is its mask, the hemisphere
+// operation) every other value is seen only where N.I > 0 and N.O > 0.
+// Exact: N.I or N.O, the mask's own conditions, so their float values are
+// positive there too. Rounded: N.H or N.R, positive in exact arithmetic
+// (H is I + O normalised, N.R = N.I), whose float value may fall a
+// rounding below 0.
+enum class HemisphereCosine { None, Exact, Rounded };
+HemisphereCosine hemisphereCosine(const Instruction &inst, const Function &f);
+
 // The range of `inst` from the ranges already known of the values it reads
 // (its operands and, for a product such as (k * x) * x, theirs).
 ValueRange transferRange(const Instruction &inst, const Function &f, const InstructionMap<ValueRange> &ranges);

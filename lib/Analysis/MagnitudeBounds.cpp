@@ -77,6 +77,7 @@ InstructionMap<double> computeMagnitudeBounds(const Function &f) {
       r = std::isfinite(b(0)) && (inst->numOperands < 2 || std::isfinite(b(1))) ? 1 : unknown;
       break;
     case Opcode::Fresnel: r = b(0) + (1 + b(0)) * std::pow(1 + b(1), 5); break;
+    case Opcode::Hemisphere: r = b(0); break; // the value, or 0
     case Opcode::Lt: case Opcode::Le: case Opcode::Gt: case Opcode::Ge: case Opcode::Eq: case Opcode::Ne:
     case Opcode::And: case Opcode::Or: case Opcode::Not:
       r = 1; // 1 or 0, even for NaN operands

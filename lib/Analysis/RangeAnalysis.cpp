@@ -1,4 +1,5 @@
 #include "brdf/RangeAnalysis.h"
+#include <functional>
 #include "brdf/Approximations.h"
 #include "brdf/OpcodeSemantics.h"
 #include <algorithm>
@@ -129,6 +130,38 @@ Interval productRange(const Instruction &inst, const InstructionMap<ValueRange> 
 
 } // namespace
 
+HemisphereCosine hemisphereCosine(const Instruction &inst, const Function &f) {
+  // The mask itself is never simplified (no pass has a rule for it) and
+  // becomes a select only as a target prints it, so what is derived from
+  // it here cannot remove it.
+  if (!f.result || f.result->op != Opcode::Hemisphere || inst.op != Opcode::Dot)
+    return HemisphereCosine::None;
+  auto is = [](const Instruction *x, Builtin b) { return x->op == Opcode::Input && x->index == unsigned(b); };
+  const Instruction *n = inst.operands[0], *v = inst.operands[1];
+  if (is(v, Builtin::N))
+    std::swap(n, v);
+  if (!is(n, Builtin::N))
+    return HemisphereCosine::None;
+  if (is(v, Builtin::I) || is(v, Builtin::O))
+    return HemisphereCosine::Exact;
+  // A vector on N's side of the horizon there: H, R, N, a sum of such
+  // vectors, its normalisation, a choice between two (the guard pass's
+  // H at I = -O, which cannot happen there, is one).
+  std::function<bool(const Instruction *, int)> above = [&](const Instruction *x, int depth) {
+    if (x->op == Opcode::Input)
+      return is(x, Builtin::I) || is(x, Builtin::O) || is(x, Builtin::H) || is(x, Builtin::R) || is(x, Builtin::N);
+    if (depth == 0)
+      return false;
+    switch (x->op) {
+    case Opcode::Normalize: return above(x->operands[0], depth - 1);
+    case Opcode::Add: return above(x->operands[0], depth - 1) && above(x->operands[1], depth - 1);
+    case Opcode::Select: return above(x->operands[1], depth - 1) && above(x->operands[2], depth - 1);
+    default: return false;
+    }
+  };
+  return above(v, 4) ? HemisphereCosine::Rounded : HemisphereCosine::None;
+}
+
 double Interval::maxMagnitude() const { return std::max(std::fabs(lo), std::fabs(hi)); }
 
 ValueRange transferRange(const Instruction &inst, const Function &f, const InstructionMap<ValueRange> &ranges) {
@@ -252,7 +285,10 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
     r.minMagnitude = std::min({v[0].minMagnitude, v[1].minMagnitude, v[2].minMagnitude});
     break;
   case Opcode::Dot:
-    if (inst.operands[0] == inst.operands[1]) {
+    if (HemisphereCosine cosine = hemisphereCosine(inst, f); cosine != HemisphereCosine::None) {
+      // A float dot of unit vectors is within 2^-20 of the exact one.
+      r.value = {cosine == HemisphereCosine::Exact ? 0 : -kRounding, 1};
+    } else if (inst.operands[0] == inst.operands[1]) {
       r.value = square(v[0].length);
     } else {
       double m = v[0].length.hi * v[1].length.hi;
@@ -283,6 +319,11 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
     r.value = add(a(), mul(sub(one, a()), power(t, point(5))));
     break;
   }
+  case Opcode::Hemisphere:
+    r.value = hull(a(), point(0));
+    if (inst.type == Type::Vec3)
+      setLength(hull(v[0].length, point(0)));
+    break;
 #define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
 #include "brdf/Opcodes.def"
     r.value = {0, 1};

@@ -1,4 +1,5 @@
 #include "brdf/Pipeline.h"
+#include "brdf/IRBuilder.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/Specialization.h"
 
@@ -19,7 +20,19 @@ Status applyBindings(const std::vector<std::string> &assignments, Function &f) {
   return {};
 }
 
+void maskToHemisphere(Function &f) {
+  if (!f.result || f.result->op == Opcode::Hemisphere)
+    return;
+  IRBuilder b(f);
+  Instruction *n = b.input(Builtin::N);
+  Instruction *cosI = b.create(Opcode::Dot, Type::Float, {n, b.input(Builtin::I)});
+  Instruction *cosO = b.create(Opcode::Dot, Type::Float, {n, b.input(Builtin::O)});
+  f.result = b.create(Opcode::Hemisphere, f.result->type, {f.result, cosI, cosO});
+}
+
 Status runPipeline(Function &f, const Pipeline &pipeline) {
+  if (pipeline.assumeHemisphere)
+    maskToHemisphere(f);
   PassOptions passOptions = pipeline.passOptions;
   // A bound parameter is usually a lobe switched off (ks = 0): its product
   // with the lobe must fold even where the lobe could be inf at a

@@ -32,6 +32,7 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--max-rel-error", true},
           {"--bind", true, true},
           {"--prune-interface", false},
+          {"--assume-hemisphere", false},
           {"--precise-math", false},
           {"--disable-verify", false}};
 }
@@ -59,6 +60,8 @@ const char *pipelineOptionHelp() {
          "                        --assume-finite and --prune-interface); repeatable\n"
          "  --precise-math        after the passes, replace acos, asin, atan, atan2 by the\n"
          "                        project's expansions (within 2e-8): GPUs may be 4096 ulp off\n"
+         "  --assume-hemisphere   the BRDF is 0 wherever N.I <= 0 or N.O <= 0, as @hemisphere\n"
+         "                        makes it: the passes then take both cosines positive\n"
          "  --prune-interface     after the pipeline, drop the parameters (and the tangent\n"
          "                        frame) the program no longer reads: changes the interface\n"
          "  --disable-verify      do not verify the IR the pipeline produced (it is verified\n"
@@ -110,6 +113,7 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
       pipeline.passes.push_back(passes);
   pipeline.bindings = cl.values("--bind");
   pipeline.pruneInterface = cl.has("--prune-interface");
+  pipeline.assumeHemisphere = cl.has("--assume-hemisphere");
   pipeline.preciseMath = cl.has("--precise-math");
   pipeline.verify = !cl.has("--disable-verify");
   PassRunOptions &options = pipeline.runOptions;
@@ -142,6 +146,8 @@ Status applyChosenMeaning(const CommandLine &cl, Function &f) {
     return status;
   if (Status status = applyBindings(cl.values("--bind"), f); !status)
     return status;
+  if (cl.has("--assume-hemisphere"))
+    maskToHemisphere(f);
   if (passOptions.fresnel == FresnelExpansion::Schlick)
     return {}; // the language's own fresnel()
   PassManager pm;

@@ -87,6 +87,7 @@ template <class Real> Vec3<Real> evaluateInstruction(const Instruction &inst, co
       out[k] = v[0][k] + (Real(1) - v[0][k]) * m;
     return out;
   }
+  case Opcode::Hemisphere: return v[1][0] > 0 && v[2][0] > 0 ? v[0] : splat(Real(0));
   case Opcode::Const:
   case Opcode::Param:
   case Opcode::Input:

@@ -52,7 +52,7 @@ Signature signatureOf(Opcode op) {
 #define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:
 #define BRDF_Logic_OPCODE(Enum, ...) case Opcode::Enum:
 #include "brdf/Opcodes.def"
-  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3:
+  case Opcode::Select: case Opcode::Splat: case Opcode::Extract: case Opcode::MakeVec3: case Opcode::Hemisphere:
     break;
   }
   return Signature::Elementwise;
@@ -340,13 +340,13 @@ void Sema::run(const FrontendOptions &options) {
     if (hemisphere_) {
       // @hemisphere (language.md v1.2): 0 wherever N.I <= 0 or N.O <= 0,
       // part of the formula, so every target and the interpreter agree.
+      // One operation, which every target expands to a select, so that the
+      // range analysis can take both cosines positive under it.
       builder_.setLocation(last->range.begin);
-      Instruction *n = builder_.input(Builtin::N), *zero = builder_.constFloat(0);
-      Instruction *lit = builder_.create(Opcode::Gt, Type::Float,
-                                         {builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::I)}), zero});
-      Instruction *seen = builder_.create(Opcode::Gt, Type::Float,
-                                          {builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::O)}), zero});
-      lastValue = builder_.select(builder_.create(Opcode::And, Type::Float, {lit, seen}), lastValue, zero);
+      Instruction *n = builder_.input(Builtin::N);
+      Instruction *cosI = builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::I)});
+      Instruction *cosO = builder_.create(Opcode::Dot, Type::Float, {n, builder_.input(Builtin::O)});
+      lastValue = builder_.create(Opcode::Hemisphere, lastValue->type, {lastValue, cosI, cosO});
     }
     f_.result = lastValue;
     f_.resultLoc = last->range.begin;

@@ -28,6 +28,15 @@ Instruction *expandCbrt(Rewriter &r, Instruction &inst) {
   return r.create(Opcode::Mul, t, {sign, root});
 }
 
+// @hemisphere's mask: the value where both cosines are positive, else 0,
+// as a select (every target has one).
+Instruction *expandHemisphere(Rewriter &r, Instruction &inst) {
+  Instruction *zero = r.constFloat(0);
+  Instruction *lit = r.create(Opcode::Gt, Type::Float, {inst.operands[1], zero});
+  Instruction *seen = r.create(Opcode::Gt, Type::Float, {inst.operands[2], zero});
+  return r.select(r.create(Opcode::And, Type::Float, {lit, seen}), inst.operands[0], zero);
+}
+
 // The expansion of one instruction, or null for an opcode without one.
 Instruction *expansionOf(Rewriter &r, Instruction &inst) {
   switch (inst.op) {

@@ -182,6 +182,11 @@ private:
       expect(inst, 0, inst.type);
       expect(inst, 1, Type::Float);
       break;
+    case Opcode::Hemisphere: // value, cos_i, cos_o
+      expect(inst, 0, inst.type);
+      expect(inst, 1, Type::Float);
+      expect(inst, 2, Type::Float);
+      break;
     // Their kinds' rules, above.
 #define BRDF_Leaf_OPCODE(Enum, ...) case Opcode::Enum:
 #define BRDF_Elementwise_OPCODE(Enum, ...) case Opcode::Enum:

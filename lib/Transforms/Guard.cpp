@@ -304,6 +304,16 @@ private:
       if (isWholeExponentGuard(inst.operands[0], inst.operands[1]))
         return nullptr; // this pass's own form, from an earlier run
       Interval base = range(inst.operands[0]).value, exponent = range(inst.operands[1]).value;
+      // Under @hemisphere N.H is positive but for rounding, where its pow
+      // is 0 to float precision: a max is enough (what a hand-written
+      // shader does), with no whole-exponent select.
+      if (base.lo < 0 && exponent.lo > 0 &&
+          hemisphereCosine(*inst.operands[0], *f_) == HemisphereCosine::Rounded) {
+        guardOperand(inst, 0, 1, [&](Instruction *x) { return make(Opcode::Max, x->type, {x, constant(0, x->type)}); },
+                     "pow of " + describe(inst.operands[0]) + ", positive under @hemisphere but for rounding (range " +
+                         rangeText(base) + "): pow(max(x, 0), y)");
+        return nullptr;
+      }
       bool wholeExponent = exponent.isPoint() && std::floor(exponent.lo) == exponent.lo;
       bool negativeBase = base.lo < 0 && !wholeExponent;
       bool zeroToNonPositive = base.contains(0) && exponent.lo <= 0 && !wholeExponent;

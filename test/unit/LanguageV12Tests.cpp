@@ -2,7 +2,11 @@
 // take (A B C, H, R, T, pi, e), chained comparisons, `if then else`, the
 // direction-power warning, and named warnings with their policy.
 #include "TestHelpers.h"
+#include "brdf/Pipeline.h"
 #include "brdf/WarningPolicy.h"
+#include "brdf/Expansions.h"
+#include <random>
+#include <regex>
 #include <catch2/catch.hpp>
 #include <numbers>
 
@@ -207,4 +211,58 @@ TEST_CASE("v1.2: @hemisphere makes the BRDF 0 below either horizon", "[sema][v1.
     CHECK_FALSE(emitWith(*c.function, target, EmitKind::Function, ShaderStage::Fragment).empty());
   Compiled argument = compile("@hemisphere \"yes\"\n1\n");
   CHECK_FALSE(argument.function);
+}
+
+TEST_CASE("v1.2: under @hemisphere the passes take both cosines positive, and every -O level keeps the meaning",
+          "[sema][v1.2][passes]") {
+  // A Phong-like lobe over N.H with a horizon term and a view term: without
+  // the assumption, N.H and N.O may be negative, so pow needs the
+  // sign-correct helper and sqrt and acos their guards.
+  const char *body = "param n = 40 in [1, 1000]\n"
+                     "pow(N.H, n) * sqrt(N.O) * acos(N.I) / (1 + N.I * N.O)\n";
+  Compiled masked = compile(std::string("@hemisphere\n") + body);
+  Compiled plain = compile(body);
+  REQUIRE(masked.function);
+  REQUIRE(plain.function);
+  auto optimised = [](const Function &f) {
+    Function g = cloneFunction(f);
+    Pipeline pipeline;
+    pipeline.level = 2;
+    REQUIRE(runPipeline(g, pipeline));
+    return g;
+  };
+  Function maskedO2 = optimised(*masked.function), plainO2 = optimised(*plain.function);
+  std::string maskedGlsl = emitWith(maskedO2, "glsl", EmitKind::Function, ShaderStage::Fragment);
+  std::string plainGlsl = emitWith(plainO2, "glsl", EmitKind::Function, ShaderStage::Fragment);
+  INFO(maskedGlsl);
+  INFO(plainGlsl);
+  CHECK(plainGlsl.find("brdf_pow(") != std::string::npos);
+  CHECK(maskedGlsl.find("brdf_pow(") == std::string::npos);
+  CHECK(plainGlsl.find("max(") != std::string::npos); // sqrt's and acos's guards
+  CHECK(maskedGlsl.size() < plainGlsl.size());
+  // --assume-hemisphere is @hemisphere: the same code.
+  Function assumed = cloneFunction(*plain.function);
+  maskToHemisphere(assumed);
+  maskToHemisphere(assumed); // once only
+  // (The source lines in the comments differ: the directive is a line.)
+  auto withoutLines = [](const std::string &text) { return std::regex_replace(text, std::regex("  // line [0-9]+"), ""); };
+  CHECK(withoutLines(emitWith(optimised(assumed), "glsl", EmitKind::Function, ShaderStage::Fragment)) ==
+        withoutLines(maskedGlsl));
+  // One meaning: -O0 and -O2 agree everywhere, 0 below either horizon.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> theta(0, 180), phi(0, 360);
+  unsigned above = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3d wi = unitVector(theta(random), phi(random)), wo = unitVector(theta(random), phi(random));
+    double reference = evaluateAt(*masked.function, wi, wo)[0], o2 = evaluateAt(maskedO2, wi, wo)[0];
+    INFO("wi " << wi[0] << " " << wi[1] << " " << wi[2] << ", wo " << wo[0] << " " << wo[1] << " " << wo[2]);
+    if (wi[2] <= 0 || wo[2] <= 0) {
+      CHECK(reference == 0);
+      CHECK(o2 == 0);
+    } else {
+      ++above;
+      CHECK(o2 == Approx(reference).epsilon(1e-12).margin(1e-300));
+    }
+  }
+  CHECK(above > 300);
 }

@@ -78,6 +78,8 @@ std::string oneOperation(Opcode op, bool constants) {
       line = "%r = reflect vec3 %u, %v", type = "vec3";
     else if (op == Opcode::Fresnel)
       line = "%r = fresnel float %z, %x";
+    else if (op == Opcode::Hemisphere)
+      line = "%r = hemisphere float %z, %x, %y";
     else
       FAIL("a Special opcode this test does not know how to build: " << name << " (add it here)");
     break;
@@ -179,8 +181,10 @@ TEST_CASE("opcodes: the exercise-every-operation input uses every opcode the lan
     used.insert(inst->op);
   for (unsigned i = 0; i < kOpcodeCount; ++i) {
     Opcode op = Opcode(i);
-    // The approximations come from the approx pass, never from a source.
-    if (op == Opcode::ApproxExp2 || op == Opcode::ApproxLog2)
+    // The approximations come from the approx pass, never from a source;
+    // hemisphere from @hemisphere, which would zero the file's values below
+    // the horizon (test/Transforms/guard/hemisphere.brdf has it).
+    if (op == Opcode::ApproxExp2 || op == Opcode::ApproxLog2 || op == Opcode::Hemisphere)
       continue;
     INFO("every-operation.brdf at -O0 has no " << opcodeName(op) << ": add a use of it");
     CHECK(used.count(op) == 1);

@@ -115,6 +115,8 @@ TEST_CASE("opcode rows: each composite's expansion gives the row's value", "[ir]
       continue;
     INFO(opcodeName(op));
     ++composites;
+    if (op == Opcode::Hemisphere) // not a function of one value: its own case below
+      continue;
     REQUIRE(opcodeOperandCount(op) == 1); // extend the builder above for more
     for (Type t : {Type::Float, Type::Vec3}) {
       std::unique_ptr<Function> f = unaryOn(op, t);
@@ -228,4 +230,31 @@ TEST_CASE("targets: an operation the table marks $h is printed as a helper from 
   test::ValidationResult valid = test::validateShader(shader, test::ShaderLanguage::GLSL, test::ShaderKind::Fragment);
   INFO(valid.log);
   CHECK(valid.ok);
+}
+
+TEST_CASE("opcode rows: hemisphere's expansion is the value where both cosines are positive, else 0", "[ir][opcodes]") {
+  for (Type t : {Type::Float, Type::Vec3}) {
+    Function f;
+    f.name = "mask";
+    f.params = {Parameter{.name = "v", .kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float},
+                Parameter{.name = "ci"}, Parameter{.name = "co"}};
+    IRBuilder b(f);
+    Instruction *mask = b.create(Opcode::Hemisphere, t, {b.param(0), b.param(1), b.param(2)});
+    f.result = t == Type::Vec3 ? mask : b.splat(mask);
+    Function expanded = cloneFunction(f);
+    CHECK(expandOperations(expanded, [](Opcode) { return true; }));
+    CHECK(verifyFunction(expanded).empty());
+    for (double ci : {-1.0, -1e-30, 0.0, 1e-30, 0.5})
+      for (double co : {-0.5, 0.0, 1e-300, 1.0}) {
+        INFO(ci << ", " << co);
+        Vec3d v{0.25, -2, 7}, want = ci > 0 && co > 0 ? v : Vec3d{0, 0, 0};
+        if (t == Type::Float)
+          want = {want[0], want[0], want[0]};
+        std::vector<Vec3d> args{v, {ci, ci, ci}, {co, co, co}};
+        Vec3d direct = Interpreter<double>(f).evaluate({0, 0, 1}, {0, 0, 1}, args);
+        Vec3d viaSelect = Interpreter<double>(expanded).evaluate({0, 0, 1}, {0, 0, 1}, args);
+        CHECK(direct == want);
+        CHECK(viaSelect == want);
+      }
+  }
 }
