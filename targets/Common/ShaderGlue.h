@@ -32,7 +32,12 @@ public:
   // the varyings, then the clip-space position.
   std::string vertexStatements(const ShaderInterface &s) const;
   // The fragment stage's: N, I, O (and T, B) from the varyings and the
-  // scene, then `value = entry(...)`.
+  // scene, then `value = entry(...)`. The entry points' locals are these
+  // names and `world` (vertex stage): a target whose language rejects a
+  // local named like a global reserves them before naming the parameters
+  // (Godot reserves `value`).
+  // A fragment-only target still names the vertex values; nothing calls
+  // those hooks unless it prints a vertex stage.
   ShaderBody fragmentStatements(const ShaderInterface &s) const;
 
   // The target's names: how the vertex stage reads an attribute and writes

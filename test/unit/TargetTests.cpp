@@ -262,7 +262,10 @@ TEST_CASE("targets: reflection has the same content in every target", "[targets]
     INFO(path);
     auto f = compiled(path, 2);
     nlohmann::json reference;
-    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer", "wgsl"}) {
+    for (const TargetInfo &info : registeredTargets()) {
+      if (!info.create()->supports(EmitKind::Reflection))
+        continue;
+      std::string target(info.name);
       auto j = nlohmann::json::parse(emitWith(*f, target, EmitKind::Reflection, ShaderStage::Fragment));
       CHECK(j["target"] == target);
       for (auto &p : j["parameters"]) {
@@ -394,11 +397,16 @@ TEST_CASE("targets: the reflection's buffer offsets are glslang's for every exam
 
 TEST_CASE("targets: the same input gives byte-identical output", "[targets]") {
   for (const std::string &path : corpus())
-    for (const char *target : {"glsl", "hlsl", "cpp", "brdf-explorer", "wgsl"}) {
+    for (const TargetInfo &info : registeredTargets()) {
+      std::string target(info.name);
       INFO(path << " " << target);
-      std::string a = emitWith(*compiled(path, 2), target, EmitKind::Shader, ShaderStage::Fragment);
-      std::string b = emitWith(*compiled(path, 2), target, EmitKind::Shader, ShaderStage::Fragment);
-      CHECK(a == b);
+      for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material}) {
+        if (!info.create()->supports(kind))
+          continue;
+        std::string a = emitWith(*compiled(path, 2), target, kind, ShaderStage::Fragment);
+        std::string b = emitWith(*compiled(path, 2), target, kind, ShaderStage::Fragment);
+        CHECK(a == b);
+      }
     }
 }
 
