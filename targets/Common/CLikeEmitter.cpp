@@ -318,6 +318,14 @@ std::string CLikeEmitter::operationHelperName(Opcode op, Type t) const {
 }
 
 namespace {
+// A helper's argument, as a parameter of the function it is printed from.
+Parameter helperArgument(const std::string &name, Type t) {
+  Parameter p;
+  p.name = name;
+  p.kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float;
+  return p;
+}
+
 // The argument names of the language's usage: "atan2(y, x)" -> y, x.
 std::vector<std::string> usageArguments(std::string_view usage, unsigned count) {
   std::vector<std::string> names;
@@ -350,8 +358,7 @@ std::string CLikeEmitter::operationHelper(const Instruction &use) {
   Function h;
   h.name = std::string(opcodeName(use.op));
   for (unsigned k = 0; k < use.numOperands; ++k)
-    h.params.push_back(Parameter{.name = args[k],
-                                 .kind = use.operand(k)->type == Type::Vec3 ? ParamKind::Color : ParamKind::Float});
+    h.params.push_back(helperArgument(args[k], use.operand(k)->type));
   IRBuilder b(h);
   Instruction *p[3] = {};
   for (unsigned k = 0; k < use.numOperands; ++k)
@@ -370,10 +377,10 @@ std::string CLikeEmitter::operationHelper(const Instruction &use) {
 std::string CLikeEmitter::fresnelHelper(Type t) {
   Function h;
   h.name = "fresnel";
-  h.params.push_back(Parameter{.name = "f0", .kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float});
-  h.params.push_back(Parameter{.name = "c"});
+  h.params.push_back(helperArgument("f0", t));
+  h.params.push_back(helperArgument("c", Type::Float));
   IRBuilder b(h);
-  h.result = schlickFresnel(b, b.param(0), b.param(1), t, {helperVariable("m"), helperVariable("m2")});
+  h.result = schlickFresnel(b, b.param(0), b.param(1), t, {helperVariable("m"), helperVariable("m2"), "", ""});
   return helperFromIR(h, operationHelperName(Opcode::Fresnel, t), {helperVariable("f0"), helperVariable("c")}, t);
 }
 
@@ -415,8 +422,8 @@ std::string CLikeEmitter::powHelper(Type t) {
   // a call on a side (glslang) gets names on the sides, as every select.
   Function h;
   h.name = "pow";
-  h.params.push_back(Parameter{.name = "x"});
-  h.params.push_back(Parameter{.name = "y"});
+  h.params.push_back(helperArgument("x", Type::Float));
+  h.params.push_back(helperArgument("y", Type::Float));
   IRBuilder b(h);
   h.result = signCorrectPow(b, b.param(0), b.param(1),
                             {helperVariable("p"), helperVariable("m"), helperVariable("n"), helperVariable("s")});

@@ -27,6 +27,8 @@ public:
   explicit CLikeEmitter(const OperationTable &operations, const OperationTable *operators = nullptr)
       : operations_(operations), operators_(operators) {}
   virtual ~CLikeEmitter() = default;
+  // The table this printer spells with (a target's static table).
+  const OperationTable &operationTable() const { return operations_; }
 
   // Gives each parameter a legal, unique identifier in this target (its own
   // name unless that is reserved), reserves it, and returns them in order.

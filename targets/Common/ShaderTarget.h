@@ -15,6 +15,11 @@
 namespace brdf {
 
 template <class Emitter> class ShaderTarget : public Target {
+public:
+  // The table the printer spells with, so that what Target::emit expands
+  // (and what the opcode tests check) is what the printer prints.
+  const OperationTable &operations() const final { return Emitter().operationTable(); }
+
 protected:
   // Reserves the names the target's own declarations take (a block's, a
   // struct's, the glue's), before the parameters are named.

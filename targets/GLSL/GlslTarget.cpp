@@ -22,7 +22,6 @@ struct Profile {
 class GlslTarget final : public ShaderTarget<GlslEmitter> {
 public:
   std::string_view name() const override { return "glsl"; }
-  const OperationTable &operations() const override { return glslOperations(); }
   // The profile, when given, names the pair so that two dialects can share a folder.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     std::string p = profile.empty() ? "" : "." + profile;

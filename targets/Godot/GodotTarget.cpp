@@ -103,7 +103,6 @@ protected:
 class GodotTarget final : public ShaderTarget<GodotEmitter> {
 public:
   std::string_view name() const override { return "godot"; }
-  const OperationTable &operations() const override { return glslOperations(); }
   // Every kind, the material file (.tres) included.
   bool supports(EmitKind) const override { return true; }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {

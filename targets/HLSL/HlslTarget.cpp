@@ -70,7 +70,6 @@ protected:
 class HlslTarget final : public ShaderTarget<HlslEmitter> {
 public:
   std::string_view name() const override { return "hlsl"; }
-  const OperationTable &operations() const override { return hlslOperations(); }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".ps.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile),
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};

@@ -164,7 +164,6 @@ public:
              "--target=glsl --profile=es300 --emit=function";
     return Target::unsupportedKind(kind);
   }
-  const OperationTable &operations() const override { return glslOperations(); }
   // An ES module, which a page imports by file name.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".mjs", EmitKind::Shader, ShaderStage::Fragment, profile)};

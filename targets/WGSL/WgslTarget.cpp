@@ -106,7 +106,6 @@ protected:
 class WgslTarget final : public ShaderTarget<WgslEmitter> {
 public:
   std::string_view name() const override { return "wgsl"; }
-  const OperationTable &operations() const override { return wgslOperations(); }
 
 protected:
   void reserveNames(WgslEmitter &emitter, const TargetOptions &) const override {

@@ -236,8 +236,12 @@ TEST_CASE("opcode rows: hemisphere's expansion is the value where both cosines a
   for (Type t : {Type::Float, Type::Vec3}) {
     Function f;
     f.name = "mask";
-    f.params = {Parameter{.name = "v", .kind = t == Type::Vec3 ? ParamKind::Color : ParamKind::Float},
-                Parameter{.name = "ci"}, Parameter{.name = "co"}};
+    for (const char *name : {"v", "ci", "co"}) {
+      Parameter p;
+      p.name = name;
+      p.kind = name[0] == 'v' && t == Type::Vec3 ? ParamKind::Color : ParamKind::Float;
+      f.params.push_back(p);
+    }
     IRBuilder b(f);
     Instruction *mask = b.create(Opcode::Hemisphere, t, {b.param(0), b.param(1), b.param(2)});
     f.result = t == Type::Vec3 ? mask : b.splat(mask);
