@@ -20,7 +20,7 @@ if(NOT BRDF_INSTALL_DEBUG_INFO)
 endif()
 
 # The internal archives libbrdfc.a links (libbrdfc.so holds them already).
-set(BRDF_INTERNAL_LIBRARIES BRDFSupport BRDFIR BRDFAnalysis BRDFFrontend BRDFTransforms BRDFEval BRDFDriver
+set(BRDF_INTERNAL_LIBRARIES BRDFSupport BRDFIR BRDFAnalysis BRDFFrontend BRDFTransforms BRDFEval BRDFSampling BRDFDriver
     ${BRDF_TARGET_LIBRARIES} BRDFTargets) # the targets' libraries: targets/CMakeLists.txt finds them
 
 install(TARGETS ${BRDF_TOOLS} EXPORT brdfcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)

@@ -265,6 +265,37 @@ PYBIND11_MODULE(brdfc, m) {
           py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(), py::arg("normalize") = false,
           "The reference interpreter (double) at pairs of unit directions in the local frame: a list of (r, g, b); "
           "normalize=True scales other lengths to 1, as brdf-eval --normalize.")
+      .def(
+          "sample",
+          [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 2>> &u,
+             const std::vector<std::array<double, 3>> &wo, const py::dict &params, bool normalize) {
+            std::vector<double> flatU;
+            for (const auto &pair : u)
+              flatU.insert(flatU.end(), pair.begin(), pair.end());
+            std::vector<SampleValue> drawn = valueOrRaise(
+                c.sample(p.module, flatU, flatten(wo), assignments(params), EvaluateOptions{normalize}));
+            py::list out;
+            for (const SampleValue &s : drawn)
+              out.append(py::make_tuple(py::make_tuple(s.wi[0], s.wi[1], s.wi[2]), s.pdf,
+                                        py::make_tuple(s.value[0], s.value[1], s.value[2])));
+            return out;
+          },
+          py::arg("module"), py::arg("u"), py::arg("wo"), py::arg("params") = py::dict(), py::arg("normalize") = false,
+          "The importance sampler (docs/sampling.md) as brdf-eval --sample: for each (u1, u2) in [0, 1)^2 and "
+          "outgoing direction, a tuple (wi, pdf, value); wi below the surface has pdf 0 and value (0, 0, 0).")
+      .def(
+          "pdf",
+          [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 3>> &wi,
+             const std::vector<std::array<double, 3>> &wo, const py::dict &params, bool normalize) {
+            return valueOrRaise(
+                c.pdf(p.module, flatten(wi), flatten(wo), assignments(params), EvaluateOptions{normalize}));
+          },
+          py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(), py::arg("normalize") = false,
+          "The density per unit solid angle with which sample() draws each wi given its wo (brdf-eval --pdf).")
+      .def(
+          "sampling_strategy", [](const Compiler &c, const PyModule &p) { return c.samplingStrategy(p.module); },
+          py::arg("module"),
+           "The sampler's lobes joined by '+', e.g. 'cosine+ggx' (brdf-opt --remarks=sampling says why).")
       .def("targets", [](const Compiler &c) {
         std::vector<std::string> names;
         for (const RegistryEntry &t : c.targets())

@@ -69,7 +69,7 @@ target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
-foreach(suite Frontend IR Transforms Eval Targets Scene Check Import tools bad examples docs)
+foreach(suite Frontend IR Transforms Eval Sampling Targets Scene Check Import tools bad examples docs)
   add_test(NAME lit-${suite}
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/${suite})
@@ -106,7 +106,7 @@ set_source_files_properties(${CPP_AGREEMENT_WRAPPERS} PROPERTIES COMPILE_OPTIONS
 add_executable(brdf-cpp-agreement-tests cpp/CppAgreementTests.cpp unit/main.cpp ${CPP_AGREEMENT_WRAPPERS})
 target_include_directories(brdf-cpp-agreement-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(brdf-cpp-agreement-tests PRIVATE brdfc_runtime) # <brdfc/runtime/cpp.h>
-target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval BRDFCheck Catch2::Catch2)
+target_link_libraries(brdf-cpp-agreement-tests PRIVATE BRDFFrontend BRDFTransforms BRDFEval BRDFCheck BRDFSampling Catch2::Catch2)
 catch_discover_tests(brdf-cpp-agreement-tests TEST_PREFIX "cpp: ")
 
 if(BRDF_HAVE_RENDER)

@@ -25,7 +25,10 @@ cmake --build "$build" -j2 --target brdf-unit-tests brdfc-api-tests brdf-opt brd
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$source/test/fuzz/lsan.supp"
-"$build/bin/brdf-unit-tests"
+# The sampler's corpus-wide chi-square test ([slow], 50 s unsanitised)
+# runs in the main tree only; its code runs here through the other
+# sampling tests, which call the same check.
+"$build/bin/brdf-unit-tests" "~[slow]"
 "$build/bin/brdfc-api-tests"
 cd "$source"
 python3 "$lit" -q --param build_dir="$build" \

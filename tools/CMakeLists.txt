@@ -3,7 +3,7 @@ foreach(tool brdf-opt brdf-emit brdf-eval)
   target_link_libraries(${tool} PRIVATE BRDFDriver BRDFTargets BRDFImport) # BRDF Explorer files too
 endforeach()
 target_link_libraries(brdf-emit PRIVATE BRDFScene)
-target_link_libraries(brdf-eval PRIVATE BRDFCheck) # directionAt, for --angles
+target_link_libraries(brdf-eval PRIVATE BRDFCheck BRDFSampling) # directionAt, for --angles; the sampler
 add_executable(brdf-import brdf-import/brdf-import.cpp)
 target_link_libraries(brdf-import PRIVATE BRDFImport)
 set(BRDF_TOOLS brdf-opt brdf-emit brdf-eval brdf-check brdf-import)

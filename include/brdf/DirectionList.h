@@ -15,6 +15,9 @@ namespace brdf {
 struct DirectionListOptions {
   bool angles = false;    // theta_i phi_i theta_o phi_o per line, in degrees
   bool normalize = false; // else a vector whose length is not 1 within 1e-6 is an error
+  // wo alone per line (brdf-eval --sample): three numbers, or theta_o phi_o
+  // with `angles`; the pair's wi is left zero.
+  bool outgoingOnly = false;
 };
 
 // Parses `text`, or fails with "NAME:LINE: why" naming the first bad line.

@@ -29,6 +29,10 @@ struct Pipeline {
   // --assume-hemisphere: the BRDF is 0 wherever N.I <= 0 or N.O <= 0, as
   // @hemisphere makes it (maskToHemisphere, before any pass).
   bool assumeHemisphere = false;
+  // --energy-compensation: add the Kulla-Conty multiple-scattering term of
+  // every recognised microfacet lobe (brdf/EnergyCompensation.h), after the
+  // bindings and before any pass: it is part of the formula.
+  bool energyCompensation = false;
 };
 
 // Binds, then runs the passes on `f`. Fails with an error; on an error

@@ -14,7 +14,9 @@
 
 namespace brdf {
 
-enum class PlotKind { Polar, ThetaH, Albedo, Slice, Lobe3D };
+// Furnace: the white-furnace albedo E(theta_o) of each BRDF at its three
+// parameter sets, estimated with its importance sampler (brdf/Furnace.h).
+enum class PlotKind { Polar, ThetaH, Albedo, Slice, Lobe3D, Furnace };
 
 struct PlotCurve {
   std::string label;

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
@@ -109,6 +110,13 @@ struct EvaluateOptions {
   bool normalize = false;
 };
 
+// One direction the sampler drew (Compiler::sample).
+struct SampleValue {
+  std::array<double, 3> wi{};
+  double pdf = 0;
+  std::array<double, 3> value{};
+};
+
 // "-O2" (a level) or "constfold,cse,dce" (a pass list) as a Pipeline; the
 // pass names are checked when it runs.
 Result<Pipeline> parsePipeline(std::string_view levelOrPasses);
@@ -160,6 +168,22 @@ public:
   Result<std::vector<double>> evaluate(const Module &module, std::span<const double> wi, std::span<const double> wo,
                                        const std::vector<std::string> &parameters = {},
                                        const EvaluateOptions &options = {}) const;
+
+  // The BRDF's importance sampler (docs/sampling.md), as brdf-eval
+  // --sample: for each (u1, u2) in [0, 1)^2 (pairs in `u`) and each
+  // outgoing direction (xyz triples in `wo`, as many), the direction drawn,
+  // its density per unit solid angle and the BRDF's value there (f_r; 0 and
+  // 0 for a direction below the surface).
+  Result<std::vector<SampleValue>> sample(const Module &module, std::span<const double> u,
+                                          std::span<const double> wo,
+                                          const std::vector<std::string> &parameters = {},
+                                          const EvaluateOptions &options = {}) const;
+  // The density the sampler draws each wi with, given its wo (brdf-eval --pdf).
+  Result<std::vector<double>> pdf(const Module &module, std::span<const double> wi, std::span<const double> wo,
+                                  const std::vector<std::string> &parameters = {},
+                                  const EvaluateOptions &options = {}) const;
+  // The sampler's strategy: its lobes joined by "+" ("cosine+ggx").
+  std::string samplingStrategy(const Module &module) const;
 
   // The registered targets and passes.
   std::vector<RegistryEntry> targets() const;

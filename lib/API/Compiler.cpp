@@ -1,8 +1,11 @@
 #include "brdf/Specialization.h"
 #include "brdf/NumberFormat.h"
 #include <cmath>
+#include <memory>
+#include <optional>
 #include "ApiInternals.h"
 #include "brdf/Interpreter.h"
+#include "brdf/Sampler.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/OutputFile.h"
 #include "brdf/Pass.h"
@@ -250,53 +253,148 @@ Result<Reflection> Compiler::reflect(const Module &module, std::string_view targ
   return r;
 }
 
-Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<const double> wi,
-                                               std::span<const double> wo,
-                                               const std::vector<std::string> &parameters,
-                                               const EvaluateOptions &options) const {
-  if (wi.size() != wo.size() || wi.size() % 3 != 0)
-    return failure<std::vector<double>>("evaluate wants as many incident as outgoing directions, each three numbers; got " +
-                                        std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
-  const brdf::Function &f = *module.impl().function;
+namespace {
+
+// The parameter values brdf-eval's --param assignments give.
+brdf::Expected<std::vector<brdf::Vec3d>> parameterValues(const brdf::Function &f,
+                                                         const std::vector<std::string> &parameters) {
   std::vector<brdf::Vec3d> values = brdf::defaultParamValues(f);
   for (const std::string &assignment : parameters) {
     brdf::ParameterBinding binding;
     if (brdf::Status parsed = brdf::parseParameterAssignment(f, assignment, binding); !parsed)
-      return failure<std::vector<double>>(parsed.error());
+      return brdf::failure(parsed.error());
     values[binding.index] = binding.value;
   }
+  return values;
+}
+
+// Direction `i / 3` of `v`, checked as brdf-eval checks it: unit length
+// (language.md's I and O are unit vectors; elsewhere the formula's value
+// means nothing), or normalised under `normalize`.
+brdf::Status direction(const char *name, size_t i, std::span<const double> v, bool normalize, brdf::Vec3d &out) {
+  out = {v[i], v[i + 1], v[i + 2]};
+  double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+  if (std::fabs(length - 1) <= 1e-6)
+    return {};
+  std::string shown = std::string(name) + "[" + std::to_string(i / 3) + "] = (" + brdf::formatShortest(out[0]) +
+                      ", " + brdf::formatShortest(out[1]) + ", " + brdf::formatShortest(out[2]) + ")";
+  if (!normalize || !(length > 0) || !std::isfinite(length))
+    return brdf::failure(shown + (normalize ? " has no direction to normalise"
+                                            : " is not a unit vector (length " + brdf::formatShortest(length) +
+                                                  "); give unit vectors, or evaluate with normalize"));
+  for (double &x : out)
+    x /= length;
+  return {};
+}
+
+brdf::Status pairedDirections(std::span<const double> wi, std::span<const double> wo, const char *what) {
+  if (wi.size() != wo.size() || wi.size() % 3 != 0)
+    return brdf::failure(std::string(what) + " wants as many incident as outgoing directions, each three numbers; got " +
+                         std::to_string(wi.size()) + " and " + std::to_string(wo.size()) + " numbers");
+  return {};
+}
+
+// A module's sampler at the parameter values the assignments give (held
+// together: the sampler refers to its plan).
+struct BoundSampler {
+  brdf::SamplingPlan plan;
+  std::vector<brdf::Vec3d> values;
+  std::optional<brdf::Sampler> sampler;
+};
+brdf::Expected<std::unique_ptr<BoundSampler>> boundSampler(const brdf::Function &f,
+                                                           const std::vector<std::string> &parameters) {
+  brdf::Expected<std::vector<brdf::Vec3d>> values = parameterValues(f, parameters);
+  if (!values)
+    return brdf::failure(values.error());
+  auto bound = std::make_unique<BoundSampler>();
+  bound->plan = brdf::planSampling(f);
+  bound->values = std::move(*values);
+  bound->sampler.emplace(f, bound->plan);
+  return bound;
+}
+
+} // namespace
+
+Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<const double> wi,
+                                               std::span<const double> wo,
+                                               const std::vector<std::string> &parameters,
+                                               const EvaluateOptions &options) const {
+  if (brdf::Status s = pairedDirections(wi, wo, "evaluate"); !s)
+    return failure<std::vector<double>>(s.error());
+  const brdf::Function &f = *module.impl().function;
+  brdf::Expected<std::vector<brdf::Vec3d>> values = parameterValues(f, parameters);
+  if (!values)
+    return failure<std::vector<double>>(values.error());
   brdf::Interpreter<double> interpreter(f);
   Result<std::vector<double>> r;
   r.value.emplace();
   r.value->reserve(wi.size());
-  // What brdf-eval checks: unit directions (language.md's I and O are unit
-  // vectors; elsewhere the formula's value means nothing).
-  auto direction = [&](const char *name, size_t i, std::span<const double> v, brdf::Vec3d &out) -> brdf::Status {
-    out = {v[i], v[i + 1], v[i + 2]};
-    double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
-    if (std::fabs(length - 1) <= 1e-6)
-      return {};
-    std::string shown = std::string(name) + "[" + std::to_string(i / 3) + "] = (" + brdf::formatShortest(out[0]) +
-                        ", " + brdf::formatShortest(out[1]) + ", " + brdf::formatShortest(out[2]) + ")";
-    if (!options.normalize || !(length > 0) || !std::isfinite(length))
-      return brdf::failure(shown + (options.normalize ? " has no direction to normalise"
-                                                      : " is not a unit vector (length " +
-                                                            brdf::formatShortest(length) +
-                                                            "); give unit vectors, or evaluate with normalize"));
-    for (double &x : out)
-      x /= length;
-    return {};
-  };
   for (size_t i = 0; i < wi.size(); i += 3) {
     brdf::Vec3d in, out;
-    if (brdf::Status s = direction("wi", i, wi, in); !s)
+    if (brdf::Status s = direction("wi", i, wi, options.normalize, in); !s)
       return failure<std::vector<double>>(s.error());
-    if (brdf::Status s = direction("wo", i, wo, out); !s)
+    if (brdf::Status s = direction("wo", i, wo, options.normalize, out); !s)
       return failure<std::vector<double>>(s.error());
-    brdf::Vec3d rgb = interpreter.evaluate(in, out, values);
+    brdf::Vec3d rgb = interpreter.evaluate(in, out, *values);
     r.value->insert(r.value->end(), rgb.begin(), rgb.end());
   }
   return r;
+}
+
+Result<std::vector<SampleValue>> Compiler::sample(const Module &module, std::span<const double> u,
+                                                  std::span<const double> wo,
+                                                  const std::vector<std::string> &parameters,
+                                                  const EvaluateOptions &options) const {
+  if (u.size() % 2 != 0 || wo.size() % 3 != 0 || u.size() / 2 != wo.size() / 3)
+    return failure<std::vector<SampleValue>>(
+        "sample wants one (u1, u2) pair per outgoing direction; got " + std::to_string(u.size()) + " numbers of u and " +
+        std::to_string(wo.size()) + " of wo");
+  brdf::Expected<std::unique_ptr<BoundSampler>> bound = boundSampler(*module.impl().function, parameters);
+  if (!bound)
+    return failure<std::vector<SampleValue>>(bound.error());
+  brdf::Sampler &sampler = *(*bound)->sampler;
+  const std::vector<brdf::Vec3d> &values = (*bound)->values;
+  Result<std::vector<SampleValue>> r;
+  r.value.emplace();
+  for (size_t k = 0; k < u.size() / 2; ++k) {
+    const double u1 = u[2 * k], u2 = u[2 * k + 1];
+    if (!(u1 >= 0 && u1 < 1) || !(u2 >= 0 && u2 < 1))
+      return failure<std::vector<SampleValue>>("u[" + std::to_string(k) + "] = (" + brdf::formatShortest(u1) + ", " +
+                                               brdf::formatShortest(u2) + ") is not in [0, 1)^2");
+    brdf::Vec3d out;
+    if (brdf::Status s = direction("wo", 3 * k, wo, options.normalize, out); !s)
+      return failure<std::vector<SampleValue>>(s.error());
+    brdf::SampleResult drawn = sampler.sample(u1, u2, out, values);
+    r.value->push_back({drawn.wi, drawn.pdf, drawn.value});
+  }
+  return r;
+}
+
+Result<std::vector<double>> Compiler::pdf(const Module &module, std::span<const double> wi,
+                                          std::span<const double> wo, const std::vector<std::string> &parameters,
+                                          const EvaluateOptions &options) const {
+  if (brdf::Status s = pairedDirections(wi, wo, "pdf"); !s)
+    return failure<std::vector<double>>(s.error());
+  brdf::Expected<std::unique_ptr<BoundSampler>> bound = boundSampler(*module.impl().function, parameters);
+  if (!bound)
+    return failure<std::vector<double>>(bound.error());
+  brdf::Sampler &sampler = *(*bound)->sampler;
+  const std::vector<brdf::Vec3d> &values = (*bound)->values;
+  Result<std::vector<double>> r;
+  r.value.emplace();
+  for (size_t i = 0; i < wi.size(); i += 3) {
+    brdf::Vec3d in, out;
+    if (brdf::Status s = direction("wi", i, wi, options.normalize, in); !s)
+      return failure<std::vector<double>>(s.error());
+    if (brdf::Status s = direction("wo", i, wo, options.normalize, out); !s)
+      return failure<std::vector<double>>(s.error());
+    r.value->push_back(sampler.pdf(in, out, values));
+  }
+  return r;
+}
+
+std::string Compiler::samplingStrategy(const Module &module) const {
+  return brdf::planSampling(*module.impl().function).strategy();
 }
 
 std::vector<RegistryEntry> Compiler::targets() const {

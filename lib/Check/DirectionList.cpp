@@ -90,7 +90,14 @@ Status parseDirectionList(std::string_view text, std::string_view name, const Di
     std::string why;
     DirectionPair pair;
     bool ok;
-    if (options.angles) {
+    if (options.outgoingOnly && options.angles) {
+      ok = parseLine(line, 2, "theta_o phi_o, in degrees", v, why);
+      pair.wo = directionAt(v[0], v[1]);
+    } else if (options.outgoingOnly) {
+      ok = parseLine(line, 3, "wo.x wo.y wo.z", v, why);
+      pair.wo = {v[0], v[1], v[2]};
+      ok = ok && checkDirection("wo", pair.wo, options.normalize, why);
+    } else if (options.angles) {
       ok = parseLine(line, 4, "theta_i phi_i theta_o phi_o, in degrees", v, why);
       pair.wi = directionAt(v[0], v[1]);
       pair.wo = directionAt(v[2], v[3]);

@@ -5,4 +5,4 @@ add_library(BRDFDriver STATIC
   Pipeline.cpp
   Specialization.cpp
   ToolSupport.cpp)
-target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval)
+target_link_libraries(BRDFDriver PUBLIC BRDFFrontend BRDFTransforms BRDFEval BRDFSampling)

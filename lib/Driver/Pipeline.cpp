@@ -1,4 +1,5 @@
 #include "brdf/Pipeline.h"
+#include "brdf/EnergyCompensation.h"
 #include "brdf/IRBuilder.h"
 #include "brdf/IRVerifier.h"
 #include "brdf/Specialization.h"
@@ -58,6 +59,9 @@ Status runPipeline(Function &f, const Pipeline &pipeline) {
       return added;
   if (Status bound = applyBindings(pipeline.bindings, f); !bound)
     return bound;
+  if (pipeline.energyCompensation)
+    if (Status compensated = compensateEnergy(f, pipeline.passOptions.remarks); !compensated)
+      return compensated;
   std::vector<std::string> failures = pm.run(f, pipeline.runOptions);
   if (!failures.empty())
     return failure("the IR is invalid " + failures.front());

@@ -6,6 +6,8 @@
 #include "brdf/PassManager.h"
 #include "brdf/Pipeline.h"
 #include "brdf/Specialization.h"
+#include "brdf/LobeAnalysis.h"
+#include "brdf/EnergyCompensation.h"
 #include <charconv>
 #include <cstdlib>
 #include <cmath>
@@ -28,11 +30,13 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--assume-finite", false},
           {"--no-guard", false},
           {"--remarks", false},
+          {"--remarks=", true, true, true},
           {"--precision", true},
           {"--max-rel-error", true},
           {"--bind", true, true},
           {"--prune-interface", false},
           {"--assume-hemisphere", false},
+          {"--energy-compensation", false},
           {"--precise-math", false},
           {"--disable-verify", false}};
 }
@@ -56,10 +60,14 @@ const char *pipelineOptionHelp() {
          "  --max-rel-error=E     at -O2/-O3, let approx replace pow/exp/exp2 by polynomials\n"
          "                        while the predicted relative error stays under E\n"
          "  --remarks             print what passes changed and why (every guard), with its line\n"
+         "  --remarks=KIND        only these remarks: passes (as --remarks) or sampling (the\n"
+         "                        lobes the sampler recognised, and why a summand fell back)\n"
          "  --bind NAME=VALUE     make a parameter a constant (specialisation; implies\n"
          "                        --assume-finite and --prune-interface); repeatable\n"
          "  --precise-math        after the passes, replace acos, asin, atan, atan2 by the\n"
          "                        project's expansions (within 2e-8): GPUs may be 4096 ulp off\n"
+         "  --energy-compensation add the multiple scattering a microfacet lobe loses (Kulla-Conty;\n"
+         "                        its albedo tabulated from the formula: docs/sampling.md)\n"
          "  --assume-hemisphere   the BRDF is 0 wherever N.I <= 0 or N.O <= 0, as @hemisphere\n"
          "                        makes it: the passes then take both cosines positive\n"
          "  --prune-interface     after the pipeline, drop the parameters (and the tangent\n"
@@ -114,6 +122,7 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   pipeline.bindings = cl.values("--bind");
   pipeline.pruneInterface = cl.has("--prune-interface");
   pipeline.assumeHemisphere = cl.has("--assume-hemisphere");
+  pipeline.energyCompensation = cl.has("--energy-compensation");
   pipeline.preciseMath = cl.has("--precise-math");
   pipeline.verify = !cl.has("--disable-verify");
   PassRunOptions &options = pipeline.runOptions;
@@ -131,10 +140,24 @@ Status runPipelineFromCommandLine(const CommandLine &cl, Function &f, std::optio
     return status;
   if (!pipeline.level && pipeline.passes.empty())
     pipeline.level = defaultLevel;
+  bool passRemarks = cl.has("--remarks"), samplingRemarks = false;
+  for (const std::string &kind : cl.values("--remarks=")) {
+    if (kind == "passes")
+      passRemarks = true;
+    else if (kind == "sampling")
+      samplingRemarks = true;
+    else
+      return failure("unknown remark kind '" + kind + "'; the kinds are passes and sampling");
+  }
   std::vector<Remark> remarks;
-  if (cl.has("--remarks"))
+  if (passRemarks)
     pipeline.passOptions.remarks = &remarks;
   Status ran = runPipeline(f, pipeline);
+  if (ran && samplingRemarks) {
+    SamplingPlan plan = planSampling(f);
+    remarks.insert(remarks.end(), plan.remarks.begin(), plan.remarks.end());
+    remarks.push_back({"sampling", f.resultLoc, "strategy " + plan.strategy()});
+  }
   for (const Remark &remark : remarks)
     std::cerr << formatRemark(f.sourceFile.empty() ? f.name : f.sourceFile, remark) << "\n";
   return ran;
@@ -146,6 +169,9 @@ Status applyChosenMeaning(const CommandLine &cl, Function &f) {
     return status;
   if (Status status = applyBindings(cl.values("--bind"), f); !status)
     return status;
+  if (cl.has("--energy-compensation"))
+    if (Status compensated = compensateEnergy(f); !compensated)
+      return compensated;
   if (cl.has("--assume-hemisphere"))
     maskToHemisphere(f);
   if (passOptions.fresnel == FresnelExpansion::Schlick)

@@ -7,5 +7,6 @@ add_library(BRDFIR STATIC
   IRPrinter.cpp
   IRVerifier.cpp
   Rewriter.cpp
+  ValueCloner.cpp
   Opcode.cpp)
 target_link_libraries(BRDFIR PUBLIC BRDFSupport)

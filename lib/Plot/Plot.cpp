@@ -1,5 +1,6 @@
 #include "brdf/Plot.h"
 #include "brdf/Albedo.h"
+#include "brdf/Furnace.h"
 #include "brdf/StressSet.h"
 #include "CairoSupport.h"
 #include "brdf/OutputFile.h"
@@ -25,6 +26,19 @@ double brdfValue(Interpreter<double> &interp, const PlotInput &in, const Vec3d &
 
 std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const PlotSettings &s) {
   std::vector<PlotCurve> curves;
+  if (s.kind == PlotKind::Furnace) {
+    FurnaceOptions options;
+    options.thetaDegrees.clear();
+    for (int k = 0; k <= 89; k += 1)
+      options.thetaDegrees.push_back(k);
+    options.gridSide = std::max(2u, s.samples);
+    for (const PlotInput &in : inputs)
+      for (PlotCurve &c : furnaceCurves(runFurnace(*in.function, in.params, options))) {
+        c.label = in.label + ", " + c.label;
+        curves.push_back(std::move(c));
+      }
+    return curves;
+  }
   for (const PlotInput &in : inputs) {
     Interpreter<double> interp(*in.function);
     PlotCurve c;
@@ -105,7 +119,9 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
   std::string title = s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
                                                         number(s.thetaIncidentDegrees) + " deg"
                       : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = 0)"
-                                                   : "Directional albedo (luminance) against theta_o";
+                      : s.kind == PlotKind::Furnace
+                          ? "White furnace: E(theta_o) per parameter set, with the BRDF's sampler"
+                          : "Directional albedo (luminance) against theta_o";
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 15);
   text(cr, W / 2, 24, title, 0.5, 0.5);
@@ -256,6 +272,7 @@ Status plotToFile(const std::vector<PlotInput> &inputs, const PlotSettings &s, c
   case PlotKind::Polar:
   case PlotKind::ThetaH:
   case PlotKind::Albedo:
+  case PlotKind::Furnace:
     break;
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, s);
@@ -272,8 +289,10 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
     settings.kind = PlotKind::Slice;
   else if (kind == "lobe3d")
     settings.kind = PlotKind::Lobe3D;
+  else if (kind == "furnace")
+    settings.kind = PlotKind::Furnace;
   else if (kind != "polar")
-    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo, slice or lobe3d");
+    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo, furnace, slice or lobe3d");
   if (auto t = cl.value("--view")) {
     size_t comma = t->find(',');
     double &azimuth = settings.viewAzimuthDegrees, &elevation = settings.viewElevationDegrees;

@@ -1,11 +1,12 @@
 # The C++ runtime -- the support code every generated header needs: the
 # includes and lane selection (CppBatchIncludes.inc), the scalar functions
-# (CppPrelude.inc) and the vector runtime (CppBatchRuntime.inc) -- is kept
+# (CppPrelude.inc), the vector runtime (CppBatchRuntime.inc) and the
+# sampling routines (CppSampling.inc, which lib/Sampling compiles too) -- is kept
 # as real C++, so the math accuracy test compiles the same text. Here it
 # becomes the string constants a generated header copies in (the default:
 # a self-contained header) and the installed header <brdfc/runtime/cpp.h>
 # (namespace brdf::runtime) that a --runtime=include header includes.
-set(CPP_RUNTIME_PARTS CppBatchIncludes CppPrelude CppBatchRuntime)
+set(CPP_RUNTIME_PARTS CppBatchIncludes CppPrelude CppBatchRuntime CppSampling)
 set(CPP_RUNTIME_TEXT ${CMAKE_CURRENT_BINARY_DIR}/CppBatchRuntimeText.h)
 set(all_parts "")
 foreach(part ${CPP_RUNTIME_PARTS})
@@ -23,7 +24,8 @@ file(WRITE ${CPP_RUNTIME_TEXT}.in
   "inline constexpr const char *kCppRuntimeVersion = \"@CPP_RUNTIME_VERSION@\";\n"
   "inline constexpr const char *kCppBatchIncludes = R\"BRDFRUNTIME(@text_CppBatchIncludes@)BRDFRUNTIME\";\n"
   "inline constexpr const char *kCppPrelude = R\"BRDFRUNTIME(@text_CppPrelude@)BRDFRUNTIME\";\n"
-  "inline constexpr const char *kCppBatchRuntime = R\"BRDFRUNTIME(@text_CppBatchRuntime@)BRDFRUNTIME\";\n}\n")
+  "inline constexpr const char *kCppBatchRuntime = R\"BRDFRUNTIME(@text_CppBatchRuntime@)BRDFRUNTIME\";\n"
+  "inline constexpr const char *kCppSampling = R\"BRDFRUNTIME(@text_CppSampling@)BRDFRUNTIME\";\n}\n")
 configure_file(${CPP_RUNTIME_TEXT}.in ${CPP_RUNTIME_TEXT} @ONLY)
 set(BRDF_CPP_RUNTIME_HEADER ${PROJECT_BINARY_DIR}/include/brdfc/runtime/cpp.h)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cpp.h.in
@@ -33,10 +35,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cpp.h.in
   "// @CPP_RUNTIME_VERSION@ (a header generated for another version says so).\n"
   "#ifndef BRDFC_CPP_RUNTIME_VERSION\n#define BRDFC_CPP_RUNTIME_VERSION @CPP_RUNTIME_VERSION@\n"
   "#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n"
-  "@text_CppBatchIncludes@\nnamespace brdf::runtime {\n\n@text_CppPrelude@\n@text_CppBatchRuntime@\n"
+  "@text_CppBatchIncludes@\nnamespace brdf::runtime {\n\n@text_CppPrelude@\n@text_CppBatchRuntime@\n@text_CppSampling@\n"
   "} // namespace brdf::runtime\n#endif\n")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/cpp.h.in ${BRDF_CPP_RUNTIME_HEADER} @ONLY)
 
 add_library(BRDFTargetCPP STATIC CppTarget.cpp CppBatchEmission.cpp)
 target_include_directories(BRDFTargetCPP PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(BRDFTargetCPP PUBLIC BRDFTargetCommon)
+target_link_libraries(BRDFTargetCPP PUBLIC BRDFTargetCommon PRIVATE BRDFSampling ${BRDF_FMT})

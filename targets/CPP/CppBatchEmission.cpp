@@ -7,6 +7,7 @@ namespace brdf {
 const char *cppBatchIncludes() { return kCppBatchIncludes; }
 const char *cppPrelude() { return kCppPrelude; }
 const char *cppBatchRuntime() { return kCppBatchRuntime; }
+const char *cppSampling() { return kCppSampling; }
 const char *cppRuntimeVersion() { return kCppRuntimeVersion; }
 
 namespace {
@@ -22,12 +23,10 @@ bool refersToParameters(const std::string &body) {
 }
 } // namespace
 
-std::string cppEntryPoints(const std::string &body, const std::vector<bool> &printed) {
+std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed) {
   auto uses = [&](Builtin b) { return printed[unsigned(b)]; };
-  std::string out = "namespace detail {\n\n"
-                    "// The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).\n"
-                    "template <class Real>\nBRDF_DETAIL_INLINE Vec3<Real> shade(const Vec3<Real> &I, const Vec3<Real> &O, "
-                    "const Params &p) {\n";
+  std::string out = "template <class Real>\nBRDF_DETAIL_INLINE Vec3<Real> " + name +
+                    "(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {\n";
   // V3 names the vector type of the locals and the frame's constants below.
   if (body.find("V3") != std::string::npos || uses(Builtin::N) || uses(Builtin::H) || uses(Builtin::R) ||
       uses(Builtin::T) || uses(Builtin::B))
@@ -48,7 +47,13 @@ std::string cppEntryPoints(const std::string &body, const std::vector<bool> &pri
     out += "  const V3 T(Real(1), Real(0), Real(0));\n";
   if (uses(Builtin::B))
     out += "  const V3 B(Real(0), Real(1), Real(0));\n";
-  out += body + "}\n\n} // namespace detail\n\n";
+  return out + body + "}\n";
+}
+
+std::string cppEntryPoints(const std::string &body, const std::vector<bool> &printed) {
+  std::string out = "namespace detail {\n\n"
+                    "// The BRDF for Real = float, double or vfloat (BRDF_DETAIL_LANES evaluations).\n" +
+                    cppDirectionFunction("shade", body, printed) + "\n} // namespace detail\n\n";
   out += "template <class Real>\nvoid eval(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3]) {\n"
          "  const detail::Vec3<Real> value =\n"
          "      detail::shade<Real>({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, p);\n"

@@ -15,6 +15,8 @@ const char *cppBatchIncludes();
 const char *cppPrelude();
 // The lane types, their math and the batch drivers (CppBatchRuntime.inc).
 const char *cppBatchRuntime();
+// The sampling routines (CppSampling.inc).
+const char *cppSampling();
 // The installed <brdfc/runtime/cpp.h>'s BRDFC_CPP_RUNTIME_VERSION, as C++
 // text ("0x1234abcdu"): a header that includes it checks it.
 const char *cppRuntimeVersion();
@@ -22,5 +24,9 @@ const char *cppRuntimeVersion();
 // emitter's statements of f, indented four spaces), which refers to the
 // builtins `printed` holds (indexed by Builtin).
 std::string cppEntryPoints(const std::string &body, const std::vector<bool> &printed);
+// `template <class Real> Vec3<Real> name(I, O, p)` around `body`, with the
+// builtins `printed` holds defined in the local frame: detail::shade, and
+// the sampler's per-lobe functions.
+std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed);
 
 } // namespace brdf

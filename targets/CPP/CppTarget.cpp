@@ -11,6 +11,8 @@
 #include "TargetSupport.h"
 #include "brdf/Approximations.h"
 #include "brdf/Identifier.h"
+#include "brdf/LobeAnalysis.h"
+#include <fmt/format.h>
 #include "brdf/NumberFormat.h"
 #include "brdf/Target.h"
 #include <algorithm>
@@ -177,6 +179,77 @@ std::string approximationHelpers(const Function &f) {
   return out + "\n} // namespace detail\n\n";
 }
 
+// The sampler (docs/sampling.md): the plan's per-lobe functions printed
+// from their IR, the mixture they fill, and sample() and pdf() over the
+// runtime's routines (CppSampling.inc) -- the very sequence the reference
+// sampler (lib/Sampling/Sampler.cpp) runs.
+std::string samplingEntryPoints(const Function &f, const std::vector<std::string> &references) {
+  SamplingPlan plan = planSampling(f);
+  auto print = [&](const Function &g, const std::string &name) {
+    CppEmitter emitter;
+    emitter.assignParamNames(g);
+    emitter.setParamReferences(references);
+    std::string body = emitter.emitBody(g, "  ");
+    std::vector<bool> printed;
+    for (unsigned b = 0; b < kBuiltinCount; ++b)
+      printed.push_back(emitter.printed(Builtin(b)));
+    return cppDirectionFunction(name, body, printed);
+  };
+  const size_t count = plan.lobes.size();
+  std::string out = "namespace detail {\n\n// The sampler's lobes: " + plan.strategy() +
+                    " (brdf-opt --remarks=sampling says why).\n";
+  std::string fill;
+  for (size_t k = 0; k < count; ++k) {
+    const SamplingLobe &lobe = plan.lobes[k];
+    std::string kind = "kLobe" + std::string(lobe.kind == LobeKind::Cosine       ? "Cosine"
+                                             : lobe.kind == LobeKind::GGX        ? "GGX"
+                                             : lobe.kind == LobeKind::Beckmann   ? "Beckmann"
+                                             : lobe.kind == LobeKind::BlinnPhong ? "BlinnPhong"
+                                                                                 : "Phong");
+    std::string weight = fmt::format("sampling_weight_{}", k), parameter = fmt::format("sampling_parameter_{}", k);
+    out += fmt::format("// Lobe {} ({}): the sum of its summands.\n", k, lobeKindName(lobe.kind)) +
+           print(lobe.weight, weight);
+    std::string parameterValue = "Real(0)";
+    if (lobe.parameter) {
+      out += fmt::format("// Lobe {}'s {}, read from the formula.\n", k,
+                         lobe.kind == LobeKind::GGX || lobe.kind == LobeKind::Beckmann ? "alpha" : "exponent") +
+             print(*lobe.parameter, parameter);
+      parameterValue = parameter + "<Real>(O, O, p).x";
+    }
+    fill += fmt::format("  lobe_mode({0}, wo, mode);\n"
+                        "  term = {1}<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);\n"
+                        "  lobes[{2}] = lobe_at({0}, {3}, sampling_luminance(term.x, term.y, term.z), mode, wo, {4});\n",
+                        kind, weight, k, parameterValue, f.cosineIncluded ? "true" : "false");
+  }
+  out += fmt::format("\n// The mixture at wo: each lobe's parameter and selection probability.\n"
+                     "template <class Real> void sampling_mixture(const Real wo[3], const Params &p, "
+                     "SamplingLobe<Real> (&lobes)[{0}]) {{\n"
+                     "  const Vec3<Real> O(wo[0], wo[1], wo[2]);\n"
+                     "  Real mode[3];\n  Vec3<Real> term;\n{1}"
+                     "  mixture_normalise(lobes, {0}, wo);\n}}\n\n}} // namespace detail\n\n",
+                     count, fill);
+  out += fmt::format(
+      "// A direction drawn for (u1, u2) in [0, 1)^2 (docs/sampling.md): wi may lie\n"
+      "// below the surface, where pdf and value are 0; value is f_r(wi, wo), not\n"
+      "// divided by pdf nor multiplied by the cosine; pdf is per unit solid angle.\n"
+      "template <class Real> struct Sample {{\n  Real wi[3];\n  Real pdf;\n  Real value[3];\n}};\n\n"
+      "template <class Real> Sample<Real> sample(Real u1, Real u2, const Real wo[3], const Params &p) {{\n"
+      "  detail::SamplingLobe<Real> lobes[{0}];\n"
+      "  detail::sampling_mixture<Real>(wo, p, lobes);\n"
+      "  Sample<Real> s{{}};\n"
+      "  detail::mixture_sample(lobes, {0}, u1, u2, wo, s.wi);\n"
+      "  s.pdf = detail::mixture_pdf(lobes, {0}, s.wi, wo);\n"
+      "  if (s.pdf > Real(0))\n    eval<Real>(s.wi, wo, p, s.value);\n"
+      "  return s;\n}}\n\n"
+      "// The density sample() draws wi with, per unit solid angle; 0 below the surface.\n"
+      "template <class Real> Real pdf(const Real wi[3], const Real wo[3], const Params &p) {{\n"
+      "  detail::SamplingLobe<Real> lobes[{0}];\n"
+      "  detail::sampling_mixture<Real>(wo, p, lobes);\n"
+      "  return detail::mixture_pdf(lobes, {0}, wi, wo);\n}}\n\n",
+      count);
+  return out;
+}
+
 // A parameter's default as a double literal: finite in verified IR (Sema
 // checks), so "0.8", "32.0", "1e-07". Params hold doubles, so eval<double>
 // computes with the very values brdf-eval does (docs/targets/cpp.md).
@@ -262,7 +335,8 @@ public:
     }
     out += "};\n\n";
     if (inlineRuntime)
-      out += std::string("namespace detail {\n\n") + cppPrelude() + "\n" + cppBatchRuntime() + "\n} // namespace detail\n\n";
+      out += std::string("namespace detail {\n\n") + cppPrelude() + "\n" + cppBatchRuntime() + "\n" + cppSampling() +
+             "\n} // namespace detail\n\n";
     else
       out += "namespace detail {\nusing namespace ::brdf::runtime;\n} // namespace detail\n\n";
     out += approximationHelpers(f);
@@ -270,6 +344,7 @@ public:
     for (unsigned b = 0; b < kBuiltinCount; ++b)
       printed.push_back(emitter.printed(Builtin(b)));
     out += cppEntryPoints(body, printed);
+    out += samplingEntryPoints(f, references);
     out += "// Sets a parameter by its source name; a colour reads three values.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const double *value) {\n";

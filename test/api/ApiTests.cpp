@@ -215,6 +215,35 @@ TEST_CASE("evaluate: the reference interpreter on arrays of directions") {
   CHECK(badParam.diagnostics.all().front().message.find("did you mean 'ks'") != std::string::npos);
 }
 
+TEST_CASE("sample and pdf: the importance sampler on arrays") {
+  Compiler compiler;
+  Result<Module> m = compiler.compile(kPhong, "phong.brdf");
+  REQUIRE(m);
+  CHECK(compiler.samplingStrategy(*m) == "cosine+phong");
+  std::vector<double> u = {0.25, 0.0, 0.999, 0.5}, wo = {0, 0, 1, -0.6, 0, 0.8};
+  Result<std::vector<SampleValue>> drawn = compiler.sample(*m, u, wo);
+  REQUIRE(drawn);
+  REQUIRE(drawn->size() == 2);
+  for (size_t k = 0; k < 2; ++k) {
+    const SampleValue &s = (*drawn)[k];
+    INFO("sample " << k);
+    REQUIRE(s.pdf > 0);
+    std::vector<double> wi(s.wi.begin(), s.wi.end()), o(wo.begin() + 3 * k, wo.begin() + 3 * k + 3);
+    Result<std::vector<double>> density = compiler.pdf(*m, wi, o, {}, EvaluateOptions{true});
+    REQUIRE(density);
+    CHECK((*density)[0] == Approx(s.pdf).epsilon(1e-12));
+    Result<std::vector<double>> rgb = compiler.evaluate(*m, wi, o, {}, EvaluateOptions{true});
+    REQUIRE(rgb);
+    CHECK((*rgb)[0] == Approx(s.value[0]).epsilon(1e-12));
+  }
+  const std::vector<double> bad = {1.5, 0.5};
+  Result<std::vector<SampleValue>> outside = compiler.sample(*m, bad, std::vector<double>{0, 0, 1});
+  REQUIRE_FALSE(outside);
+  CHECK(outside.diagnostics.all().front().message == "u[0] = (1.5, 0.5) is not in [0, 1)^2");
+  CHECK_FALSE(compiler.sample(*m, u, std::vector<double>{0, 0, 1}));
+  CHECK_FALSE(compiler.pdf(*m, wo, std::vector<double>{0, 0, 1}));
+}
+
 // The targets the registry's source lists (targets/Targets.def), so that a
 // new target needs no edit here.
 static const std::vector<std::string> kRegisteredTargets = {

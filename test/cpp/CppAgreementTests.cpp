@@ -14,6 +14,7 @@
 #include "brdf/Interpreter.h"
 #include "brdf/PassManager.h"
 #include "brdf/StressSet.h"
+#include "brdf/Sampler.h"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -346,5 +347,58 @@ TEST_CASE("cpp: at -O2 (and with approx) every header is finite on the whole str
     CHECK(evaluations == set.size());
     CHECK(nonFiniteFloat == 0);
     CHECK(nonFiniteDouble == 0);
+  }
+}
+
+// sample() and pdf() of every header against the reference sampler
+// (lib/Sampling) on the same IR, at the defaults: in double to 1e-9, in
+// float the density of the double's direction to 1e-3 relative and the
+// direction itself to 1e-4 where (u1, u2) is not within 1e-4 of the border
+// between two lobes (float may pick the other lobe there).
+TEST_CASE("cpp: sample and pdf agree with the reference sampler", "[cpp][sampling]") {
+  REQUIRE(!test::cppModels().empty());
+  for (const test::CppModel &m : test::cppModels()) {
+    INFO(m.source << " at -O" << m.level);
+    std::unique_ptr<SourceBuffer> buffer;
+    auto f = reference(m.source, buffer, m.level);
+    SamplingPlan plan = planSampling(*f);
+    Sampler sampler(*f, plan);
+    std::vector<Vec3d> params = defaultParamValues(*f);
+    for (double theta : {5.0, 40.0, 80.0}) {
+      const double t = theta * M_PI / 180;
+      const double wo[3] = {std::sin(t) * std::cos(0.7), std::sin(t) * std::sin(0.7), std::cos(t)};
+      std::vector<MixtureComponent> mixture = sampler.mixture({wo[0], wo[1], wo[2]}, params);
+      for (double u1 : {0.03, 0.2, 0.45, 0.7, 0.96})
+        for (double u2 : {0.1, 0.4, 0.85}) {
+          INFO("theta_o " << theta << " u " << u1 << "," << u2);
+          SampleResult want = sampler.sample(u1, u2, {wo[0], wo[1], wo[2]}, params);
+          double wi[3], density, value[3];
+          m.sampleDouble(u1, u2, wo, wi, density, value);
+          for (int k = 0; k < 3; ++k) {
+            CHECK(std::fabs(wi[k] - want.wi[k]) <= 1e-9);
+            CHECK(std::fabs(value[k] - want.value[k]) <= 1e-9 * std::max(1.0, std::fabs(want.value[k])));
+          }
+          CHECK(std::fabs(density - want.pdf) <= 1e-9 * std::max(1.0, want.pdf));
+          CHECK(std::fabs(m.pdfDouble(wi, wo) - density) <= 1e-9 * std::max(1.0, density));
+          // float
+          const float wof[3] = {float(wo[0]), float(wo[1]), float(wo[2])};
+          const float wid[3] = {float(want.wi[0]), float(want.wi[1]), float(want.wi[2])};
+          if (want.pdf > 1e-3) {
+            float fp = m.pdfFloat(wid, wof);
+            CHECK(std::fabs(fp - want.pdf) <= 1e-3 * want.pdf);
+          }
+          double border = 0, nearest = 1;
+          for (const MixtureComponent &c : mixture) {
+            border += c.probability;
+            nearest = std::min(nearest, std::fabs(u1 - border));
+          }
+          if (nearest > 1e-4) {
+            float wif[3], df, vf[3];
+            m.sampleFloat(float(u1), float(u2), wof, wif, df, vf);
+            for (int k = 0; k < 3; ++k)
+              CHECK(std::fabs(wif[k] - want.wi[k]) <= 1e-4);
+          }
+        }
+    }
   }
 }

@@ -86,6 +86,28 @@ class Examples(unittest.TestCase):
                     # brdf-eval prints 17 significant digits: the same doubles.
                     self.assertEqual(same_numbers(got), same_numbers(expected))
 
+    def test_sampling_matches_brdf_eval(self):
+        wo = [(0.5, 0.0, 0.8660254037844386), (0.0, 0.6, 0.8), (0.0, 0.0, 1.0)]
+        u = [(0.97, 0.3), (0.2, 0.75), (0.5, 0.5)]
+        for path in EXAMPLES:
+            with self.subTest(path=path):
+                module = self.compiler.compile_file(path)
+                drawn = self.compiler.sample(module, u, wo)
+                for (u1, u2), o, (wi, density, value) in zip(u, wo, drawn):
+                    line = tool('brdf-eval', f'--sample={u1!r},{u2!r}', path, stdin=' '.join(map(repr, o)) + '\n')
+                    expected = tuple(float(v) for v in line.split())
+                    self.assertEqual(same_numbers([wi + (density,) + value]), same_numbers([expected]))
+                    if density > 0:
+                        self.assertEqual(self.compiler.pdf(module, [wi], [o], normalize=True), [density])
+
+    def test_sampling_errors(self):
+        module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'ggx.brdf'))
+        with self.assertRaisesRegex(brdfc.Error, r'u\[0\] = \(1\.5, 0\.5\) is not in \[0, 1\)\^2'):
+            self.compiler.sample(module, [(1.5, 0.5)], [(0.0, 0.0, 1.0)])
+        with self.assertRaisesRegex(brdfc.Error, 'one \\(u1, u2\\) pair per outgoing direction'):
+            self.compiler.sample(module, [(0.5, 0.5)], [(0.0, 0.0, 1.0), (0.0, 0.0, 1.0)])
+        self.assertEqual(self.compiler.sampling_strategy(module), 'cosine+ggx')
+
     def test_parameters_by_name(self):
         module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'phong.brdf'))
         got = self.compiler.evaluate(module, WI[:2], WO[:2], params={'ks': 0.125, 'kd': (1, 0.5, 0.25)})

@@ -26,6 +26,12 @@ struct CppModel {
   // eval_batch_soa: one array per component.
   std::function<void(const ParamValues &, std::size_t, const float *const[3], const float *const[3], float *const[3])>
       evalBatchSoa;
+  // sample<Real>(u1, u2, wo, defaults): writes wi[3], pdf and value[3].
+  std::function<void(double, double, const double *, double *, double &, double *)> sampleDouble;
+  std::function<void(float, float, const float *, float *, float &, float *)> sampleFloat;
+  // pdf<Real>(wi, wo, defaults).
+  std::function<double(const double *, const double *)> pdfDouble;
+  std::function<float(const float *, const float *)> pdfFloat;
 };
 
 inline std::vector<CppModel> &cppModels() {

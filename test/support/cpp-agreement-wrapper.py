@@ -45,6 +45,18 @@ template <class Values> Params makeParams(const Values &values) {
      },
      [](const ParamValues &v, std::size_t n, const float *const wi[3], const float *const wo[3], float *const rgb[3]) {
        eval_batch_soa(n, wi, wo, makeParams(v), rgb);
-     }});
+     },
+     [](double u1, double u2, const double *wo, double *wi, double &density, double *value) {
+       const Sample<double> s = sample<double>(u1, u2, wo, Params{});
+       for (int k = 0; k < 3; ++k) { wi[k] = s.wi[k]; value[k] = s.value[k]; }
+       density = s.pdf;
+     },
+     [](float u1, float u2, const float *wo, float *wi, float &density, float *value) {
+       const Sample<float> s = sample<float>(u1, u2, wo, Params{});
+       for (int k = 0; k < 3; ++k) { wi[k] = s.wi[k]; value[k] = s.value[k]; }
+       density = s.pdf;
+     },
+     [](const double *wi, const double *wo) { return pdf<double>(wi, wo, Params{}); },
+     [](const float *wi, const float *wo) { return pdf<float>(wi, wo, Params{}); }});
 } // namespace
 ''' % {'header': os.path.abspath(header), 'renamed': os.path.abspath(renamed), 'ns': ns, 'source': source, 'level': level})

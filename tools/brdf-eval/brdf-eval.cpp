@@ -9,7 +9,10 @@
 #include "brdf/OutputFile.h"
 #include "brdf/DirectionList.h"
 #include "brdf/ToolSupport.h"
+#include "brdf/Sampler.h"
+#include <charconv>
 #include <iostream>
+#include <optional>
 
 using namespace brdf;
 
@@ -27,7 +30,27 @@ static const char *kUsage =
     "                        not 1 within 1e-6 is an error)\n"
     "  --angles              read four angles in degrees per line instead,\n"
     "                        theta_i phi_i theta_o phi_o: theta from N, phi from T toward B\n"
-    "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n";
+    "  --param NAME=VALUE    set a parameter (a colour: NAME=r,g,b); repeatable\n"
+    "  --sample U1,U2        importance-sample the BRDF (docs/sampling.md): each line\n"
+    "                        holds wo alone (wo.x wo.y wo.z, or theta_o phi_o with\n"
+    "                        --angles); prints 'wi.x wi.y wi.z pdf r g b' for the\n"
+    "                        direction (U1, U2) in [0, 1)^2 maps to\n"
+    "  --pdf                 print the sampler's density of wi for each line's pair\n"
+    "                        instead of the value\n";
+
+// "U1,U2", each in [0, 1).
+static Status parseUnitSquarePoint(const std::string &text, double u[2]) {
+  size_t comma = text.find(',');
+  if (comma == std::string::npos)
+    return failure("--sample takes U1,U2 (two numbers in [0, 1)), not '" + text + "'");
+  for (int k = 0; k < 2; ++k) {
+    std::string part = k == 0 ? text.substr(0, comma) : text.substr(comma + 1);
+    auto r = std::from_chars(part.data(), part.data() + part.size(), u[k]);
+    if (r.ec != std::errc() || r.ptr != part.data() + part.size() || !(u[k] >= 0 && u[k] < 1))
+      return failure("--sample: '" + part + "' is not a number in [0, 1)");
+  }
+  return {};
+}
 
 static int toolMain(int argc, char **argv) {
   enableBrdfExplorerImport(); // reads BRDF Explorer files too (docs/tools/brdf-import.md)
@@ -36,6 +59,8 @@ static int toolMain(int argc, char **argv) {
   specs.push_back({"--normalize", false});
   specs.push_back({"--angles", false});
   specs.push_back({"--param", true, true});
+  specs.push_back({"--sample", true});
+  specs.push_back({"--pdf", false});
   int status;
   auto cl = parseToolCommandLine("brdf-eval", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
   if (!cl)
@@ -44,6 +69,13 @@ static int toolMain(int argc, char **argv) {
   DirectionListOptions options;
   options.angles = cl->has("--angles");
   options.normalize = cl->has("--normalize");
+  auto sampleAt = cl->value("--sample");
+  options.outgoingOnly = sampleAt.has_value();
+  double u[2] = {0, 0};
+  if (sampleAt)
+    error = parseUnitSquarePoint(*sampleAt, u).error();
+  if (error.empty() && sampleAt && cl->has("--pdf"))
+    error = "--sample prints each sample's pdf already: use --sample or --pdf, not both";
   auto dirsPath = cl->value("--dirs");
   if (error.empty() && options.angles && options.normalize)
     error = "--angles gives unit vectors already: use --angles or --normalize, not both";
@@ -66,10 +98,24 @@ static int toolMain(int argc, char **argv) {
   if (!error.empty())
     return fail("brdf-eval", error);
   Interpreter<double> interpreter(*m.function);
+  std::optional<SamplingPlan> plan;
+  std::optional<Sampler> sampler;
+  if (sampleAt || cl->has("--pdf")) {
+    plan = planSampling(*m.function);
+    sampler.emplace(*m.function, *plan);
+  }
   std::string out;
   for (const DirectionPair &p : pairs) {
-    Vec3d rgb = interpreter.evaluate(p.wi, p.wo, params);
-    out += formatFull(rgb[0]) + " " + formatFull(rgb[1]) + " " + formatFull(rgb[2]) + "\n";
+    if (sampleAt) {
+      SampleResult s = sampler->sample(u[0], u[1], p.wo, params);
+      out += formatFull(s.wi[0]) + " " + formatFull(s.wi[1]) + " " + formatFull(s.wi[2]) + " " + formatFull(s.pdf) +
+             " " + formatFull(s.value[0]) + " " + formatFull(s.value[1]) + " " + formatFull(s.value[2]) + "\n";
+    } else if (sampler) {
+      out += formatFull(sampler->pdf(p.wi, p.wo, params)) + "\n";
+    } else {
+      Vec3d rgb = interpreter.evaluate(p.wi, p.wo, params);
+      out += formatFull(rgb[0]) + " " + formatFull(rgb[1]) + " " + formatFull(rgb[2]) + "\n";
+    }
   }
   Status written = writeFileAtomically("-", out);
   return written ? 0 : fail("brdf-eval", written.error());

@@ -11,7 +11,7 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-plot [--kind=polar|theta-h|albedo|slice|lobe3d] [--theta-i=DEG] [--phi-d=DEG]\n"
+    "usage: brdf-plot [--kind=polar|theta-h|albedo|furnace|slice|lobe3d] [--theta-i=DEG] [--phi-d=DEG]\n"
     "                 [--view=AZIMUTH,ELEVATION] [--samples=N] [--size=WxH]\n"
     "                 [--param NAME=VALUE]... [--data=FILE.csv] [-O...] INPUT... -o OUT.svg|OUT.png\n"
     "\n"
@@ -21,6 +21,10 @@ static const char *kUsage =
     "  albedo   the directional albedo rho(O) = integral of f_r(I, O) cos theta_I over\n"
     "           I's hemisphere, against theta_o: brdf-check's estimate, on N x N\n"
     "           stratified cosine-weighted samples (--samples, default 64)\n"
+    "  furnace  the white-furnace albedo E(theta_o) at the parameters given and with\n"
+    "           every ranged parameter at 1/4 and 3/4 of its range, estimated with the\n"
+    "           BRDF's importance sampler on N x N stratified samples (brdf-check\n"
+    "           --furnace's table; docs/sampling.md)\n"
     "  slice    over theta_h (across) x theta_d (up), one-degree cells, at phi_d\n"
     "           (--phi-d, default 90): log scale, a colour bar, a panel per BRDF;\n"
     "           grey where I or O is below the horizon\n"

@@ -4,7 +4,7 @@
 // f_r (the renderer multiplies by max(0, N.I)).
 #pragma once
 #include <brdfc/runtime/cpp.h> // brdfc's C++ runtime, installed with brdfc
-static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x57391708u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
+static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x41cfd554u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
 
 namespace brdf::ggx {
 
@@ -64,6 +64,90 @@ inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Pa
 inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float *const wo[3], const Params &p,
                            float *const rgb[3]) {
   detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
+}
+
+namespace detail {
+
+// The sampler's lobes: cosine+ggx (brdf-opt --remarks=sampling says why).
+// Lobe 0 (cosine): the sum of its summands.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_weight_0(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  (void)I;
+  (void)O;
+  return detail::load<Real>(p.kd) / Real(3.141592653589793);
+}
+// Lobe 1 (ggx): the sum of its summands.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_weight_1(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  const V3 N(Real(0), Real(0), Real(1));
+  Real v0 = Real(p.alpha) * Real(p.alpha);  // line 9
+  V3 v1 = I + O;  // line 10
+  V3 v2 = detail::select(detail::dot(v1, v1) > Real(1e-30), detail::normalize(v1), N);  // line 10
+  Real v3 = v2.z;  // line 10
+  Real v4 = v3 * v3 * (v0 - Real(1)) + Real(1);  // line 10
+  Real v5 = Real(1) - detail::dot(O, v2);  // line 12
+  Real v6 = v5 * v5;  // line 12
+  Real v7 = I.z;  // line 13
+  Real v8 = Real(1) - v0;  // line 11
+  Real v9 = O.z;  // line 13
+  Real v10 = (v7 + detail::sqrt(v0 + v8 * v7 * v7)) * (v9 + detail::sqrt(v0 + v8 * v9 * v9));  // line 13
+  return V3(v0 / (Real(3.141592653589793) * (v4 * v4)) * (Real(p.f0) + (Real(1) - Real(p.f0)) * (v6 * v6 * v5)) / detail::select(detail::abs(v10) < Real(1e-20), Real(1e-20), v10));
+}
+// Lobe 1's alpha, read from the formula.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_parameter_1(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  (void)I;
+  (void)O;
+  Real v0 = Real(p.alpha) * Real(p.alpha) - Real(1);  // line 10
+  Real v1 = Real(1) / (v0 + Real(1));  // line 10
+  Real v2 = Real(1) / (Real(0.25) * v0 + Real(1));  // line 10
+  Real v3 = detail::sqrt(v2 * v2 / (v1 * v1));  // line 10
+  return V3(detail::sqrt(v3 * Real(0.75) / (Real(1) - v3 * Real(0.25))));
+}
+
+// The mixture at wo: each lobe's parameter and selection probability.
+template <class Real> void sampling_mixture(const Real wo[3], const Params &p, SamplingLobe<Real> (&lobes)[2]) {
+  const Vec3<Real> O(wo[0], wo[1], wo[2]);
+  Real mode[3];
+  Vec3<Real> term;
+  lobe_mode(kLobeCosine, wo, mode);
+  term = sampling_weight_0<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);
+  lobes[0] = lobe_at(kLobeCosine, Real(0), sampling_luminance(term.x, term.y, term.z), mode, wo, false);
+  lobe_mode(kLobeGGX, wo, mode);
+  term = sampling_weight_1<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);
+  lobes[1] = lobe_at(kLobeGGX, sampling_parameter_1<Real>(O, O, p).x, sampling_luminance(term.x, term.y, term.z), mode, wo, false);
+  mixture_normalise(lobes, 2, wo);
+}
+
+} // namespace detail
+
+// A direction drawn for (u1, u2) in [0, 1)^2 (docs/sampling.md): wi may lie
+// below the surface, where pdf and value are 0; value is f_r(wi, wo), not
+// divided by pdf nor multiplied by the cosine; pdf is per unit solid angle.
+template <class Real> struct Sample {
+  Real wi[3];
+  Real pdf;
+  Real value[3];
+};
+
+template <class Real> Sample<Real> sample(Real u1, Real u2, const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[2];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  Sample<Real> s{};
+  detail::mixture_sample(lobes, 2, u1, u2, wo, s.wi);
+  s.pdf = detail::mixture_pdf(lobes, 2, s.wi, wo);
+  if (s.pdf > Real(0))
+    eval<Real>(s.wi, wo, p, s.value);
+  return s;
+}
+
+// The density sample() draws wi with, per unit solid angle; 0 below the surface.
+template <class Real> Real pdf(const Real wi[3], const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[2];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  return detail::mixture_pdf(lobes, 2, wi, wo);
 }
 
 // Sets a parameter by its source name; a colour reads three values.

@@ -4,7 +4,7 @@
 // f_r (the renderer multiplies by max(0, N.I)).
 #pragma once
 #include <brdfc/runtime/cpp.h> // brdfc's C++ runtime, installed with brdfc
-static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x57391708u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
+static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x41cfd554u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
 
 namespace brdf::principled_lite {
 
@@ -71,6 +71,96 @@ inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Pa
 inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float *const wo[3], const Params &p,
                            float *const rgb[3]) {
   detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
+}
+
+namespace detail {
+
+// The sampler's lobes: cosine+ggx (brdf-opt --remarks=sampling says why).
+// Lobe 0 (cosine): the sum of its summands.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_weight_0(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  const V3 N(Real(0), Real(0), Real(1));
+  const V3 H = normalize(I + O);
+  Real v0 = I.z;  // line 16
+  Real v1 = O.z;  // line 17
+  Real v2 = detail::dot(I, H);  // line 19
+  Real v3 = Real(0.5) + Real(2) * v2 * v2 * Real(p.roughness) - Real(1);  // line 23
+  Real v4 = H.z;  // line 18
+  V3 v5 = detail::cross(N, H);  // line 20
+  Real v6 = detail::mix(Real(0.1), Real(0.001), Real(p.clearcoat_gloss));  // line 30
+  Real v7 = v6 * v6;  // line 31
+  Real v8 = Real(p.clearcoat) * Real(0.25) * detail::fresnel(Real(0.04), v2) * ((v7 - Real(1)) / (Real(3.141592653589793) * detail::log(v7) * (v7 * v4 * v4 + detail::dot(v5, v5)))) * (Real(2) * v0 / (v0 + detail::sqrt(Real(0.0625) + Real(0.9375) * v0 * v0))) * (Real(2) * v1 / (v1 + detail::sqrt(Real(0.0625) + Real(0.9375) * v1 * v1))) / (Real(4) * v0 * v1);  // line 33
+  return detail::load<Real>(p.base_color) / Real(3.141592653589793) * (Real(1) + v3 * detail::pow(Real(1) - v0, Real(5))) * (Real(1) + v3 * detail::pow(Real(1) - v1, Real(5))) * (Real(1) - Real(p.metallic)) + v8;
+}
+// Lobe 1 (ggx): the sum of its summands.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_weight_1(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  const V3 N(Real(0), Real(0), Real(1));
+  const V3 H = normalize(I + O);
+  Real v0 = I.z;  // line 16
+  Real v1 = O.z;  // line 17
+  Real v2 = H.z;  // line 18
+  V3 v3 = detail::cross(N, H);  // line 20
+  Real v4 = Real(p.roughness) * Real(p.roughness);  // line 24
+  Real v5 = v4 * v4;  // line 25
+  Real v6 = Real(1) - v5;  // line 27
+  return detail::fresnel(detail::mix(V3(Real(0.04)), detail::load<Real>(p.base_color), V3(Real(p.metallic))), detail::dot(I, H)) * (v5 / (Real(3.141592653589793) * detail::pow(v5 * v2 * v2 + detail::dot(v3, v3), Real(2)))) * (Real(2) * v0 / (v0 + detail::sqrt(v5 + v6 * v0 * v0))) * (Real(2) * v1 / (v1 + detail::sqrt(v5 + v6 * v1 * v1))) / (Real(4) * v0 * v1);
+}
+// Lobe 1's alpha, read from the formula.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_parameter_1(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  (void)I;
+  (void)O;
+  Real v0 = Real(p.roughness) * Real(p.roughness);  // line 24
+  Real v1 = v0 * v0;  // line 25
+  Real v2 = detail::sqrt(Real(1) / detail::pow(v1 * Real(0.5) * Real(0.5) + Real(0.75), Real(2)) / (Real(1) / detail::pow(v1, Real(2))));  // line 26
+  return V3(detail::sqrt(v2 * Real(0.75) / (Real(1) - v2 * Real(0.25))));
+}
+
+// The mixture at wo: each lobe's parameter and selection probability.
+template <class Real> void sampling_mixture(const Real wo[3], const Params &p, SamplingLobe<Real> (&lobes)[2]) {
+  const Vec3<Real> O(wo[0], wo[1], wo[2]);
+  Real mode[3];
+  Vec3<Real> term;
+  lobe_mode(kLobeCosine, wo, mode);
+  term = sampling_weight_0<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);
+  lobes[0] = lobe_at(kLobeCosine, Real(0), sampling_luminance(term.x, term.y, term.z), mode, wo, false);
+  lobe_mode(kLobeGGX, wo, mode);
+  term = sampling_weight_1<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);
+  lobes[1] = lobe_at(kLobeGGX, sampling_parameter_1<Real>(O, O, p).x, sampling_luminance(term.x, term.y, term.z), mode, wo, false);
+  mixture_normalise(lobes, 2, wo);
+}
+
+} // namespace detail
+
+// A direction drawn for (u1, u2) in [0, 1)^2 (docs/sampling.md): wi may lie
+// below the surface, where pdf and value are 0; value is f_r(wi, wo), not
+// divided by pdf nor multiplied by the cosine; pdf is per unit solid angle.
+template <class Real> struct Sample {
+  Real wi[3];
+  Real pdf;
+  Real value[3];
+};
+
+template <class Real> Sample<Real> sample(Real u1, Real u2, const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[2];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  Sample<Real> s{};
+  detail::mixture_sample(lobes, 2, u1, u2, wo, s.wi);
+  s.pdf = detail::mixture_pdf(lobes, 2, s.wi, wo);
+  if (s.pdf > Real(0))
+    eval<Real>(s.wi, wo, p, s.value);
+  return s;
+}
+
+// The density sample() draws wi with, per unit solid angle; 0 below the surface.
+template <class Real> Real pdf(const Real wi[3], const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[2];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  return detail::mixture_pdf(lobes, 2, wi, wo);
 }
 
 // Sets a parameter by its source name; a colour reads three values.

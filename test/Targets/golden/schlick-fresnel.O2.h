@@ -4,7 +4,7 @@
 // f_r (the renderer multiplies by max(0, N.I)).
 #pragma once
 #include <brdfc/runtime/cpp.h> // brdfc's C++ runtime, installed with brdfc
-static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x57391708u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
+static_assert(BRDFC_CPP_RUNTIME_VERSION == 0x41cfd554u, "this header was generated for another version of <brdfc/runtime/cpp.h>: regenerate it, or emit it self-contained (without --runtime=include)");
 
 namespace brdf::schlick_fresnel {
 
@@ -53,6 +53,60 @@ inline void eval_batch(std::size_t n, const float *wi, const float *wo, const Pa
 inline void eval_batch_soa(std::size_t n, const float *const wi[3], const float *const wo[3], const Params &p,
                            float *const rgb[3]) {
   detail::batch<detail::shade<detail::vfloat>, false>(n, wi, wo, p, rgb);
+}
+
+namespace detail {
+
+// The sampler's lobes: cosine (brdf-opt --remarks=sampling says why).
+// Lobe 0 (cosine): the sum of its summands.
+template <class Real>
+BRDF_DETAIL_INLINE Vec3<Real> sampling_weight_0(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {
+  using V3 = Vec3<Real>;
+  const V3 N(Real(0), Real(0), Real(1));
+  V3 v0 = I + O;  // line 6
+  Real v1 = Real(1) - detail::dot(O, detail::select(detail::dot(v0, v0) > Real(1e-30), detail::normalize(v0), N));  // line 6
+  Real v2 = v1 * v1;  // line 6
+  return detail::load<Real>(p.f0) + (Real(1) - detail::load<Real>(p.f0)) * (v2 * v2 * v1);
+}
+
+// The mixture at wo: each lobe's parameter and selection probability.
+template <class Real> void sampling_mixture(const Real wo[3], const Params &p, SamplingLobe<Real> (&lobes)[1]) {
+  const Vec3<Real> O(wo[0], wo[1], wo[2]);
+  Real mode[3];
+  Vec3<Real> term;
+  lobe_mode(kLobeCosine, wo, mode);
+  term = sampling_weight_0<Real>(Vec3<Real>(mode[0], mode[1], mode[2]), O, p);
+  lobes[0] = lobe_at(kLobeCosine, Real(0), sampling_luminance(term.x, term.y, term.z), mode, wo, false);
+  mixture_normalise(lobes, 1, wo);
+}
+
+} // namespace detail
+
+// A direction drawn for (u1, u2) in [0, 1)^2 (docs/sampling.md): wi may lie
+// below the surface, where pdf and value are 0; value is f_r(wi, wo), not
+// divided by pdf nor multiplied by the cosine; pdf is per unit solid angle.
+template <class Real> struct Sample {
+  Real wi[3];
+  Real pdf;
+  Real value[3];
+};
+
+template <class Real> Sample<Real> sample(Real u1, Real u2, const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[1];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  Sample<Real> s{};
+  detail::mixture_sample(lobes, 1, u1, u2, wo, s.wi);
+  s.pdf = detail::mixture_pdf(lobes, 1, s.wi, wo);
+  if (s.pdf > Real(0))
+    eval<Real>(s.wi, wo, p, s.value);
+  return s;
+}
+
+// The density sample() draws wi with, per unit solid angle; 0 below the surface.
+template <class Real> Real pdf(const Real wi[3], const Real wo[3], const Params &p) {
+  detail::SamplingLobe<Real> lobes[1];
+  detail::sampling_mixture<Real>(wo, p, lobes);
+  return detail::mixture_pdf(lobes, 1, wi, wo);
 }
 
 // Sets a parameter by its source name; a colour reads three values.

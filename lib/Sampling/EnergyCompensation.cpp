@@ -1,0 +1,349 @@
+#include "brdf/EnergyCompensation.h"
+#include "brdf/IRBuilder.h"
+#include "brdf/ValueCloner.h"
+#include "brdf/LobeAnalysis.h"
+#include "brdf/Sampler.h"
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <random>
+
+namespace brdf {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr unsigned kMuSamples = 32, kParameterSamples = 14, kGridSide = 48;
+constexpr unsigned kMuDegree = 8, kParameterDegree = 6;
+
+// Copies `root`'s values into `g` (whose parameters are f's), with each
+// fresnel() replaced by white (1).
+Instruction *cloneWhite(const Function &f, Function &g, const Instruction *root) {
+  IRBuilder b(g);
+  ValueCloner cloner(f, b);
+  cloner.replaces = [](const Instruction *x) { return x->op == Opcode::Fresnel; };
+  cloner.replacement = [](const Instruction *x, IRBuilder &into) {
+    return x->type == Type::Float ? into.constFloat(1) : into.constVec3(1, 1, 1);
+  };
+  return cloner.clone(root);
+}
+
+// Which values of g read a direction.
+std::vector<char> readsDirection(const Function &g) {
+  std::vector<char> out(g.instructionLimit(), 0);
+  for (const Instruction *x : g.body) {
+    out[x->id] = x->op == Opcode::Input;
+    for (unsigned k = 0; k < x->numOperands; ++k)
+      out[x->id] |= out[x->operand(k)->id];
+  }
+  return out;
+}
+
+// The parameters each value of g reads.
+std::vector<std::vector<unsigned>> parametersRead(const Function &g) {
+  std::vector<std::vector<unsigned>> out(g.instructionLimit());
+  for (const Instruction *x : g.body) {
+    std::vector<unsigned> &mine = out[x->id];
+    if (x->op == Opcode::Param)
+      mine.push_back(x->index);
+    for (unsigned k = 0; k < x->numOperands; ++k)
+      for (unsigned p : out[x->operand(k)->id])
+        if (std::find(mine.begin(), mine.end(), p) == mine.end())
+          mine.push_back(p);
+  }
+  return out;
+}
+
+void factorsOf(const Instruction *x, int exponent, std::vector<std::pair<const Instruction *, int>> &out) {
+  if (x->op == Opcode::Mul) {
+    factorsOf(x->operand(0), exponent, out);
+    factorsOf(x->operand(1), exponent, out);
+  } else if (x->op == Opcode::Div) {
+    factorsOf(x->operand(0), exponent, out);
+    factorsOf(x->operand(1), -exponent, out);
+  } else if (x->op == Opcode::Splat || x->op == Opcode::Neg) {
+    factorsOf(x->operand(0), exponent, out);
+  } else {
+    out.push_back({x, exponent});
+  }
+}
+
+// Least squares by the normal equations, solved by Gaussian elimination
+// with partial pivoting (a few dozen unknowns).
+std::vector<double> leastSquares(const std::vector<std::vector<double>> &rows, const std::vector<double> &values) {
+  const size_t n = rows.front().size();
+  std::vector<std::vector<double>> a(n, std::vector<double>(n + 1, 0));
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = 0; j < n; ++j)
+        a[i][j] += rows[r][i] * rows[r][j];
+      a[i][n] += rows[r][i] * values[r];
+    }
+  for (size_t c = 0; c < n; ++c) {
+    size_t pivot = c;
+    for (size_t r = c + 1; r < n; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[pivot][c]))
+        pivot = r;
+    std::swap(a[c], a[pivot]);
+    for (size_t r = 0; r < n; ++r) {
+      if (r == c || a[c][c] == 0)
+        continue;
+      double k = a[r][c] / a[c][c];
+      for (size_t j = c; j <= n; ++j)
+        a[r][j] -= k * a[c][j];
+    }
+  }
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i)
+    x[i] = a[i][i] != 0 ? a[i][n] / a[i][i] : 0;
+  return x;
+}
+
+// The basis: mu^i s^j, i <= kMuDegree, j <= kParameterDegree (j = 0 alone
+// for a fixed lobe).
+std::vector<double> basis(double mu, double s, unsigned parameterDegree) {
+  std::vector<double> out;
+  double mi = 1;
+  for (unsigned i = 0; i <= kMuDegree; ++i, mi *= mu) {
+    double sj = 1;
+    for (unsigned j = 0; j <= parameterDegree; ++j, sj *= s)
+      out.push_back(mi * sj);
+  }
+  return out;
+}
+
+// sum c_ij mu^i s^j in IR, by Horner in both.
+Instruction *polynomial(IRBuilder &b, const std::vector<double> &c, Instruction *mu, Instruction *s,
+                        unsigned parameterDegree) {
+  auto inS = [&](unsigned i) {
+    Instruction *acc = b.constFloat(c[i * (parameterDegree + 1) + parameterDegree]);
+    for (unsigned j = parameterDegree; j-- > 0;)
+      acc = b.create(Opcode::Add, Type::Float,
+                     {b.create(Opcode::Mul, Type::Float, {acc, s}), b.constFloat(c[i * (parameterDegree + 1) + j])});
+    return acc;
+  };
+  Instruction *acc = inS(kMuDegree);
+  for (unsigned i = kMuDegree; i-- > 0;)
+    acc = b.create(Opcode::Add, Type::Float, {b.create(Opcode::Mul, Type::Float, {acc, mu}), inS(i)});
+  return acc;
+}
+
+} // namespace
+
+Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<EnergyCompensationReport> *reports) {
+  SamplingPlan plan = planSampling(f);
+  struct Term {
+    Instruction *value;
+    EnergyCompensationReport report;
+    SourceLocation loc;
+  };
+  std::vector<Term> terms;
+  for (const SamplingLobe &lobe : plan.lobes) {
+    if (lobe.kind != LobeKind::GGX && lobe.kind != LobeKind::Beckmann && lobe.kind != LobeKind::BlinnPhong)
+      continue;
+    // The lobe with white Fresnel, split into its weight and the unit lobe
+    // whose albedo the table holds.
+    Function white;
+    white.params = f.params;
+    white.cosineIncluded = f.cosineIncluded;
+    white.result = cloneWhite(lobe.weight, white, lobe.weight.result);
+    std::vector<char> directional = readsDirection(white);
+    std::vector<std::pair<const Instruction *, int>> factors;
+    factorsOf(white.result, 1, factors);
+    // A direction-free factor is the lobe's weight (ks), which scales the
+    // compensation as it scales the lobe, when it reads parameters and none
+    // that the directional factors read; the others (alpha^2 in D, pi, 4)
+    // are the lobe's normalisation, and part of the albedo tabulated.
+    std::vector<std::vector<unsigned>> readsParams = parametersRead(white);
+    std::vector<unsigned> directionalParams;
+    for (auto [factor, exponent] : factors)
+      if (directional[factor->id])
+        for (unsigned p : readsParams[factor->id])
+          directionalParams.push_back(p);
+    std::vector<char> isWeight(white.instructionLimit(), 0);
+    for (auto [factor, exponent] : factors) {
+      if (directional[factor->id] || readsParams[factor->id].empty())
+        continue;
+      bool shared = false;
+      for (unsigned p : readsParams[factor->id])
+        shared |= std::find(directionalParams.begin(), directionalParams.end(), p) != directionalParams.end();
+      isWeight[factor->id] = !shared;
+    }
+    Function unit;
+    unit.params = f.params;
+    unit.cosineIncluded = f.cosineIncluded;
+    {
+      IRBuilder b(unit);
+      Instruction *product = nullptr;
+      for (auto [factor, exponent] : factors) {
+        if (isWeight[factor->id])
+          continue;
+        Instruction *v = cloneWhite(white, unit, factor);
+        if (v->type != Type::Float)
+          v = b.extract(v, 1);
+        if (exponent < 0)
+          v = b.create(Opcode::Div, Type::Float, {b.constFloat(1), v});
+        product = product ? b.create(Opcode::Mul, Type::Float, {product, v}) : v;
+      }
+      if (!product)
+        continue;
+      unit.result = product;
+      unit.removeDeadInstructions();
+    }
+    std::vector<unsigned> read;
+    for (const Instruction *x : unit.body)
+      if (x->op == Opcode::Param && std::find(read.begin(), read.end(), x->index) == read.end())
+        read.push_back(x->index);
+    if (read.size() > 1)
+      return failure(fmt::format("--energy-compensation: the {} lobe at {}:{} depends on {} parameters besides "
+                                 "fresnel() ({} and {}): its albedo table can run over one; bind the others",
+                                 lobeKindName(lobe.kind), lobe.weight.result->loc.line,
+                                 lobe.weight.result->loc.column, read.size(), f.params[read[0]].name,
+                                 f.params[read[1]].name));
+    std::optional<unsigned> driver;
+    if (!read.empty()) {
+      const Parameter &p = f.params[read[0]];
+      if (p.kind != ParamKind::Float || !p.range)
+        return failure("--energy-compensation: the lobe's parameter '" + p.name +
+                       "' needs a declared range (param " + p.name + " = ... in [lo, hi]) to tabulate over");
+      driver = read[0];
+    }
+    // The table: E(mu, p) by the lobe's own sampler, stratified.
+    SamplingPlan unitPlan = planSampling(unit);
+    Sampler sampler(unit, unitPlan);
+    Interpreter<double> eval(unit);
+    const unsigned np = driver ? kParameterSamples : 1, degree = driver ? kParameterDegree : 0;
+    const double lo = driver ? f.params[*driver].range->first : 0, hi = driver ? f.params[*driver].range->second : 0;
+    // A range over a decade or more (alpha in [0.01, 1]) is tabulated and
+    // fitted in log: the albedo changes fastest at the smooth end.
+    const bool logScale = driver && lo > 0 && hi >= 10 * lo;
+    std::vector<std::vector<double>> rows;
+    std::vector<double> table;
+    std::vector<Vec3d> params = defaultParamValues(f);
+    for (unsigned k = 0; k < np; ++k) {
+      // Chebyshev nodes over the range: the fit is best where it is judged.
+      double s = np > 1 ? -std::cos(kPi * (k + 0.5) / np) : 0;
+      if (driver) {
+        double v = logScale ? std::exp(std::log(lo) + (s + 1) / 2 * (std::log(hi) - std::log(lo)))
+                            : lo + (s + 1) / 2 * (hi - lo);
+        params[*driver] = {v, v, v};
+      }
+      for (unsigned m = 0; m < kMuSamples; ++m) {
+        double mu = (m + 0.5) / kMuSamples;
+        Vec3d wo{std::sqrt(1 - mu * mu), 0, mu};
+        std::vector<MixtureComponent> mixture = sampler.mixture(wo, params);
+        std::mt19937_64 rng(7919 * k + m);
+        double sum = 0;
+        for (unsigned i = 0; i < kGridSide; ++i)
+          for (unsigned j = 0; j < kGridSide; ++j) {
+            double u1 = std::min((i + double(rng() >> 11) * 0x1p-53) / kGridSide, 1 - 0x1p-53);
+            double u2 = std::min((j + double(rng() >> 11) * 0x1p-53) / kGridSide, 1 - 0x1p-53);
+            Vec3d wi = sampler.sampleDirection(mixture, u1, u2, wo);
+            double density = sampler.pdf(mixture, wi, wo);
+            if (wi[2] > 0 && density > 0) {
+              double v = eval.evaluate(wi, wo, params)[0];
+              double x = (f.cosineIncluded ? v : v * wi[2]) / density;
+              if (std::isfinite(x))
+                sum += x;
+            }
+          }
+        table.push_back(std::min(1.0, sum / (kGridSide * kGridSide)));
+        rows.push_back(basis(mu, s, degree));
+      }
+    }
+    std::vector<double> c = leastSquares(rows, table);
+    EnergyCompensationReport report;
+    report.muSamples = kMuSamples;
+    report.parameterSamples = np;
+    report.directionsPerEntry = kGridSide * kGridSide;
+    report.drivenBy = driver ? f.params[*driver].name : "";
+    for (size_t r = 0; r < rows.size(); ++r) {
+      double fit = 0;
+      for (size_t i = 0; i < c.size(); ++i)
+        fit += c[i] * rows[r][i];
+      report.maxFitError = std::max(report.maxFitError, std::fabs(fit - table[r]));
+    }
+    // E_avg(s) = 2 integral of E(mu, s) mu dmu = sum_ij c_ij s^j 2 / (i + 2).
+    std::vector<double> avg(degree + 1, 0);
+    for (unsigned i = 0; i <= kMuDegree; ++i)
+      for (unsigned j = 0; j <= degree; ++j)
+        avg[j] += c[i * (degree + 1) + j] * 2.0 / (i + 2);
+
+    // The term, in f: the lobe's weight times (1 - E(mu_i)) (1 - E(mu_o))
+    // / (pi (1 - E_avg)).
+    IRBuilder b(f);
+    b.setLocation(lobe.weight.result->loc);
+    Instruction *s = b.constFloat(0);
+    if (driver) {
+      Instruction *p = b.param(*driver);
+      double a = lo, z = hi;
+      if (logScale) {
+        p = b.create(Opcode::Log, Type::Float, {b.create(Opcode::Max, Type::Float, {p, b.constFloat(lo)})});
+        a = std::log(lo), z = std::log(hi);
+      }
+      s = b.create(Opcode::Sub, Type::Float,
+                   {b.create(Opcode::Mul, Type::Float, {p, b.constFloat(2 / (z - a))}), b.constFloat(1 + 2 * a / (z - a))});
+      s = b.create(Opcode::Clamp, Type::Float, {s, b.constFloat(-1), b.constFloat(1)});
+    }
+    Instruction *n = b.input(Builtin::N);
+    auto mu = [&](Builtin dir) {
+      return b.create(Opcode::Saturate, Type::Float, {b.create(Opcode::Dot, Type::Float, {n, b.input(dir)})});
+    };
+    auto oneMinusE = [&](Instruction *m) {
+      Instruction *e = b.create(Opcode::Saturate, Type::Float, {polynomial(b, c, m, s, degree)});
+      return b.create(Opcode::Sub, Type::Float, {b.constFloat(1), e});
+    };
+    Instruction *eavg = b.constFloat(avg[degree]);
+    for (unsigned j = degree; j-- > 0;)
+      eavg = b.create(Opcode::Add, Type::Float, {b.create(Opcode::Mul, Type::Float, {eavg, s}), b.constFloat(avg[j])});
+    Instruction *denominator = b.create(
+        Opcode::Mul, Type::Float,
+        {b.constFloat(kPi), b.create(Opcode::Max, Type::Float,
+                                     {b.create(Opcode::Sub, Type::Float, {b.constFloat(1), eavg}), b.constFloat(1e-4)})});
+    Instruction *term = b.create(Opcode::Div, Type::Float,
+                                 {b.create(Opcode::Mul, Type::Float, {oneMinusE(mu(Builtin::I)), oneMinusE(mu(Builtin::O))}),
+                                  denominator});
+    if (f.cosineIncluded)
+      term = b.create(Opcode::Mul, Type::Float, {term, mu(Builtin::I)});
+    // The lobe's weight, cloned into f.
+    Instruction *scaled = term;
+    for (auto [factor, exponent] : factors) {
+      if (!isWeight[factor->id])
+        continue;
+      Instruction *v = cloneWhite(white, f, factor);
+      if (v->type == Type::Vec3 && scaled->type == Type::Float)
+        scaled = b.splat(scaled);
+      if (v->type == Type::Float && scaled->type == Type::Vec3)
+        v = b.splat(v);
+      scaled = b.create(exponent < 0 ? Opcode::Div : Opcode::Mul, scaled->type, {scaled, v});
+    }
+    terms.push_back({scaled, report, lobe.weight.result->loc});
+  }
+  if (terms.empty())
+    return failure("--energy-compensation: no GGX, Beckmann or Blinn-Phong lobe recognised in '" + f.name +
+                   "' (--remarks=sampling says what each summand is)");
+  IRBuilder b(f);
+  for (const Term &t : terms) {
+    Instruction *v = t.value;
+    if (f.result->type == Type::Vec3 && v->type == Type::Float)
+      v = b.splat(v);
+    Instruction *r = f.result;
+    if (r->type == Type::Float && v->type == Type::Vec3)
+      r = b.splat(r);
+    b.setLocation(f.resultLoc);
+    f.result = b.create(Opcode::Add, r->type, {r, v});
+    if (remarks)
+      remarks->push_back(
+          {"energy-compensation", t.loc,
+           fmt::format("multiple scattering restored (Kulla-Conty): E(mu{}) tabulated at {} x {} entries of {} "
+                       "directions each, fitted by a degree ({}, {}) polynomial within {:.2g}",
+                       t.report.drivenBy.empty() ? "" : ", " + t.report.drivenBy, t.report.muSamples,
+                       t.report.parameterSamples, t.report.directionsPerEntry, kMuDegree,
+                       t.report.drivenBy.empty() ? 0 : kParameterDegree, t.report.maxFitError)});
+    if (reports)
+      reports->push_back(t.report);
+  }
+  return {};
+}
+
+} // namespace brdf

@@ -1,0 +1,112 @@
+#include "brdf/Furnace.h"
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <random>
+
+namespace brdf {
+
+FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, const FurnaceOptions &options) {
+  FurnaceReport report;
+  SamplingPlan plan = planSampling(f);
+  report.strategy = plan.strategy();
+  Sampler sampler(f, plan);
+  Interpreter<double> eval(f);
+  const char *labels[] = {"given parameters", "ranges at 1/4", "ranges at 3/4"};
+  std::vector<std::vector<Vec3d>> sets = samplingParameterSets(f, params);
+  const unsigned n = options.gridSide;
+  for (size_t s = 0; s < sets.size(); ++s) {
+    FurnaceCurve curve;
+    curve.params = sets[s];
+    curve.label = labels[s < 3 ? s : 2];
+    for (double theta : options.thetaDegrees) {
+      const double t = theta * 3.14159265358979323846 / 180;
+      const Vec3d wo{std::sin(t), 0, std::cos(t)};
+      std::vector<MixtureComponent> mixture = sampler.mixture(wo, sets[s]);
+      std::mt19937_64 rng(1000 * s + unsigned(theta));
+      double sum = 0, sum2 = 0;
+      for (unsigned i = 0; i < n; ++i)
+        for (unsigned j = 0; j < n; ++j) {
+          double u1 = (i + double(rng() >> 11) * 0x1p-53) / n, u2 = (j + double(rng() >> 11) * 0x1p-53) / n;
+          Vec3d wi = sampler.sampleDirection(mixture, std::min(u1, 1 - 0x1p-53), std::min(u2, 1 - 0x1p-53), wo);
+          double density = sampler.pdf(mixture, wi, wo), x = 0;
+          if (wi[2] > 0 && density > 0) {
+            Vec3d v = eval.evaluate(wi, wo, sets[s]);
+            double l = 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
+            x = (f.cosineIncluded ? l : l * wi[2]) / density;
+          }
+          if (!std::isfinite(x))
+            x = 0;
+          sum += x;
+          sum2 += x * x;
+        }
+      const double count = double(n) * n, mean = sum / count;
+      FurnaceRow row{theta, mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean) / count)};
+      curve.rows.push_back(row);
+      double gain = (row.albedo - 1) / std::max(3 * row.sigma, 1e-12);
+      if (gain > report.worstGain || report.worstWhere.empty()) {
+        report.worstGain = gain;
+        report.worstWhere = fmt::format("{}, theta_o {}", curve.label, theta);
+      }
+    }
+    report.curves.push_back(std::move(curve));
+  }
+  return report;
+}
+
+std::string formatFurnaceText(const FurnaceReport &report, const std::string &file) {
+  std::string out = fmt::format("{}: white furnace, E(theta_o) = integral of f_r cos theta_i (Rec. 709 luminance), "
+                                "estimated with the sampler ({})\n",
+                                file, report.strategy);
+  auto endLine = [&out] {
+    while (!out.empty() && out.back() == ' ')
+      out.pop_back();
+    out += "\n";
+  };
+  out += fmt::format("{:<9}", "theta_o");
+  for (const FurnaceCurve &c : report.curves)
+    out += fmt::format("{:<24}", c.label);
+  endLine();
+  for (size_t r = 0; r < report.curves.front().rows.size(); ++r) {
+    out += fmt::format("{:<9}", report.curves.front().rows[r].thetaDegrees);
+    for (const FurnaceCurve &c : report.curves)
+      out += fmt::format("{:<24}", fmt::format("{:.5f} +- {:.5f}", c.rows[r].albedo, c.rows[r].sigma));
+    endLine();
+  }
+  out += report.worstGain > 1 ? fmt::format("energy: E exceeds 1 by more than 3 sigma ({})\n", report.worstWhere)
+                              : "energy: E <= 1 within 3 sigma everywhere\n";
+  return out;
+}
+
+std::string formatFurnaceJson(const FurnaceReport &report, const std::string &file) {
+  nlohmann::ordered_json j;
+  j["file"] = file;
+  j["strategy"] = report.strategy;
+  j["definition"] = "E(theta_o) = integral over the hemisphere of f_r cos theta_i, Rec. 709 luminance";
+  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+  for (const FurnaceCurve &c : report.curves) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const FurnaceRow &r : c.rows)
+      rows.push_back({{"theta_o", r.thetaDegrees}, {"albedo", r.albedo}, {"sigma", r.sigma}});
+    curves.push_back({{"parameters", c.label}, {"rows", rows}});
+  }
+  j["curves"] = curves;
+  j["energy_gain"] = report.worstGain > 1;
+  return j.dump(2) + "\n";
+}
+
+std::vector<PlotCurve> furnaceCurves(const FurnaceReport &report) {
+  std::vector<PlotCurve> out;
+  for (const FurnaceCurve &c : report.curves) {
+    PlotCurve curve;
+    curve.label = c.label;
+    for (const FurnaceRow &r : c.rows) {
+      curve.x.push_back(r.thetaDegrees);
+      curve.y.push_back(r.albedo);
+    }
+    out.push_back(std::move(curve));
+  }
+  return out;
+}
+
+} // namespace brdf
