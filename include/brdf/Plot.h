@@ -16,7 +16,9 @@ namespace brdf {
 
 // Furnace: the white-furnace albedo E(theta_o) of each BRDF at its three
 // parameter sets, estimated with its importance sampler (brdf/Furnace.h).
-enum class PlotKind { Polar, ThetaH, Albedo, Slice, Lobe3D, Furnace };
+// Sampling: for O at thetaOutgoingDegrees, the density over theta_i of the
+// directions the sampler draws (a histogram) beside its pdf's marginal.
+enum class PlotKind { Polar, ThetaH, Albedo, Slice, Lobe3D, Furnace, Sampling };
 
 struct PlotCurve {
   std::string label;
@@ -32,6 +34,7 @@ struct PlotInput {
 struct PlotSettings {
   PlotKind kind = PlotKind::Polar;
   double thetaIncidentDegrees = 45; // polar: the incident direction
+  double thetaOutgoingDegrees = 45; // sampling: the outgoing direction (azimuth 0)
   unsigned samples = 64;            // albedo: samples per axis of the stratified grid
   double phiDDegrees = 90;          // slice: the difference angle's azimuth
   double viewAzimuthDegrees = -60, viewElevationDegrees = 25; // lobe3d: where the camera is

@@ -1,6 +1,7 @@
 #include "brdf/Plot.h"
 #include "brdf/Albedo.h"
 #include "brdf/Furnace.h"
+#include <random>
 #include "brdf/StressSet.h"
 #include "CairoSupport.h"
 #include "brdf/OutputFile.h"
@@ -37,6 +38,47 @@ std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const Pl
         c.label = in.label + ", " + c.label;
         curves.push_back(std::move(c));
       }
+    return curves;
+  }
+  if (s.kind == PlotKind::Sampling) {
+    for (const PlotInput &in : inputs) {
+      SamplingPlan plan = planSampling(*in.function);
+      Sampler sampler(*in.function, plan);
+      const double t = s.thetaOutgoingDegrees * kPi / 180;
+      const Vec3d wo{std::sin(t), 0, std::cos(t)};
+      std::vector<MixtureComponent> mixture = sampler.mixture(wo, in.params);
+      // 1-degree bins; N = samples^2 * 50 directions (--samples 64: 204 800).
+      const size_t n = size_t(std::max(2u, s.samples)) * s.samples * 50;
+      std::vector<double> counts(90, 0);
+      std::mt19937_64 rng(5);
+      for (size_t k = 0; k < n; ++k) {
+        Vec3d wi = sampler.sampleDirection(mixture, double(rng() >> 11) * 0x1p-53, double(rng() >> 11) * 0x1p-53, wo);
+        if (wi[2] > 0 && sampler.pdf(mixture, wi, wo) > 0)
+          counts[std::min(89, int(std::acos(std::min(1.0, wi[2])) * 180 / kPi))] += 1;
+      }
+      PlotCurve drawn, density;
+      drawn.label = in.label + ": directions drawn";
+      density.label = in.label + ": pdf";
+      const double width = kPi / 180;
+      for (int b = 0; b < 90; ++b) {
+        drawn.x.push_back(b + 0.5);
+        drawn.y.push_back(counts[b] / (double(n) * width));
+        // The marginal density in theta: the integral of pdf sin(theta) over
+        // phi, averaged over the bin (4 x 360 points).
+        double sum = 0;
+        for (int q = 0; q < 4; ++q) {
+          double theta = (b + (q + 0.5) / 4) * width, st = std::sin(theta), ct = std::cos(theta);
+          for (int k = 0; k < 360; ++k) {
+            double phi = (k + 0.5) * 2 * kPi / 360;
+            sum += sampler.pdf(mixture, {st * std::cos(phi), st * std::sin(phi), ct}, wo) * st * (2 * kPi / 360);
+          }
+        }
+        density.x.push_back(b + 0.5);
+        density.y.push_back(sum / 4);
+      }
+      curves.push_back(std::move(drawn));
+      curves.push_back(std::move(density));
+    }
     return curves;
   }
   for (const PlotInput &in : inputs) {
@@ -119,6 +161,9 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
   std::string title = s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
                                                         number(s.thetaIncidentDegrees) + " deg"
                       : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = 0)"
+                      : s.kind == PlotKind::Sampling
+                          ? "Directions the sampler draws against its pdf, theta_o = " + number(s.thetaOutgoingDegrees) +
+                                " deg"
                       : s.kind == PlotKind::Furnace
                           ? "White furnace: E(theta_o) per parameter set, with the BRDF's sampler"
                           : "Directional albedo (luminance) against theta_o";
@@ -181,11 +226,19 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, left, top, right - left, bottom - top);
     cairo_stroke(cr);
-    text(cr, (left + right) / 2, H - 20, s.kind == PlotKind::ThetaH ? "theta_h (degrees)" : "theta_o (degrees)", 0.5, 0.5);
+    text(cr, (left + right) / 2, H - 20,
+         s.kind == PlotKind::ThetaH     ? "theta_h (degrees)"
+         : s.kind == PlotKind::Sampling ? "theta_i (degrees)"
+                                        : "theta_o (degrees)",
+         0.5, 0.5);
     cairo_save(cr);
     cairo_translate(cr, 16, (top + bottom) / 2);
     cairo_rotate(cr, -kPi / 2);
-    text(cr, 0, 0, s.kind == PlotKind::ThetaH ? "f_r (luminance, log scale)" : "albedo", 0.5, 0.5);
+    text(cr, 0, 0,
+         s.kind == PlotKind::ThetaH     ? "f_r (luminance, log scale)"
+         : s.kind == PlotKind::Sampling ? "density in theta_i (per radian)"
+                                        : "albedo",
+         0.5, 0.5);
     cairo_restore(cr);
     strokeCurves(cr, curves, [&](double x, double v) { return std::pair{sx(x), std::clamp(sy(v), top, bottom)}; });
   }
@@ -273,6 +326,7 @@ Status plotToFile(const std::vector<PlotInput> &inputs, const PlotSettings &s, c
   case PlotKind::ThetaH:
   case PlotKind::Albedo:
   case PlotKind::Furnace:
+  case PlotKind::Sampling:
     break;
   }
   std::vector<PlotCurve> curves = samplePlot(inputs, s);
@@ -291,8 +345,10 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
     settings.kind = PlotKind::Lobe3D;
   else if (kind == "furnace")
     settings.kind = PlotKind::Furnace;
+  else if (kind == "sampling")
+    settings.kind = PlotKind::Sampling;
   else if (kind != "polar")
-    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo, furnace, slice or lobe3d");
+    return failure("unknown --kind '" + kind + "'; use polar, theta-h, albedo, furnace, sampling, slice or lobe3d");
   if (auto t = cl.value("--view")) {
     size_t comma = t->find(',');
     double &azimuth = settings.viewAzimuthDegrees, &elevation = settings.viewElevationDegrees;
@@ -306,6 +362,9 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
   double &theta = settings.thetaIncidentDegrees;
   if (auto t = cl.value("--theta-i"); t && !(parseNumber(*t, theta) && theta >= 0 && theta < 90))
     return failure("--theta-i is an angle in degrees, 0 to 89.99");
+  double &thetaO = settings.thetaOutgoingDegrees;
+  if (auto t = cl.value("--theta-o"); t && !(parseNumber(*t, thetaO) && thetaO >= 0 && thetaO < 90))
+    return failure("--theta-o is an angle in degrees, 0 to 89.99");
   if (auto t = cl.value("--samples")) {
     double n;
     if (!parseNumber(*t, n) || n < 2 || n > 4096 || n != std::floor(n))

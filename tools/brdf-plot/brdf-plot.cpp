@@ -11,7 +11,8 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-plot [--kind=polar|theta-h|albedo|furnace|slice|lobe3d] [--theta-i=DEG] [--phi-d=DEG]\n"
+    "usage: brdf-plot [--kind=polar|theta-h|albedo|furnace|sampling|slice|lobe3d] [--theta-i=DEG]\n"
+    "                 [--theta-o=DEG] [--phi-d=DEG]\n"
     "                 [--view=AZIMUTH,ELEVATION] [--samples=N] [--size=WxH]\n"
     "                 [--param NAME=VALUE]... [--data=FILE.csv] [-O...] INPUT... -o OUT.svg|OUT.png\n"
     "\n"
@@ -25,6 +26,9 @@ static const char *kUsage =
     "           every ranged parameter at 1/4 and 3/4 of its range, estimated with the\n"
     "           BRDF's importance sampler on N x N stratified samples (brdf-check\n"
     "           --furnace's table; docs/sampling.md)\n"
+    "  sampling for O at --theta-o (default 45), the density over theta_i of the\n"
+    "           directions the BRDF's sampler draws (50 N^2 of them, a histogram of\n"
+    "           one-degree bins) against its pdf's marginal\n"
     "  slice    over theta_h (across) x theta_d (up), one-degree cells, at phi_d\n"
     "           (--phi-d, default 90): log scale, a colour bar, a panel per BRDF;\n"
     "           grey where I or O is below the horizon\n"
@@ -35,7 +39,7 @@ static const char *kUsage =
 
 static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
-  for (const char *name : {"-o", "--kind", "--theta-i", "--phi-d", "--view", "--samples", "--size", "--data"})
+  for (const char *name : {"-o", "--kind", "--theta-i", "--theta-o", "--phi-d", "--view", "--samples", "--size", "--data"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
   int status;
