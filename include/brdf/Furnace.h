@@ -19,7 +19,10 @@ struct FurnaceOptions {
 
 struct FurnaceRow {
   double thetaDegrees = 0;
-  double albedo = 0, sigma = 0; // Rec. 709 luminance, and its standard error
+  // Rec. 709 luminance, and its standard error, over the finite samples
+  // (NaN where there are none).
+  double albedo = 0, sigma = 0;
+  size_t nonFinite = 0; // samples left out: the BRDF was NaN or Inf there
 };
 
 struct FurnaceCurve {
@@ -34,6 +37,7 @@ struct FurnaceReport {
   // The largest E - 1 over 3 sigma (energy gain where positive), and where.
   double worstGain = -1;
   std::string worstWhere;
+  size_t nonFinite = 0; // over every row
 };
 
 FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, const FurnaceOptions &options = {});

@@ -99,33 +99,75 @@ std::vector<double> leastSquares(const std::vector<std::vector<double>> &rows, c
   return x;
 }
 
-// The basis: mu^i s^j, i <= kMuDegree, j <= kParameterDegree (j = 0 alone
-// for a fixed lobe).
+// Chebyshev polynomials T_0..T_n at y: the fit's basis, whose
+// coefficients stay of the size of E itself, so that float evaluates it
+// to a few ulps (the power basis on [0, 1] cancelled to 10% in float).
+std::vector<double> chebyshev(double y, unsigned n) {
+  std::vector<double> t{1, y};
+  while (t.size() <= n)
+    t.push_back(2 * y * t[t.size() - 1] - t[t.size() - 2]);
+  t.resize(n + 1);
+  return t;
+}
+
+// The basis: T_i(2 mu - 1) T_j(s), i <= kMuDegree, j <= the parameter's
+// degree (j = 0 alone for a fixed lobe).
 std::vector<double> basis(double mu, double s, unsigned parameterDegree) {
-  std::vector<double> out;
-  double mi = 1;
-  for (unsigned i = 0; i <= kMuDegree; ++i, mi *= mu) {
-    double sj = 1;
-    for (unsigned j = 0; j <= parameterDegree; ++j, sj *= s)
-      out.push_back(mi * sj);
-  }
+  std::vector<double> out, tm = chebyshev(2 * mu - 1, kMuDegree), ts = chebyshev(s, parameterDegree);
+  for (unsigned i = 0; i <= kMuDegree; ++i)
+    for (unsigned j = 0; j <= parameterDegree; ++j)
+      out.push_back(tm[i] * ts[j]);
   return out;
 }
 
-// sum c_ij mu^i s^j in IR, by Horner in both.
+// sum_k d_k T_k(y) in IR by Clenshaw's recurrence.
+Instruction *clenshaw(IRBuilder &b, const std::vector<Instruction *> &d, Instruction *y) {
+  Instruction *two = b.create(Opcode::Mul, Type::Float, {b.constFloat(2), y});
+  Instruction *b1 = b.constFloat(0), *b2 = b.constFloat(0);
+  for (size_t k = d.size() - 1; k >= 1; --k) {
+    Instruction *bk = b.create(Opcode::Sub, Type::Float,
+                               {b.create(Opcode::Add, Type::Float, {d[k], b.create(Opcode::Mul, Type::Float, {two, b1})}), b2});
+    b2 = b1;
+    b1 = bk;
+  }
+  return b.create(Opcode::Sub, Type::Float,
+                  {b.create(Opcode::Add, Type::Float, {d[0], b.create(Opcode::Mul, Type::Float, {y, b1})}), b2});
+}
+Instruction *clenshaw(IRBuilder &b, const std::vector<double> &d, Instruction *y) {
+  std::vector<Instruction *> constants;
+  for (double c : d)
+    constants.push_back(b.constFloat(c));
+  return clenshaw(b, constants, y);
+}
+
+// sum c_ij T_i(2 mu - 1) T_j(s): each inner sum in s, then the outer in mu.
 Instruction *polynomial(IRBuilder &b, const std::vector<double> &c, Instruction *mu, Instruction *s,
                         unsigned parameterDegree) {
-  auto inS = [&](unsigned i) {
-    Instruction *acc = b.constFloat(c[i * (parameterDegree + 1) + parameterDegree]);
-    for (unsigned j = parameterDegree; j-- > 0;)
-      acc = b.create(Opcode::Add, Type::Float,
-                     {b.create(Opcode::Mul, Type::Float, {acc, s}), b.constFloat(c[i * (parameterDegree + 1) + j])});
-    return acc;
-  };
-  Instruction *acc = inS(kMuDegree);
-  for (unsigned i = kMuDegree; i-- > 0;)
-    acc = b.create(Opcode::Add, Type::Float, {b.create(Opcode::Mul, Type::Float, {acc, mu}), inS(i)});
-  return acc;
+  std::vector<Instruction *> inner;
+  for (unsigned i = 0; i <= kMuDegree; ++i)
+    inner.push_back(clenshaw(
+        b, std::vector<double>(c.begin() + i * (parameterDegree + 1), c.begin() + (i + 1) * (parameterDegree + 1)), s));
+  Instruction *x = b.create(Opcode::Sub, Type::Float, {b.create(Opcode::Mul, Type::Float, {b.constFloat(2), mu}),
+                                                       b.constFloat(1)});
+  return clenshaw(b, inner, x);
+}
+
+// m_i = 2 integral over [0, 1] of T_i(2 mu - 1) mu dmu (Gauss-Legendre, 16
+// points: exact for these degrees).
+std::vector<double> cosineMoments() {
+  static const double x[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+                              0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
+  static const double w[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+                              0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
+  std::vector<double> m(kMuDegree + 1, 0);
+  for (int k = 0; k < 8; ++k)
+    for (double y : {-x[k], x[k]}) {
+      double mu = (y + 1) / 2;
+      std::vector<double> t = chebyshev(y, kMuDegree);
+      for (unsigned i = 0; i <= kMuDegree; ++i)
+        m[i] += w[k] / 2 * 2 * t[i] * mu;
+    }
+  return m;
 }
 
 } // namespace
@@ -195,17 +237,19 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
       if (x->op == Opcode::Param && std::find(read.begin(), read.end(), x->index) == read.end())
         read.push_back(x->index);
     if (read.size() > 1)
-      return failure(fmt::format("--energy-compensation: the {} lobe at {}:{} depends on {} parameters besides "
+      return failure(fmt::format("--energy-compensation: the {} lobe at {}:{}:{} depends on {} parameters besides "
                                  "fresnel() ({} and {}): its albedo table can run over one; bind the others",
-                                 lobeKindName(lobe.kind), lobe.weight.result->loc.line,
-                                 lobe.weight.result->loc.column, read.size(), f.params[read[0]].name,
-                                 f.params[read[1]].name));
+                                 lobeKindName(lobe.kind), f.sourceFile.empty() ? f.name : f.sourceFile,
+                                 lobe.weight.result->loc.line, lobe.weight.result->loc.column, read.size(),
+                                 f.params[read[0]].name, f.params[read[1]].name));
     std::optional<unsigned> driver;
     if (!read.empty()) {
       const Parameter &p = f.params[read[0]];
       if (p.kind != ParamKind::Float || !p.range)
-        return failure("--energy-compensation: the lobe's parameter '" + p.name +
-                       "' needs a declared range (param " + p.name + " = ... in [lo, hi]) to tabulate over");
+        return failure(fmt::format("--energy-compensation: {}:{}:{}: the lobe's parameter '{}' needs a declared range "
+                                   "(param {} = ... in [lo, hi]) to tabulate over",
+                                   f.sourceFile.empty() ? f.name : f.sourceFile, p.loc.line, p.loc.column, p.name,
+                                   p.name));
       driver = read[0];
     }
     // The table: E(mu, p) by the lobe's own sampler, stratified.
@@ -263,11 +307,11 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
         fit += c[i] * rows[r][i];
       report.maxFitError = std::max(report.maxFitError, std::fabs(fit - table[r]));
     }
-    // E_avg(s) = 2 integral of E(mu, s) mu dmu = sum_ij c_ij s^j 2 / (i + 2).
-    std::vector<double> avg(degree + 1, 0);
+    // E_avg(s) = 2 integral of E(mu, s) mu dmu = sum_j (sum_i c_ij m_i) T_j(s).
+    std::vector<double> avg(degree + 1, 0), moments = cosineMoments();
     for (unsigned i = 0; i <= kMuDegree; ++i)
       for (unsigned j = 0; j <= degree; ++j)
-        avg[j] += c[i * (degree + 1) + j] * 2.0 / (i + 2);
+        avg[j] += c[i * (degree + 1) + j] * moments[i];
 
     // The term, in f: the lobe's weight times (1 - E(mu_i)) (1 - E(mu_o))
     // / (pi (1 - E_avg)).
@@ -293,9 +337,7 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
       Instruction *e = b.create(Opcode::Saturate, Type::Float, {polynomial(b, c, m, s, degree)});
       return b.create(Opcode::Sub, Type::Float, {b.constFloat(1), e});
     };
-    Instruction *eavg = b.constFloat(avg[degree]);
-    for (unsigned j = degree; j-- > 0;)
-      eavg = b.create(Opcode::Add, Type::Float, {b.create(Opcode::Mul, Type::Float, {eavg, s}), b.constFloat(avg[j])});
+    Instruction *eavg = b.create(Opcode::Saturate, Type::Float, {clenshaw(b, avg, s)});
     Instruction *denominator = b.create(
         Opcode::Mul, Type::Float,
         {b.constFloat(kPi), b.create(Opcode::Max, Type::Float,
@@ -305,6 +347,27 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
                                   denominator});
     if (f.cosineIncluded)
       term = b.create(Opcode::Mul, Type::Float, {term, mu(Builtin::I)});
+    // The lobe's fresnel(f0, c), if it has one, through its hemispherical
+    // average F_avg = f0 + (1 - f0) / 21 (Schlick's): Kulla & Conty's
+    // F_avg^2 E_avg / (1 - F_avg (1 - E_avg)), which is 1 for white f0.
+    const Instruction *fresnel = nullptr;
+    for (const Instruction *x : lobe.weight.body)
+      if (x->op == Opcode::Fresnel) {
+        fresnel = x;
+        break;
+      }
+    if (fresnel) {
+      ValueCloner cloner(lobe.weight, b);
+      Instruction *f0 = cloner.clone(fresnel->operand(0));
+      Instruction *favg = b.elementwise(
+          Opcode::Add, {f0, b.elementwise(Opcode::Div, {b.elementwise(Opcode::Sub, {b.constFloat(1), f0}), b.constFloat(21)})});
+      Instruction *numerator = b.elementwise(Opcode::Mul, {b.elementwise(Opcode::Mul, {favg, favg}), eavg});
+      Instruction *below = b.elementwise(
+          Opcode::Sub, {b.constFloat(1), b.elementwise(Opcode::Mul, {favg, b.elementwise(Opcode::Sub, {b.constFloat(1), eavg})})});
+      Instruction *colour = b.elementwise(
+          Opcode::Div, {numerator, b.elementwise(Opcode::Max, {below, b.constFloat(1e-4)})});
+      term = b.elementwise(Opcode::Mul, {term, colour});
+    }
     // The lobe's weight, cloned into f.
     Instruction *scaled = term;
     for (auto [factor, exponent] : factors) {
@@ -319,9 +382,13 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
     }
     terms.push_back({scaled, report, lobe.weight.result->loc});
   }
-  if (terms.empty())
-    return failure("--energy-compensation: no GGX, Beckmann or Blinn-Phong lobe recognised in '" + f.name +
-                   "' (--remarks=sampling says what each summand is)");
+  if (terms.empty()) {
+    bool phong = std::any_of(plan.lobes.begin(), plan.lobes.end(),
+                             [](const SamplingLobe &l) { return l.kind == LobeKind::Phong; });
+    return failure("--energy-compensation: no GGX, Beckmann or Blinn-Phong lobe recognised in '" + f.name + "' (" +
+                   (phong ? "its Phong lobe is not a microfacet lobe, and is not compensated; " : "") +
+                   "--remarks=sampling says what each summand is)");
+  }
   IRBuilder b(f);
   for (const Term &t : terms) {
     Instruction *v = t.value;

@@ -25,6 +25,7 @@ FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, co
       std::vector<MixtureComponent> mixture = sampler.mixture(wo, sets[s]);
       std::mt19937_64 rng(1000 * s + unsigned(theta));
       double sum = 0, sum2 = 0;
+      size_t finite = 0, nonFinite = 0, evaluated = 0;
       for (unsigned i = 0; i < n; ++i)
         for (unsigned j = 0; j < n; ++j) {
           double u1 = (i + double(rng() >> 11) * 0x1p-53) / n, u2 = (j + double(rng() >> 11) * 0x1p-53) / n;
@@ -34,16 +35,26 @@ FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, co
             Vec3d v = eval.evaluate(wi, wo, sets[s]);
             double l = 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
             x = (f.cosineIncluded ? l : l * wi[2]) / density;
+            // As brdf-check's albedo: a NaN or Inf sample is left out, and counted.
+            if (!std::isfinite(x)) {
+              ++nonFinite;
+              continue;
+            }
+            ++evaluated;
           }
-          if (!std::isfinite(x))
-            x = 0;
+          ++finite; // a direction below the surface contributes 0
           sum += x;
           sum2 += x * x;
         }
-      const double count = double(n) * n, mean = sum / count;
-      FurnaceRow row{theta, mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean) / count)};
+      // No finite value of the BRDF at all: the estimate is undefined, not 0.
+      if (evaluated == 0)
+        finite = 0;
+      const double count = double(finite), mean = finite ? sum / count : NAN;
+      FurnaceRow row{theta, mean, finite ? std::sqrt(std::max(0.0, sum2 / count - mean * mean) / count) : NAN,
+                     nonFinite};
       curve.rows.push_back(row);
-      double gain = (row.albedo - 1) / std::max(3 * row.sigma, 1e-12);
+      report.nonFinite += nonFinite;
+      double gain = finite ? (row.albedo - 1) / std::max(3 * row.sigma, 1e-12) : -1;
       if (gain > report.worstGain || report.worstWhere.empty()) {
         report.worstGain = gain;
         report.worstWhere = fmt::format("{}, theta_o {}", curve.label, theta);
@@ -70,9 +81,15 @@ std::string formatFurnaceText(const FurnaceReport &report, const std::string &fi
   for (size_t r = 0; r < report.curves.front().rows.size(); ++r) {
     out += fmt::format("{:<9}", report.curves.front().rows[r].thetaDegrees);
     for (const FurnaceCurve &c : report.curves)
-      out += fmt::format("{:<24}", fmt::format("{:.5f} +- {:.5f}", c.rows[r].albedo, c.rows[r].sigma));
+      out += fmt::format("{:<24}", std::isfinite(c.rows[r].albedo)
+                                       ? fmt::format("{:.5f} +- {:.5f}", c.rows[r].albedo, c.rows[r].sigma)
+                                       : std::string("n/a (no finite sample)"));
     endLine();
   }
+  if (report.nonFinite)
+    out += fmt::format("non-finite: {} samples were NaN or Inf and are left out (brdf-check without --furnace says "
+                       "where they begin)\n",
+                       report.nonFinite);
   out += report.worstGain > 1 ? fmt::format("energy: E exceeds 1 by more than 3 sigma ({})\n", report.worstWhere)
                               : "energy: E <= 1 within 3 sigma everywhere\n";
   return out;
@@ -87,11 +104,15 @@ std::string formatFurnaceJson(const FurnaceReport &report, const std::string &fi
   for (const FurnaceCurve &c : report.curves) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const FurnaceRow &r : c.rows)
-      rows.push_back({{"theta_o", r.thetaDegrees}, {"albedo", r.albedo}, {"sigma", r.sigma}});
+      rows.push_back({{"theta_o", r.thetaDegrees},
+                      {"albedo", std::isfinite(r.albedo) ? nlohmann::ordered_json(r.albedo) : nlohmann::ordered_json()},
+                      {"sigma", std::isfinite(r.sigma) ? nlohmann::ordered_json(r.sigma) : nlohmann::ordered_json()},
+                      {"non_finite", r.nonFinite}});
     curves.push_back({{"parameters", c.label}, {"rows", rows}});
   }
   j["curves"] = curves;
   j["energy_gain"] = report.worstGain > 1;
+  j["non_finite"] = report.nonFinite;
   return j.dump(2) + "\n";
 }
 

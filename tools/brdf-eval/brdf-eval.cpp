@@ -41,7 +41,7 @@ static const char *kUsage =
 // "U1,U2", each in [0, 1).
 static Status parseUnitSquarePoint(const std::string &text, double u[2]) {
   size_t comma = text.find(',');
-  if (comma == std::string::npos)
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
     return failure("--sample takes U1,U2 (two numbers in [0, 1)), not '" + text + "'");
   for (int k = 0; k < 2; ++k) {
     std::string part = k == 0 ? text.substr(0, comma) : text.substr(comma + 1);
