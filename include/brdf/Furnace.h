@@ -7,6 +7,7 @@
 #pragma once
 #include "brdf/Plot.h"
 #include "brdf/SamplingCheck.h"
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,18 @@ struct FurnaceReport {
   std::string worstWhere;
   size_t nonFinite = 0; // over every row
 };
+
+// The albedo at one outgoing direction, as the furnace and energy
+// compensation's table estimate it: gridSide^2 stratified (u1, u2), jittered
+// from `seed`, through the sampler's mixture at wo; the Rec. 709 luminance
+// of f_r cos theta_i / pdf, a direction below the surface counting 0, a NaN
+// or Inf value left out and counted. NaN where no value is finite.
+struct SampledAlbedo {
+  double albedo = 0, sigma = 0;
+  size_t nonFinite = 0;
+};
+SampledAlbedo sampledAlbedo(const Function &f, Sampler &sampler, Interpreter<double> &eval, const Vec3d &wo,
+                            const std::vector<Vec3d> &params, unsigned gridSide, std::uint64_t seed);
 
 FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, const FurnaceOptions &options = {});
 std::string formatFurnaceText(const FurnaceReport &report, const std::string &file);

@@ -18,6 +18,7 @@
 #include "brdf/Remark.h"
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace brdf {
@@ -56,6 +57,10 @@ struct SamplingPlan {
   // reflection's strategy.
   std::string strategy() const;
 };
+
+// The factors of a product and their exponents (+1, -1): through *, /,
+// negation, splats, and the guard's divisor select(|v| < eps, eps, v) as v.
+std::vector<std::pair<const Instruction *, int>> productFactors(const Instruction *x);
 
 // The plan for `f` (verified IR at any -O level).
 SamplingPlan planSampling(const Function &f);

@@ -9,6 +9,7 @@
 #include "brdf/Sampler.h"
 #include <cstddef>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +73,10 @@ SamplingReport runSamplingReport(const Function &f, const std::vector<Vec3d> &pa
                                  const SamplingCheckOptions &options = {}, unsigned totalTests = 0);
 std::string formatSamplingReportText(const SamplingReport &report, const std::string &file);
 std::string formatSamplingReportJson(const SamplingReport &report, const std::string &file);
+
+// A uniform double in [0, 1) from 53 bits of the generator: the same on
+// every standard library (std::uniform_real_distribution is not).
+inline double unitUniform(std::mt19937_64 &rng) { return double(rng() >> 11) * 0x1p-53; }
 
 // P(X >= x) for X chi-square distributed with k degrees of freedom: the
 // regularised upper incomplete gamma function Q(k / 2, x / 2).

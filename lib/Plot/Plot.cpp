@@ -52,7 +52,7 @@ std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const Pl
       std::vector<double> counts(90, 0);
       std::mt19937_64 rng(5);
       for (size_t k = 0; k < n; ++k) {
-        Vec3d wi = sampler.sampleDirection(mixture, double(rng() >> 11) * 0x1p-53, double(rng() >> 11) * 0x1p-53, wo);
+        Vec3d wi = sampler.sampleDirection(mixture, unitUniform(rng), unitUniform(rng), wo);
         if (wi[2] > 0 && sampler.pdf(mixture, wi, wo) > 0)
           counts[std::min(89, int(std::acos(std::min(1.0, wi[2])) * 180 / kPi))] += 1;
       }

@@ -2,11 +2,11 @@
 #include "brdf/IRBuilder.h"
 #include "brdf/ValueCloner.h"
 #include "brdf/LobeAnalysis.h"
+#include "brdf/Furnace.h"
 #include "brdf/Sampler.h"
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <random>
 
 namespace brdf {
 
@@ -52,20 +52,6 @@ std::vector<std::vector<unsigned>> parametersRead(const Function &g) {
           mine.push_back(p);
   }
   return out;
-}
-
-void factorsOf(const Instruction *x, int exponent, std::vector<std::pair<const Instruction *, int>> &out) {
-  if (x->op == Opcode::Mul) {
-    factorsOf(x->operand(0), exponent, out);
-    factorsOf(x->operand(1), exponent, out);
-  } else if (x->op == Opcode::Div) {
-    factorsOf(x->operand(0), exponent, out);
-    factorsOf(x->operand(1), -exponent, out);
-  } else if (x->op == Opcode::Splat || x->op == Opcode::Neg) {
-    factorsOf(x->operand(0), exponent, out);
-  } else {
-    out.push_back({x, exponent});
-  }
 }
 
 // Least squares by the normal equations, solved by Gaussian elimination
@@ -190,8 +176,7 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
     white.cosineIncluded = f.cosineIncluded;
     white.result = cloneWhite(lobe.weight, white, lobe.weight.result);
     std::vector<char> directional = readsDirection(white);
-    std::vector<std::pair<const Instruction *, int>> factors;
-    factorsOf(white.result, 1, factors);
+    std::vector<std::pair<const Instruction *, int>> factors = productFactors(white.result);
     // A direction-free factor is the lobe's weight (ks), which scales the
     // compensation as it scales the lobe, when it reads parameters and none
     // that the directional factors read; the others (alpha^2 in D, pi, 4)
@@ -275,23 +260,8 @@ Status compensateEnergy(Function &f, std::vector<Remark> *remarks, std::vector<E
       for (unsigned m = 0; m < kMuSamples; ++m) {
         double mu = (m + 0.5) / kMuSamples;
         Vec3d wo{std::sqrt(1 - mu * mu), 0, mu};
-        std::vector<MixtureComponent> mixture = sampler.mixture(wo, params);
-        std::mt19937_64 rng(7919 * k + m);
-        double sum = 0;
-        for (unsigned i = 0; i < kGridSide; ++i)
-          for (unsigned j = 0; j < kGridSide; ++j) {
-            double u1 = std::min((i + double(rng() >> 11) * 0x1p-53) / kGridSide, 1 - 0x1p-53);
-            double u2 = std::min((j + double(rng() >> 11) * 0x1p-53) / kGridSide, 1 - 0x1p-53);
-            Vec3d wi = sampler.sampleDirection(mixture, u1, u2, wo);
-            double density = sampler.pdf(mixture, wi, wo);
-            if (wi[2] > 0 && density > 0) {
-              double v = eval.evaluate(wi, wo, params)[0];
-              double x = (f.cosineIncluded ? v : v * wi[2]) / density;
-              if (std::isfinite(x))
-                sum += x;
-            }
-          }
-        table.push_back(std::min(1.0, sum / (kGridSide * kGridSide)));
+        SampledAlbedo albedo = sampledAlbedo(unit, sampler, eval, wo, params, kGridSide, 7919 * k + m);
+        table.push_back(std::isfinite(albedo.albedo) ? std::min(1.0, albedo.albedo) : 0.0);
         rows.push_back(basis(mu, s, degree));
       }
     }

@@ -1,10 +1,47 @@
 #include "brdf/Furnace.h"
+#include "brdf/Albedo.h"
 #include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <random>
 
 namespace brdf {
+
+SampledAlbedo sampledAlbedo(const Function &f, Sampler &sampler, Interpreter<double> &eval, const Vec3d &wo,
+                            const std::vector<Vec3d> &params, unsigned gridSide, std::uint64_t seed) {
+  const std::vector<MixtureComponent> mixture = sampler.mixture(wo, params);
+  std::mt19937_64 rng(seed);
+  double sum = 0, sum2 = 0;
+  size_t counted = 0, evaluated = 0;
+  SampledAlbedo out;
+  const unsigned n = gridSide;
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = 0; j < n; ++j) {
+      double u1 = std::min((i + unitUniform(rng)) / n, 1 - 0x1p-53), u2 = std::min((j + unitUniform(rng)) / n, 1 - 0x1p-53);
+      Vec3d wi = sampler.sampleDirection(mixture, u1, u2, wo);
+      double density = sampler.pdf(mixture, wi, wo), x = 0;
+      if (wi[2] > 0 && density > 0) {
+        double l = rec709Luminance(eval.evaluate(wi, wo, params));
+        x = (f.cosineIncluded ? l : l * wi[2]) / density;
+        if (!std::isfinite(x)) {
+          ++out.nonFinite;
+          continue;
+        }
+        ++evaluated;
+      }
+      ++counted; // a direction below the surface contributes 0
+      sum += x;
+      sum2 += x * x;
+    }
+  if (evaluated == 0) { // no finite value of the BRDF at all: undefined, not 0
+    out.albedo = out.sigma = NAN;
+    return out;
+  }
+  const double count = double(counted), mean = sum / count;
+  out.albedo = mean;
+  out.sigma = std::sqrt(std::max(0.0, sum2 / count - mean * mean) / count);
+  return out;
+}
 
 FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, const FurnaceOptions &options) {
   FurnaceReport report;
@@ -22,36 +59,10 @@ FurnaceReport runFurnace(const Function &f, const std::vector<Vec3d> &params, co
     for (double theta : options.thetaDegrees) {
       const double t = theta * 3.14159265358979323846 / 180;
       const Vec3d wo{std::sin(t), 0, std::cos(t)};
-      std::vector<MixtureComponent> mixture = sampler.mixture(wo, sets[s]);
-      std::mt19937_64 rng(1000 * s + unsigned(theta));
-      double sum = 0, sum2 = 0;
-      size_t finite = 0, nonFinite = 0, evaluated = 0;
-      for (unsigned i = 0; i < n; ++i)
-        for (unsigned j = 0; j < n; ++j) {
-          double u1 = (i + double(rng() >> 11) * 0x1p-53) / n, u2 = (j + double(rng() >> 11) * 0x1p-53) / n;
-          Vec3d wi = sampler.sampleDirection(mixture, std::min(u1, 1 - 0x1p-53), std::min(u2, 1 - 0x1p-53), wo);
-          double density = sampler.pdf(mixture, wi, wo), x = 0;
-          if (wi[2] > 0 && density > 0) {
-            Vec3d v = eval.evaluate(wi, wo, sets[s]);
-            double l = 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
-            x = (f.cosineIncluded ? l : l * wi[2]) / density;
-            // As brdf-check's albedo: a NaN or Inf sample is left out, and counted.
-            if (!std::isfinite(x)) {
-              ++nonFinite;
-              continue;
-            }
-            ++evaluated;
-          }
-          ++finite; // a direction below the surface contributes 0
-          sum += x;
-          sum2 += x * x;
-        }
-      // No finite value of the BRDF at all: the estimate is undefined, not 0.
-      if (evaluated == 0)
-        finite = 0;
-      const double count = double(finite), mean = finite ? sum / count : NAN;
-      FurnaceRow row{theta, mean, finite ? std::sqrt(std::max(0.0, sum2 / count - mean * mean) / count) : NAN,
-                     nonFinite};
+      SampledAlbedo a = sampledAlbedo(f, sampler, eval, wo, sets[s], n, 1000 * s + unsigned(theta));
+      const bool finite = std::isfinite(a.albedo);
+      const size_t nonFinite = a.nonFinite;
+      FurnaceRow row{theta, a.albedo, a.sigma, nonFinite};
       curve.rows.push_back(row);
       report.nonFinite += nonFinite;
       double gain = finite ? (row.albedo - 1) / std::max(3 * row.sigma, 1e-12) : -1;

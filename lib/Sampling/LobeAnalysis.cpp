@@ -460,6 +460,15 @@ private:
 
 } // namespace
 
+std::vector<std::pair<const Instruction *, int>> productFactors(const Instruction *x) {
+  std::vector<Factor> factors;
+  collectFactors(x, 1, factors);
+  std::vector<std::pair<const Instruction *, int>> out;
+  for (const Factor &factor : factors)
+    out.push_back({factor.value, factor.exponent});
+  return out;
+}
+
 SamplingPlan planSampling(const Function &f) {
   SamplingPlan plan = Planner(f).plan();
   // The cut-out functions repeat the formula's subexpressions and hold the

@@ -52,10 +52,6 @@ double upperFraction(double a, double x) {
   return std::exp(-x + a * std::log(x) - logGamma(a)) * h;
 }
 
-// Uniform doubles in [0, 1) from a 64-bit generator: 53 bits, the same on
-// every standard library (std::uniform_real_distribution is not).
-double unitUniform(std::mt19937_64 &rng) { return double(rng() >> 11) * 0x1p-53; }
-
 // The direction at (cos theta, phi).
 Vec3d directionAt(double cosTheta, double phi) {
   double s = std::sqrt(std::max(0.0, 1 - cosTheta * cosTheta));
