@@ -55,13 +55,14 @@ Status targetOptionsNamed(std::string_view emit, std::string_view stage, std::st
   else
     return failure("unknown stage " + quoted(stage) + "; use fragment or vertex");
   bool known = false;
-  for (EmitKind kind : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material})
+  for (EmitKind kind :
+       {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material, EmitKind::Gradient})
     if (emit == emitKindName(kind)) {
       options.emit = kind;
       known = true;
     }
   if (!known)
-    return failure("unknown --emit kind " + quoted(emit) + "; use shader, function, reflection or material");
+    return failure("unknown --emit kind " + quoted(emit) + "; use shader, function, reflection, material or gradient");
   bool identifier = prefix.empty() || !std::isdigit((unsigned char)prefix[0]);
   for (char c : prefix)
     identifier &= std::isalnum((unsigned char)c) || c == '_';

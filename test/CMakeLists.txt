@@ -69,7 +69,7 @@ target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
-foreach(suite Frontend IR Transforms Eval Sampling Targets Scene Check Import tools bad examples docs)
+foreach(suite Frontend IR Transforms Eval Sampling Derivative Targets Scene Check Import tools bad examples docs)
   add_test(NAME lit-${suite}
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/${suite})

@@ -60,6 +60,16 @@ public:
 // for anything else or a vec3 constant with unequal lanes.
 std::optional<double> uniformConstantValue(const Instruction *x);
 
+// A partial derivative of the result, after the derivative transform
+// (brdf/Derivative.h): d result / d (component `component` of parameter
+// `param`; 0 for a float). Every pass keeps it alive and rewrites it as
+// it does the result, so value and gradient share their work.
+struct Partial {
+  unsigned param = 0;
+  unsigned component = 0;
+  Instruction *value = nullptr;
+};
+
 class Function {
 public:
   Function() = default;
@@ -82,6 +92,8 @@ public:
   std::vector<Instruction *> body;
   Instruction *result = nullptr;
   SourceLocation resultLoc;
+  // Empty unless the derivative transform ran: each of the result's type.
+  std::vector<Partial> partials;
 
   // A new instruction with these operands, owned by this function and not
   // yet placed in `body`; it lives as long as the function does.
@@ -97,8 +109,9 @@ public:
   std::vector<Builtin> usedBuiltins() const;
   int findParam(std::string_view paramName) const;
   // Keeps the parameters whose `keep` entry is true, in order, and renumbers
-  // every param instruction to match; one that reads a dropped parameter is
-  // an error (turn it into a constant first).
+  // every param instruction and partial to match; one that reads a dropped
+  // parameter is an error (turn it into a constant first); the partials
+  // with respect to a dropped parameter go.
   void removeParameters(const std::vector<bool> &keep);
   // Drops instructions that nothing reaches from the result; keeps order.
   void removeDeadInstructions();

@@ -34,6 +34,9 @@ public:
   // The program's value (f_r, or the shading value of an @cosine file),
   // a float result broadcast to the three channels.
   Vec3<Real> evaluate(const Vec3<Real> &wi, const Vec3<Real> &wo, const std::vector<Vec3d> &params);
+  // The function's partials (Function::partials, in order) at the point
+  // of the last evaluate, each broadcast to three channels like the value.
+  std::vector<Vec3<Real>> partials() const;
   // Every instruction's value from the last evaluate, indexed like f.body:
   // brdf-check walks them to find where a NaN or Inf began.
   const std::vector<Vec3<Real>> &values() const { return values_; }
@@ -45,6 +48,7 @@ private:
   std::vector<Vec3<Real>> values_;
   std::vector<unsigned> operandSlots_; // 3 per instruction
   unsigned resultSlot_ = 0;
+  std::vector<unsigned> partialSlots_;
 };
 
 extern template class Interpreter<float>;

@@ -33,6 +33,10 @@ struct Pipeline {
   // every recognised microfacet lobe (brdf/EnergyCompensation.h), after the
   // bindings and before any pass: it is part of the formula.
   bool energyCompensation = false;
+  // --gradient[=a,b]: add the partial derivatives of the result with
+  // respect to these parameters (all when empty; brdf/Derivative.h), after
+  // energy compensation and before any pass, so the passes share the work.
+  std::optional<std::vector<std::string>> gradient;
 };
 
 // Binds, then runs the passes on `f`. Fails with an error; on an error

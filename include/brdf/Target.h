@@ -13,8 +13,10 @@ namespace brdf {
 // What a target writes: a complete shader (or module, or header), the
 // function alone, the reflection JSON, or an engine's material file that
 // holds the shader with the parameters' values (Godot's .tres).
-enum class EmitKind { Shader, Function, Reflection, Material };
-// "shader", "function", "reflection", "material": the --emit spellings.
+// Gradient: the shader (the C++ header) with the value's partial
+// derivatives too (docs/derivatives.md); only targets that say so write it.
+enum class EmitKind { Shader, Function, Reflection, Material, Gradient };
+// "shader", "function", "reflection", "material", "gradient": the --emit spellings.
 std::string_view emitKindName(EmitKind kind);
 enum class ShaderStage { Fragment, Vertex };
 // --params: how the parameters reach the function.
@@ -75,7 +77,7 @@ public:
   // ask this rather than assume every kind, and check that emit() fails for
   // the kinds a target leaves out (test/unit/TargetTests.cpp). By default
   // every kind but a material file, which only an engine's target writes.
-  virtual bool supports(EmitKind kind) const { return kind != EmitKind::Material; }
+  virtual bool supports(EmitKind kind) const { return kind != EmitKind::Material && kind != EmitKind::Gradient; }
   // Why this target does not write `kind` and what to use instead; by
   // default, the kinds it does write.
   virtual std::string unsupportedKind(EmitKind kind) const;

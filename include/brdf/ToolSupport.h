@@ -38,9 +38,11 @@ Status applyChosenMeaning(const CommandLine &cl, Function &f);
 
 // Applies --bind, then runs the pipeline the command line asks for on `f`;
 // `defaultLevel` when it names neither -O nor -passes (the tools that show
-// a picture default to -O2, as brdf-studio does). Fails with an error.
+// a picture default to -O2, as brdf-studio does). `gradientByDefault`
+// differentiates with respect to every parameter when the command line does
+// not name --gradient (brdf-emit --emit=gradient). Fails with an error.
 Status runPipelineFromCommandLine(const CommandLine &cl, Function &f,
-                                  std::optional<unsigned> defaultLevel = std::nullopt);
+                                  std::optional<unsigned> defaultLevel = std::nullopt, bool gradientByDefault = false);
 
 // Applies "NAME=VALUE" and "NAME=r,g,b" to `values`; fails with an error.
 Status applyParamOverrides(const Function &f, const std::vector<std::string> &assignments,

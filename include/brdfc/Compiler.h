@@ -24,7 +24,7 @@ namespace brdfc {
 // What a target writes (--emit): a complete shader (or module, or
 // header), the function alone, the reflection JSON, or an engine's
 // material file (Godot's .tres).
-enum class EmitKind { Shader, Function, Reflection, Material };
+enum class EmitKind { Shader, Function, Reflection, Material, Gradient };
 enum class ShaderStage { Fragment, Vertex };
 // How the parameters reach the function (--params): uniforms, a constant
 // buffer (the default); one struct argument; GLSL's std140 uniform block.

@@ -43,6 +43,7 @@ brdf::TargetOptions internalOptions(const EmitOptions &o) {
   case EmitKind::Function: t.emit = brdf::EmitKind::Function; break;
   case EmitKind::Reflection: t.emit = brdf::EmitKind::Reflection; break;
   case EmitKind::Material: t.emit = brdf::EmitKind::Material; break;
+  case EmitKind::Gradient: t.emit = brdf::EmitKind::Gradient; break;
   }
   t.stage = o.stage == ShaderStage::Vertex ? brdf::ShaderStage::Vertex : brdf::ShaderStage::Fragment;
   t.profile = o.profile;
@@ -62,6 +63,7 @@ static EmitOptions publicOptions(const brdf::TargetOptions &t) {
   case brdf::EmitKind::Function: o.emit = EmitKind::Function; break;
   case brdf::EmitKind::Reflection: o.emit = EmitKind::Reflection; break;
   case brdf::EmitKind::Material: o.emit = EmitKind::Material; break;
+  case brdf::EmitKind::Gradient: o.emit = EmitKind::Gradient; break;
   }
   o.stage = t.stage == brdf::ShaderStage::Vertex ? ShaderStage::Vertex : ShaderStage::Fragment;
   o.profile = t.profile;

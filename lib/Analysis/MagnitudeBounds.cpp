@@ -52,7 +52,7 @@ InstructionMap<double> computeMagnitudeBounds(const Function &f) {
       break;
     case Opcode::Atan2: r = std::isfinite(b(0)) && std::isfinite(b(1)) ? std::numbers::pi : unknown; break;
     // Monotone on the reals: the larger magnitude of the row's Eval at -b and b.
-#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval, Derivative) \
   BRDF_RANGE_##Range(Enum, Eval)
 #define BRDF_RANGE_Custom(Enum, Eval)
 #define BRDF_RANGE_MonotoneOnNonNegative(Enum, Eval)

@@ -329,7 +329,7 @@ ValueRange transferRange(const Instruction &inst, const Function &f, const Instr
     r.value = {0, 1};
     break;
   // The row's Eval, in double, at the ends of the operand's interval.
-#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval, Derivative) \
   BRDF_RANGE_##Range(Enum, Eval)
 #define BRDF_RANGE_Custom(Enum, Eval)
 #define BRDF_RANGE_MONOTONE(Enum, Eval, Domain)                                                                      \

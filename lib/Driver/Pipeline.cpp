@@ -1,4 +1,5 @@
 #include "brdf/Pipeline.h"
+#include "brdf/Derivative.h"
 #include "brdf/EnergyCompensation.h"
 #include "brdf/IRBuilder.h"
 #include "brdf/IRVerifier.h"
@@ -62,6 +63,14 @@ Status runPipeline(Function &f, const Pipeline &pipeline) {
   if (pipeline.energyCompensation)
     if (Status compensated = compensateEnergy(f, pipeline.passOptions.remarks); !compensated)
       return compensated;
+  if (pipeline.gradient) {
+    // The approx pass budgets the value's error; a gradient's is its own.
+    if (pipeline.passOptions.maxRelativeError > 0)
+      return failure("--gradient and --max-rel-error do not combine: the approximations are budgeted for the "
+                     "value, not for its derivatives");
+    if (Status differentiated = differentiate(f, *pipeline.gradient, pipeline.passOptions); !differentiated)
+      return failure("--gradient: " + differentiated.error());
+  }
   std::vector<std::string> failures = pm.run(f, pipeline.runOptions);
   if (!failures.empty())
     return failure("the IR is invalid " + failures.front());

@@ -37,6 +37,8 @@ std::vector<OptionSpec> pipelineOptionSpecs() {
           {"--prune-interface", false},
           {"--assume-hemisphere", false},
           {"--energy-compensation", false},
+          {"--gradient", false},
+          {"--gradient=", true, false, true},
           {"--precise-math", false},
           {"--disable-verify", false}};
 }
@@ -68,6 +70,9 @@ const char *pipelineOptionHelp() {
          "                        project's expansions (within 2e-8): GPUs may be 4096 ulp off\n"
          "  --energy-compensation add the multiple scattering a microfacet lobe loses (Kulla-Conty;\n"
          "                        its albedo tabulated from the formula: docs/sampling.md)\n"
+         "  --gradient[=a,b]      add the derivatives of the result with respect to these\n"
+         "                        parameters (default: every float and colour parameter)\n"
+         "                        before the passes run: docs/derivatives.md\n"
          "  --assume-hemisphere   the BRDF is 0 wherever N.I <= 0 or N.O <= 0, as @hemisphere\n"
          "                        makes it: the passes then take both cosines positive\n"
          "  --prune-interface     after the pipeline, drop the parameters (and the tangent\n"
@@ -123,6 +128,19 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   pipeline.pruneInterface = cl.has("--prune-interface");
   pipeline.assumeHemisphere = cl.has("--assume-hemisphere");
   pipeline.energyCompensation = cl.has("--energy-compensation");
+  if (auto names = cl.value("--gradient=")) {
+    pipeline.gradient.emplace();
+    for (size_t start = 0; start <= names->size();) {
+      size_t comma = std::min(names->find(',', start), names->size());
+      std::string name = names->substr(start, comma - start);
+      if (name.empty())
+        return failure("--gradient= takes parameter names separated by commas, not '" + *names + "'");
+      pipeline.gradient->push_back(name);
+      start = comma + 1;
+    }
+  } else if (cl.has("--gradient")) {
+    pipeline.gradient.emplace();
+  }
   pipeline.preciseMath = cl.has("--precise-math");
   pipeline.verify = !cl.has("--disable-verify");
   PassRunOptions &options = pipeline.runOptions;
@@ -134,10 +152,13 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   return {};
 }
 
-Status runPipelineFromCommandLine(const CommandLine &cl, Function &f, std::optional<unsigned> defaultLevel) {
+Status runPipelineFromCommandLine(const CommandLine &cl, Function &f, std::optional<unsigned> defaultLevel,
+                                  bool gradientByDefault) {
   Pipeline pipeline;
   if (Status status = pipelineFromCommandLine(cl, pipeline); !status)
     return status;
+  if (gradientByDefault && !pipeline.gradient)
+    pipeline.gradient.emplace();
   if (!pipeline.level && pipeline.passes.empty())
     pipeline.level = defaultLevel;
   bool passRemarks = cl.has("--remarks"), samplingRemarks = false;

@@ -31,9 +31,9 @@ template <class Real> Vec3<Real> splat(Real x) { return {x, x, x}; }
 // smoothstep's Hermite), `d` the immediate.
 template <class Real> Real scalar(Opcode op, Real a, Real b, Real c, unsigned d) {
   switch (op) {
-#define BRDF_Elementwise_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+#define BRDF_Elementwise_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval, Derivative) \
   case Opcode::Enum: return Eval;
-#define BRDF_Logic_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+#define BRDF_Logic_OPCODE(Enum, Spelling, NumOperands, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval, Derivative) \
   case Opcode::Enum: return Eval;
 #include "brdf/Opcodes.def"
   // Not lane by lane: evaluateInstruction handles these.
@@ -128,6 +128,21 @@ template <class Real>
 Interpreter<Real>::Interpreter(const Function &f) : f_(f) {
   operandSlots_ = operandSlots(f, &resultSlot_);
   values_.resize(f.body.size());
+  if (!f.partials.empty()) {
+    InstructionMap<unsigned> slot(f);
+    for (size_t i = 0; i < f.body.size(); ++i)
+      slot[f.body[i]] = unsigned(i);
+    for (const Partial &d : f.partials)
+      partialSlots_.push_back(slot.at(d.value));
+  }
+}
+
+template <class Real> std::vector<Vec3<Real>> Interpreter<Real>::partials() const {
+  std::vector<Vec3<Real>> out;
+  out.reserve(partialSlots_.size());
+  for (unsigned s : partialSlots_)
+    out.push_back(values_[s]);
+  return out;
 }
 
 template <class Real>

@@ -112,6 +112,8 @@ Function cloneFunction(const Function &f) {
     mapped[inst] = copy.append(c);
   }
   copy.result = f.result ? mapped.at(f.result) : nullptr;
+  for (const Partial &d : f.partials)
+    copy.partials.push_back({d.param, d.component, mapped.at(d.value)});
   return copy;
 }
 

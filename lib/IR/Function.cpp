@@ -50,6 +50,9 @@ void Function::removeParameters(const std::vector<bool> &keep) {
       assert(keep[inst->index] && "a param instruction reads a parameter being removed");
       inst->index = newIndex[inst->index];
     }
+  std::erase_if(partials, [&](const Partial &d) { return !keep[d.param]; });
+  for (Partial &d : partials)
+    d.param = newIndex[d.param];
 }
 
 int Function::findParam(std::string_view paramName) const {
@@ -64,6 +67,8 @@ InstructionSet liveInstructions(const Function &f) {
   InstructionSet live(f);
   if (f.result)
     live.insert(f.result);
+  for (const Partial &d : f.partials)
+    live.insert(d.value);
   for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
     if (live.contains(*it))
       for (unsigned i = 0; i < (*it)->numOperands; ++i)
@@ -75,6 +80,8 @@ InstructionMap<unsigned> liveUseCounts(const Function &f) {
   InstructionMap<unsigned> uses(f, 0);
   if (f.result)
     ++uses[f.result];
+  for (const Partial &d : f.partials)
+    ++uses[d.value];
   for (auto it = f.body.rbegin(); it != f.body.rend(); ++it)
     if (uses[*it])
       for (unsigned k = 0; k < (*it)->numOperands; ++k)

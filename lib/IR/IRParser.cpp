@@ -153,6 +153,8 @@ public:
         parseParam();
       else if (isIdent("ret"))
         parseRet();
+      else if (isIdent("partial"))
+        parsePartial();
       else if (tok_.kind == Tok::Local)
         parseInstruction();
       else
@@ -443,6 +445,36 @@ private:
       return;
     f_->result = value;
     f_->resultLoc = parseLocation();
+  }
+
+  // partial %value, @param[, component]: after the derivative transform.
+  void parsePartial() {
+    if (!f_->result)
+      return error("'partial' comes after the function's 'ret'");
+    advance();
+    Partial d;
+    d.value = parseOperand();
+    if (!d.value || !expectPunct(","))
+      return;
+    if (tok_.kind != Tok::Global)
+      return error("expected the parameter '@name' the partial is taken with respect to");
+    int index = f_->findParam(tok_.text);
+    if (index < 0)
+      return error("unknown parameter @" + tok_.text);
+    d.param = unsigned(index);
+    advance();
+    if (f_->params[d.param].kind == ParamKind::Color) {
+      if (!expectPunct(","))
+        return;
+      double component = 0;
+      Token at = tok_;
+      if (!parseNumber(component))
+        return;
+      if (component != 0 && component != 1 && component != 2)
+        return errorAt(at, "a colour's component is 0, 1 or 2");
+      d.component = unsigned(component);
+    }
+    f_->partials.push_back(d);
   }
 
   Lexer lexer_;

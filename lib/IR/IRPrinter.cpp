@@ -109,7 +109,15 @@ std::string printFunction(const Function &f) {
     }
     out += locSuffix(inst.loc) + "\n";
   }
-  out += "  ret " + (f.result ? ref(f.result) : std::string("%<none>")) + locSuffix(f.resultLoc) + "\n}\n";
+  out += "  ret " + (f.result ? ref(f.result) : std::string("%<none>")) + locSuffix(f.resultLoc) + "\n";
+  // d result / d parameter (component): after the derivative transform.
+  for (const Partial &d : f.partials) {
+    out += "  partial " + ref(d.value) + ", @" + (d.param < f.params.size() ? f.params[d.param].name : "<undefined>");
+    if (d.param < f.params.size() && f.params[d.param].kind == ParamKind::Color)
+      out += ", " + std::to_string(d.component);
+    out += "\n";
+  }
+  out += "}\n";
   return out;
 }
 

@@ -31,6 +31,14 @@ public:
       errors_.push_back({-1, "the function has no result (ret)"});
     else if (!isDefined(f_.result))
       errors_.push_back({-1, "the result is not an instruction of the function"});
+    for (const Partial &d : f_.partials) {
+      if (!d.value || !isDefined(d.value))
+        errors_.push_back({-1, "a partial is not an instruction of the function"});
+      else if (f_.result && d.value->type != f_.result->type)
+        errors_.push_back({-1, "a partial's type is not the result's"});
+      if (d.param >= f_.params.size() || d.component >= (f_.params[d.param].kind == ParamKind::Color ? 3u : 1u))
+        errors_.push_back({-1, "a partial names no parameter component of the function"});
+    }
     return std::move(errors_);
   }
 

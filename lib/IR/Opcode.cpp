@@ -14,7 +14,7 @@ struct OpcodeInfo {
   std::string_view call;
 };
 constexpr OpcodeInfo kOpcodes[] = {
-#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval) \
+#define BRDF_OPCODE(Enum, Spelling, NumOperands, Kind, Property, Rounding, Range, Frame, Guard, Lowering, Call, Eval, Derivative) \
   {Spelling, NumOperands, OpcodeKind::Kind, OpcodeProperty::Property, std::string_view(#Rounding) == "Exact",           \
    OpcodeRangeRule::Range, OpcodeLowering::Lowering, Call},
 #include "brdf/Opcodes.def"

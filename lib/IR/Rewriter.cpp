@@ -37,6 +37,8 @@ bool Rewriter::run(const std::function<Instruction *(Instruction &)> &visit) {
   }
   f_.body = std::move(body_);
   f_.result = resolve(f_.result);
+  for (Partial &d : f_.partials)
+    d.value = resolve(d.value);
   if (changed_)
     f_.removeDeadInstructions();
   return changed_;

@@ -1,5 +1,6 @@
 add_library(BRDFTransforms STATIC
   Approximation.cpp
+  Derivative.cpp
   CommonSubexpressionElimination.cpp
   ConstantFolding.cpp
   DeadCodeElimination.cpp

@@ -79,6 +79,8 @@ public:
     }
     if (f.result)
       ++uses_[f.result];
+    for (const Partial &d : f.partials)
+      ++uses_[d.value];
     ranges_ = computeRanges(f);
     // A product whose one user is a product is opened from the top of its
     // tree, and is not a root itself: so each instruction is opened about

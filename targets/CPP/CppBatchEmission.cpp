@@ -23,10 +23,11 @@ bool refersToParameters(const std::string &body) {
 }
 } // namespace
 
-std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed) {
+std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed,
+                                 const std::string &extraParameters) {
   auto uses = [&](Builtin b) { return printed[unsigned(b)]; };
   std::string out = "template <class Real>\nBRDF_DETAIL_INLINE Vec3<Real> " + name +
-                    "(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p) {\n";
+                    "(const Vec3<Real> &I, const Vec3<Real> &O, const Params &p" + extraParameters + ") {\n";
   // V3 names the vector type of the locals and the frame's constants below.
   if (body.find("V3") != std::string::npos || uses(Builtin::N) || uses(Builtin::H) || uses(Builtin::R) ||
       uses(Builtin::T) || uses(Builtin::B))

@@ -27,6 +27,7 @@ std::string cppEntryPoints(const std::string &body, const std::vector<bool> &pri
 // `template <class Real> Vec3<Real> name(I, O, p)` around `body`, with the
 // builtins `printed` holds defined in the local frame: detail::shade, and
 // the sampler's per-lobe functions.
-std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed);
+std::string cppDirectionFunction(const std::string &name, const std::string &body, const std::vector<bool> &printed,
+                                 const std::string &extraParameters = "");
 
 } // namespace brdf

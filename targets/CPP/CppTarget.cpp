@@ -10,6 +10,8 @@
 #include "Reflection.h"
 #include "TargetSupport.h"
 #include "brdf/Approximations.h"
+#include "brdf/Derivative.h"
+#include "brdf/Expansions.h"
 #include "brdf/Identifier.h"
 #include "brdf/LobeAnalysis.h"
 #include <fmt/format.h>
@@ -250,6 +252,44 @@ std::string samplingEntryPoints(const Function &f, const std::vector<std::string
   return out;
 }
 
+// --emit=gradient (docs/derivatives.md): one body computes the value and
+// every partial, so the C++ compiler sees the work they share as the IR's
+// CSE left it; eval_grad returns both, and gradient_names says which
+// parameter component each partial is.
+std::string gradientEntryPoints(const Function &f, const std::vector<std::string> &references) {
+  CppEmitter emitter;
+  emitter.assignParamNames(f);
+  emitter.setParamReferences(references);
+  emitter.reserveName("grad");
+  std::string body = emitter.emitBodyWithPartials(
+      f, "  ", [](size_t k, const std::string &value) { return fmt::format("grad[{}] = {};", k, value); });
+  std::vector<bool> printed;
+  for (unsigned b = 0; b < kBuiltinCount; ++b)
+    printed.push_back(emitter.printed(Builtin(b)));
+  const size_t count = f.partials.size();
+  std::string names;
+  for (const Partial &d : f.partials)
+    names += (names.empty() ? "\"" : ", \"") + sanitizedForComment(partialName(f, d)) + "\"";
+  std::string out = fmt::format("// The partial derivatives eval_grad gives, in order: a colour's are NAME.r,\n"
+                                "// NAME.g, NAME.b.\n"
+                                "inline constexpr std::size_t gradient_size = {};\n"
+                                "inline constexpr const char *gradient_names[gradient_size] = {{{}}};\n\n",
+                                count, names);
+  out += "namespace detail {\n\n// The value, and its partials in grad[0 .. gradient_size).\n" +
+         cppDirectionFunction("shade_grad", body, printed, ", Vec3<Real> *grad") + "\n} // namespace detail\n\n";
+  out += "// rgb as eval gives it, and grad[k][c], the derivative of rgb[c] with respect to\n"
+         "// gradient_names[k] (docs/derivatives.md: the value at a kink is stated there).\n"
+         "template <class Real>\n"
+         "void eval_grad(const Real wi[3], const Real wo[3], const Params &p, Real rgb[3], Real grad[][3]) {\n"
+         "  detail::Vec3<Real> partial[gradient_size];\n"
+         "  const detail::Vec3<Real> value =\n"
+         "      detail::shade_grad<Real>({wi[0], wi[1], wi[2]}, {wo[0], wo[1], wo[2]}, p, partial);\n"
+         "  rgb[0] = value.x;\n  rgb[1] = value.y;\n  rgb[2] = value.z;\n"
+         "  for (std::size_t k = 0; k < gradient_size; ++k) {\n"
+         "    grad[k][0] = partial[k].x;\n    grad[k][1] = partial[k].y;\n    grad[k][2] = partial[k].z;\n  }\n}\n\n";
+  return out;
+}
+
 // A parameter's default as a double literal: finite in verified IR (Sema
 // checks), so "0.8", "32.0", "1e-07". Params hold doubles, so eval<double>
 // computes with the very values brdf-eval does (docs/targets/cpp.md).
@@ -267,8 +307,26 @@ public:
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".h", EmitKind::Shader, ShaderStage::Fragment, profile)};
   }
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Material; }
 
   Expected<std::string> generate(const Function &f, const TargetOptions &options) const override {
+    if (options.emit != EmitKind::Gradient)
+      return generateHeader(f, f, options);
+    if (f.partials.empty())
+      return failure("--emit=gradient needs the value's derivatives: run the pipeline with --gradient (brdf-emit "
+                     "--emit=gradient adds it)");
+    // eval and the sampler print the value alone, without the partials' code.
+    Function value = cloneFunction(f);
+    value.partials.clear();
+    value.removeDeadInstructions();
+    return generateHeader(value, f, options);
+  }
+
+private:
+  // The header of `f`; with --emit=gradient, also eval_grad from
+  // `withPartials` (f and its partials).
+  Expected<std::string> generateHeader(const Function &f, const Function &withPartials,
+                                       const TargetOptions &options) const {
     // The profile says where the runtime is: "" copies it in, so the
     // header is self-contained (the contract: architecture.md); "include"
     // includes the installed <brdfc/runtime/cpp.h>, one copy for every
@@ -306,10 +364,11 @@ public:
            "// vectors in the local shading frame, N = +z, T = +x, B = +y; rgb receives\n";
     out += f.cosineIncluded ? "// the shading value (the formula holds the cosine: @cosine).\n"
                             : "// f_r (the renderer multiplies by max(0, N.I)).\n";
-    if (options.emit == EmitKind::Shader)
+    const bool wholeHeader = options.emit == EmitKind::Shader || options.emit == EmitKind::Gradient;
+    if (wholeHeader)
       out += "#pragma once\n";
     if (inlineRuntime) {
-      if (options.emit == EmitKind::Shader)
+      if (wholeHeader)
         out += "#include <cmath>\n#include <cstddef>\n#include <cstdint>\n#include <cstring>\n#include <limits>\n";
       out += std::string(cppBatchIncludes()) + "\n";
     } else {
@@ -345,6 +404,8 @@ public:
       printed.push_back(emitter.printed(Builtin(b)));
     out += cppEntryPoints(body, printed);
     out += samplingEntryPoints(f, references);
+    if (options.emit == EmitKind::Gradient)
+      out += gradientEntryPoints(withPartials, references);
     out += "// Sets a parameter by its source name; a colour reads three values.\n"
            "// Returns false for an unknown name.\n";
     out += "inline bool set_param(Params &p, const char *name, const double *value) {\n";

@@ -580,6 +580,14 @@ std::string CLikeEmitter::emitBody(const Function &f, const std::string &indent)
   return emitStatements(f, indent, true);
 }
 
+std::string CLikeEmitter::emitBodyWithPartials(const Function &f, const std::string &indent,
+                                               const std::function<std::string(size_t, const std::string &)> &assign) {
+  assignPartial_ = &assign;
+  std::string body = emitStatements(f, indent, true);
+  assignPartial_ = nullptr;
+  return body;
+}
+
 std::string CLikeEmitter::emitStatements(const Function &f, const std::string &indent, bool resultAsVec3) {
   // Uses by live instructions only: a dead value must not be printed (it
   // may read T or B, which a function whose result does not need the
@@ -651,6 +659,13 @@ std::string CLikeEmitter::emitStatements(const Function &f, const std::string &i
     fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}{}{}\n"), indent, declareLocal(inst->type, name, value),
                    lineComment(inst->loc));
   }
+  if (assignPartial_)
+    for (size_t k = 0; k < f.partials.size(); ++k) {
+      std::string value = print(f.partials[k].value).text;
+      if (f.partials[k].value->type == Type::Float)
+        value = splat(value);
+      fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}{}\n"), indent, (*assignPartial_)(k, value));
+    }
   if (f.result) {
     std::string value = print(f.result).text;
     if (f.result->type == Type::Float && resultAsVec3)

@@ -4,6 +4,7 @@
 // that is reused, that the source named, or that would nest too deeply.
 // A target overrides only the hooks where its syntax differs.
 #pragma once
+#include <functional>
 #include "OperationTable.h"
 #include "brdf/Function.h"
 #include "brdf/InstructionMap.h"
@@ -41,6 +42,10 @@ public:
   // The function's statements, each on its own line after `indent`, ending
   // with "return ...;" of a vec3.
   std::string emitBody(const Function &f, const std::string &indent);
+  // emitBody, with one statement per partial (Function::partials) before the
+  // return: assign(k, value of partial k, a vec3 like the result).
+  std::string emitBodyWithPartials(const Function &f, const std::string &indent,
+                                   const std::function<std::string(size_t, const std::string &)> &assign);
   // A helper function printed from IR by this printer: `body`'s parameters
   // are the arguments `args` (in order), its result the return value, of
   // type `result`. The state of the function being printed is kept.
@@ -175,6 +180,7 @@ protected:
   virtual std::string selectText(const std::string &condition, const std::string &ifTrue, const std::string &ifFalse) const;
 
 private:
+  const std::function<std::string(size_t, const std::string &)> *assignPartial_ = nullptr;
   // `a op b` (or `-a`), or the operator table's call where the language
   // has no operators. The operands are names, literals or calls.
   std::string operatorText(Opcode op, const std::string &a, const std::string &b = "") const;

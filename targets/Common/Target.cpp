@@ -13,13 +13,14 @@ std::string_view emitKindName(EmitKind kind) {
   case EmitKind::Function: return "function";
   case EmitKind::Reflection: return "reflection";
   case EmitKind::Material: return "material";
+  case EmitKind::Gradient: return "gradient";
   }
   return "shader";
 }
 
 std::string Target::unsupportedKind(EmitKind kind) const {
   std::string written;
-  for (EmitKind k : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material})
+  for (EmitKind k : {EmitKind::Shader, EmitKind::Function, EmitKind::Reflection, EmitKind::Material, EmitKind::Gradient})
     if (supports(k))
       written += (written.empty() ? "" : ", ") + std::string(emitKindName(k));
   return "the " + std::string(name()) + " target writes no --emit=" + std::string(emitKindName(kind)) +
@@ -29,6 +30,14 @@ std::string Target::unsupportedKind(EmitKind kind) const {
 Expected<std::string> Target::emit(const Function &f, const TargetOptions &options) const {
   if (!supports(options.emit))
     return failure(unsupportedKind(options.emit));
+  // Only --emit=gradient prints the partials; anywhere else their code is
+  // dead, and goes.
+  if (!f.partials.empty() && options.emit != EmitKind::Gradient) {
+    Function value = cloneFunction(f);
+    value.partials.clear();
+    value.removeDeadInstructions();
+    return emit(value, options);
+  }
   // A composite the target has no spelling for reaches it as its expansion
   // (Lowering Expand in Opcodes.def), on a copy: the caller's IR keeps it.
   auto unspelled = [&](Opcode op) { return operations().form(op).empty(); };

@@ -74,7 +74,8 @@ protected:
                                 : inBlock ? "the BRDF function and its parameter uniform block, to embed in a shader"
                                           : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
-    case EmitKind::Material: // not written: Target::emit refuses it before generate()
+    case EmitKind::Material: // not written: Target::emit refuses these before generate()
+    case EmitKind::Gradient:
     case EmitKind::Shader:
       break;
     }

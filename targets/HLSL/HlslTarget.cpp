@@ -112,7 +112,8 @@ protected:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + parameters + function;
-    case EmitKind::Material: // not written: Target::emit refuses it before generate()
+    case EmitKind::Material: // not written: Target::emit refuses these before generate()
+    case EmitKind::Gradient:
     case EmitKind::Shader:
       break;
     }

@@ -45,7 +45,8 @@ public:
              "// Interface: docs/targets/unreal.md\n#ifndef " + guard + "\n#define " + guard + "\n\n" +
              fn->definitions + "\n#endif // " + guard + "\n";
     }
-    case EmitKind::Material: // not written: Target::emit refuses it before generate()
+    case EmitKind::Material: // not written: Target::emit refuses these before generate()
+    case EmitKind::Gradient:
     case EmitKind::Shader:
       break;
     }

@@ -165,7 +165,8 @@ protected:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a module"
                                          : "the BRDF function and its parameter uniform buffer, to embed in a module") +
              "// Interface: docs/targets/wgsl.md\n" + parameters + "\n" + function;
-    case EmitKind::Material: // not written: Target::emit refuses it before generate()
+    case EmitKind::Material: // not written: Target::emit refuses these before generate()
+    case EmitKind::Gradient:
     case EmitKind::Shader:
       break;
     }

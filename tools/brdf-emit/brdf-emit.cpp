@@ -12,7 +12,7 @@
 using namespace brdf;
 
 static const char *kUsage =
-    "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection|material]\n"
+    "usage: brdf-emit [--target=NAME] [--stage=fragment|vertex] [--emit=shader|function|reflection|material|gradient]\n"
     "                 [--profile=P] [--runtime=inline|include] [--prefix=NAME] [--params=uniforms|struct|ubo]\n"
     "                 [-O...] [-passes=LIST]\n"
     "                 [-o FILE] INPUT\n"
@@ -25,7 +25,9 @@ static const char *kUsage =
     "  --emit=KIND           shader (default): a complete shader; function: the BRDF\n"
     "                        function and its parameter declarations; reflection: JSON\n"
     "                        of the name, parameters and builtins; material: an engine's\n"
-    "                        material file with the shader and the defaults (Godot's .tres)\n"
+    "                        material file with the shader and the defaults (Godot's .tres);\n"
+    "                        gradient (C++): the header with eval_grad, the value and its\n"
+    "                        derivatives (implies --gradient: docs/derivatives.md)\n"
     "  --profile=P           a target's dialect (GLSL: 330, the default, 450 or es300)\n"
     "  --runtime=WHERE       C++: inline (default): the runtime copied in, a self-contained\n"
     "                        header; include: #include <brdfc/runtime/cpp.h>, installed\n"
@@ -145,7 +147,8 @@ static int toolMain(int argc, char **argv) {
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); !error.empty())
+  const bool gradient = options.emit == EmitKind::Gradient && target->supports(EmitKind::Gradient);
+  if (error = runPipelineFromCommandLine(*cl, *m.function, std::nullopt, gradient).error(); !error.empty())
     return fail("brdf-emit", error);
   Expected<std::string> text = target->emit(*m.function, options);
   Status written = text ? writeFileAtomically(output, *text) : forward(text);

@@ -3,6 +3,7 @@
 // four angles, and prints "r g b" for each, with 17 significant digits. See
 // docs/tools/brdf-eval.md.
 #include "brdf/Interpreter.h"
+#include "brdf/Derivative.h"
 #include "brdf/BrdfExplorerImport.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/NumberFormat.h"
@@ -36,7 +37,11 @@ static const char *kUsage =
     "                        --angles); prints 'wi.x wi.y wi.z pdf r g b' for the\n"
     "                        direction (U1, U2) in [0, 1)^2 maps to\n"
     "  --pdf                 print the sampler's density of wi for each line's pair\n"
-    "                        instead of the value\n";
+    "                        instead of the value\n"
+    "  --gradient[=a,b]      also print the value's derivatives with respect to these\n"
+    "                        parameters (default: all; docs/derivatives.md): after 'r g b',\n"
+    "                        three numbers per partial, in the order a first line\n"
+    "                        '# r g b NAME...' gives (a colour's partials are NAME.r ...)\n";
 
 // "U1,U2", each in [0, 1).
 static Status parseUnitSquarePoint(const std::string &text, double u[2]) {
@@ -105,6 +110,15 @@ static int toolMain(int argc, char **argv) {
     sampler.emplace(*m.function, *plan);
   }
   std::string out;
+  const bool gradient = cl->has("--gradient") || cl->value("--gradient=");
+  if (gradient && (sampleAt || sampler))
+    return fail("brdf-eval", "--gradient prints the value's derivatives: not with --sample or --pdf");
+  if (gradient || !m.function->partials.empty()) {
+    out += "# r g b";
+    for (const Partial &d : m.function->partials)
+      out += " " + partialName(*m.function, d);
+    out += "\n";
+  }
   for (const DirectionPair &p : pairs) {
     if (sampleAt) {
       SampleResult s = sampler->sample(u[0], u[1], p.wo, params);
@@ -114,7 +128,10 @@ static int toolMain(int argc, char **argv) {
       out += formatFull(sampler->pdf(p.wi, p.wo, params)) + "\n";
     } else {
       Vec3d rgb = interpreter.evaluate(p.wi, p.wo, params);
-      out += formatFull(rgb[0]) + " " + formatFull(rgb[1]) + " " + formatFull(rgb[2]) + "\n";
+      out += formatFull(rgb[0]) + " " + formatFull(rgb[1]) + " " + formatFull(rgb[2]);
+      for (const Vec3d &d : interpreter.partials())
+        out += "  " + formatFull(d[0]) + " " + formatFull(d[1]) + " " + formatFull(d[2]);
+      out += "\n";
     }
   }
   Status written = writeFileAtomically("-", out);
