@@ -102,6 +102,7 @@ option(BRDF_WITH_RENDER "build brdf-render (OSMesa, tinyobjloader)" ON)
 option(BRDF_WITH_PLOT "build brdf-plot and brdf-bench (cairo)" ON)
 option(BRDF_WITH_PYTHON "build the brdfc Python module (pybind11)" ON)
 option(BRDF_WITH_STUDIO "build brdf-studio (Qt 6 Widgets, OpenGL)" ON)
+option(BRDF_WITH_FIT "build brdf-fit (Ceres Solver)" ON)
 include(cmake/OptionalComponents.cmake)
 
 add_subdirectory(lib)

@@ -1,6 +1,6 @@
 # Finds what the optional components need; sets BRDF_HAVE_RENDER,
-# BRDF_HAVE_PLOT, BRDF_HAVE_PYTHON and BRDF_HAVE_STUDIO and prints one line
-# for each.
+# BRDF_HAVE_PLOT, BRDF_HAVE_PYTHON, BRDF_HAVE_STUDIO and BRDF_HAVE_FIT and
+# prints one line for each.
 # The core (frontend, IR, passes, text targets, libbrdfc) needs only flex,
 # bison and nlohmann-json.
 
@@ -64,4 +64,17 @@ elseif(NOT BRDF_WITH_STUDIO)
   brdf_component("studio (brdf-studio)" OFF "BRDF_WITH_STUDIO=OFF")
 else()
   brdf_component("studio (brdf-studio)" OFF "it needs the render and plot components")
+endif()
+
+set(BRDF_HAVE_FIT OFF)
+if(BRDF_WITH_FIT)
+  # Ceres's config finds Eigen and glog; it needs Threads first, as glslang does.
+  find_package(Threads)
+  find_package(Ceres QUIET)
+  if(Ceres_FOUND)
+    set(BRDF_HAVE_FIT ON)
+  endif()
+  brdf_component("fit (brdf-fit)" ${BRDF_HAVE_FIT} "Ceres Solver not found: libceres-dev")
+else()
+  brdf_component("fit (brdf-fit)" OFF "BRDF_WITH_FIT=OFF")
 endif()

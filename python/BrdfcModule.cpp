@@ -293,6 +293,31 @@ PYBIND11_MODULE(brdfc, m) {
           py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(), py::arg("normalize") = false,
           "The density per unit solid angle with which sample() draws each wi given its wo (brdf-eval --pdf).")
       .def(
+          "gradient",
+          [](const Compiler &c, const PyModule &p, const std::vector<std::array<double, 3>> &wi,
+             const std::vector<std::array<double, 3>> &wo, const py::dict &params,
+             const std::vector<std::string> &wrt, bool normalize) {
+            GradientValues g = valueOrRaise(
+                c.gradient(p.module, flatten(wi), flatten(wo), assignments(params), wrt, EvaluateOptions{normalize}));
+            const size_t stride = 3 * (g.names.size() + 1);
+            py::list values, partials;
+            for (size_t i = 0; i < g.values.size(); i += stride) {
+              values.append(py::make_tuple(g.values[i], g.values[i + 1], g.values[i + 2]));
+              py::dict d;
+              for (size_t k = 0; k < g.names.size(); ++k) {
+                const double *x = &g.values[i + 3 * (k + 1)];
+                d[py::str(g.names[k])] = py::make_tuple(x[0], x[1], x[2]);
+              }
+              partials.append(d);
+            }
+            return py::make_tuple(values, partials);
+          },
+          py::arg("module"), py::arg("wi"), py::arg("wo"), py::arg("params") = py::dict(),
+          py::arg("wrt") = std::vector<std::string>{}, py::arg("normalize") = false,
+          "The value and its derivatives (docs/derivatives.md), as brdf-eval --gradient: a tuple (values, partials), "
+          "values a list of (r, g, b), partials a list of {name: (dr, dg, db)} per pair ('kd.r' for a colour's); "
+          "wrt names the parameters (default: every float and colour one).")
+      .def(
           "sampling_strategy", [](const Compiler &c, const PyModule &p) { return c.samplingStrategy(p.module); },
           py::arg("module"),
            "The sampler's lobes joined by '+', e.g. 'cosine+ggx' (brdf-opt --remarks=sampling says why).")

@@ -23,9 +23,9 @@ get_filename_component(LLVM_TOOLS_DIR ${FILECHECK_EXECUTABLE} DIRECTORY)
 set(LIT ${LIT_EXECUTABLE})
 
 # The lit site configuration: where the tools are and which optional
-# components were built (REQUIRES: render, plot, python in a test).
+# components were built (REQUIRES: render, plot, python, fit in a test).
 set(LIT_FEATURES)
-foreach(component RENDER PLOT PYTHON STUDIO)
+foreach(component RENDER PLOT PYTHON STUDIO FIT)
   if(BRDF_HAVE_${component})
     string(TOLOWER ${component} feature)
     list(APPEND LIT_FEATURES ${feature})
@@ -61,7 +61,7 @@ endif()
 add_executable(brdf-unit-tests ${UNIT_SOURCES})
 target_include_directories(brdf-unit-tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/Frontend ${PROJECT_BINARY_DIR}/lib/Frontend
                            ${PROJECT_SOURCE_DIR}/targets/Common)
-target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFScene BRDFTestSupport Catch2::Catch2)
+target_link_libraries(brdf-unit-tests PRIVATE BRDFDriver BRDFTargets BRDFCheck BRDFScene BRDFMeasured BRDFTestSupport Catch2::Catch2)
 if(TARGET BRDFBench)
   target_link_libraries(brdf-unit-tests PRIVATE BRDFBench)
 endif()
@@ -69,7 +69,7 @@ target_compile_definitions(brdf-unit-tests PRIVATE
   BRDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BRDF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(brdf-unit-tests TEST_PREFIX "unit: ")
 
-foreach(suite Frontend IR Transforms Eval Sampling Derivative Targets Scene Check Import tools bad examples docs)
+foreach(suite Frontend IR Transforms Eval Sampling Derivative Fit Targets Scene Check Import tools bad examples docs)
   add_test(NAME lit-${suite}
     COMMAND ${Python3_EXECUTABLE} ${LIT} -sv --param build_dir=${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/${suite})

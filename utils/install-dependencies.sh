@@ -6,7 +6,7 @@ packages=(cmake make g++ python3 flex bison catch2 nlohmann-json3-dev
           glslang-dev glslang-tools spirv-tools llvm-14-tools clang
           libosmesa6-dev libstb-dev libtinyobjloader-dev libcairo2-dev pkg-config
           libfmt-dev ninja-build pybind11-dev python3-dev qt6-base-dev libgl-dev xvfb xauth
-          spirv-cross chromium nodejs godot3)
+          spirv-cross chromium nodejs godot3 libceres-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -33,6 +33,9 @@ Instruction *signCorrectPow(IRBuilder &b, Instruction *x, Instruction *y, const 
 // A copy of `f` with instructions of its own (a Function is not copyable:
 // a copy would share them).
 Function cloneFunction(const Function &f);
+// A copy of f without its partials (brdf/Derivative.h) and the code only
+// they used: the value alone, for what prints or evaluates only that.
+Function withoutPartials(const Function &f);
 
 // Replaces every instruction whose opcode `expand` accepts, and that has an
 // expansion, by that expansion. Returns whether anything changed.

@@ -8,6 +8,7 @@
 #include "brdf/CommandLine.h"
 #include "brdf/Function.h"
 #include "brdf/Interpreter.h"
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,9 +27,12 @@ struct PlotCurve {
 };
 
 struct PlotInput {
-  const Function *function;
+  const Function *function; // null for a measured input
   std::vector<Vec3d> params;
   std::string label;
+  // A measured BRDF (brdf-plot --measured: a MERL table's lookup), f_r at
+  // (wi, wo): plotted as polar, theta-h and slice only.
+  std::function<Vec3d(const Vec3d &, const Vec3d &)> measured;
 };
 
 struct PlotSettings {
@@ -36,7 +40,9 @@ struct PlotSettings {
   double thetaIncidentDegrees = 45; // polar: the incident direction
   double thetaOutgoingDegrees = 45; // sampling: the outgoing direction (azimuth 0)
   unsigned samples = 64;            // albedo: samples per axis of the stratified grid
-  double phiDDegrees = 90;          // slice: the difference angle's azimuth
+  double phiDDegrees = 90;          // slice and theta-h: the difference angle's azimuth
+  double thetaDDegrees = 0;         // theta-h: the difference angle
+  std::string title;                // instead of the kind's own title, where not empty
   double viewAzimuthDegrees = -60, viewElevationDegrees = 25; // lobe3d: where the camera is
   unsigned width = 720, height = 540;
 };

@@ -80,6 +80,12 @@ NonFinitePixels findNonFinitePixels(const LinearImage &image);
 // Fails with an error (no GL context, a shader that fails with its log).
 Status renderWithGl(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
 Status renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out);
+// The CPU backend with any reflectance in the local frame: f_r(wi, wo), or
+// the shading value when `cosineIncluded` (a measured table: brdf-render
+// --measured).
+using ShadeFunction = std::function<Vec3d(const Vec3d &wi, const Vec3d &wo)>;
+Status renderShadedWithCpu(const ShadeFunction &shade, bool cosineIncluded, const Mesh &mesh, const RenderSettings &s,
+                           LinearImage &out);
 
 // Exposure, then gamma (or sRGB), to 8-bit RGBA; uncovered pixels get the
 // background.

@@ -117,6 +117,15 @@ struct SampleValue {
   std::array<double, 3> value{};
 };
 
+// The value's partial derivatives at pairs of directions
+// (Compiler::gradient, docs/derivatives.md): names[k] is partial k's
+// parameter component ("alpha", "kd.r"); values holds, per pair, r, g, b
+// and then three numbers per partial.
+struct GradientValues {
+  std::vector<std::string> names;
+  std::vector<double> values;
+};
+
 // "-O2" (a level) or "constfold,cse,dce" (a pass list) as a Pipeline; the
 // pass names are checked when it runs.
 Result<Pipeline> parsePipeline(std::string_view levelOrPasses);
@@ -168,6 +177,16 @@ public:
   Result<std::vector<double>> evaluate(const Module &module, std::span<const double> wi, std::span<const double> wo,
                                        const std::vector<std::string> &parameters = {},
                                        const EvaluateOptions &options = {}) const;
+
+  // The value and its derivatives with respect to the parameters
+  // `withRespectTo` (all float and colour ones when empty), as brdf-eval
+  // --gradient: the module's own partials where it has them (a .bir of
+  // brdf-opt --gradient), else derived from it, unoptimised; the module
+  // is not changed.
+  Result<GradientValues> gradient(const Module &module, std::span<const double> wi, std::span<const double> wo,
+                                  const std::vector<std::string> &parameters = {},
+                                  const std::vector<std::string> &withRespectTo = {},
+                                  const EvaluateOptions &options = {}) const;
 
   // The BRDF's importance sampler (docs/sampling.md), as brdf-eval
   // --sample: for each (u1, u2) in [0, 1)^2 (pairs in `u`) and each

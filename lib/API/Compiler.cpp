@@ -4,6 +4,8 @@
 #include <memory>
 #include <optional>
 #include "ApiInternals.h"
+#include "brdf/Derivative.h"
+#include "brdf/Expansions.h"
 #include "brdf/Interpreter.h"
 #include "brdf/Sampler.h"
 #include "brdf/ModuleLoader.h"
@@ -339,6 +341,37 @@ Result<std::vector<double>> Compiler::evaluate(const Module &module, std::span<c
       return failure<std::vector<double>>(s.error());
     brdf::Vec3d rgb = interpreter.evaluate(in, out, *values);
     r.value->insert(r.value->end(), rgb.begin(), rgb.end());
+  }
+  return r;
+}
+
+Result<GradientValues> Compiler::gradient(const Module &module, std::span<const double> wi,
+                                          std::span<const double> wo, const std::vector<std::string> &parameters,
+                                          const std::vector<std::string> &withRespectTo,
+                                          const EvaluateOptions &options) const {
+  if (brdf::Status s = pairedDirections(wi, wo, "gradient"); !s)
+    return failure<GradientValues>(s.error());
+  brdf::Function f = brdf::cloneFunction(*module.impl().function);
+  if (brdf::Status d = brdf::differentiate(f, withRespectTo); !d)
+    return failure<GradientValues>(d.error());
+  brdf::Expected<std::vector<brdf::Vec3d>> values = parameterValues(f, parameters);
+  if (!values)
+    return failure<GradientValues>(values.error());
+  brdf::Interpreter<double> interpreter(f);
+  Result<GradientValues> r;
+  r.value.emplace();
+  for (const brdf::Partial &d : f.partials)
+    r.value->names.push_back(brdf::partialName(f, d));
+  for (size_t i = 0; i < wi.size(); i += 3) {
+    brdf::Vec3d in, out;
+    if (brdf::Status s = direction("wi", i, wi, options.normalize, in); !s)
+      return failure<GradientValues>(s.error());
+    if (brdf::Status s = direction("wo", i, wo, options.normalize, out); !s)
+      return failure<GradientValues>(s.error());
+    brdf::Vec3d rgb = interpreter.evaluate(in, out, *values);
+    r.value->values.insert(r.value->values.end(), rgb.begin(), rgb.end());
+    for (const brdf::Vec3d &partial : interpreter.partials())
+      r.value->values.insert(r.value->values.end(), partial.begin(), partial.end());
   }
   return r;
 }

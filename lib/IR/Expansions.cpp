@@ -117,6 +117,13 @@ Function cloneFunction(const Function &f) {
   return copy;
 }
 
+Function withoutPartials(const Function &f) {
+  Function value = cloneFunction(f);
+  value.partials.clear();
+  value.removeDeadInstructions();
+  return value;
+}
+
 bool needsExpansion(const Function &f, const std::function<bool(Opcode)> &expand) {
   return std::any_of(f.body.begin(), f.body.end(), [&](const Instruction *inst) {
     return opcodeLowering(inst->op) == OpcodeLowering::Expand && expand(inst->op);

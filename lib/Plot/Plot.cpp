@@ -18,9 +18,14 @@ using namespace plot;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-// f_r, with the cosine divided out of an @cosine formula.
-double brdfValue(Interpreter<double> &interp, const PlotInput &in, const Vec3d &wi, const Vec3d &wo) {
-  double v = rec709Luminance(interp.evaluate(wi, wo, in.params));
+// f_r, with the cosine divided out of an @cosine formula; a measured
+// input's own value (negative, an invalid cell: not plotted).
+double brdfValue(std::optional<Interpreter<double>> &interp, const PlotInput &in, const Vec3d &wi, const Vec3d &wo) {
+  if (in.measured) {
+    Vec3d m = in.measured(wi, wo);
+    return m[0] < 0 || m[1] < 0 || m[2] < 0 ? NAN : rec709Luminance(m);
+  }
+  double v = rec709Luminance(interp->evaluate(wi, wo, in.params));
   return in.function->cosineIncluded ? (wi[2] > 0 ? v / wi[2] : 0) : v;
 }
 } // namespace
@@ -82,7 +87,9 @@ std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const Pl
     return curves;
   }
   for (const PlotInput &in : inputs) {
-    Interpreter<double> interp(*in.function);
+    std::optional<Interpreter<double>> interp;
+    if (in.function)
+      interp.emplace(*in.function);
     PlotCurve c;
     c.label = in.label;
     if (s.kind == PlotKind::Polar) {
@@ -93,15 +100,17 @@ std::vector<PlotCurve> samplePlot(const std::vector<PlotInput> &inputs, const Pl
         c.y.push_back(brdfValue(interp, in, wi, wo));
       }
     } else if (s.kind == PlotKind::ThetaH) {
-      for (int k = 0; k <= 89; ++k) { // theta_d = 0: I = O = H
-        Vec3d w = directionAt(k, 0);
+      for (int k = 0; k <= 89; ++k) {
+        // theta_d = 0: I = O = H exactly.
+        auto [wi, wo] = s.thetaDDegrees == 0 ? std::pair{directionAt(k, 0), directionAt(k, 0)}
+                                             : halfDifferenceDirections(k, s.thetaDDegrees, s.phiDDegrees);
         c.x.push_back(k);
-        c.y.push_back(brdfValue(interp, in, w, w));
+        c.y.push_back(wi[2] > 1e-12 && wo[2] > 1e-12 ? brdfValue(interp, in, wi, wo) : NAN);
       }
     } else {
       // The directional albedo of brdf-check (brdf/Albedo.h), in luminance.
       for (int k = 0; k <= 89; ++k) {
-        AlbedoEstimate est = directionalAlbedo(*in.function, interp, in.params, k, std::max(2u, s.samples));
+        AlbedoEstimate est = directionalAlbedo(*in.function, *interp, in.params, k, std::max(2u, s.samples));
         c.x.push_back(k);
         c.y.push_back(est.defined() ? est.luminance : NAN);
       }
@@ -158,9 +167,10 @@ void draw(cairo_t *cr, const std::vector<PlotCurve> &curves, const PlotSettings 
   bool logScale = s.kind == PlotKind::ThetaH;
   ymax = logScale ? std::pow(10.0, std::ceil(std::log10(ymax))) : niceCeiling(ymax);
   double ymin = logScale ? ymax * 1e-4 : 0;
-  std::string title = s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
+  std::string title = !s.title.empty()            ? s.title
+                      : s.kind == PlotKind::Polar   ? "BRDF in the plane of incidence, theta_i = " +
                                                         number(s.thetaIncidentDegrees) + " deg"
-                      : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = 0)"
+                      : s.kind == PlotKind::ThetaH ? "BRDF against theta_h (theta_d = " + number(s.thetaDDegrees) + " deg)"
                       : s.kind == PlotKind::Sampling
                           ? "Directions the sampler draws against its pdf, theta_o = " + number(s.thetaOutgoingDegrees) +
                                 " deg"
@@ -313,6 +323,9 @@ Status plotToFile(const std::vector<PlotInput> &inputs, const PlotSettings &s, c
         return written;
     return draw();
   };
+  for (const PlotInput &in : inputs)
+    if (in.measured && s.kind != PlotKind::Polar && s.kind != PlotKind::ThetaH && s.kind != PlotKind::Slice)
+      return failure("a measured table plots as polar, theta-h or slice, not as this kind");
   switch (s.kind) {
   case PlotKind::Slice: {
     std::vector<SliceImage> slices = sampleSlices(inputs, s);
@@ -359,6 +372,9 @@ Status plotSettingsFromCommandLine(const CommandLine &cl, PlotSettings &settings
   if (auto t = cl.value("--phi-d"); t && !(parseNumber(*t, settings.phiDDegrees) && settings.phiDDegrees >= 0 &&
                                            settings.phiDDegrees <= 360))
     return failure("--phi-d is an angle in degrees, 0 to 360");
+  if (auto t = cl.value("--theta-d");
+      t && !(parseNumber(*t, settings.thetaDDegrees) && settings.thetaDDegrees >= 0 && settings.thetaDDegrees < 90))
+    return failure("--theta-d is an angle in degrees, 0 to 89.99");
   double &theta = settings.thetaIncidentDegrees;
   if (auto t = cl.value("--theta-i"); t && !(parseNumber(*t, theta) && theta >= 0 && theta < 90))
     return failure("--theta-i is an angle in degrees, 0 to 89.99");

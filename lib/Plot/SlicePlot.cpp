@@ -66,7 +66,9 @@ std::vector<SliceImage> sampleSlices(const std::vector<PlotInput> &inputs, const
   std::vector<SliceImage> out;
   constexpr unsigned n = SliceImage::kCells;
   for (const PlotInput &in : inputs) {
-    Interpreter<double> interp(*in.function);
+    std::optional<Interpreter<double>> interp;
+    if (in.function)
+      interp.emplace(*in.function);
     SliceImage image{in.label, std::vector<double>(n * n, NAN)};
     for (unsigned row = 0; row < n; ++row)
       for (unsigned column = 0; column < n; ++column) {
@@ -75,7 +77,12 @@ std::vector<SliceImage> sampleSlices(const std::vector<PlotInput> &inputs, const
         // theta_d = 90 at phi_d = 0, computes a cosine of +-1e-17): undefined.
         if (wi[2] <= 1e-12 || wo[2] <= 1e-12)
           continue;
-        double v = rec709Luminance(interp.evaluate(wi, wo, in.params));
+        if (in.measured) {
+          Vec3d m = in.measured(wi, wo);
+          image.value[row * n + column] = m[0] < 0 || m[1] < 0 || m[2] < 0 ? NAN : rec709Luminance(m);
+          continue;
+        }
+        double v = rec709Luminance(interp->evaluate(wi, wo, in.params));
         image.value[row * n + column] = in.function->cosineIncluded ? v / wi[2] : v;
       }
     out.push_back(std::move(image));

@@ -40,7 +40,14 @@ Mesh rotated(const Mesh &mesh, const RenderSettings &s) {
 }
 } // namespace
 
-Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSettings &s, LinearImage &out) {
+Status renderWithCpu(const Function &f, const Mesh &mesh, const RenderSettings &s, LinearImage &out) {
+  Interpreter<double> interpreter(f);
+  return renderShadedWithCpu([&](const Vec3d &wi, const Vec3d &wo) { return interpreter.evaluate(wi, wo, s.params); },
+                             f.cosineIncluded, mesh, s, out);
+}
+
+Status renderShadedWithCpu(const ShadeFunction &shade, bool cosineIncluded, const Mesh &objectMesh,
+                           const RenderSettings &s, LinearImage &out) {
   const Mesh mesh = rotated(objectMesh, s);
   Matrix4 vp = viewProjection(s);
   size_t n = mesh.positions.size();
@@ -57,7 +64,6 @@ Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSett
   out.height = s.height;
   out.rgba.assign(size_t(s.width) * s.height * 4, 0.0f);
   std::vector<float> depth(size_t(s.width) * s.height, 2.0f);
-  Interpreter<double> interpreter(f);
   size_t triangles = mesh.indices.size() / 3, reported = 0;
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     if (s.progress && (t / 3) * 20 / std::max<size_t>(1, triangles) > reported)
@@ -146,8 +152,8 @@ Status renderWithCpu(const Function &f, const Mesh &objectMesh, const RenderSett
         Vec3d wi{dot(I, T), dot(I, B), dot(I, N)}, wo{dot(O, T), dot(O, B), dot(O, N)};
         if (s.probe && s.probePixel && (*s.probePixel)[0] == unsigned(x) && (*s.probePixel)[1] == unsigned(y))
           s.probe(wi, wo);
-        Vec3d value = interpreter.evaluate(wi, wo, s.params);
-        double cosine = f.cosineIncluded ? 1.0 : std::max(dot(N, I), 0.0);
+        Vec3d value = shade(wi, wo);
+        double cosine = cosineIncluded ? 1.0 : std::max(dot(N, I), 0.0);
         for (int c = 0; c < 3; ++c)
           out.rgba[pixel * 4 + size_t(c)] = float(value[size_t(c)] * cosine * s.lightIntensity);
         out.rgba[pixel * 4 + 3] = 1.0f;

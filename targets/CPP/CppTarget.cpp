@@ -316,10 +316,7 @@ public:
       return failure("--emit=gradient needs the value's derivatives: run the pipeline with --gradient (brdf-emit "
                      "--emit=gradient adds it)");
     // eval and the sampler print the value alone, without the partials' code.
-    Function value = cloneFunction(f);
-    value.partials.clear();
-    value.removeDeadInstructions();
-    return generateHeader(value, f, options);
+    return generateHeader(withoutPartials(f), f, options);
   }
 
 private:

@@ -32,12 +32,8 @@ Expected<std::string> Target::emit(const Function &f, const TargetOptions &optio
     return failure(unsupportedKind(options.emit));
   // Only --emit=gradient prints the partials; anywhere else their code is
   // dead, and goes.
-  if (!f.partials.empty() && options.emit != EmitKind::Gradient) {
-    Function value = cloneFunction(f);
-    value.partials.clear();
-    value.removeDeadInstructions();
-    return emit(value, options);
-  }
+  if (!f.partials.empty() && options.emit != EmitKind::Gradient)
+    return emit(withoutPartials(f), options);
   // A composite the target has no spelling for reaches it as its expansion
   // (Lowering Expand in Opcodes.def), on a copy: the caller's IR keeps it.
   auto unspelled = [&](Opcode op) { return operations().form(op).empty(); };

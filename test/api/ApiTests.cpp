@@ -215,6 +215,25 @@ TEST_CASE("evaluate: the reference interpreter on arrays of directions") {
   CHECK(badParam.diagnostics.all().front().message.find("did you mean 'ks'") != std::string::npos);
 }
 
+TEST_CASE("gradient: the value's partial derivatives, as brdf-eval --gradient") {
+  Compiler compiler;
+  Result<Module> m = compiler.compile(kPhong, "phong.brdf");
+  REQUIRE(m);
+  // At the mirror direction R.O = 1: d/d ks = 1, d/d kd = 1/pi per channel.
+  std::vector<double> wi = {0.6, 0, 0.8}, wo = {-0.6, 0, 0.8};
+  Result<GradientValues> g = compiler.gradient(*m, wi, wo, {"ks=0.5"}, {"kd", "ks"});
+  REQUIRE(g);
+  REQUIRE(g->names == std::vector<std::string>{"kd.r", "kd.g", "kd.b", "ks"});
+  REQUIRE(g->values.size() == 3 * 5);
+  const double pi = 3.14159265358979323846;
+  CHECK(g->values[3] == Approx(1 / pi).epsilon(1e-12)); // d r / d kd.r
+  CHECK(g->values[4] == 0);                             // d g / d kd.r
+  CHECK(g->values[12] == Approx(1).epsilon(1e-12));      // d r / d ks
+  Result<GradientValues> wrong = compiler.gradient(*m, wi, wo, {}, {"kss"});
+  REQUIRE_FALSE(wrong);
+  CHECK(wrong.diagnostics.all().front().message.find("did you mean 'ks'") != std::string::npos);
+}
+
 TEST_CASE("sample and pdf: the importance sampler on arrays") {
   Compiler compiler;
   Result<Module> m = compiler.compile(kPhong, "phong.brdf");

@@ -100,6 +100,25 @@ class Examples(unittest.TestCase):
                     if density > 0:
                         self.assertEqual(self.compiler.pdf(module, [wi], [o], normalize=True), [density])
 
+    def test_gradient_matches_brdf_eval(self):
+        lines = ''.join(' '.join(repr(c) for c in wi + wo) + '\n' for wi, wo in zip(WI, WO))
+        for path in EXAMPLES:
+            with self.subTest(path=path):
+                module = self.compiler.compile_file(path)
+                values, partials = self.compiler.gradient(module, WI, WO)
+                out = tool('brdf-eval', '--gradient', path, stdin=lines).splitlines()
+                names = out[0].split()[4:]
+                self.assertEqual(names, list(partials[0].keys()) if partials else names)
+                for line, value, d in zip(out[1:], values, partials):
+                    numbers = [float(v) for v in line.split()]
+                    got = list(value) + [x for name in names for x in d[name]]
+                    self.assertEqual(same_numbers([tuple(got)]), same_numbers([tuple(numbers)]))
+        module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'ggx.brdf'))
+        _, partials = self.compiler.gradient(module, [(0.0, 0.0, 1.0)], [(0.0, 0.0, 1.0)], wrt=['alpha'])
+        self.assertEqual(list(partials[0]), ['alpha'])
+        with self.assertRaisesRegex(brdfc.Error, "did you mean 'alpha'"):
+            self.compiler.gradient(module, [(0.0, 0.0, 1.0)], [(0.0, 0.0, 1.0)], wrt=['alpah'])
+
     def test_sampling_errors(self):
         module = self.compiler.compile_file(os.path.join(SOURCE, 'examples', 'ggx.brdf'))
         with self.assertRaisesRegex(brdfc.Error, r'u\[0\] = \(1\.5, 0\.5\) is not in \[0, 1\)\^2'):

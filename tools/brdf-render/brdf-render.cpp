@@ -1,6 +1,7 @@
 // brdf-render: a lit mesh under a point light, shaded by a BRDF, to a PNG,
 // on OpenGL (the generated GLSL, run as brdf-emit writes it) or on the CPU
 // (the interpreter). The seed paper's Figure 2. See docs/tools/brdf-render.md.
+#include "brdf/MeasuredData.h"
 #include "brdf/ModuleLoader.h"
 #include "brdf/RenderCommandLine.h"
 #include "brdf/NumberFormat.h"
@@ -14,6 +15,7 @@ static const char *kUsage =
     "                   [--light-intensity=I] [--camera=x,y,z] [--param NAME=VALUE]... [--exposure=E]\n"
     "                   [--gamma=G|srgb] [--rotation=w,x,y,z] [--background=black|grey|r,g,b]\n"
     "                   [-O...] INPUT -o OUT.png\n"
+    "       brdf-render --measured TABLE.binary [the same view options] -o OUT.png\n"
     "\n"
     "The pipeline is -O2 unless -O or -passes says otherwise (as brdf-studio's). A pixel\n"
     "that comes out NaN or infinite is written black, with a warning that gives the\n"
@@ -37,6 +39,8 @@ static const char *kUsage =
     "                        1,0,0,0); brdf-studio's arcball, as a number\n"
     "  --background=B        black (default), grey (linear 0.18, brdf-studio's), or a linear\n"
     "                        r,g,b where no triangle covers a pixel (PNG only)\n"
+    "  --measured FILE       shade with a MERL table (.binary; docs/fitting.md) instead of\n"
+    "                        a formula: nearest cell, invalid cells black; CPU backend\n"
     "  -o OUT.png|OUT.pfm    the image (required): 8-bit sRGB PNG, or linear float PFM;\n"
     "                        written only when the run succeeds\n";
 
@@ -71,14 +75,21 @@ static int toolMain(int argc, char **argv) {
   std::vector<OptionSpec> specs = pipelineOptionSpecs();
   for (const OptionSpec &spec : renderOptionSpecs())
     specs.push_back(spec);
-  for (const char *name : {"-o", "--backend", "--mesh"})
+  for (const char *name : {"-o", "--backend", "--mesh", "--measured"})
     specs.push_back({name, true});
   specs.push_back({"--param", true, true});
   int status;
   auto cl = parseToolCommandLine("brdf-render", argc, argv, specs, std::string(kUsage) + pipelineOptionHelp(), status);
   if (!cl)
     return status;
-  std::string input, error = singleInput(*cl, input).error();
+  auto measured = cl->value("--measured");
+  std::string input, error;
+  if (measured && !cl->positional().empty())
+    error = "--measured renders a table instead of a formula: give one or the other";
+  else if (measured && cl->value("--backend").value_or("cpu") != "cpu")
+    error = "--measured renders on the CPU backend (--backend=cpu)";
+  else if (!measured)
+    error = singleInput(*cl, input).error();
   auto output = cl->value("-o");
   if (error.empty() && !output)
     error = "give the image's file with -o OUT.png";
@@ -90,6 +101,25 @@ static int toolMain(int argc, char **argv) {
     error = meshNamed(cl->value("--mesh").value_or("sphere"), mesh).error();
   if (!error.empty())
     return fail("brdf-render", error);
+
+  bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
+  auto write = [&](const LinearImage &image) {
+    return (pfm ? writePfm(*output, image, settings)
+                : writePng(*output, image.width, image.height, toneMap(image, settings)));
+  };
+  if (measured) {
+    Expected<MerlTable> table = MerlTable::read(*measured);
+    if (!table)
+      return fail("brdf-render", table.error());
+    if (settings.lightIntensity < 0)
+      settings.lightIntensity = 3.14159265f;
+    LinearImage image;
+    auto shade = [&](const Vec3d &wi, const Vec3d &wo) { return table->shade(wi, wo); };
+    error = renderShadedWithCpu(shade, false, mesh, settings, image).error();
+    if (error.empty())
+      error = write(image).error();
+    return error.empty() ? 0 : fail("brdf-render", error);
+  }
 
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
@@ -114,11 +144,8 @@ static int toolMain(int argc, char **argv) {
     error = "unknown backend '" + backend + "'; use gl or cpu";
   if (error.empty())
     reportNonFinitePixels(*m.function, mesh, settings, image);
-  bool pfm = output->size() > 4 && output->substr(output->size() - 4) == ".pfm";
   if (error.empty())
-    error = (pfm ? writePfm(*output, image, settings)
-                 : writePng(*output, image.width, image.height, toneMap(image, settings)))
-                .error();
+    error = write(image).error();
   return error.empty() ? 0 : fail("brdf-render", error);
 }
 
