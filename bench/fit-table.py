@@ -2,7 +2,8 @@
 """The accuracy and timing table of docs/fitting.md, from one run: for each
 model, a synthetic MERL table at known parameters (utils/write-merl.py),
 clean and with 1% noise and 5% of the cells invalid, fitted on the whole
-table with brdf-fit (4 starts, both cores); the worst relative error of the
+table with brdf-fit (4 starts, both cores; l2 loss, and log for the noisy
+tables); the worst relative error of the
 recovered parameters, the residual, the time and the evaluations per
 second.
 
@@ -43,6 +44,7 @@ def worst_error(fit, truth):
 
 
 def run_case(build, tmp, model, truth, params, noisy, subsample):
+    """The table's rows: the l2 fit, and for noisy data the log fit too."""
     table = os.path.join(tmp, 'table.binary')
     cmd = [sys.executable, os.path.join(ROOT, 'utils', 'write-merl.py'), '--brdf-eval',
            os.path.join(build, 'bin', 'brdf-eval'), os.path.join(ROOT, model), table]
@@ -50,18 +52,22 @@ def run_case(build, tmp, model, truth, params, noisy, subsample):
     if noisy:
         cmd += ['--noise', '0.01', '--invalid', '0.05', '--seed', '7']
     subprocess.run(cmd, check=True, capture_output=True)
-    out = os.path.join(tmp, 'fit.json')
-    fit_cmd = [os.path.join(build, 'bin', 'brdf-fit'), '-q', os.path.join(ROOT, model), table, '-o', out,
-               '--subsample', str(subsample)]
-    if params:
-        fit_cmd += ['--params', ','.join(params)]
-    subprocess.run(fit_cmd, check=True, capture_output=True)
-    fit = json.load(open(out))
-    error, where = worst_error(fit, truth)
-    best = fit['starts'][fit['best_start']]
-    return (f"| `{model}` | {'1%, 5% invalid' if noisy else 'none'} | {fit['samples']} | "
-            f"{100 * error:.3g}% ({where}) | {max(fit['residual']['relative_rms']):.3g} | "
-            f"{best['iterations']} | {fit['seconds']:.1f} s | {fit['evaluations'] / fit['seconds'] / 1e6:.2f} M |")
+    rows = []
+    for loss in ('l2', 'log') if noisy else ('l2',):
+        out = os.path.join(tmp, 'fit.json')
+        fit_cmd = [os.path.join(build, 'bin', 'brdf-fit'), '-q', os.path.join(ROOT, model), table, '-o', out,
+                   '--subsample', str(subsample), f'--loss={loss}']
+        if params:
+            fit_cmd += ['--params', ','.join(params)]
+        subprocess.run(fit_cmd, check=True, capture_output=True)
+        fit = json.load(open(out))
+        error, where = worst_error(fit, truth)
+        best = fit['starts'][fit['best_start']]
+        rows.append(f"| `{model}` | {'1%, 5% invalid' if noisy else 'none'} | {loss} | {fit['samples']} | "
+                    f"{100 * error:.3g}% ({where}) | {max(fit['residual']['relative_rms']):.3g} | "
+                    f"{best['iterations']} | {fit['seconds']:.1f} s | "
+                    f"{fit['evaluations'] / fit['seconds'] / 1e6:.2f} M |")
+    return rows
 
 
 def main():
@@ -71,17 +77,18 @@ def main():
     ap.add_argument('--write', action='store_true')
     args = ap.parse_args()
     lines = [f'{datetime.date.today().isoformat()}, {platform.machine()}, {os.cpu_count()} cores; '
-             f'`bench/fit-table.py` (every sample{"" if args.subsample == 1 else f" of {args.subsample}"}, 4 starts, '
-             'loss l2). Error: the worst parameter, relative (absolute below 0.05); residual: the worst '
+             f'`bench/fit-table.py` (every sample{"" if args.subsample == 1 else f" of {args.subsample}"}, 4 starts; '
+             'noisy tables fitted with l2 and with log). Error: the worst parameter, relative (absolute below 0.05); residual: the worst '
              'channel\'s RMS relative to the data\'s; iterations: the best start\'s; evaluations: value and '
              'gradient, all starts, per second of the whole fit.', '',
-             '| model | noise | samples | worst parameter error | relative residual | iterations | time | evaluations/s |',
-             '|---|---|---:|---:|---:|---:|---:|---:|']
+             '| model | noise | loss | samples | worst parameter error | relative residual | iterations | time | evaluations/s |',
+             '|---|---|---|---:|---:|---:|---:|---:|---:|']
     with tempfile.TemporaryDirectory() as tmp:
         for model, truth, params in CASES:
             for noisy in (False, True):
-                lines.append(run_case(args.build, tmp, model, truth, params, noisy, args.subsample))
-                print(lines[-1], file=sys.stderr)
+                for row in run_case(args.build, tmp, model, truth, params, noisy, args.subsample):
+                    lines.append(row)
+                    print(row, file=sys.stderr)
     table = '\n'.join(lines)
     if not args.write:
         print(table)

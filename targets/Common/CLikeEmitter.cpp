@@ -248,7 +248,15 @@ Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::s
   if (renamed)
     for (Builtin b : interfaceBuiltins(f))
       reserveName(argumentName(std::string(1, builtinName(b)).c_str()));
-  std::string body = emitBody(f, "  ");
+  // A function with partials (--emit=gradient: Target::emit leaves them
+  // only there) also writes each into its gradient argument.
+  if (!f.partials.empty())
+    reserveName("grad");
+  std::string body =
+      f.partials.empty() ? emitBody(f, "  ")
+                         : emitBodyWithPartials(f, "  ", [&](size_t k, const std::string &value) {
+                             return gradientAssignment(k, value);
+                           });
   std::string out;
   // The helpers the body calls: each operation the table prints as a
   // helper ($h), once per result type, and the sign-correct pow.
@@ -273,6 +281,8 @@ Expected<std::string> CLikeEmitter::emitFunction(const Function &f, const std::s
     args[k].name = argumentName(args[k].name.c_str());
   if (!parameterStruct_.empty())
     args.push_back({"params", Type::Float, parameterStruct_});
+  if (!f.partials.empty())
+    args.push_back(gradientArgument(f.partials.size()));
 
   std::string prologue;
   auto call = [&](Opcode op, std::vector<std::string> a) { return operations_.spell(op, a); };

@@ -98,6 +98,15 @@ public:
   // The function's arguments in order: the interface's directions, then
   // each parameter under `names` when they are arguments.
   std::vector<Argument> functionArguments(const Function &f, const std::vector<std::string> &names) const;
+  // --emit=gradient: the argument emitFunction's function writes the
+  // partials into (GLSL's and HLSL's `out vec3 grad[K]`), and the
+  // statement that writes partial k.
+  virtual Argument gradientArgument(size_t count) const {
+    return {"grad[" + std::to_string(count) + "]", Type::Vec3, "out " + typeName(Type::Vec3)};
+  }
+  virtual std::string gradientAssignment(size_t k, const std::string &value) const {
+    return "grad[" + std::to_string(k) + "] = " + value + ";";
+  }
 
   // The identifier rules of this target: a legal, non-reserved name.
   std::string legalIdentifier(const std::string &hint) const;

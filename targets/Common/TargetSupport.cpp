@@ -1,4 +1,5 @@
 #include "TargetSupport.h"
+#include "brdf/Derivative.h"
 #include "brdf/NumberFormat.h"
 #include "brdf/Version.h"
 #include <cmath>
@@ -71,6 +72,15 @@ std::string nonFiniteConstantError(const Function &f, const std::string &languag
                (inst->op == Opcode::Const ? "constant" : "expression of constants, which is not finite");
   }
   return "";
+}
+
+std::string gradientComment(const Function &f) {
+  std::string out = "// The function returns the value and writes grad[k], its derivative with\n"
+                    "// respect to (docs/derivatives.md):";
+  for (size_t k = 0; k < f.partials.size(); ++k)
+    out += (k % 6 == 0 ? "\n//  " : "") + std::string(" ") + std::to_string(k) + " " +
+           sanitizedForComment(partialName(f, f.partials[k])) + (k + 1 < f.partials.size() ? "," : "");
+  return out + "\n";
 }
 
 } // namespace brdf

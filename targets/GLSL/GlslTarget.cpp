@@ -22,6 +22,7 @@ struct Profile {
 class GlslTarget final : public ShaderTarget<GlslEmitter> {
 public:
   std::string_view name() const override { return "glsl"; }
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Material; }
   // The profile, when given, names the pair so that two dialects can share a folder.
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     std::string p = profile.empty() ? "" : "." + profile;
@@ -74,8 +75,10 @@ protected:
                                 : inBlock ? "the BRDF function and its parameter uniform block, to embed in a shader"
                                           : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
-    case EmitKind::Material: // not written: Target::emit refuses these before generate()
     case EmitKind::Gradient:
+      return generatedHeader(f, "the BRDF function with its derivatives, and its parameters, to embed in a shader") +
+             "// Interface: docs/targets/glsl.md\n" + gradientComment(f) + uniforms + "\n" + function;
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }

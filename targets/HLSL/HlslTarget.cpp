@@ -70,6 +70,7 @@ protected:
 class HlslTarget final : public ShaderTarget<HlslEmitter> {
 public:
   std::string_view name() const override { return "hlsl"; }
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Material; }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(".ps.hlsl", EmitKind::Shader, ShaderStage::Fragment, profile),
             targetOutput(".vs.hlsl", EmitKind::Shader, ShaderStage::Vertex, profile)};
@@ -112,8 +113,10 @@ protected:
       return generatedHeader(f, inStruct ? "the BRDF function and its parameter struct, to embed in a shader"
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + parameters + function;
-    case EmitKind::Material: // not written: Target::emit refuses these before generate()
     case EmitKind::Gradient:
+      return generatedHeader(f, "the BRDF function with its derivatives, and its parameters, to embed in a shader") +
+             "// Interface: docs/targets/hlsl.md\n" + gradientComment(f) + parameters + function;
+    case EmitKind::Material: // not written: Target::emit refuses it before generate()
     case EmitKind::Shader:
       break;
     }
