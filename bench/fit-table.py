@@ -62,7 +62,7 @@ def run_case(build, tmp, model, truth, params, noisy, subsample):
         subprocess.run(fit_cmd, check=True, capture_output=True)
         fit = json.load(open(out))
         error, where = worst_error(fit, truth)
-        best = fit['starts'][fit['best_start']]
+        best = fit['starts'][fit['best_start'] - 1]
         rows.append(f"| `{model}` | {'1%, 5% invalid' if noisy else 'none'} | {loss} | {fit['samples']} | "
                     f"{100 * error:.3g}% ({where}) | {max(fit['residual']['relative_rms']):.3g} | "
                     f"{best['iterations']} | {fit['seconds']:.1f} s | "

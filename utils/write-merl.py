@@ -25,19 +25,6 @@ TH, TD, PD = 90, 90, 180
 SCALE = (1.0 / 1500, 1.15 / 1500, 1.66 / 1500)
 
 
-def cell_directions(h, d, p):
-    theta_h = ((h + 0.5) / TH) ** 2 * (math.pi / 2)
-    theta_d = (d + 0.5) / TD * (math.pi / 2)
-    phi_d = (p + 0.5) / PD * math.pi
-    # The difference vector in the half vector's frame, and the outgoing
-    # one (its mirror about the half vector), turned by theta_h about y.
-    dx, dy, dz = math.sin(theta_d) * math.cos(phi_d), math.sin(theta_d) * math.sin(phi_d), math.cos(theta_d)
-    c, s = math.cos(theta_h), math.sin(theta_h)
-    wi = (dx * c + dz * s, dy, dz * c - dx * s)
-    wo = (-dx * c + dz * s, -dy, dz * c + dx * s)
-    return wi, wo
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('model')
@@ -51,13 +38,25 @@ def main():
     rng = random.Random(args.seed)
     cells = TH * TD * PD
     above, lines = [], []
+    # The difference vector (theta_d, phi_d) in the half vector's frame and
+    # the outgoing one (its mirror about the half vector), turned by
+    # theta_h about y; the sines and cosines shared along each axis.
+    phis = [((p + 0.5) / PD * math.pi) for p in range(PD)]
+    cos_phi, sin_phi = [math.cos(x) for x in phis], [math.sin(x) for x in phis]
     for h in range(TH):
+        theta_h = ((h + 0.5) / TH) ** 2 * (math.pi / 2)
+        c, s = math.cos(theta_h), math.sin(theta_h)
         for d in range(TD):
+            theta_d = (d + 0.5) / TD * (math.pi / 2)
+            st, dz = math.sin(theta_d), math.cos(theta_d)
+            base = (h * TD + d) * PD
             for p in range(PD):
-                wi, wo = cell_directions(h, d, p)
-                if wi[2] > 0 and wo[2] > 0:
-                    above.append((h * TD + d) * PD + p)
-                    lines.append('%.17g %.17g %.17g %.17g %.17g %.17g' % (wi + wo))
+                dx, dy = st * cos_phi[p], st * sin_phi[p]
+                wiz, woz = dz * c - dx * s, dz * c + dx * s
+                if wiz > 0 and woz > 0:
+                    above.append(base + p)
+                    lines.append('%.12g %.12g %.12g %.12g %.12g %.12g' %
+                                 (dx * c + dz * s, dy, wiz, -dx * c + dz * s, -dy, woz))
     # brdf-eval reads at most 64 MiB at a time: a few runs, two at once.
     cmd = [args.brdf_eval, '--normalize'] + [f'--param={p}' for p in args.param] + [args.model]
     chunk = 200000
@@ -66,13 +65,16 @@ def main():
         run = subprocess.run(cmd, input='\n'.join(lines[start:start + chunk]) + '\n', capture_output=True, text=True)
         if run.returncode != 0:
             sys.exit(f'write-merl: brdf-eval failed:\n{run.stderr}')
-        return run.stdout.split('\n')[:len(lines[start:start + chunk])]
+        # A .bir with partials prints a '# r g b NAME...' line and them: the
+        # value is the first three numbers.
+        out = [l for l in run.stdout.split('\n') if not l.startswith('#')]
+        return out[:len(lines[start:start + chunk])]
 
     with ThreadPoolExecutor(max_workers=2) as pool:
         outputs = [line for part in pool.map(evaluate, range(0, len(lines), chunk)) for line in part]
     values = [[-1.0] * cells for _ in range(3)]
     for index, line in zip(above, outputs):
-        rgb = [float(x) for x in line.split()]
+        rgb = [float(x) for x in line.split()[:3]]
         if rng.random() < args.invalid:
             continue
         for c in range(3):

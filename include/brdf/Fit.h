@@ -29,15 +29,17 @@ struct FitOptions {
   // The C++ compiler that builds the model's generated code (eval_grad) for
   // the evaluations; empty: the interpreter evaluates them.
   std::string compiler = "c++";
-  // Progress, one line per start (brdf-fit prints it on stderr).
-  std::function<void(const std::string &)> progress;
+  // Progress, one line per start (brdf-fit prints it on stderr unless -q),
+  // and what the user must hear even so (the compiler fell back).
+  std::function<void(const std::string &)> progress, warning;
 };
 
 struct FitStart {
   std::vector<double> initial, final; // the fitted components, in order
   double cost = 0;                    // Ceres's: half the sum of squared residuals
-  unsigned iterations = 0;
+  unsigned iterations = 0;            // steps taken, successful or not
   std::string termination;            // CONVERGENCE, NO_CONVERGENCE, ...
+  std::string message;                // Ceres's reason
 };
 
 struct FitResult {
@@ -47,13 +49,13 @@ struct FitResult {
   std::vector<std::string> components; // "alpha", "kd.r", ...: FitStart's order
   size_t samples = 0;
   Vec3d rms{};          // per channel: sqrt(mean (m - d)^2), whatever the loss
-  Vec3d relativeRms{};  // rms / sqrt(mean d^2)
+  Vec3d relativeRms{};  // rms / sqrt(mean d^2); NaN where the data are all 0
   std::vector<FitStart> starts;
   size_t best = 0;      // the start with the lowest cost
   std::string report;   // Ceres's FullReport of the best start
   double seconds = 0;
   double evaluations = 0; // model evaluations (value and gradient), all starts
-  size_t nonFinite = 0;   // residuals where the model was not finite (set to 0)
+  size_t nonFinite = 0;   // residuals where the model is not finite at the fit (they count as 0)
   std::string evaluator;  // what evaluated the model: generated code or the interpreter
 };
 

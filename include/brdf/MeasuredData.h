@@ -57,7 +57,8 @@ private:
 
 // Plain samples: lines of nine numbers "wi.x wi.y wi.z wo.x wo.y wo.z r g b"
 // (spaces or commas), '#' comments and blank lines skipped; the vectors
-// are normalised. An error names the file and line.
+// are normalised, and a sample with either below the surface (z <= 0) is
+// left out, as a MERL table's cells are. An error names the file and line.
 Expected<std::vector<MeasuredSample>> readMeasuredCsv(const std::string &path);
 
 // A .binary file by MERL's format, .csv (or anything else) as CSV.

@@ -112,8 +112,6 @@ public:
         bool finite = std::isfinite(residual);
         for (size_t j = 0; jacobian && j < m && finite; ++j)
           finite = std::isfinite(grad[3 * (m * s + j) + c]);
-        if (!finite)
-          nonFinite_.fetch_add(1, std::memory_order_relaxed);
         residuals[3 * s + c] = finite ? residual : 0;
         for (size_t j = 0; jacobian && j < m; ++j)
           jacobian[(3 * s + c) * m + j] = finite ? grad[3 * (m * s + j) + c] * slope : 0;
@@ -124,7 +122,6 @@ public:
 
   size_t dimension() const { return components_.size(); }
   double evaluations() const { return evaluations_.load(); }
-  size_t nonFinite() const { return nonFinite_.load(); }
 
 private:
   Function f_;
@@ -133,7 +130,6 @@ private:
   FitLoss loss_;
   std::unique_ptr<CompiledModel> compiled_;
   mutable std::atomic<double> evaluations_{0};
-  mutable std::atomic<size_t> nonFinite_{0};
 };
 
 // Every sample in one residual block, evaluated in blocks of samples on
@@ -188,13 +184,22 @@ constexpr unsigned kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 
 Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSample> &data, const FitOptions &options) {
   auto start = std::chrono::steady_clock::now();
   Function f = withoutPartials(source);
+  // A parameter whose range is one value is held there, not fitted.
+  Expected<std::vector<unsigned>> chosen = gradientParameters(f, options.params);
+  if (!chosen)
+    return failure(chosen.error());
+  std::vector<std::string> names;
+  for (unsigned index : *chosen)
+    if (!(f.params[index].range && f.params[index].range->first == f.params[index].range->second))
+      names.push_back(f.params[index].name);
+  if (names.empty())
+    return failure(chosen->empty() ? "'" + f.name + "' has no float or colour parameter to fit"
+                                   : "every parameter chosen has a range of one value: nothing to fit");
   Pipeline pipeline;
   pipeline.level = 2;
-  pipeline.gradient = options.params;
+  pipeline.gradient = names;
   if (Status ran = runPipeline(f, pipeline); !ran)
     return failure(ran.error());
-  if (f.partials.empty())
-    return failure("'" + f.name + "' has no float or colour parameter to fit");
   if (data.empty())
     return failure("no samples to fit");
 
@@ -223,8 +228,8 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
     if (built) {
       compiled = std::move(*built);
       result.evaluator = compiled->description();
-    } else if (options.progress) {
-      options.progress(built.error() + "; evaluating with the interpreter");
+    } else if (options.warning) {
+      options.warning(built.error() + "; evaluating with the interpreter");
     }
   }
   if (options.progress)
@@ -236,7 +241,9 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
     FitStart run;
     std::vector<double> x = initial;
     for (size_t j = 0; s > 0 && j < m; ++j) {
-      double u = halton(s, kPrimes[j]);
+      // (Index s + 1: Halton's first point in base 2 is 1/2, which would put
+      // an unranged parameter back at its default.)
+      double u = halton(s + 1, kPrimes[j]);
       if (std::isfinite(lower[j]) && std::isfinite(upper[j]))
         x[j] = lower[j] + u * (upper[j] - lower[j]);
       else
@@ -264,7 +271,8 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
     ceres::Solve(solverOptions, &problem, &summary);
     run.final = x;
     run.cost = summary.final_cost;
-    run.iterations = unsigned(summary.iterations.size());
+    run.iterations = unsigned(summary.num_successful_steps + summary.num_unsuccessful_steps);
+    run.message = summary.message;
     run.termination = ceres::TerminationTypeToString(summary.termination_type);
     if (options.progress)
       options.progress("start " + std::to_string(s + 1) + "/" + std::to_string(std::max(1u, options.starts)) +
@@ -277,7 +285,11 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
     result.starts.push_back(std::move(run));
   }
 
-  const std::vector<double> &best = result.starts[result.best].final;
+  const FitStart &bestStart = result.starts[result.best];
+  if (bestStart.termination == "FAILURE" || !std::isfinite(bestStart.cost))
+    return failure("the solver failed from every start (" + bestStart.message +
+                   "): is a value in the data or of the model infinite?");
+  const std::vector<double> &best = bestStart.final;
   result.values = model.values(best.data());
   // The plain residual at the fit, whatever the loss minimised.
   Interpreter<double> interpreter(f);
@@ -288,14 +300,17 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
       if (std::isfinite(v[c])) {
         squared[c] += (v[c] - s.rgb[c]) * (v[c] - s.rgb[c]);
         dataSquared[c] += s.rgb[c] * s.rgb[c];
+      } else {
+        ++result.nonFinite;
       }
   }
+  if (result.nonFinite == 3 * data.size())
+    return failure("'" + f.name + "' is not finite at any sample at the fitted parameters: nothing was fitted");
   for (unsigned c = 0; c < 3; ++c) {
     result.rms[c] = std::sqrt(squared[c] / double(data.size()));
-    result.relativeRms[c] = dataSquared[c] > 0 ? std::sqrt(squared[c] / dataSquared[c]) : 0;
+    result.relativeRms[c] = dataSquared[c] > 0 ? std::sqrt(squared[c] / dataSquared[c]) : NAN;
   }
   result.evaluations = model.evaluations();
-  result.nonFinite = model.nonFinite();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -65,8 +65,9 @@ Expected<MerlTable> MerlTable::read(const std::string &path) {
   for (unsigned c = 0; c < 3; ++c)
     for (size_t i = 0; i < kCells; ++i) {
       double &v = values[c * kCells + i];
-      if (std::isnan(v))
-        return failure(path + ": cell " + std::to_string(i) + " of channel " + std::to_string(c) + " is NaN");
+      if (!std::isfinite(v))
+        return failure(path + ": cell " + std::to_string(i) + " of channel " + std::to_string(c) + " is " +
+                       (std::isnan(v) ? "NaN" : "infinite"));
       if (v >= 0)
         v *= kScale[c];
     }
@@ -132,6 +133,7 @@ Expected<std::vector<MeasuredSample>> readMeasuredCsv(const std::string &path) {
     return failure(path + ": cannot open: " + std::strerror(errno));
   std::vector<MeasuredSample> out;
   std::string line;
+  size_t below = 0;
   for (unsigned number = 1; std::getline(in, line); ++number) {
     std::replace(line.begin(), line.end(), ',', ' ');
     size_t first = line.find_first_not_of(" \t\r");
@@ -164,12 +166,17 @@ Expected<std::vector<MeasuredSample>> readMeasuredCsv(const std::string &path) {
     s.wi = normalized(wi);
     s.wo = normalized(wo);
     s.rgb = {v[6], v[7], v[8]};
-    if (!std::isfinite(v[6] + v[7] + v[8]))
+    if (!std::isfinite(v[6]) || !std::isfinite(v[7]) || !std::isfinite(v[8]))
       return failure(path + ":" + std::to_string(number) + ": a value is not finite");
+    // As a MERL table's cells: f_r is defined above the surface only.
+    if (s.wi[2] <= 0 || s.wo[2] <= 0) {
+      ++below;
+      continue;
+    }
     out.push_back(s);
   }
   if (out.empty())
-    return failure(path + ": no samples");
+    return failure(path + (below ? ": every sample has a direction below the surface" : ": no samples"));
   return out;
 }
 

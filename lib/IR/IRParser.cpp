@@ -473,6 +473,9 @@ private:
       if (component != 0 && component != 1 && component != 2)
         return errorAt(at, "a colour's component is 0, 1 or 2");
       d.component = unsigned(component);
+    } else if (isPunct(",")) {
+      return error("@" + f_->params[d.param].name + " is a " +
+                   (f_->params[d.param].kind == ParamKind::Bool ? "bool" : "float") + ": its partial has no component");
     }
     f_->partials.push_back(d);
   }

@@ -31,7 +31,11 @@ public:
       errors_.push_back({-1, "the function has no result (ret)"});
     else if (!isDefined(f_.result))
       errors_.push_back({-1, "the result is not an instruction of the function"});
-    for (const Partial &d : f_.partials) {
+    for (size_t k = 0; k < f_.partials.size(); ++k) {
+      const Partial &d = f_.partials[k];
+      for (size_t j = 0; j < k; ++j)
+        if (f_.partials[j].param == d.param && f_.partials[j].component == d.component)
+          errors_.push_back({-1, "two partials with respect to the same parameter component"});
       if (!d.value || !isDefined(d.value))
         errors_.push_back({-1, "a partial is not an instruction of the function"});
       else if (f_.result && d.value->type != f_.result->type)

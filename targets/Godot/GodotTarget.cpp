@@ -103,8 +103,8 @@ protected:
 class GodotTarget final : public ShaderTarget<GodotEmitter> {
 public:
   std::string_view name() const override { return "godot"; }
-  // Every kind, the material file (.tres) included.
-  bool supports(EmitKind) const override { return true; }
+  // Every kind, the material file (.tres) included, but the gradient.
+  bool supports(EmitKind kind) const override { return kind != EmitKind::Gradient; }
   std::vector<TargetOutput> outputs(const std::string &profile) const override {
     return {targetOutput(profile == "3" ? ".shader" : ".gdshader", EmitKind::Shader, ShaderStage::Fragment, profile),
             targetOutput(".tres", EmitKind::Material, ShaderStage::Fragment, profile)};

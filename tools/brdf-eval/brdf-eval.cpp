@@ -92,10 +92,12 @@ static int toolMain(int argc, char **argv) {
   LoadedModule m = loadModule(input, std::cerr);
   if (!m.function)
     return 1;
-  std::vector<Vec3d> params = defaultParamValues(*m.function);
   std::vector<DirectionPair> pairs;
-  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); error.empty())
+  std::vector<Vec3d> params;
+  if (error = runPipelineFromCommandLine(*cl, *m.function).error(); error.empty()) {
+    params = defaultParamValues(*m.function); // after --bind, which removes some
     error = applyParamOverrides(*m.function, cl->values("--param"), params).error();
+  }
   if (error.empty()) {
     Expected<std::string> dirs = readWholeFile(dirsPath.value_or("-"));
     error = dirs ? parseDirectionList(*dirs, dirsPath.value_or("<stdin>"), options, pairs).error() : dirs.error();

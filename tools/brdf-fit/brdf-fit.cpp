@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <charconv>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -23,7 +24,7 @@ using namespace brdf;
 static const char *kUsage =
     "usage: brdf-fit MODEL DATA... [--params a,b,...] [--loss=l2|rel|log|cosine-weighted]\n"
     "                [--starts N] [--subsample N] [--max-iterations N] [--threads N]\n"
-    "                [--compiler=CXX | --interpret] [--report=DIR] [-o FIT.json]\n"
+    "                [--compiler=CXX | --interpret] [--report=DIR] [-o FIT.json] [-q]\n"
     "\n"
     "Fits MODEL's parameters (a .brdf or .bir) to the measurements in DATA: MERL\n"
     "tables (.binary) or CSV samples (lines 'wi.x wi.y wi.z wo.x wo.y wo.z r g b').\n"
@@ -125,8 +126,18 @@ static int toolMain(int argc, char **argv) {
   for (const std::string &input : inputs)
     if (error.empty() && !output.empty())
       error = refuseOutputOverInput(output, input).error();
+  // What would fail after the fit fails before it.
+  if (error.empty() && cl->value("--report") &&
+      !(inputs.size() > 1 && inputs[1].size() > 7 && inputs[1].compare(inputs[1].size() - 7, 7, ".binary") == 0))
+    error = "--report shows a fit to a MERL table: the first data file must be a .binary table";
+  if (error.empty() && !output.empty()) {
+    std::filesystem::path parent = std::filesystem::path(output).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      error = "-o " + output + ": the directory " + parent.string() + " does not exist";
+  }
   if (!error.empty())
     return fail("brdf-fit", error);
+  options.warning = [](const std::string &line) { std::cerr << "brdf-fit: warning: " << line << "\n"; };
   if (!cl->has("-q"))
     options.progress = [](const std::string &line) { std::cerr << "brdf-fit: " << line << "\n"; };
 
@@ -179,7 +190,7 @@ static int toolMain(int argc, char **argv) {
     const std::string &table = inputs[1];
     Expected<MerlTable> merl = MerlTable::read(table);
     if (!merl)
-      return fail("brdf-fit", "--report shows a fit to a MERL table (.binary), and " + table + " is not one");
+      return fail("brdf-fit", "--report: " + merl.error());
     if (Status written = writeFitReport(*report, f, *fit, *merl, table.substr(table.find_last_of('/') + 1)); !written)
       return fail("brdf-fit", "--report: " + written.error());
     if (options.progress)
@@ -214,7 +225,7 @@ static int toolMain(int argc, char **argv) {
     starts.push_back(start);
   }
   j["starts"] = starts;
-  j["best_start"] = fit->best;
+  j["best_start"] = fit->best + 1; // counting from 1, as the text says "start N"
   j["solver"] = {{"name", "Ceres Solver, Levenberg-Marquardt, box-constrained"}, {"report", fit->report}};
   j["seconds"] = fit->seconds;
   j["evaluations"] = fit->evaluations;
