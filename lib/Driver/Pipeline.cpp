@@ -33,6 +33,17 @@ void maskToHemisphere(Function &f) {
 }
 
 Status runPipeline(Function &f, const Pipeline &pipeline) {
+  // A .bir's partials are the derivatives of its result as it stands: what
+  // changes the result would leave them stale.
+  if (!f.partials.empty()) {
+    const char *changes = pipeline.assumeHemisphere      ? "--assume-hemisphere"
+                          : pipeline.energyCompensation ? "--energy-compensation"
+                          : pipeline.passOptions.maxRelativeError > 0 ? "--max-rel-error"
+                                                                       : nullptr;
+    if (changes)
+      return failure(std::string("the IR has partial derivatives already (brdf-opt --gradient), which ") + changes +
+                     " would leave stale: give it the .brdf, or the .bir without --gradient");
+  }
   if (pipeline.assumeHemisphere)
     maskToHemisphere(f);
   PassOptions passOptions = pipeline.passOptions;

@@ -19,7 +19,9 @@ namespace {
 struct ScratchDirectory {
   std::string path;
   ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "brdf-fit-XXXXXX").string();
+    std::error_code unusable;
+    std::filesystem::path tmp = std::filesystem::temp_directory_path(unusable);
+    std::string pattern = ((unusable ? std::filesystem::path("/tmp") : tmp) / "brdf-fit-XXXXXX").string();
     if (mkdtemp(pattern.data()))
       path = pattern;
   }

@@ -90,6 +90,13 @@ public:
     }
     for (size_t s = 0; s < n; ++s) {
       const MeasuredSample &sample = samples[s];
+      // Data hold f_r; an @cosine model's value holds the cosine too.
+      if (f_.cosineIncluded)
+        for (unsigned c = 0; c < 3; ++c) {
+          rgb[3 * s + c] /= sample.wi[2];
+          for (size_t j = 0; j < m; ++j)
+            grad[3 * (m * s + j) + c] /= sample.wi[2];
+        }
       for (unsigned c = 0; c < 3; ++c) {
         double model = rgb[3 * s + c], datum = sample.rgb[c], residual, slope;
         switch (loss_) {
@@ -108,10 +115,12 @@ public:
           break;
         }
         // A model that is not finite at a sample (a grazing pair) gives no
-        // information there rather than stopping the solver; counted.
+        // information there rather than stopping the solver; the same test
+        // whether Ceres asks for the Jacobian or not, so its cost-only and
+        // full evaluations agree.
         bool finite = std::isfinite(residual);
-        for (size_t j = 0; jacobian && j < m && finite; ++j)
-          finite = std::isfinite(grad[3 * (m * s + j) + c]);
+        for (size_t j = 0; j < m && finite; ++j)
+          finite = std::isfinite(grad[3 * (m * s + j) + c] * slope);
         residuals[3 * s + c] = finite ? residual : 0;
         for (size_t j = 0; jacobian && j < m; ++j)
           jacobian[(3 * s + c) * m + j] = finite ? grad[3 * (m * s + j) + c] * slope : 0;
@@ -278,7 +287,11 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
       options.progress("start " + std::to_string(s + 1) + "/" + std::to_string(std::max(1u, options.starts)) +
                        ": cost " + fmt::format("{:.6g}", run.cost) + " after " + std::to_string(run.iterations) +
                        " iterations (" + run.termination + ")");
-    if (result.starts.empty() || run.cost < result.starts[result.best].cost) {
+    // A start Ceres failed has no cost to compare (its final_cost is -1).
+    const bool failed = run.termination == "FAILURE" || !std::isfinite(run.cost) || run.cost < 0;
+    const FitStart *best = result.starts.empty() ? nullptr : &result.starts[result.best];
+    const bool bestFailed = !best || best->termination == "FAILURE" || !std::isfinite(best->cost) || best->cost < 0;
+    if (!best || (!failed && (bestFailed || run.cost < best->cost))) {
       result.best = result.starts.size();
       result.report = summary.FullReport();
     }
@@ -286,7 +299,7 @@ Expected<FitResult> fitBrdf(const Function &source, const std::vector<MeasuredSa
   }
 
   const FitStart &bestStart = result.starts[result.best];
-  if (bestStart.termination == "FAILURE" || !std::isfinite(bestStart.cost))
+  if (bestStart.termination == "FAILURE" || !std::isfinite(bestStart.cost) || bestStart.cost < 0)
     return failure("the solver failed from every start (" + bestStart.message +
                    "): is a value in the data or of the model infinite?");
   const std::vector<double> &best = bestStart.final;

@@ -61,14 +61,33 @@ Term sin(Term x) { return primal(Opcode::Sin, x); }
 Term cos(Term x) { return primal(Opcode::Cos, x); }
 Term sqrt(Term x) { return primal(Opcode::Sqrt, x); }
 Term sign(Term x) { return primal(Opcode::Sign, x); }
-Term less(Term x, Term y) { return elementwise(Opcode::Lt, {x.v, y.v}); }
-Term either(Term x, Term y) { return elementwise(Opcode::Or, {x.v, y.v}); }
+// Lane k of x (a float is the same in every lane).
+Instruction *lane(Instruction *x, unsigned k) { return x->type == Type::Vec3 ? currentBuilder->extract(x, k) : x; }
+// A comparison or logic operation. The IR compares floats only, so between
+// colours it is taken lane by lane, and the condition is a vec3 of 1 or 0
+// that choose() reads lane by lane: each channel follows its own branch.
+Term logic(Opcode op, Term x, Term y) {
+  if (x.v->type == Type::Float && y.v->type == Type::Float)
+    return elementwise(op, {x.v, y.v});
+  Instruction *lanes[3];
+  for (unsigned k = 0; k < 3; ++k)
+    lanes[k] = currentBuilder->create(op, Type::Float, {lane(x.v, k), lane(y.v, k)});
+  return currentBuilder->create(Opcode::MakeVec3, Type::Vec3, {lanes[0], lanes[1], lanes[2]});
+}
+Term less(Term x, Term y) { return logic(Opcode::Lt, x, y); }
+Term either(Term x, Term y) { return logic(Opcode::Or, x, y); }
 Term maximum(Term x, Term y) { return elementwise(Opcode::Max, {x.v, y.v}); }
 // x where `condition` holds, else y: the branch the value took.
 Term choose(Term condition, Term x, Term y) {
   if (!x.v && !y.v)
     return {};
-  return currentBuilder->select(condition.v, x.v ? x.v : zeroLike(y.v), y.v ? y.v : zeroLike(x.v));
+  Instruction *ifTrue = x.v ? x.v : zeroLike(y.v), *ifFalse = y.v ? y.v : zeroLike(x.v);
+  if (condition.v->type == Type::Float)
+    return currentBuilder->select(condition.v, ifTrue, ifFalse);
+  Instruction *lanes[3];
+  for (unsigned k = 0; k < 3; ++k)
+    lanes[k] = currentBuilder->select(lane(condition.v, k), lane(ifTrue, k), lane(ifFalse, k));
+  return currentBuilder->create(Opcode::MakeVec3, Type::Vec3, {lanes[0], lanes[1], lanes[2]});
 }
 Term dot(Term x, Term y) {
   return x.v && y.v ? Term(currentBuilder->create(Opcode::Dot, Type::Float, {x.v, y.v})) : Term();

@@ -313,8 +313,7 @@ public:
     if (options.emit != EmitKind::Gradient)
       return generateHeader(f, f, options);
     if (f.partials.empty())
-      return failure("--emit=gradient needs the value's derivatives: run the pipeline with --gradient (brdf-emit "
-                     "--emit=gradient adds it)");
+      return failure(noPartialsToEmit());
     // eval and the sampler print the value alone, without the partials' code.
     return generateHeader(withoutPartials(f), f, options);
   }

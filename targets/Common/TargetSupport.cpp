@@ -83,4 +83,9 @@ std::string gradientComment(const Function &f) {
   return out + "\n";
 }
 
+std::string noPartialsToEmit() {
+  return "--emit=gradient needs the value's derivatives, and the function has none: it has no float or colour "
+         "parameter, or the pipeline ran without --gradient (brdf-emit --emit=gradient adds it)";
+}
+
 } // namespace brdf

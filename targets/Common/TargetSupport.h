@@ -11,6 +11,8 @@ namespace brdf {
 std::string generatedHeader(const Function &f, const std::string &what, const std::string &prefix = "// ");
 // --emit=gradient in a shader target: which partial each grad[k] holds.
 std::string gradientComment(const Function &f);
+// Why --emit=gradient cannot be written for a function without partials.
+std::string noPartialsToEmit();
 
 // "colour, range [0, 1], parameter 'c'" ("" when there is nothing to say);
 // the last part only when the target renamed it.

@@ -76,6 +76,8 @@ protected:
                                           : "the BRDF function and its parameter uniforms, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + uniforms + "\n" + function;
     case EmitKind::Gradient:
+      if (f.partials.empty())
+        return failure(noPartialsToEmit());
       return generatedHeader(f, "the BRDF function with its derivatives, and its parameters, to embed in a shader") +
              "// Interface: docs/targets/glsl.md\n" + gradientComment(f) + uniforms + "\n" + function;
     case EmitKind::Material: // not written: Target::emit refuses it before generate()

@@ -114,6 +114,8 @@ protected:
                                          : "the BRDF function and its parameter constant buffer, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + parameters + function;
     case EmitKind::Gradient:
+      if (f.partials.empty())
+        return failure(noPartialsToEmit());
       return generatedHeader(f, "the BRDF function with its derivatives, and its parameters, to embed in a shader") +
              "// Interface: docs/targets/hlsl.md\n" + gradientComment(f) + parameters + function;
     case EmitKind::Material: // not written: Target::emit refuses it before generate()

@@ -115,7 +115,7 @@ static int toolMain(int argc, char **argv) {
   const bool gradient = cl->has("--gradient") || cl->value("--gradient=");
   if (gradient && (sampleAt || sampler))
     return fail("brdf-eval", "--gradient prints the value's derivatives: not with --sample or --pdf");
-  if (gradient || !m.function->partials.empty()) {
+  if (gradient || (!m.function->partials.empty() && !sampler)) {
     out += "# r g b";
     for (const Partial &d : m.function->partials)
       out += " " + partialName(*m.function, d);
