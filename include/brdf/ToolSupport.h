@@ -36,6 +36,9 @@ Status passOptionsFromCommandLine(const CommandLine &cl, PassOptions &options);
 // that choice). What brdf-check compares the compiled program with.
 Status applyChosenMeaning(const CommandLine &cl, Function &f);
 
+// "a,b,c" as the names a, b, c; an empty name is an error naming `option`.
+Expected<std::vector<std::string>> parameterNameList(const std::string &option, const std::string &text);
+
 // Applies --bind, then runs the pipeline the command line asks for on `f`;
 // `defaultLevel` when it names neither -O nor -passes (the tools that show
 // a picture default to -O2, as brdf-studio does). `gradientByDefault`

@@ -129,15 +129,10 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   pipeline.assumeHemisphere = cl.has("--assume-hemisphere");
   pipeline.energyCompensation = cl.has("--energy-compensation");
   if (auto names = cl.value("--gradient=")) {
-    pipeline.gradient.emplace();
-    for (size_t start = 0; start <= names->size();) {
-      size_t comma = std::min(names->find(',', start), names->size());
-      std::string name = names->substr(start, comma - start);
-      if (name.empty())
-        return failure("--gradient= takes parameter names separated by commas, not '" + *names + "'");
-      pipeline.gradient->push_back(name);
-      start = comma + 1;
-    }
+    Expected<std::vector<std::string>> split = parameterNameList("--gradient=", *names);
+    if (!split)
+      return failure(split.error());
+    pipeline.gradient = *split;
   } else if (cl.has("--gradient")) {
     pipeline.gradient.emplace();
   }
@@ -150,6 +145,18 @@ Status pipelineFromCommandLine(const CommandLine &cl, Pipeline &pipeline) {
   options.timePasses = cl.has("--time-passes");
   options.log = &std::cerr;
   return {};
+}
+
+Expected<std::vector<std::string>> parameterNameList(const std::string &option, const std::string &text) {
+  std::vector<std::string> names;
+  for (size_t start = 0; start <= text.size();) {
+    size_t comma = std::min(text.find(',', start), text.size());
+    if (comma == start)
+      return failure(option + " takes parameter names separated by commas, not '" + text + "'");
+    names.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return names;
 }
 
 Status runPipelineFromCommandLine(const CommandLine &cl, Function &f, std::optional<unsigned> defaultLevel,

@@ -108,15 +108,13 @@ static int toolMain(int argc, char **argv) {
                              {"--threads", &options.threads}})
     if (error.empty())
       error = positiveNumber(*cl, name, *value).error();
-  if (auto params = cl->value("--params"))
-    for (size_t start = 0; start <= params->size() && error.empty();) {
-      size_t comma = std::min(params->find(',', start), params->size());
-      if (comma == start)
-        error = "--params takes parameter names separated by commas, not '" + *params + "'";
-      else
-        options.params.push_back(params->substr(start, comma - start));
-      start = comma + 1;
-    }
+  if (auto params = cl->value("--params"); params && error.empty()) {
+    Expected<std::vector<std::string>> names = parameterNameList("--params", *params);
+    if (names)
+      options.params = *names;
+    else
+      error = names.error();
+  }
   options.compiler = cl->value("--compiler").value_or("c++");
   if (cl->has("--interpret"))
     options.compiler.clear();
